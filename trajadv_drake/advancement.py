@@ -1,0 +1,80 @@
+"""The trajectory-advancement law: the psi integrator (Proposition, eq. update-rule).
+
+``psi_dot = min{psi_dot_upper, max{1, xdot^T d_psi x_d / (||d_psi x_d||^2 + reg)}}``
+
+The paper's law has ``reg = 0``. It is 0/0 at the path's turning points, where
+``d_psi x_d -> 0``, so any tracking error or sensor noise there drives psi_dot
+to its upper bound. The paper's real-robot runs mention "a regularization
+parameter"; here it is ``reg`` (m^2 for a position path, since
+``d_psi x_d`` is in m per unit psi). With the foot on the reference,
+``xdot = d_psi x_d psi_dot`` and the ratio is ``psi_dot * r / (r + reg)`` with
+``r = ||d_psi x_d||^2``: the regularization makes advancement decay back to
+``psi = t`` once the push is gone, at a rate set by ``reg / r``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.systems.framework import LeafSystem
+
+from .path import ReferencePath
+from .task_dynamics import TaskDynamics
+
+
+def advancement_rate(xdot: np.ndarray, d_psi_xd: np.ndarray, *,
+                     psi_dot_upper: float, regularization: float) -> float:
+    """Eq. update-rule with the regularization ``reg`` in the denominator.
+
+    Returns 1 where the denominator vanishes (``reg = 0`` at a turning point).
+    """
+    denominator = float(d_psi_xd @ d_psi_xd) + regularization
+    if denominator <= 0.0:
+        return 1.0
+    ratio = float(xdot @ d_psi_xd) / denominator
+    return min(psi_dot_upper, max(1.0, ratio))
+
+
+class Advancement(LeafSystem):
+    """Integrates psi with eq. update-rule once per control period.
+
+    The state is ``[psi, psi_dot]``, starting at ``[0, 1]``. At each update,
+    ``psi_dot`` is computed from the foot twist at the current plant state and
+    ``d_psi x_d(psi)``, then ``psi += h * psi_dot`` (forward Euler). Both
+    outputs read only state, so no input feeds through.
+
+    .. pydrake_system::
+
+        name: advancement
+        input_ports:
+        - plant_state
+        output_ports:
+        - psi
+        - psi_dot
+    """
+
+    def __init__(self, dynamics: TaskDynamics, path: ReferencePath, *,
+                 period: float, psi_dot_upper: float, regularization: float):
+        super().__init__()
+        self._dynamics = dynamics
+        self._path = path
+        self._period = period
+        self._upper = psi_dot_upper
+        self._reg = regularization
+        plant = dynamics.plant
+        self._state_port = self.DeclareVectorInputPort(
+            "plant_state", plant.num_multibody_states())
+        self._psi = self.DeclareDiscreteState([0.0])
+        self._psi_dot = self.DeclareDiscreteState([1.0])
+        self.DeclareStateOutputPort("psi", self._psi)
+        self.DeclareStateOutputPort("psi_dot", self._psi_dot)
+        self.DeclarePeriodicDiscreteUpdateEvent(
+            period_sec=period, offset_sec=0.0, update=self._update)
+
+    def _update(self, context, discrete_state):
+        psi = context.get_discrete_state(self._psi).GetAtIndex(0)
+        terms = self._dynamics.at(self._state_port.Eval(context))
+        psi_dot = advancement_rate(
+            terms.twist, self._path.evaluate(psi).d_psi,
+            psi_dot_upper=self._upper, regularization=self._reg)
+        discrete_state.set_value(self._psi, [psi + self._period * psi_dot])
+        discrete_state.set_value(self._psi_dot, [psi_dot])

@@ -1,0 +1,80 @@
+"""The helpful-wrench classifier (METHOD, Interaction Exploitation).
+
+``Omega f`` is the task acceleration that the measured wrench ``f`` causes,
+with ``Omega = J M^-1 J_c^T``. Its component along the desired velocity is
+``alpha = xdot_d^T Omega f / ||xdot_d||``; the *correction wrench* is
+``alpha xdot_d / ||xdot_d||`` when ``alpha > 0`` (assistive), else zero
+(agnostic). The wrench is measured at the task frame (the foot origin with
+world orientation), so ``J_c = J``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import LeafSystem, ValueProducer
+
+from .task_dynamics import TaskDynamics, TaskTerms
+
+
+def wrench_acceleration(terms: TaskTerms, wrench: np.ndarray) -> np.ndarray:
+    """``Omega f = J M^-1 J_c^T f`` for a wrench ``[torque; force]`` at the task frame."""
+    return terms.J @ np.linalg.solve(terms.M, terms.J.T @ wrench)
+
+
+def classify(omega_f: np.ndarray, xdot_d: np.ndarray) -> tuple[float, np.ndarray]:
+    """``(alpha, correction)`` from ``Omega f`` and ``xdot_d``.
+
+    Both are zero when ``||xdot_d|| = 0``: there is no desired direction.
+    """
+    speed = float(np.linalg.norm(xdot_d))
+    if speed == 0.0:
+        return 0.0, np.zeros_like(omega_f)
+    direction = xdot_d / speed
+    alpha = float(direction @ omega_f)
+    return alpha, (alpha * direction if alpha > 0.0 else np.zeros_like(omega_f))
+
+
+class Classifier(LeafSystem):
+    """Splits the measured wrench's acceleration into helpful and not.
+
+    ``wrench_measured`` is ``[torque; force]`` at the foot origin, world
+    orientation; ``xdot_d`` and ``correction`` are ``[angular; linear]``.
+
+    .. pydrake_system::
+
+        name: classifier
+        input_ports:
+        - plant_state
+        - wrench_measured
+        - xdot_d
+        output_ports:
+        - alpha
+        - correction
+    """
+
+    def __init__(self, dynamics: TaskDynamics):
+        super().__init__()
+        self._dynamics = dynamics
+        n = dynamics.plant.num_multibody_states()
+        self._state = self.DeclareVectorInputPort("plant_state", n)
+        self._wrench = self.DeclareVectorInputPort("wrench_measured", 6)
+        self._xdot_d = self.DeclareVectorInputPort("xdot_d", 6)
+        initial = AbstractValue.Make((0.0, np.zeros(6)))
+        self._split = self.DeclareCacheEntry(
+            "alpha and correction", ValueProducer(
+                allocate=initial.Clone, calc=self._calc_split),
+            prerequisites_of_calc={self.all_input_ports_ticket()})
+        self.DeclareVectorOutputPort("alpha", 1, self._calc_alpha)
+        self.DeclareVectorOutputPort("correction", 6, self._calc_correction)
+
+    def _calc_split(self, context, value):
+        terms = self._dynamics.at(self._state.Eval(context))
+        omega_f = wrench_acceleration(terms, self._wrench.Eval(context))
+        value.set_value(classify(omega_f, self._xdot_d.Eval(context)))
+
+    def _calc_alpha(self, context, output):
+        output.SetAtIndex(0, self._split.Eval(context)[0])
+
+    def _calc_correction(self, context, output):
+        output.SetFromVector(self._split.Eval(context)[1])

@@ -1,0 +1,180 @@
+"""The feedback-linearization controller (eq. normal-control-torques-compact).
+
+``tau = Delta^+ [xddot* - Omega f + Lambda] + N_Delta tau_0`` with
+``Delta = J M^-1 B``, ``Omega = J M^-1 J_c^T``, ``Lambda = J M^-1 h - Jdot nu``,
+and the desired task acceleration of eq. control-objective-updated,
+
+``xddot* = xddot_d - K_D xdot~ - K_P int_0^t xdot~ du + alpha xdot_d^par``
+
+where ``alpha xdot_d^par`` is the classifier's correction (zero for an
+agnostic wrench). The integral of the velocity error is exact without a
+numerical integrator: ``int_0^t (xdot - xdot_d) du = (x - x_d) - (x(0) - x_d(0))``
+because ``xdot_d = d/dt x_d(psi(t))``, and the loop starts the foot on the
+reference, so it is the pose error; its orientation part is taken on SO(3),
+``log(R_WF R_WD^T)``.
+
+Where ``Delta`` is square and invertible (the 6D task of a 6-joint leg) the
+torques come from one linear solve and ``N_Delta = 0``. Otherwise ``Delta^+``
+is a damped pseudo-inverse and ``tau_0`` a postural task that holds the home
+posture in the null space.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.common.eigen_geometry import Quaternion
+from pydrake.math import RotationMatrix
+from pydrake.systems.framework import LeafSystem
+
+from .task_dynamics import TaskDynamics, TaskTerms
+
+TASK_ROWS = {"pose": slice(0, 6), "position": slice(3, 6)}
+
+
+@dataclass(frozen=True)
+class Gains:
+    """Diagonal K_P, K_D in Drake order, and the torque and postural settings."""
+
+    kp: np.ndarray
+    kd: np.ndarray
+    torque_limit: float
+    task: str = "pose"
+    pinv_damping: float = 1e-6
+    posture_kp: float = 50.0
+    posture_kd: float = 5.0
+
+
+def pose_error(terms: TaskTerms, x_d: np.ndarray) -> np.ndarray:
+    """``[log(R_WF R_WD^T); p_WF - p_WD]``, the integral of the velocity error."""
+    R_WD = RotationMatrix(Quaternion(x_d[:4] / np.linalg.norm(x_d[:4])))
+    angle_axis = RotationMatrix(terms.rotation @ R_WD.matrix().T).ToAngleAxis()
+    return np.concatenate([angle_axis.angle() * angle_axis.axis(),
+                           terms.position - x_d[4:]])
+
+
+def desired_acceleration(terms: TaskTerms, gains: Gains, x_d, xdot_d, xddot_d,
+                         correction) -> np.ndarray:
+    """``xddot*`` of eq. control-objective-updated."""
+    return (xddot_d - gains.kd * (terms.twist - xdot_d)
+            - gains.kp * pose_error(terms, x_d) + correction)
+
+
+def lyapunov(terms: TaskTerms, gains: Gains, x_d, xdot_d) -> float:
+    """V of eq. lyapunov-function, over the controlled task rows."""
+    rows = TASK_ROWS[gains.task]
+    velocity_error = (terms.twist - xdot_d)[rows]
+    integral = pose_error(terms, x_d)[rows]
+    return 0.5 * float(velocity_error @ velocity_error
+                       + integral @ (gains.kp[rows] * integral))
+
+
+def control_torques(terms: TaskTerms, gains: Gains, xddot_star: np.ndarray,
+                    wrench: np.ndarray, q_home: np.ndarray) -> np.ndarray:
+    """Eq. normal-control-torques-compact, before saturation."""
+    rows = TASK_ROWS[gains.task]
+    J = terms.J[rows]
+    # One factorization of M for M^-1 [B, J_c^T, h]; J_c = J (wrench at the task frame).
+    solved = np.linalg.solve(terms.M, np.column_stack(
+        [terms.B, terms.J.T @ wrench, terms.h]))
+    nu = terms.B.shape[1]
+    Delta = J @ solved[:, :nu]
+    omega_f = J @ solved[:, nu]
+    Lambda = J @ solved[:, nu + 1] - terms.Jdot_v[rows]
+    rhs = xddot_star[rows] - omega_f + Lambda
+    if Delta.shape[0] == Delta.shape[1]:
+        return np.linalg.solve(Delta, rhs)
+    DDt = Delta @ Delta.T + gains.pinv_damping * np.eye(Delta.shape[0])
+    Delta_pinv = Delta.T @ np.linalg.solve(DDt, np.eye(Delta.shape[0]))
+    N = np.eye(nu) - Delta_pinv @ Delta
+    tau_0 = (np.linalg.lstsq(terms.B, terms.h, rcond=None)[0]
+             + gains.posture_kp * (q_home - terms.q)
+             - gains.posture_kd * terms.v)
+    return Delta_pinv @ rhs + N @ tau_0
+
+
+class Controller(LeafSystem):
+    """Computes the joint torques once per control period.
+
+    ``tau`` and ``saturated`` (1 where a joint's torque hit the limit) are
+    discrete state, computed at initialization and at each update from the
+    inputs at that instant, so they do not feed through: the plant applies
+    them for the next period.
+    ``task_position``, ``task_velocity`` and ``lyapunov`` report the foot and
+    V at the current plant state, for logging.
+
+    .. pydrake_system::
+
+        name: controller
+        input_ports:
+        - plant_state
+        - x_d
+        - xdot_d
+        - xddot_d
+        - correction
+        - wrench_measured
+        output_ports:
+        - tau
+        - saturated
+        - task_position
+        - task_velocity
+        - lyapunov
+    """
+
+    def __init__(self, dynamics: TaskDynamics, gains: Gains, *, period: float,
+                 q_home: np.ndarray):
+        super().__init__()
+        self._dynamics = dynamics
+        self._gains = gains
+        self._q_home = np.asarray(q_home, dtype=float)
+        plant = dynamics.plant
+        nu = plant.num_actuated_dofs()
+        self._state = self.DeclareVectorInputPort(
+            "plant_state", plant.num_multibody_states())
+        self._x_d = self.DeclareVectorInputPort("x_d", 7)
+        self._xdot_d = self.DeclareVectorInputPort("xdot_d", 6)
+        self._xddot_d = self.DeclareVectorInputPort("xddot_d", 6)
+        self._correction = self.DeclareVectorInputPort("correction", 6)
+        self._wrench = self.DeclareVectorInputPort("wrench_measured", 6)
+        self._tau = self.DeclareDiscreteState(nu)
+        self._saturated = self.DeclareDiscreteState(nu)
+        self.DeclareStateOutputPort("tau", self._tau)
+        self.DeclareStateOutputPort("saturated", self._saturated)
+        self.DeclareVectorOutputPort(
+            "task_position", 3, self._calc_position,
+            prerequisites_of_calc={self._state.ticket()})
+        self.DeclareVectorOutputPort(
+            "task_velocity", 6, self._calc_velocity,
+            prerequisites_of_calc={self._state.ticket()})
+        self.DeclareVectorOutputPort("lyapunov", 1, self._calc_lyapunov)
+        self.DeclareInitializationDiscreteUpdateEvent(self._update)
+        self.DeclarePeriodicDiscreteUpdateEvent(
+            period_sec=period, offset_sec=0.0, update=self._update)
+
+    def _terms(self, context) -> TaskTerms:
+        return self._dynamics.at(self._state.Eval(context))
+
+    def _update(self, context, discrete_state):
+        terms = self._terms(context)
+        xddot_star = desired_acceleration(
+            terms, self._gains, self._x_d.Eval(context),
+            self._xdot_d.Eval(context), self._xddot_d.Eval(context),
+            self._correction.Eval(context))
+        tau = control_torques(terms, self._gains, xddot_star,
+                              self._wrench.Eval(context), self._q_home)
+        limit = self._gains.torque_limit
+        discrete_state.set_value(self._tau, np.clip(tau, -limit, limit))
+        discrete_state.set_value(self._saturated,
+                                 (np.abs(tau) > limit).astype(float))
+
+    def _calc_position(self, context, output):
+        output.SetFromVector(self._terms(context).position)
+
+    def _calc_velocity(self, context, output):
+        output.SetFromVector(self._terms(context).twist)
+
+    def _calc_lyapunov(self, context, output):
+        output.SetAtIndex(0, lyapunov(
+            self._terms(context), self._gains, self._x_d.Eval(context),
+            self._xdot_d.Eval(context)))

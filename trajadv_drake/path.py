@@ -1,0 +1,69 @@
+"""Reference paths ``x_d(psi)`` parametrized by the free parameter psi.
+
+A path gives, at each psi, the desired pose of the task frame and its first
+two derivatives with respect to psi, as 6D spatial vectors in Drake's
+``[angular; linear]`` order, world-expressed. The reference system turns these
+into time derivatives with eqs. trajectory-first/second-derivative; no system
+knows the path's shape, so a new path (a 3D curve, an orientation profile) is
+a new subclass of ``ReferencePath`` and nothing else.
+"""
+
+from __future__ import annotations
+
+import abc
+from dataclasses import dataclass
+
+import numpy as np
+
+AXES = {"x": 0, "y": 1, "z": 2}
+
+
+@dataclass(frozen=True)
+class PathPoint:
+    """``x_d(psi)``, ``d_psi x_d`` and ``d_psi^2 x_d`` at one psi.
+
+    ``position`` (3) and ``rotation`` (3x3, R_WD) give the pose; the
+    derivatives are 6-vectors ``[angular; linear]`` in world coordinates.
+    """
+
+    position: np.ndarray
+    rotation: np.ndarray
+    d_psi: np.ndarray
+    d_psi2: np.ndarray
+
+
+class ReferencePath(abc.ABC):
+    """A path ``psi -> x_d(psi)`` for the task frame."""
+
+    @abc.abstractmethod
+    def evaluate(self, psi: float) -> PathPoint:
+        """The pose and its first two psi-derivatives at ``psi``."""
+
+
+class Sinusoid(ReferencePath):
+    """The paper's reference: a 1D sinusoid along a world axis, orientation held.
+
+    ``x_d(psi) = center + amplitude * sin(2 pi frequency psi) * e_axis``.
+    It starts at ``center`` with its largest speed, ``2 pi f A``, so the
+    closed loop starts the foot on the reference velocity (no step at t = 0).
+    """
+
+    def __init__(self, center: np.ndarray, rotation: np.ndarray, *,
+                 axis: str = "x", amplitude: float = 0.05,
+                 frequency: float = 0.1):
+        self._center = np.array(center, dtype=float)
+        self._rotation = np.array(rotation, dtype=float)
+        self._direction = np.zeros(3)
+        self._direction[AXES[axis]] = 1.0
+        self._amplitude = amplitude
+        self._omega = 2.0 * np.pi * frequency
+
+    def evaluate(self, psi: float) -> PathPoint:
+        phase = self._omega * psi
+        a = self._amplitude * self._direction
+        d_psi = np.zeros(6)
+        d_psi2 = np.zeros(6)
+        d_psi[3:] = a * self._omega * np.cos(phase)
+        d_psi2[3:] = -a * self._omega**2 * np.sin(phase)
+        return PathPoint(self._center + a * np.sin(phase), self._rotation,
+                         d_psi, d_psi2)

@@ -1,0 +1,118 @@
+"""``simulate(scenario) -> RunLog``: the single entry point that runs a closed loop.
+
+Tests, the CLI and the reproduction all call it. A ``RunLog`` holds the
+``log.npz`` arrays of DESIGN.md, sampled once per control period, 6-vectors in
+the paper's ``[linear; angular]`` order, and computes ``summary.json``.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import tempfile
+from dataclasses import dataclass
+from importlib.metadata import PackageNotFoundError, version
+from pathlib import Path
+
+import numpy as np
+from pydrake.systems.analysis import Simulator
+
+from .conventions import drake_to_paper
+from .diagram import ClosedLoop, build_closed_loop
+from .path import ReferencePath
+from .scenario import Scenario, dump_scenario
+
+SIX_VECTORS = ("xdot", "xdot_d", "wrench_applied", "wrench_measured",
+               "correction")
+PACKAGES = ("trajadv-drake", "drake", "numpy", "icub-models")
+
+
+@dataclass
+class RunLog:
+    """The arrays of one run (first axis time) and the scenario that made them."""
+
+    scenario: Scenario
+    arrays: dict[str, np.ndarray]
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.arrays[name]
+
+    def tracking_error(self) -> np.ndarray:
+        """``||x - x_d||`` per sample, m."""
+        return np.linalg.norm(self["x"] - self["x_d"], axis=1)
+
+    def summary(self) -> dict:
+        """The ``summary.json`` contents of DESIGN.md, plus saturation counts."""
+        t, psi = self["t"], self["psi"]
+        return {
+            "advancement_s": float(psi[-1] - t[-1]),
+            "max_psi_dot": float(self["psi_dot"].max()),
+            "min_psi_dot": float(self["psi_dot"].min()),
+            "max_tracking_error_m": float(self.tracking_error().max()),
+            "max_abs_tau": float(np.abs(self["tau"]).max()),
+            "saturated_steps": int(self["tau_saturated"].any(axis=1).sum()),
+            "scenario": dump_scenario(self.scenario),
+            "versions": _versions(),
+        }
+
+    def save(self, out_dir: str | Path) -> Path:
+        """Writes ``log.npz`` and ``summary.json`` into ``out_dir`` atomically.
+
+        The files are written into a temporary folder beside ``out_dir`` and
+        moved into place only when both are complete.
+        """
+        out_dir = Path(out_dir)
+        out_dir.parent.mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.",
+                                    dir=out_dir.parent))
+        try:
+            np.savez_compressed(tmp / "log.npz", **self.arrays)
+            (tmp / "summary.json").write_text(
+                json.dumps(self.summary(), indent=2) + "\n")
+            out_dir.mkdir(exist_ok=True)
+            for item in tmp.iterdir():
+                os.replace(item, out_dir / item.name)
+        finally:
+            shutil.rmtree(tmp, ignore_errors=True)
+        return out_dir
+
+
+def _versions() -> dict[str, str]:
+    found = {}
+    for name in PACKAGES:
+        try:
+            found[name] = version(name)
+        except PackageNotFoundError:
+            found[name] = "not installed"
+    return found
+
+
+def simulate(scenario: Scenario, *, path: ReferencePath | None = None,
+             meshcat=None) -> RunLog:
+    """Runs ``scenario`` for its duration and returns its logs."""
+    loop = build_closed_loop(scenario, path=path, meshcat=meshcat)
+    simulator = Simulator(loop.diagram)
+    context = simulator.get_mutable_context()
+    loop.plant.SetPositionsAndVelocities(
+        loop.plant.GetMyMutableContextFromRoot(context), loop.initial_state)
+    simulator.Initialize()
+    simulator.AdvanceTo(scenario.duration)
+    return RunLog(scenario, collect_logs(loop, context))
+
+
+def collect_logs(loop: ClosedLoop, root_context) -> dict[str, np.ndarray]:
+    """The loggers' data as named arrays, time first, in the paper's order."""
+    arrays = {}
+    for name, logger in loop.loggers.items():
+        log = logger.FindLog(root_context)
+        arrays.setdefault("t", log.sample_times().copy())
+        data = log.data().T.copy()
+        arrays[name] = data[:, 0] if data.shape[1] == 1 else data
+    nq = loop.plant.num_positions()
+    state = arrays.pop("state")
+    arrays["q"], arrays["v"] = state[:, :nq], state[:, nq:]
+    arrays["x_d"] = arrays["x_d"][:, 4:]
+    for name in SIX_VECTORS:
+        arrays[name] = drake_to_paper(arrays[name])
+    return arrays

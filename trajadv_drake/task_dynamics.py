@@ -1,0 +1,81 @@
+"""The dynamics of the task frame, computed once per plant state.
+
+The advancement law, the classifier and the controller all need terms of the
+paper's eq. normal-control-torques at the same plant state: the foot pose and
+twist, ``J``, ``Jdot nu``, ``M`` and ``h``. ``TaskDynamics`` owns one plant
+context, computes every term with MultibodyPlant calls when the state changes,
+and hands the same result to each system that asks in that step.
+
+Task frame (DESIGN.md): the origin of ``r_foot`` with world orientation.
+Spatial vectors are Drake's ``[angular; linear]``, world-expressed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.multibody.tree import JacobianWrtVariable
+
+from .plant import FOOT, joint_damping
+
+
+@dataclass(frozen=True)
+class TaskTerms:
+    """Eq. equations-of-motion terms at one state, fixed base (nu = v)."""
+
+    q: np.ndarray
+    v: np.ndarray
+    position: np.ndarray  # p_WF (3)
+    rotation: np.ndarray  # R_WF (3x3)
+    twist: np.ndarray  # xdot = J v (6)
+    J: np.ndarray  # 6 x n, at the foot origin
+    Jdot_v: np.ndarray  # 6
+    M: np.ndarray  # n x n
+    h: np.ndarray  # C(q, v) v + G(q) + joint damping (n)
+    B: np.ndarray  # n x nu, the actuation matrix
+
+
+class TaskDynamics:
+    """Computes ``TaskTerms`` from the plant's state, caching the last one."""
+
+    def __init__(self, plant: MultibodyPlant):
+        self._plant = plant
+        self._context = plant.CreateDefaultContext()
+        self._foot = plant.GetBodyByName(FOOT)
+        self._frame = self._foot.body_frame()
+        self._world = plant.world_frame()
+        self._nq = plant.num_positions()
+        self._damping = joint_damping(plant)
+        self._B = plant.MakeActuationMatrix()
+        self._key: np.ndarray | None = None
+        self._terms: TaskTerms | None = None
+
+    @property
+    def plant(self) -> MultibodyPlant:
+        return self._plant
+
+    def at(self, state: np.ndarray) -> TaskTerms:
+        """The terms at plant ``state = [q; v]``, recomputed only on change."""
+        if self._key is not None and np.array_equal(state, self._key):
+            return self._terms
+        plant, context = self._plant, self._context
+        plant.SetPositionsAndVelocities(context, state)
+        q, v = state[:self._nq].copy(), state[self._nq:].copy()
+        X_WF = plant.EvalBodyPoseInWorld(context, self._foot)
+        J = plant.CalcJacobianSpatialVelocity(
+            context, JacobianWrtVariable.kV, self._frame, np.zeros(3),
+            self._world, self._world)
+        Jdot_v = plant.CalcBiasSpatialAcceleration(
+            context, JacobianWrtVariable.kV, self._frame, np.zeros(3),
+            self._world, self._world).get_coeffs()
+        h = (plant.CalcBiasTerm(context)
+             - plant.CalcGravityGeneralizedForces(context)
+             + self._damping * v)
+        self._terms = TaskTerms(
+            q=q, v=v, position=X_WF.translation().copy(),
+            rotation=X_WF.rotation().matrix().copy(), twist=J @ v, J=J,
+            Jdot_v=Jdot_v, M=plant.CalcMassMatrix(context), h=h, B=self._B)
+        self._key = np.array(state, copy=True)
+        return self._terms

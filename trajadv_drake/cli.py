@@ -1,0 +1,99 @@
+"""The ``trajadv`` command line: a thin layer over the library's entry points."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+
+def _run(args) -> None:
+    from .scenario import load_scenario
+    from .simulation import simulate
+
+    scenario = load_scenario(args.scenario)
+    log = simulate(scenario)
+    out = log.save(args.out)
+    if args.plot:
+        from .figures import plot_run
+        plot_run(log, out)
+    summary = log.summary()
+    print(f"{out}: advancement {summary['advancement_s']:+.4f} s, psi_dot in "
+          f"[{summary['min_psi_dot']:.3f}, {summary['max_psi_dot']:.3f}], max "
+          f"tracking error {summary['max_tracking_error_m'] * 1e3:.3f} mm, max "
+          f"|tau| {summary['max_abs_tau']:.2f} N m")
+
+
+def _reproduce(args) -> None:
+    from .reproduction import reproduce
+
+    reproduce(Path(args.out), jobs=args.jobs)
+
+
+def _diagram(args) -> None:
+    from .render import render_diagram
+
+    for path in render_diagram(Path(args.out)):
+        print(path)
+
+
+def _model(args) -> None:
+    from .leg_model import generate
+
+    print(generate(Path(args.out), args.robot))
+
+
+def _info(args) -> None:
+    from .plant import make_leg_plant, summary
+
+    print(summary(make_leg_plant()))
+
+
+def parser() -> argparse.ArgumentParser:
+    top = argparse.ArgumentParser(
+        prog="trajadv",
+        description="Trajectory advancement during human-robot collaboration "
+                    "(Tirupachuri et al., RO-MAN 2019) on Drake's iCub leg.")
+    sub = top.add_subparsers(dest="command", required=True)
+
+    run = sub.add_parser("run", help="run one scenario, write log.npz and summary.json")
+    run.add_argument("scenario", nargs="?", default=None,
+                     help="scenario YAML (default: the built-in defaults, no push)")
+    run.add_argument("--out", required=True, help="output folder")
+    run.add_argument("--plot", action="store_true", help="also write figures")
+    run.set_defaults(func=_run)
+
+    rep = sub.add_parser("reproduce", help="the paper's experiments: figures and table")
+    rep.add_argument("--out", required=True, help="output folder")
+    rep.add_argument("--jobs", type=int, default=None,
+                     help="parallel runs (default: the number of cores)")
+    rep.set_defaults(func=_reproduce)
+
+    dia = sub.add_parser("diagram", help="render the closed-loop diagram (DOT, SVG, PNG)")
+    dia.add_argument("--out", default="diagrams", help="output folder")
+    dia.set_defaults(func=_diagram)
+
+    mod = sub.add_parser("model", help="regenerate models/ from icub-models")
+    mod.add_argument("--out", default="models", help="output folder")
+    mod.add_argument("--robot", default="iCubGazeboV2_5", help="icub-models robot")
+    mod.set_defaults(func=_model)
+
+    info = sub.add_parser("info", help="summarize the plant at its home posture")
+    info.set_defaults(func=_info)
+    return top
+
+
+def main(argv: list[str] | None = None) -> int:
+    from .scenario import ScenarioError
+
+    args = parser().parse_args(argv)
+    try:
+        args.func(args)
+    except (ScenarioError, FileNotFoundError, ValueError) as e:
+        print(f"trajadv {args.command}: error: {e}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,264 @@
+"""Generate the iCub right-leg model used by the simulation.
+
+The source is the full-body ``iCubGazeboV2_5`` URDF shipped by the
+``icub-models`` package (robotology, Istituto Italiano di Tecnologia,
+CC BY-SA 4.0).  :func:`generate` derives from it a small, self-contained
+model that Drake loads directly:
+
+* only the serial chain ``root_link`` -> ... -> ``r_foot`` is kept (found by
+  walking the source joint tree), plus the ``r_sole`` frame link;
+* inertials, joints (origins, axes, limits, dynamics) and visual origins and
+  colours are copied verbatim, i.e. with the very same attribute strings;
+* every ``<collision>`` and every ``<gazebo>`` tag is dropped (the leg
+  touches nothing);
+* each visual binary STL is converted to a Wavefront OBJ (Drake's viewer
+  cannot show STL).  The URDF ``scale`` is baked into the vertices, so the
+  OBJ files are in meters and the generated ``<mesh>`` has no ``scale``;
+* one ``SimpleTransmission`` per revolute joint is added, so that
+  MultibodyPlant creates the actuators ``<joint>_motor`` (in chain order)
+  with the effort limit of the joint's ``<limit effort=...>``.
+
+The output is deterministic: rerunning produces byte-identical files.
+"""
+
+from __future__ import annotations
+
+import copy
+import importlib.metadata
+import os
+import pathlib
+import shutil
+import tempfile
+import xml.etree.ElementTree as ET
+
+import icub_models
+import numpy as np
+
+URDF_NAME = "icub_right_leg.urdf"
+MESH_DIR = "meshes"
+
+# Endpoints of the kept chain and the extra frame link hanging off it.
+ROOT_LINK = "root_link"
+TIP_LINK = "r_foot"
+EXTRA_LINK = "r_sole"
+
+_PACKAGE_PREFIX = "package://iCub/"
+
+# Binary STL: 80-byte header, uint32 triangle count, then 50-byte records.
+_STL_RECORD = np.dtype(
+    [("normal", "<f4", (3,)), ("vertices", "<f4", (3, 3)), ("attr", "<u2")]
+)
+
+
+def generate(out_dir: pathlib.Path, robot: str = "iCubGazeboV2_5") -> pathlib.Path:
+    """Write ``out_dir/icub_right_leg.urdf`` and ``out_dir/meshes/*.obj``.
+
+    Everything is first written to a temporary sibling directory of
+    ``out_dir``; only when that succeeded are the URDF and the ``meshes``
+    folder moved into ``out_dir`` (other files in ``out_dir`` are left
+    alone).  A failure therefore never leaves a half-written model.
+
+    Args:
+        out_dir: destination folder (created if missing).
+        robot: name of an ``icub-models`` robot.
+
+    Returns:
+        The path of the generated URDF.
+
+    Raises:
+        ValueError: unknown robot, or a source model lacking the chain.
+        FileNotFoundError: a source file (URDF or mesh) does not exist.
+    """
+    out_dir = pathlib.Path(out_dir)
+    robots = sorted(icub_models.get_robot_names())
+    if robot not in robots:
+        raise ValueError(
+            f"unknown robot {robot!r}; available: {', '.join(robots)}"
+        )
+    # Same file as icub_models.get_model_file(robot), with our error message.
+    source = icub_models.get_models_path() / robot / "model.urdf"
+    _require_file(source)
+    version = importlib.metadata.version("icub-models")
+    robot_xml, meshes = _build_leg(ET.parse(source).getroot())
+
+    out_dir.parent.mkdir(parents=True, exist_ok=True)
+    tmp = pathlib.Path(
+        tempfile.mkdtemp(prefix=f".{out_dir.name}-", dir=out_dir.parent)
+    )
+    try:
+        (tmp / MESH_DIR).mkdir()
+        provenance = f"icub-models {version} {robot}"
+        for obj_name, (stl_path, scale) in meshes.items():
+            _stl_to_obj(stl_path, scale, tmp / MESH_DIR / obj_name, provenance)
+        ET.indent(robot_xml, space="  ")
+        body = ET.tostring(robot_xml, encoding="unicode")
+        text = _header(version, robot) + body + "\n"
+        (tmp / URDF_NAME).write_bytes(text.encode("utf-8"))
+        _move_into_place(tmp, out_dir)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return out_dir / URDF_NAME
+
+
+def _build_leg(src: ET.Element) -> tuple[ET.Element, dict]:
+    """Return the leg ``<robot>`` element and its meshes to convert.
+
+    The meshes are a dict ``obj file name -> (stl path, scale)``, in the
+    order the visuals appear.
+    """
+    links = {link.get("name"): link for link in src.findall("link")}
+    # child link name -> the joint attaching it to its parent
+    joint_to_child = {j.find("child").get("link"): j for j in src.findall("joint")}
+
+    # Walk up from the tip to the root, then reverse to get chain order.
+    joints = []
+    link = TIP_LINK
+    while link != ROOT_LINK:
+        if link not in joint_to_child:
+            raise ValueError(
+                f"source model has no joint chain {ROOT_LINK} -> {TIP_LINK}"
+                f" (no parent joint for {link!r})"
+            )
+        joints.append(joint_to_child[link])
+        link = joints[-1].find("parent").get("link")
+    joints.reverse()
+    extra = joint_to_child.get(EXTRA_LINK)
+    if extra is None or extra.find("parent").get("link") != TIP_LINK:
+        raise ValueError(
+            f"source model has no link {EXTRA_LINK!r} attached to {TIP_LINK!r}"
+        )
+    joints.append(extra)
+
+    leg = ET.Element("robot", {"name": "icub_right_leg"})
+    meshes = {}
+    leg.append(_copy_link(links[ROOT_LINK], meshes))
+    for joint in joints:
+        leg.append(_copy_link(links[joint.find("child").get("link")], meshes))
+        leg.append(copy.deepcopy(joint))
+    for joint in joints:
+        if joint.get("type") == "revolute":
+            leg.append(_transmission(joint.get("name")))
+    return leg, meshes
+
+
+def _copy_link(src: ET.Element, meshes: dict) -> ET.Element:
+    """Copy a link's inertial and visuals; re-point meshes to local OBJs."""
+    link = ET.Element("link", {"name": src.get("name")})
+    for child in src:
+        if child.tag not in ("inertial", "visual"):
+            continue  # drops <collision> (and anything else)
+        child = copy.deepcopy(child)
+        for mesh in child.iter("mesh"):
+            stl_path = _resolve(mesh.get("filename", ""))
+            scale = tuple(float(s) for s in mesh.get("scale", "1 1 1").split())
+            obj_name = stl_path.stem + ".obj"
+            if meshes.setdefault(obj_name, (stl_path, scale)) != (stl_path, scale):
+                raise ValueError(
+                    f"mesh {obj_name} is used with two different files or scales"
+                )
+            mesh.attrib = {"filename": f"{MESH_DIR}/{obj_name}"}
+        link.append(child)
+    return link
+
+
+def _transmission(joint_name: str) -> ET.Element:
+    """A SimpleTransmission, which Drake's parser turns into an actuator."""
+    trans = ET.Element("transmission", {"name": f"{joint_name}_transmission"})
+    ET.SubElement(trans, "type").text = "transmission_interface/SimpleTransmission"
+    joint = ET.SubElement(trans, "joint", {"name": joint_name})
+    ET.SubElement(joint, "hardwareInterface").text = (
+        "hardware_interface/EffortJointInterface"
+    )
+    actuator = ET.SubElement(trans, "actuator", {"name": f"{joint_name}_motor"})
+    ET.SubElement(actuator, "mechanicalReduction").text = "1"
+    return trans
+
+
+def _header(version: str, robot: str) -> str:
+    """XML declaration and the provenance / licence comment."""
+    robot_arg = "" if robot == "iCubGazeboV2_5" else f", {robot!r}"
+    # An XML comment may not contain "--", so the CLI option is spelled out
+    # and the equivalent Python command is given verbatim.
+    return (
+        '<?xml version="1.0" encoding="utf-8"?>\n'
+        "<!--\n"
+        f"  Generated from icub-models {version} {robot} by `trajadv model`\n"
+        "  with the out option set to models/ (see models/LICENSE.md), i.e.\n"
+        '    python -c "from pathlib import Path; from trajadv_drake import leg_model;'
+        f" leg_model.generate(Path('models'){robot_arg})\"\n"
+        "  Do not edit by hand.\n"
+        "\n"
+        "  Derived from the iCub model of the robotology/icub-models project,\n"
+        "  Copyright Istituto Italiano di Tecnologia (IIT), licensed under the\n"
+        "  Creative Commons Attribution-ShareAlike 4.0 International licence\n"
+        "  (CC BY-SA 4.0, https://creativecommons.org/licenses/by-sa/4.0/).\n"
+        "  Changes: subset to the right leg, collisions and gazebo tags removed,\n"
+        "  meshes converted from STL to OBJ, transmissions added.\n"
+        "  This derived model is released under the same licence.\n"
+        "-->\n"
+    )
+
+
+def _resolve(uri: str) -> pathlib.Path:
+    """Map ``package://iCub/...`` to the file installed by icub-models."""
+    if not uri.startswith(_PACKAGE_PREFIX):
+        raise ValueError(
+            f"unsupported mesh URI {uri!r} (expected {_PACKAGE_PREFIX}...)"
+        )
+    path = icub_models.get_models_path().parent / uri[len(_PACKAGE_PREFIX):]
+    _require_file(path)
+    return path
+
+
+def _require_file(path: pathlib.Path) -> None:
+    if not path.is_file():
+        raise FileNotFoundError(f"source file not found: {path}")
+
+
+def _read_binary_stl(path: pathlib.Path) -> np.ndarray:
+    """Return the triangles of a binary STL as a (n, 3, 3) float32 array."""
+    data = path.read_bytes()
+    count = int.from_bytes(data[80:84], "little") if len(data) >= 84 else -1
+    if count < 0 or len(data) != 84 + count * _STL_RECORD.itemsize:
+        raise ValueError(f"not a binary STL file: {path}")
+    return np.frombuffer(data, _STL_RECORD, count, offset=84)["vertices"]
+
+
+def _stl_to_obj(
+    stl_path: pathlib.Path, scale: tuple, obj_path: pathlib.Path, provenance: str
+) -> None:
+    """Convert a binary STL into a compact OBJ with ``scale`` applied."""
+    corners = _read_binary_stl(stl_path).reshape(-1, 3)
+    # Merge identical corners; keep first-occurrence order for locality.
+    unique, first, inverse = np.unique(
+        corners, axis=0, return_index=True, return_inverse=True
+    )
+    order = np.argsort(first)
+    rank = np.empty_like(order)
+    rank[order] = np.arange(order.size)
+    vertices = unique[order].astype(np.float64) * np.asarray(scale)
+    faces = rank[inverse.reshape(-1)].reshape(-1, 3)
+    # Drop triangles that collapsed to a segment or a point.
+    a, b, c = faces.T
+    faces = faces[(a != b) & (b != c) & (a != c)]
+    if np.prod(scale) < 0:
+        faces = faces[:, ::-1]  # a mirroring scale flips the winding
+    header = (
+        f"# {stl_path.name} from {provenance},"
+        f" scaled by {' '.join(f'{s:g}' for s in scale)} (meters).\n"
+        "# CC BY-SA 4.0, Istituto Italiano di Tecnologia; see LICENSE.md.\n"
+    )
+    with open(obj_path, "wb") as f:
+        f.write(header.encode("utf-8"))
+        np.savetxt(f, vertices, fmt="v %.6g %.6g %.6g")
+        np.savetxt(f, faces + 1, fmt="f %d %d %d")
+
+
+def _move_into_place(tmp: pathlib.Path, out_dir: pathlib.Path) -> None:
+    """Replace ``out_dir/meshes`` and the URDF by their fresh versions."""
+    out_dir.mkdir(exist_ok=True)
+    old_meshes = tmp / "old_meshes"
+    if (out_dir / MESH_DIR).exists():
+        os.replace(out_dir / MESH_DIR, old_meshes)
+    os.replace(tmp / MESH_DIR, out_dir / MESH_DIR)
+    os.replace(tmp / URDF_NAME, out_dir / URDF_NAME)

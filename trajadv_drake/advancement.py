@@ -10,6 +10,15 @@ parameter"; here it is ``reg`` (m^2 for a position path, since
 ``xdot = d_psi x_d psi_dot`` and the ratio is ``psi_dot * r / (r + reg)`` with
 ``r = ||d_psi x_d||^2``: the regularization makes advancement decay back to
 ``psi = t`` once the push is gone, at a rate set by ``reg / r``.
+
+The law applies while the classifier's correction is active, and
+``psi_dot = 1`` otherwise. This is the premise of the paper's proof: the
+condition ``psi_dot >= xdot^T d_psi x_d / ||d_psi x_d||^2`` (eq. sdot-condition)
+is what keeps ``dV/dt <= 0`` only when ``alpha > 0``; with no correction,
+``dV/dt = -xdot~^T K_D xdot~ <= 0`` already at ``psi_dot = 1``. Without the gate,
+the foot's recoil after a push that overshoots a turning point reads as help
+and advances psi while the reference moves against the push (see the
+continuous-push scenario). ``gate=False`` gives the literal law.
 """
 
 from __future__ import annotations
@@ -39,7 +48,8 @@ class Advancement(LeafSystem):
 
     The state is ``[psi, psi_dot]``, starting at ``[0, 1]``. At each update,
     ``psi_dot`` is computed from the foot twist at the current plant state and
-    ``d_psi x_d(psi)``, then ``psi += h * psi_dot`` (forward Euler). Both
+    ``d_psi x_d(psi)`` (or is 1 while the gate is closed: no correction), then
+    ``psi += h * psi_dot`` (forward Euler). Both
     outputs read only state, so no input feeds through.
 
     .. pydrake_system::
@@ -47,22 +57,26 @@ class Advancement(LeafSystem):
         name: advancement
         input_ports:
         - plant_state
+        - correction
         output_ports:
         - psi
         - psi_dot
     """
 
     def __init__(self, dynamics: TaskDynamics, path: ReferencePath, *,
-                 period: float, psi_dot_upper: float, regularization: float):
+                 period: float, psi_dot_upper: float, regularization: float,
+                 gate: bool = True):
         super().__init__()
         self._dynamics = dynamics
         self._path = path
         self._period = period
         self._upper = psi_dot_upper
         self._reg = regularization
+        self._gate = gate
         plant = dynamics.plant
         self._state_port = self.DeclareVectorInputPort(
             "plant_state", plant.num_multibody_states())
+        self._correction_port = self.DeclareVectorInputPort("correction", 6)
         self._psi = self.DeclareDiscreteState([0.0])
         self._psi_dot = self.DeclareDiscreteState([1.0])
         self.DeclareStateOutputPort("psi", self._psi)
@@ -72,9 +86,12 @@ class Advancement(LeafSystem):
 
     def _update(self, context, discrete_state):
         psi = context.get_discrete_state(self._psi).GetAtIndex(0)
-        terms = self._dynamics.at(self._state_port.Eval(context))
-        psi_dot = advancement_rate(
-            terms.twist, self._path.evaluate(psi).d_psi,
-            psi_dot_upper=self._upper, regularization=self._reg)
+        if self._gate and not self._correction_port.Eval(context).any():
+            psi_dot = 1.0
+        else:
+            terms = self._dynamics.at(self._state_port.Eval(context))
+            psi_dot = advancement_rate(
+                terms.twist, self._path.evaluate(psi).d_psi,
+                psi_dot_upper=self._upper, regularization=self._reg)
         discrete_state.set_value(self._psi, [psi + self._period * psi_dot])
         discrete_state.set_value(self._psi_dot, [psi_dot])

@@ -6,6 +6,13 @@ with ``Omega = J M^-1 J_c^T``. Its component along the desired velocity is
 ``alpha xdot_d / ||xdot_d||`` when ``alpha > 0`` (assistive), else zero
 (agnostic). The wrench is measured at the task frame (the foot origin with
 world orientation), so ``J_c = J``.
+
+A measured wrench is never exactly zero: sensor noise, and the cross-coupling
+of ``Omega`` (a sideways push accelerates the foot slightly along x), give
+small positive alphas. The paper "tunes out" such noisy wrenches; here a soft
+dead-band ``alpha_min`` (m/s^2) does: the correction is
+``(alpha - alpha_min) xdot_d / ||xdot_d||`` for ``alpha > alpha_min``, which is
+continuous in alpha. ``alpha_min = 0`` is the paper's classifier.
 """
 
 from __future__ import annotations
@@ -22,7 +29,8 @@ def wrench_acceleration(terms: TaskTerms, wrench: np.ndarray) -> np.ndarray:
     return terms.J @ np.linalg.solve(terms.M, terms.J.T @ wrench)
 
 
-def classify(omega_f: np.ndarray, xdot_d: np.ndarray) -> tuple[float, np.ndarray]:
+def classify(omega_f: np.ndarray, xdot_d: np.ndarray, alpha_min: float = 0.0
+             ) -> tuple[float, np.ndarray]:
     """``(alpha, correction)`` from ``Omega f`` and ``xdot_d``.
 
     Both are zero when ``||xdot_d|| = 0``: there is no desired direction.
@@ -32,7 +40,9 @@ def classify(omega_f: np.ndarray, xdot_d: np.ndarray) -> tuple[float, np.ndarray
         return 0.0, np.zeros_like(omega_f)
     direction = xdot_d / speed
     alpha = float(direction @ omega_f)
-    return alpha, (alpha * direction if alpha > 0.0 else np.zeros_like(omega_f))
+    if alpha > alpha_min:
+        return alpha, (alpha - alpha_min) * direction
+    return alpha, np.zeros_like(omega_f)
 
 
 class Classifier(LeafSystem):
@@ -53,9 +63,10 @@ class Classifier(LeafSystem):
         - correction
     """
 
-    def __init__(self, dynamics: TaskDynamics):
+    def __init__(self, dynamics: TaskDynamics, *, alpha_min: float = 0.0):
         super().__init__()
         self._dynamics = dynamics
+        self._alpha_min = alpha_min
         n = dynamics.plant.num_multibody_states()
         self._state = self.DeclareVectorInputPort("plant_state", n)
         self._wrench = self.DeclareVectorInputPort("wrench_measured", 6)
@@ -71,7 +82,8 @@ class Classifier(LeafSystem):
     def _calc_split(self, context, value):
         terms = self._dynamics.at(self._state.Eval(context))
         omega_f = wrench_acceleration(terms, self._wrench.Eval(context))
-        value.set_value(classify(omega_f, self._xdot_d.Eval(context)))
+        value.set_value(classify(omega_f, self._xdot_d.Eval(context),
+                                 self._alpha_min))
 
     def _calc_alpha(self, context, output):
         output.SetAtIndex(0, self._split.Eval(context)[0])

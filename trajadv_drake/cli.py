@@ -8,17 +8,19 @@ from pathlib import Path
 
 
 def _run(args) -> None:
+    from .output import staged_dir
     from .scenario import load_scenario
     from .simulation import simulate
 
     scenario = load_scenario(args.scenario)
     log = simulate(scenario)
-    out = log.save(args.out)
-    if args.plot:
-        from .figures import plot_run
-        plot_run(log, out)
+    with staged_dir(args.out) as tmp:
+        log.write(tmp)
+        if args.plot:
+            from .figures import plot_run
+            plot_run(log, tmp)
     summary = log.summary()
-    print(f"{out}: advancement {summary['advancement_s']:+.4f} s, psi_dot in "
+    print(f"{args.out}: advancement {summary['advancement_s']:+.4f} s, psi_dot in "
           f"[{summary['min_psi_dot']:.3f}, {summary['max_psi_dot']:.3f}], max "
           f"tracking error {summary['max_tracking_error_m'] * 1e3:.3f} mm, max "
           f"|tau| {summary['max_abs_tau']:.2f} N m")

@@ -82,11 +82,13 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
     human = builder.AddNamedSystem("human", Human(foot.index(), scenario.wrenches))
     advancement = builder.AddNamedSystem("advancement", Advancement(
         dynamics, path, period=h, psi_dot_upper=scenario.psi_dot_upper,
-        regularization=scenario.regularization))
+        regularization=scenario.regularization,
+        gate=scenario.advance_only_when_assistive))
     psi_ddot = builder.AddNamedSystem("psi_ddot_delay", PsiDdotDelay(
         period=h, cutoff=scenario.psi_ddot_cutoff))
     reference = builder.AddNamedSystem("reference", Reference(path))
-    classifier = builder.AddNamedSystem("classifier", Classifier(dynamics))
+    classifier = builder.AddNamedSystem("classifier", Classifier(
+        dynamics, alpha_min=scenario.alpha_min))
     controller = builder.AddNamedSystem("controller", Controller(
         dynamics, gains, period=h, q_home=q0))
 
@@ -106,8 +108,9 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
     connect(state, controller.GetInputPort("plant_state"))
     for name in ("x_d", "xdot_d", "xddot_d"):
         connect(reference.GetOutputPort(name), controller.GetInputPort(name))
-    connect(classifier.GetOutputPort("correction"),
-            controller.GetInputPort("correction"))
+    for consumer in (controller, advancement):
+        connect(classifier.GetOutputPort("correction"),
+                consumer.GetInputPort("correction"))
     connect(wrench_measured, controller.GetInputPort("wrench_measured"))
     connect(controller.GetOutputPort("tau"), plant.get_actuation_input_port())
 

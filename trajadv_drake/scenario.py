@@ -95,6 +95,8 @@ class Scenario:
     control_period: float = 0.001  # s; also the discrete plant's time step
     psi_dot_upper: float = 10.0
     regularization: float = 1e-4  # m^2, see advancement.advancement_rate
+    advance_only_when_assistive: bool = True  # see advancement.Advancement
+    alpha_min: float = 0.0  # m/s^2, the classifier's dead-band
     psi_ddot_cutoff: float = 0.0  # Hz; 0 disables the psi_ddot low-pass
     reference: ReferenceConfig = field(default_factory=ReferenceConfig)
     wrenches: list[WrenchPulse] = field(default_factory=list)
@@ -159,6 +161,9 @@ def _check_types(schema, value, where: str) -> None:
     elif schema is int:
         if isinstance(value, bool) or not isinstance(value, int):
             raise ScenarioError(f"{where}: expected an integer, got {value!r}")
+    elif schema is bool:
+        if not isinstance(value, bool):
+            raise ScenarioError(f"{where}: expected true or false, got {value!r}")
     elif schema is str:
         if not isinstance(value, str):
             raise ScenarioError(f"{where}: expected a string, got {value!r}")
@@ -194,6 +199,8 @@ def validate(s: Scenario) -> None:
              s.psi_dot_upper)
     _require(math.isfinite(s.regularization) and s.regularization >= 0,
              "regularization", "must be finite and >= 0", s.regularization)
+    _require(math.isfinite(s.alpha_min) and s.alpha_min >= 0, "alpha_min",
+             "must be finite and >= 0 m/s^2", s.alpha_min)
     _require(math.isfinite(s.psi_ddot_cutoff) and s.psi_ddot_cutoff >= 0,
              "psi_ddot_cutoff", "must be finite and >= 0 Hz", s.psi_ddot_cutoff)
     r = s.reference

@@ -8,9 +8,6 @@ the paper's ``[linear; angular]`` order, and computes ``summary.json``.
 from __future__ import annotations
 
 import json
-import os
-import shutil
-import tempfile
 from dataclasses import dataclass
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
@@ -20,8 +17,9 @@ from pydrake.systems.analysis import Simulator
 
 from .conventions import drake_to_paper
 from .diagram import ClosedLoop, build_closed_loop
+from .output import staged_dir
 from .path import ReferencePath
-from .scenario import Scenario, dump_scenario
+from .scenario import Scenario, dump_scenario, load_scenario
 
 SIX_VECTORS = ("xdot", "xdot_d", "wrench_applied", "wrench_measured",
                "correction")
@@ -57,25 +55,25 @@ class RunLog:
         }
 
     def save(self, out_dir: str | Path) -> Path:
-        """Writes ``log.npz`` and ``summary.json`` into ``out_dir`` atomically.
+        """Writes the run into ``out_dir``, which gets all files or none."""
+        with staged_dir(out_dir) as tmp:
+            self.write(tmp)
+        return Path(out_dir)
 
-        The files are written into a temporary folder beside ``out_dir`` and
-        moved into place only when both are complete.
-        """
-        out_dir = Path(out_dir)
-        out_dir.parent.mkdir(parents=True, exist_ok=True)
-        tmp = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.",
-                                    dir=out_dir.parent))
-        try:
-            np.savez_compressed(tmp / "log.npz", **self.arrays)
-            (tmp / "summary.json").write_text(
-                json.dumps(self.summary(), indent=2) + "\n")
-            out_dir.mkdir(exist_ok=True)
-            for item in tmp.iterdir():
-                os.replace(item, out_dir / item.name)
-        finally:
-            shutil.rmtree(tmp, ignore_errors=True)
-        return out_dir
+    @classmethod
+    def load(cls, folder: str | Path) -> "RunLog":
+        """Reads a run written by ``save``."""
+        folder = Path(folder)
+        with np.load(folder / "log.npz") as data:
+            arrays = {name: data[name] for name in data.files}
+        return cls(load_scenario(folder / "scenario.yaml"), arrays)
+
+    def write(self, folder: Path) -> None:
+        """Writes ``log.npz``, ``summary.json`` and ``scenario.yaml`` into ``folder``."""
+        np.savez_compressed(folder / "log.npz", **self.arrays)
+        (folder / "summary.json").write_text(
+            json.dumps(self.summary(), indent=2) + "\n")
+        (folder / "scenario.yaml").write_text(dump_scenario(self.scenario))
 
 
 def _versions() -> dict[str, str]:

@@ -1,0 +1,239 @@
+"""``trajadv reproduce``: the paper's RESULTS section from this code.
+
+Table I's six test wrenches each run on their own while the reference moves
+in +x, with ``psi_dot_upper = 10``; a seventh run has no wrench. The
+real-robot scenario pushes in +x continuously from t = 30 s to the end. The
+runs go in parallel over the cores; each run's scenario is written beside its
+log, so any row re-runs alone with ``trajadv run``.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import io
+import math
+import multiprocessing
+import os
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .output import staged_dir
+from .scenario import Scenario, WrenchPulse, dump_scenario
+from .simulation import RunLog, simulate
+
+# Table I (forces in N); "assistive" is the paper's classification.
+TABLE_I = {
+    "a": ([10, 0, 0, 0, 0, 0], True),
+    "b": ([5, 10, 0, 0, 0, 0], True),
+    "c": ([5, 0, 10, 0, 0, 0], True),
+    "d": ([-10, 0, 0, 0, 0, 0], False),
+    "e": ([0, -10, 0, 0, 0, 0], False),
+    "f": ([0, 0, 10, 0, 0, 0], False),
+}
+PUSH_START = 8.0  # s: psi = t = 8 is in the reference's +x phase (7.5 to 12.5 s)
+TABLE_DURATION = 20.0  # s
+CONTINUOUS_START = 30.0  # s, as in the paper's real-robot run
+CONTINUOUS_DURATION = 60.0  # s
+CONTINUOUS_FORCE = 10.0  # N along +x
+CONTINUOUS_RAMP = 0.5  # s
+
+ADVANCES_S = 0.1  # psi(T) - T of an assistive run (the closed-loop test's bound)
+STILL_S = 1e-3  # |psi(T) - T| of an agnostic run
+PSI_EQUALS_T = 1e-9  # |psi - t| with no helpful wrench: a float sum of h's
+PUSH_ERROR_M = 0.02  # tracking error bound during a push
+SETTLED_ERROR_M = 1e-3  # tracking error bound 2 s after a push
+SETTLE_S = 2.0
+
+
+def paper_scenarios(base: Scenario | None = None) -> dict[str, Scenario]:
+    """The runs of the reproduction: Table I's a..f, ``none``, ``continuous``."""
+    base = base or Scenario()
+
+    def with_pushes(duration, pushes):
+        return dataclasses.replace(base, duration=duration, wrenches=pushes)
+
+    runs = {name: with_pushes(TABLE_DURATION, [WrenchPulse(
+        start=PUSH_START, duration=0.75, wrench=[float(f) for f in wrench])])
+        for name, (wrench, _) in TABLE_I.items()}
+    runs["none"] = with_pushes(TABLE_DURATION, [])
+    runs["continuous"] = with_pushes(CONTINUOUS_DURATION, [WrenchPulse(
+        start=CONTINUOUS_START, duration=math.inf,
+        wrench=[CONTINUOUS_FORCE, 0, 0, 0, 0, 0], ramp=CONTINUOUS_RAMP)])
+    return runs
+
+
+@dataclass
+class Row:
+    """One row of the results table, computed from a run's log."""
+
+    run: str
+    classification: str
+    advancement_s: float
+    max_psi_dot: float
+    max_tracking_error_m: float
+    max_abs_tau: float
+    saturated: bool
+    tracking_ok: bool
+    paper_claim: str
+    claim: str  # "pass" or "fail"
+
+
+def push_windows(log: RunLog) -> np.ndarray:
+    """Samples where any human push is on."""
+    return np.any(log["wrench_applied"] != 0.0, axis=1)
+
+
+def classification(log: RunLog) -> str:
+    """``assistive`` if the classifier produced a correction during a push."""
+    helped = np.any(log["correction"][push_windows(log)] != 0.0)
+    return "assistive" if helped else "agnostic"
+
+
+def tracking_ok(log: RunLog) -> bool:
+    """Under 2 cm while a push is on, under 1 mm from 2 s after it ends."""
+    t, error = log["t"], log.tracking_error()
+    on = push_windows(log)
+    settling = np.zeros_like(on)
+    for w in log.scenario.wrenches:
+        settling |= (t >= w.start) & (t < w.start + w.duration + SETTLE_S)
+    quiet = ~settling
+    return bool((not on.any() or error[on].max() < PUSH_ERROR_M)
+                and (not quiet.any() or error[quiet].max() < SETTLED_ERROR_M))
+
+
+def advances_only_in_plus_x(log: RunLog) -> bool:
+    """psi_dot > 1 only where the reference moved in +x.
+
+    The psi_dot logged at sample k was computed at sample k-1, from the
+    direction of motion there, so the two are compared one sample apart.
+    """
+    axis = "xyz".index(log.scenario.reference.axis)
+    advancing = log["psi_dot"][1:] > 1.0
+    return bool(np.all(log["xdot_d"][:-1, axis][advancing] > 0.0))
+
+
+def table_rows(logs: dict[str, RunLog]) -> list[Row]:
+    """The results table, with each paper claim checked on the logs."""
+    advancement = {name: log.summary()["advancement_s"] for name, log in logs.items()}
+    rows = []
+    for name, log in logs.items():
+        s = log.summary()
+        kind = classification(log)
+        if name in TABLE_I and TABLE_I[name][1]:
+            claim = "assistive: psi advances"
+            holds = kind == "assistive" and advancement[name] > ADVANCES_S
+            if name == "a":
+                claim += ", more than (b) and (c)"
+                holds &= all(advancement["a"] > advancement[o]
+                             for o in ("b", "c") if o in advancement)
+        elif name in TABLE_I:
+            claim = "agnostic: psi = t"
+            holds = kind == "agnostic" and abs(advancement[name]) < STILL_S
+        elif name == "none":
+            claim = "no wrench: psi = t"
+            holds = bool(np.abs(log["psi"] - log["t"]).max() < PSI_EQUALS_T)
+        else:
+            claim = "advances only while the reference moves in +x"
+            holds = advances_only_in_plus_x(log) and advancement[name] > ADVANCES_S
+        rows.append(Row(
+            run=name, classification=kind, advancement_s=s["advancement_s"],
+            max_psi_dot=s["max_psi_dot"],
+            max_tracking_error_m=s["max_tracking_error_m"],
+            max_abs_tau=s["max_abs_tau"], saturated=s["saturated_steps"] > 0,
+            tracking_ok=tracking_ok(log), paper_claim=claim,
+            claim="pass" if holds else "fail"))
+    return rows
+
+
+COLUMNS = ("run", "classification", "advancement_s", "max_psi_dot",
+           "max_tracking_error_m", "max_abs_tau", "saturated", "tracking_ok",
+           "paper_claim", "claim")
+
+
+def _cells(row: Row) -> list[str]:
+    values = [getattr(row, c) for c in COLUMNS]
+    return [f"{v:.6g}" if isinstance(v, float) else str(v) for v in values]
+
+
+def table_csv(rows: list[Row]) -> str:
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(COLUMNS)
+    writer.writerows(_cells(r) for r in rows)
+    return buffer.getvalue()
+
+
+def table_markdown(rows: list[Row]) -> str:
+    header = ("| run | classification | advancement (s) | max psi_dot | "
+              "max tracking error (mm) | max abs tau (N m) | saturated | "
+              "tracking bound | paper's claim | holds |")
+    lines = [header, "|" + "---|" * 10]
+    for r in rows:
+        lines.append(
+            f"| {r.run} | {r.classification} | {r.advancement_s:+.4f} | "
+            f"{r.max_psi_dot:.3f} | {r.max_tracking_error_m * 1e3:.3f} | "
+            f"{r.max_abs_tau:.2f} | {'yes' if r.saturated else 'no'} | "
+            f"{'ok' if r.tracking_ok else 'exceeded'} | {r.paper_claim} | "
+            f"{r.claim} |")
+    return "\n".join(lines) + "\n"
+
+
+def _run_one(job: tuple[str, Scenario, Path]) -> tuple[str, float]:
+    name, scenario, folder = job
+    start = time.perf_counter()
+    folder.mkdir(parents=True)
+    simulate(scenario).write(folder)
+    return name, time.perf_counter() - start
+
+
+def run_all(scenarios: dict[str, Scenario], folder: Path, *,
+            jobs: int | None = None, progress=sys.stderr) -> dict[str, RunLog]:
+    """Runs the scenarios in parallel into ``folder/NAME``; returns their logs."""
+    jobs = jobs or os.cpu_count() or 1
+    work = [(name, s, folder / name) for name, s in scenarios.items()]
+    # The longest run first, so the last worker does not start it alone.
+    work.sort(key=lambda job: -job[1].duration)
+    start = time.perf_counter()
+    print(f"running {len(work)} scenarios on {jobs} processes", file=progress)
+    with multiprocessing.get_context("fork").Pool(min(jobs, len(work))) as pool:
+        for done, (name, seconds) in enumerate(
+                pool.imap_unordered(_run_one, work), start=1):
+            print(f"  [{done}/{len(work)}] {name:<10} {seconds:5.1f} s "
+                  f"(elapsed {time.perf_counter() - start:5.1f} s)",
+                  file=progress, flush=True)
+    return {name: RunLog.load(folder / name) for name in scenarios}
+
+
+def reproduce(out_dir: Path, *, jobs: int | None = None,
+              base: Scenario | None = None, progress=sys.stderr) -> list[Row]:
+    """Runs the paper's experiments and writes runs, figures and the table."""
+    from .figures import fig4, fig5
+
+    scenarios = paper_scenarios(base)
+    with staged_dir(out_dir) as tmp:
+        logs = run_all(scenarios, tmp / "runs", jobs=jobs, progress=progress)
+        rows = table_rows(logs)
+        (tmp / "results.csv").write_text(table_csv(rows))
+        (tmp / "results.md").write_text(table_markdown(rows))
+        kinds = {r.run: r.classification == "assistive" for r in rows}
+        table = {name: logs[name] for name in TABLE_I}
+        fig5(table, kinds, tmp, "fig5_simulation",
+             "Table I test wrenches, one run each (reference moving in +x)")
+        fig5({"continuous": logs["continuous"]}, {"continuous": True}, tmp,
+             "fig5_real_robot_scenario",
+             "Continuous +x wrench from t = 30 s (the paper's real-robot run)")
+        fig4(logs["none"], tmp)
+    print(table_markdown(rows), file=progress)
+    return rows
+
+
+def write_scenarios(folder: Path) -> None:
+    """Writes the reproduction's scenarios as YAML (the ``scenarios/`` folder)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    for name, scenario in paper_scenarios().items():
+        (folder / f"{name}.yaml").write_text(dump_scenario(scenario))

@@ -7,11 +7,12 @@ and the desired task acceleration of eq. control-objective-updated,
 ``xddot* = xddot_d - K_D xdot~ - K_P int_0^t xdot~ du + alpha xdot_d^par``
 
 where ``alpha xdot_d^par`` is the classifier's correction (zero for an
-agnostic wrench). The integral of the velocity error is exact without a
-numerical integrator: ``int_0^t (xdot - xdot_d) du = (x - x_d) - (x(0) - x_d(0))``
-because ``xdot_d = d/dt x_d(psi(t))``, and the loop starts the foot on the
-reference, so it is the pose error; its orientation part is taken on SO(3),
-``log(R_WF R_WD^T)``.
+agnostic wrench). The integral of the linear velocity error needs no
+numerical integrator: ``int_0^t (pdot - pdot_d) du = (p - p_d) - (p(0) - p_d(0))``
+because ``pdot_d = d/dt p_d(psi(t))``, and the loop starts the foot on the
+reference, so it is the position error, free of drift. Its orientation part
+is taken on SO(3), ``log(R_WF R_WD^T)``, whose rate is ``w_F - w_D`` to first
+order.
 
 Where ``Delta`` is square and invertible (the 6D task of a 6-joint leg) the
 torques come from one linear solve and ``N_Delta = 0``. Otherwise ``Delta^+``

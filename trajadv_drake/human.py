@@ -28,6 +28,8 @@ def pulse_profile(t: float, pulse: WrenchPulse) -> float:
     if elapsed <= 0.0 or elapsed >= pulse.duration:
         return 0.0
     if math.isinf(pulse.duration):
+        if pulse.ramp <= 0.0:
+            return 1.0
         return math.sin(0.5 * math.pi * min(elapsed / pulse.ramp, 1.0)) ** 2
     return math.sin(math.pi * elapsed / pulse.duration) ** 2
 

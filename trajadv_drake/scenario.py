@@ -19,6 +19,8 @@ from pathlib import Path
 import yaml
 from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
 
+from .plant import HOME
+
 
 class ScenarioError(ValueError):
     """A scenario that cannot be run; the message is one line naming the field."""
@@ -83,8 +85,7 @@ class ControllerConfig:
 class ModelConfig:
     """The robot model and its initial posture (joint order of plant.JOINTS)."""
 
-    home: list[float] = field(
-        default_factory=lambda: [0.35, 0.1, 0.0, -0.7, -0.35, -0.1])
+    home: list[float] = field(default_factory=lambda: list(HOME))
 
 
 @dataclass
@@ -96,7 +97,7 @@ class Scenario:
     psi_dot_upper: float = 10.0
     regularization: float = 1e-4  # m^2, see advancement.advancement_rate
     advance_only_when_assistive: bool = True  # see advancement.Advancement
-    alpha_min: float = 0.0  # m/s^2, the classifier's dead-band
+    alpha_min: float = 0.1  # m/s^2, the classifier's dead-band
     psi_ddot_cutoff: float = 0.0  # Hz; 0 disables the psi_ddot low-pass
     reference: ReferenceConfig = field(default_factory=ReferenceConfig)
     wrenches: list[WrenchPulse] = field(default_factory=list)
@@ -132,10 +133,6 @@ def load_scenario(path: "str | Path | None" = None, *, data: "str | None" = None
 def dump_scenario(scenario: Scenario) -> str:
     """The scenario as YAML that ``load_scenario`` reads back unchanged."""
     return yaml_dump_typed(scenario)
-
-
-def scenario_dict(scenario: Scenario) -> dict:
-    return dataclasses.asdict(scenario)
 
 
 def _check_types(schema, value, where: str) -> None:

@@ -1,0 +1,95 @@
+"""The command line: bad input gives exit code 2, one line naming the field, no output."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from trajadv_drake.cli import main
+from trajadv_drake.plant import make_leg_plant
+
+BAD_SCENARIOS = {
+    "unknown key": ("reference: {axis: x, speed: 2}\n", "reference.speed"),
+    "negative gain": ("controller: {kp: [400, 400, -1, 400, 400, 400]}\n",
+                      "controller.kp[2]"),
+    "psi_dot_upper below 1": ("psi_dot_upper: 0.5\n", "psi_dot_upper"),
+    "five-component wrench": ("wrenches: [{wrench: [1, 0, 0, 0, 0]}]\n",
+                              "wrenches[0].wrench"),
+    "NaN in a wrench": ("wrenches: [{wrench: [.nan, 0, 0, 0, 0, 0]}]\n",
+                        "wrenches[0].wrench[0]"),
+    "zero duration": ("duration: 0\n", "duration"),
+    "negative duration": ("duration: -3\n", "duration"),
+    "wrong type": ("duration: fast\n", "duration"),
+}
+
+
+@pytest.mark.parametrize("case", BAD_SCENARIOS, ids=list(BAD_SCENARIOS))
+def test_bad_scenario_exits_2_with_one_line_and_writes_nothing(
+        case, tmp_path, capsys):
+    text, field = BAD_SCENARIOS[case]
+    scenario = tmp_path / "bad.yaml"
+    scenario.write_text(text)
+    out = tmp_path / "out"
+    assert main(["run", str(scenario), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1, err
+    assert field in err
+    assert not out.exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.yaml"]
+
+
+def test_missing_scenario_file(tmp_path, capsys):
+    assert main(["run", str(tmp_path / "nope.yaml"), "--out",
+                 str(tmp_path / "out")]) == 2
+    assert "nope.yaml" in capsys.readouterr().err
+    assert not (tmp_path / "out").exists()
+
+
+def test_run_writes_the_log_contract(tmp_path):
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text("duration: 0.5\nwrenches: [{start: 0.1, duration: 0.3, "
+                        "wrench: [10, 0, 0, 0, 0, 0]}]\n")
+    out = tmp_path / "out"
+    # The installed console script, as a user runs it.
+    done = subprocess.run([sys.executable, "-m", "trajadv_drake.cli", "run",
+                           str(scenario), "--out", str(out)],
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    summary = json.loads((out / "summary.json").read_text())
+    for key in ("advancement_s", "max_psi_dot", "min_psi_dot",
+                "max_tracking_error_m", "max_abs_tau", "scenario", "versions"):
+        assert key in summary
+    with np.load(out / "log.npz") as log:
+        assert summary["advancement_s"] == pytest.approx(
+            float(log["psi"][-1] - log["t"][-1]))
+        assert summary["max_psi_dot"] == pytest.approx(float(log["psi_dot"].max()))
+    assert summary["advancement_s"] > 0.0
+    assert "drake" in summary["versions"]
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]
+
+
+def test_help_lists_the_subcommands():
+    done = subprocess.run([sys.executable, "-m", "trajadv_drake.cli", "--help"],
+                          capture_output=True, text=True, timeout=60)
+    for command in ("run", "reproduce", "diagram", "model", "info"):
+        assert command in done.stdout
+
+
+def test_unknown_robot_is_one_line(tmp_path, capsys):
+    assert main(["model", "--robot", "iCubMars01", "--out", str(tmp_path / "m")]) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "iCubMars01" in err
+
+
+def test_missing_model_file_names_it(tmp_path):
+    with pytest.raises(FileNotFoundError, match="missing.urdf"):
+        make_leg_plant(model_file=tmp_path / "missing.urdf")
+
+
+def test_frame_not_in_model_names_it(tmp_path):
+    urdf = tmp_path / "stick.urdf"
+    urdf.write_text('<robot name="stick"><link name="root_link"/></robot>\n')
+    with pytest.raises(ValueError, match="'r_foot'"):
+        make_leg_plant(model_file=urdf)

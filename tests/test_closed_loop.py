@@ -1,0 +1,124 @@
+"""Closed-loop checks of the paper's claims, on short simulations.
+
+The reference starts at the foot's home position moving in +x at its largest
+speed (0.0314 m/s) and keeps moving in +x until psi = 2.5 s, so a push at
+t = 1 s for 0.75 s meets a reference moving in +x.
+"""
+
+import dataclasses
+
+import numpy as np
+import pytest
+from pydrake.systems.framework import DiagramBuilder
+
+from trajadv_drake.diagram import build_closed_loop
+from trajadv_drake.scenario import Scenario, WrenchPulse
+from trajadv_drake.simulation import simulate
+
+PUSH = dict(start=1.0, duration=0.75)
+
+
+def pushed(wrench, duration=4.0, **kwargs) -> Scenario:
+    return Scenario(duration=duration, wrenches=[WrenchPulse(
+        wrench=[float(w) for w in wrench], **PUSH)], **kwargs)
+
+
+@pytest.fixture(scope="module")
+def no_wrench():
+    return simulate(Scenario(duration=20.0))
+
+
+@pytest.fixture(scope="module")
+def along():
+    return simulate(pushed([10, 0, 0, 0, 0, 0]))
+
+
+def test_diagram_has_no_algebraic_loop_and_controller_does_not_feed_through():
+    loop = build_closed_loop(Scenario(duration=1.0))
+    # Build() raises on an algebraic loop; a second check with the API:
+    context = loop.diagram.CreateDefaultContext()
+    loop.diagram.ValidateContext(context)
+    controller = loop.system("controller")
+    tau = controller.GetOutputPort("tau").get_index()
+    for i in range(controller.num_input_ports()):
+        assert not controller.HasDirectFeedthrough(i, tau)
+    for name in ("advancement", "psi_ddot_delay"):
+        system = loop.system(name)
+        for i in range(system.num_input_ports()):
+            for j in range(system.num_output_ports()):
+                assert not system.HasDirectFeedthrough(i, j), name
+
+
+def test_no_wrench_keeps_psi_equal_to_t_and_tracks(no_wrench):
+    t = no_wrench["t"]
+    assert t[-1] == pytest.approx(20.0)
+    # psi is a sum of 20000 steps of 1 ms: its rounding error is ~1e-12.
+    assert np.abs(no_wrench["psi"] - t).max() < 1e-9
+    assert np.all(no_wrench["psi_dot"] == 1.0)
+    # The loop starts on the reference, so there is no start transient; the
+    # error comes from the one-step torque delay of a 1 kHz discrete loop.
+    assert no_wrench.tracking_error().max() < 1e-3
+    # And the foot really moved along the sinusoid.
+    assert np.ptp(no_wrench["x"][:, 0]) == pytest.approx(0.1, rel=0.01)
+
+
+def test_push_along_the_motion_advances_and_the_lead_stays(along):
+    t, lead = along["t"], along["psi"] - along["t"]
+    end = t >= PUSH["start"] + PUSH["duration"]
+    assert lead[~end].min() > -1e-9  # psi never falls behind t
+    assert lead[end][0] > 0.1
+    # After the push psi_dot returns to 1, so the lead it gained stays.
+    assert np.ptp(lead[end]) < 1e-9
+    assert np.all(along["psi_dot"][end] == 1.0)
+
+
+@pytest.mark.parametrize("wrench", [[-10, 0, 0, 0, 0, 0], [0, 10, 0, 0, 0, 0],
+                                    [0, -10, 0, 0, 0, 0], [0, 0, 10, 0, 0, 0]],
+                         ids=["against", "left", "right", "up"])
+def test_push_against_or_across_the_motion_does_not_advance(wrench):
+    log = simulate(pushed(wrench))
+    assert abs(log.summary()["advancement_s"]) < 1e-3
+    # Rejected: the foot stays on the reference within a fraction of a mm.
+    assert log.tracking_error().max() < 1e-3
+
+
+@pytest.mark.parametrize("force", [10.0, 200.0])
+def test_psi_dot_stays_in_bounds_and_logs_are_finite(force):
+    log = simulate(pushed([force, 0, 0, 0, 0, 0], duration=3.0))
+    psi_dot = log["psi_dot"]
+    assert psi_dot.min() >= 1.0
+    assert psi_dot.max() <= log.scenario.psi_dot_upper
+    for name, array in log.arrays.items():
+        assert np.all(np.isfinite(array)), name
+
+
+def test_a_lower_psi_dot_upper_caps_advancement(along):
+    capped = simulate(pushed([10, 0, 0, 0, 0, 0], psi_dot_upper=2.0))
+    assert capped["psi_dot"].max() <= 2.0
+    assert 0 < capped.summary()["advancement_s"] < along.summary()["advancement_s"]
+
+
+def test_same_scenario_gives_identical_logs():
+    scenario = pushed([10, 0, 0, 0, 0, 0], duration=2.0)
+    first, second = simulate(scenario), simulate(scenario)
+    assert first.arrays.keys() == second.arrays.keys()
+    for name in first.arrays:
+        np.testing.assert_array_equal(first[name], second[name], err_msg=name)
+
+
+def test_log_contract(along):
+    n = len(along["t"])
+    nv = 6
+    shapes = {"t": (n,), "psi": (n,), "psi_dot": (n,), "psi_ddot": (n,),
+              "x": (n, 3), "x_d": (n, 3), "xdot": (n, 6), "xdot_d": (n, 6),
+              "wrench_applied": (n, 6), "wrench_measured": (n, 6),
+              "alpha": (n,), "correction": (n, 6), "tau": (n, nv),
+              "q": (n, nv), "v": (n, nv), "lyapunov": (n,)}
+    for name, shape in shapes.items():
+        assert along[name].shape == shape, name
+    np.testing.assert_allclose(np.diff(along["t"]), 1e-3, atol=1e-12)
+    # User-facing 6-vectors are [linear; angular]: the +x push is column 0.
+    assert along["wrench_applied"][:, 0].max() == pytest.approx(10.0, rel=1e-3)
+    assert np.all(along["wrench_applied"][:, 1:] == 0.0)
+    # The reference moves along x only, so xdot_d has only a vx component.
+    assert np.all(along["xdot_d"][:, 1:] == 0.0)

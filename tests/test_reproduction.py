@@ -1,0 +1,138 @@
+"""``trajadv reproduce``: the paper's RESULTS claims, asserted on the logs it writes."""
+
+import csv
+
+import numpy as np
+import pytest
+
+from trajadv_drake.reproduction import (
+    CONTINUOUS_START, PUSH_START, TABLE_I, paper_scenarios, reproduce)
+from trajadv_drake.scenario import load_scenario
+from trajadv_drake.simulation import RunLog
+
+ASSISTIVE = [n for n, (_, helps) in TABLE_I.items() if helps]
+AGNOSTIC = [n for n, (_, helps) in TABLE_I.items() if not helps]
+
+
+@pytest.fixture(scope="module")
+def results(tmp_path_factory):
+    out = tmp_path_factory.mktemp("reproduce") / "results"
+    rows = reproduce(out)
+    logs = {name: RunLog.load(out / "runs" / name) for name in paper_scenarios()}
+    return out, {r.run: r for r in rows}, logs
+
+
+def advancement(log):
+    return float(log["psi"][-1] - log["t"][-1])
+
+
+def test_assistive_rows_advance(results):
+    _, rows, logs = results
+    for name in ASSISTIVE:
+        # 0.1 s is 100 control periods: far above any rounding.
+        assert advancement(logs[name]) > 0.1, name
+        assert rows[name].classification == "assistive"
+
+
+def test_a_advances_more_than_b_and_c(results):
+    _, _, logs = results
+    assert advancement(logs["a"]) > advancement(logs["b"])
+    assert advancement(logs["a"]) > advancement(logs["c"])
+
+
+def test_agnostic_rows_do_not_advance(results):
+    _, rows, logs = results
+    for name in AGNOSTIC + ["none"]:
+        # 1e-3 s is one control period: no step of advancement at all.
+        assert abs(advancement(logs[name])) < 1e-3, name
+        assert rows[name].classification == "agnostic", name
+
+
+def test_psi_equals_t_until_the_first_helpful_wrench(results):
+    _, _, logs = results
+    for name, log in logs.items():
+        first = CONTINUOUS_START if name == "continuous" else PUSH_START
+        before = log["t"] <= first
+        # A float sum of 1 ms steps: rounding stays below 1e-9 over 60 s.
+        assert np.abs(log["psi"][before] - log["t"][before]).max() < 1e-9, name
+
+
+def test_tracking_error_is_bounded(results):
+    _, _, logs = results
+    for name in TABLE_I:
+        log = logs[name]
+        t, error = log["t"], log.tracking_error()
+        (push,) = log.scenario.wrenches
+        during = (t >= push.start) & (t <= push.start + push.duration)
+        later = t >= push.start + push.duration + 2.0
+        # The paper: "slightly more" error while the reference is updated,
+        # "of low order"; 2 cm is 40% of the path's amplitude.
+        assert error[during].max() < 0.02, name
+        # Back on the reference to well under a millimetre after 2 s.
+        assert error[later].max() < 1e-3, name
+
+
+def test_continuous_wrench_advances_only_in_plus_x_phases(results):
+    _, rows, logs = results
+    log = logs["continuous"]
+    assert advancement(log) > 0.1
+    advancing = log["psi_dot"][1:] > 1.0
+    # psi_dot at sample k was computed from the motion at sample k-1.
+    assert np.all(log["xdot_d"][:-1, 0][advancing] > 0.0)
+    # ...and there are -x phases under the push in which psi did not advance.
+    pushed_backwards = (log["t"][:-1] > CONTINUOUS_START + 1) & (log["xdot_d"][:-1, 0] < 0)
+    assert pushed_backwards.sum() > 5000
+    assert np.all(log["psi_dot"][1:][pushed_backwards] == 1.0)
+    assert rows["continuous"].claim == "pass"
+
+
+def test_every_claim_passes_in_the_table(results):
+    _, rows, _ = results
+    assert {name: row.claim for name, row in rows.items()} == {
+        name: "pass" for name in rows}
+    assert all(row.tracking_ok for row in rows.values())
+
+
+def test_figures_tables_and_scenarios_are_written(results):
+    out, _, logs = results
+    for stem in ("fig5_simulation", "fig5_real_robot_scenario",
+                 "fig4_tracking_error"):
+        for ext in ("png", "svg"):
+            assert (out / f"{stem}.{ext}").stat().st_size > 10_000, stem
+    assert (out / "results.md").read_text().count("\n") == len(logs) + 2
+    for name in logs:
+        # Each row re-runs alone from the scenario written beside it.
+        assert load_scenario(out / "runs" / name / "scenario.yaml") == \
+            paper_scenarios()[name]
+
+
+def test_table_numbers_are_those_in_the_logs(results):
+    out, _, logs = results
+    with open(out / "results.csv") as f:
+        table = {row["run"]: row for row in csv.DictReader(f)}
+    assert sorted(table) == sorted(["a", "b", "c", "d", "e", "f", "none",
+                                    "continuous"])
+    for name, log in logs.items():
+        row = table[name]
+        # The CSV keeps 6 significant digits.
+        assert float(row["advancement_s"]) == pytest.approx(advancement(log),
+                                                            rel=1e-5, abs=1e-9)
+        assert float(row["max_psi_dot"]) == pytest.approx(
+            log["psi_dot"].max(), rel=1e-5)
+        assert float(row["max_tracking_error_m"]) == pytest.approx(
+            log.tracking_error().max(), rel=1e-5)
+        assert float(row["max_abs_tau"]) == pytest.approx(
+            np.abs(log["tau"]).max(), rel=1e-5)
+        assert row["saturated"] == str(bool(log["tau_saturated"].any()))
+
+
+def test_committed_scenarios_are_the_reproductions(tmp_path):
+    from pathlib import Path
+
+    from trajadv_drake.reproduction import write_scenarios
+
+    committed = Path(__file__).resolve().parents[1] / "scenarios"
+    write_scenarios(tmp_path)
+    for name in paper_scenarios():
+        assert (committed / f"{name}.yaml").read_text() == \
+            (tmp_path / f"{name}.yaml").read_text(), name

@@ -21,12 +21,7 @@ import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem, ValueProducer
 
-from .task_dynamics import TaskDynamics, TaskTerms
-
-
-def wrench_acceleration(terms: TaskTerms, wrench: np.ndarray) -> np.ndarray:
-    """``Omega f = J M^-1 J_c^T f`` for a wrench ``[torque; force]`` at the task frame."""
-    return terms.J @ np.linalg.solve(terms.M, terms.J.T @ wrench)
+from .task_dynamics import TaskDynamics
 
 
 def classify(omega_f: np.ndarray, xdot_d: np.ndarray, alpha_min: float = 0.0
@@ -81,7 +76,7 @@ class Classifier(LeafSystem):
 
     def _calc_split(self, context, value):
         terms = self._dynamics.at(self._state.Eval(context))
-        omega_f = wrench_acceleration(terms, self._wrench.Eval(context))
+        omega_f = terms.wrench_acceleration(self._wrench.Eval(context))
         value.set_value(classify(omega_f, self._xdot_d.Eval(context),
                                  self._alpha_min))
 

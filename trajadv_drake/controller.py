@@ -25,7 +25,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RotationMatrix
 from pydrake.systems.framework import LeafSystem
 
@@ -47,11 +46,33 @@ class Gains:
     posture_kd: float = 5.0
 
 
+def rotation_from_wxyz(wxyz: np.ndarray) -> np.ndarray:
+    """The rotation matrix of a (normalized here) quaternion ``[w, x, y, z]``."""
+    w, x, y, z = wxyz / np.sqrt(wxyz @ wxyz)
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
+def rotation_log(R: np.ndarray) -> np.ndarray:
+    """The rotation vector ``theta * axis`` of ``R`` (the log map of SO(3))."""
+    cos = min(1.0, max(-1.0, 0.5 * (R[0, 0] + R[1, 1] + R[2, 2] - 1.0)))
+    theta = np.arccos(cos)
+    vee = 0.5 * np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    if theta < 1e-6:
+        return vee  # sin(theta) / theta = 1 to within 2e-13
+    if np.pi - theta < 1e-3:
+        # Near pi the skew part vanishes: let Drake find the axis.
+        angle_axis = RotationMatrix(R).ToAngleAxis()
+        return angle_axis.angle() * angle_axis.axis()
+    return vee * (theta / np.sin(theta))
+
+
 def pose_error(terms: TaskTerms, x_d: np.ndarray) -> np.ndarray:
     """``[log(R_WF R_WD^T); p_WF - p_WD]``, the integral of the velocity error."""
-    R_WD = RotationMatrix(Quaternion(x_d[:4] / np.linalg.norm(x_d[:4])))
-    angle_axis = RotationMatrix(terms.rotation @ R_WD.matrix().T).ToAngleAxis()
-    return np.concatenate([angle_axis.angle() * angle_axis.axis(),
+    R_WD = rotation_from_wxyz(x_d[:4])
+    return np.concatenate([rotation_log(terms.rotation @ R_WD.T),
                            terms.position - x_d[4:]])
 
 
@@ -76,13 +97,10 @@ def control_torques(terms: TaskTerms, gains: Gains, xddot_star: np.ndarray,
     """Eq. normal-control-torques-compact, before saturation."""
     rows = TASK_ROWS[gains.task]
     J = terms.J[rows]
-    # One factorization of M for M^-1 [B, J_c^T, h]; J_c = J (wrench at the task frame).
-    solved = np.linalg.solve(terms.M, np.column_stack(
-        [terms.B, terms.J.T @ wrench, terms.h]))
     nu = terms.B.shape[1]
-    Delta = J @ solved[:, :nu]
-    omega_f = J @ solved[:, nu]
-    Lambda = J @ solved[:, nu + 1] - terms.Jdot_v[rows]
+    Delta = J @ terms.Minv_B
+    omega_f = terms.wrench_acceleration(wrench)[rows]
+    Lambda = J @ terms.Minv_h - terms.Jdot_v[rows]
     rhs = xddot_star[rows] - omega_f + Lambda
     if Delta.shape[0] == Delta.shape[1]:
         return np.linalg.solve(Delta, rhs)
@@ -99,9 +117,10 @@ class Controller(LeafSystem):
     """Computes the joint torques once per control period.
 
     ``tau`` and ``saturated`` (1 where a joint's torque hit the limit) are
-    discrete state, computed at initialization and at each update from the
-    inputs at that instant, so they do not feed through: the plant applies
-    them for the next period.
+    discrete state, computed at initialization and at each update, so they do
+    not feed through. The discrete plant steps in an unrestricted update,
+    which Drake's Simulator runs before discrete updates: each update sees
+    the plant's newest state, and its torque drives the plant's next step.
     ``task_position``, ``task_velocity`` and ``lyapunov`` report the foot and
     V at the current plant state, for logging.
 

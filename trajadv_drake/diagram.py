@@ -12,12 +12,14 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Diagram, DiagramBuilder
-from pydrake.systems.primitives import LogVectorOutput, VectorLogSink
+from pydrake.common import RandomDistribution
+from pydrake.systems.primitives import LogVectorOutput, RandomSource, VectorLogSink
 
 from .advancement import Advancement
 from .classifier import Classifier
 from .controller import Controller, Gains
 from .conventions import paper_to_drake
+from .ft_sensor import ForceTorqueSensor
 from .human import Human
 from .path import ReferencePath, Sinusoid
 from .plant import FOOT, add_leg_plant
@@ -101,7 +103,19 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
     for name in ("psi", "psi_dot"):
         connect(advancement.GetOutputPort(name), reference.GetInputPort(name))
     connect(psi_ddot.GetOutputPort("psi_ddot"), reference.GetInputPort("psi_ddot"))
-    wrench_measured = human.GetOutputPort("wrench")
+    sensor = builder.AddNamedSystem("ft_sensor", ForceTorqueSensor(
+        dynamics, period=h, noise_std=paper_to_drake(scenario.sensor.noise_std),
+        bias=paper_to_drake(scenario.sensor.bias), cutoff=scenario.sensor.cutoff,
+        compensation=scenario.sensor.compensation))
+    noise = builder.AddNamedSystem("ft_noise", RandomSource(
+        RandomDistribution.kGaussian, 6, h))
+    connect(state, sensor.GetInputPort("plant_state"))
+    connect(plant.get_reaction_forces_output_port(),
+            sensor.GetInputPort("reaction_forces"))
+    connect(plant.get_body_spatial_accelerations_output_port(),
+            sensor.GetInputPort("body_spatial_accelerations"))
+    connect(noise.get_output_port(), sensor.GetInputPort("noise"))
+    wrench_measured = sensor.GetOutputPort("wrench_measured")
     connect(state, classifier.GetInputPort("plant_state"))
     connect(wrench_measured, classifier.GetInputPort("wrench_measured"))
     connect(reference.GetOutputPort("xdot_d"), classifier.GetInputPort("xdot_d"))

@@ -50,9 +50,11 @@ class Human(LeafSystem):
 
     def __init__(self, foot_body_index, pulses: Sequence[WrenchPulse]):
         super().__init__()
-        self._foot = foot_body_index
         self._pulses = list(pulses)
         self._wrenches = [paper_to_drake(p.wrench) for p in self._pulses]
+        self._force = ExternallyAppliedSpatialForce()
+        self._force.body_index = foot_body_index
+        self._force.p_BoBq_B = np.zeros(3)
         self.DeclareAbstractOutputPort(
             "applied_spatial_force",
             lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
@@ -74,8 +76,5 @@ class Human(LeafSystem):
 
     def _calc_spatial_force(self, context, output):
         wrench = self.wrench_at(context.get_time())
-        force = ExternallyAppliedSpatialForce()
-        force.body_index = self._foot
-        force.p_BoBq_B = np.zeros(3)
-        force.F_Bq_W = SpatialForce(tau=wrench[:3], f=wrench[3:])
-        output.set_value([force])
+        self._force.F_Bq_W = SpatialForce(tau=wrench[:3], f=wrench[3:])
+        output.set_value([self._force])

@@ -7,9 +7,9 @@
 from __future__ import annotations
 
 import numpy as np
-from pydrake.common.eigen_geometry import Quaternion
+from pydrake.common.value import AbstractValue
 from pydrake.math import RotationMatrix
-from pydrake.systems.framework import LeafSystem
+from pydrake.systems.framework import LeafSystem, ValueProducer
 
 from .path import ReferencePath
 
@@ -41,12 +41,20 @@ class Reference(LeafSystem):
         self._psi = self.DeclareVectorInputPort("psi", 1)
         self._psi_dot = self.DeclareVectorInputPort("psi_dot", 1)
         self._psi_ddot = self.DeclareVectorInputPort("psi_ddot", 1)
+        self._sample = self.DeclareCacheEntry(
+            "path point at psi", ValueProducer(
+                allocate=AbstractValue.Make(path.evaluate(0.0)).Clone,
+                calc=self._calc_sample),
+            prerequisites_of_calc={self._psi.ticket()})
         self.DeclareVectorOutputPort("x_d", 7, self._calc_pose)
         self.DeclareVectorOutputPort("xdot_d", 6, self._calc_velocity)
         self.DeclareVectorOutputPort("xddot_d", 6, self._calc_acceleration)
 
+    def _calc_sample(self, context, value):
+        value.set_value(self._path.evaluate(self._psi.Eval(context)[0]))
+
     def _point(self, context):
-        return self._path.evaluate(self._psi.Eval(context)[0])
+        return self._sample.Eval(context)
 
     def _calc_pose(self, context, output):
         point = self._point(context)

@@ -60,6 +60,8 @@ class SensorConfig:
 
     noise_std: list[float] = field(default_factory=_zeros6)
     bias: list[float] = field(default_factory=_zeros6)
+    cutoff: float = 0.0  # Hz, first-order low-pass in the sensor; 0 = none
+    compensation: str = "full"  # full, weight or none: see ft_sensor
 
 
 @dataclass
@@ -222,6 +224,11 @@ def validate(s: Scenario) -> None:
     _require(min(s.sensor.noise_std) >= 0, "sensor.noise_std",
              "must be >= 0", s.sensor.noise_std)
     _six(s.sensor.bias, "sensor.bias")
+    _require(s.sensor.compensation in ("full", "weight", "none"),
+             "sensor.compensation", "must be full, weight or none",
+             s.sensor.compensation)
+    _require(math.isfinite(s.sensor.cutoff) and s.sensor.cutoff >= 0,
+             "sensor.cutoff", "must be finite and >= 0 Hz", s.sensor.cutoff)
     c = s.controller
     for name in ("kp", "kd"):
         gains = getattr(c, name)

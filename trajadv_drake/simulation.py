@@ -13,6 +13,7 @@ from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
 import numpy as np
+from pydrake.common import RandomGenerator
 from pydrake.systems.analysis import Simulator
 
 from .conventions import drake_to_paper
@@ -92,6 +93,7 @@ def simulate(scenario: Scenario, *, path: ReferencePath | None = None,
     loop = build_closed_loop(scenario, path=path, meshcat=meshcat)
     simulator = Simulator(loop.diagram)
     context = simulator.get_mutable_context()
+    loop.diagram.SetRandomContext(context, RandomGenerator(scenario.seed))
     loop.plant.SetPositionsAndVelocities(
         loop.plant.GetMyMutableContextFromRoot(context), loop.initial_state)
     simulator.Initialize()

@@ -2,9 +2,10 @@
 
 The advancement law, the classifier and the controller all need terms of the
 paper's eq. normal-control-torques at the same plant state: the foot pose and
-twist, ``J``, ``Jdot nu``, ``M`` and ``h``. ``TaskDynamics`` owns one plant
-context, computes every term with MultibodyPlant calls when the state changes,
-and hands the same result to each system that asks in that step.
+twist, ``J``, ``Jdot nu``, ``M``, ``h``, and ``M^-1`` applied to ``B``, ``J^T``
+and ``h`` (one linear solve). ``TaskDynamics`` owns one plant context,
+computes every term with MultibodyPlant calls when the state changes, and
+hands the same result to each system that asks in that step.
 
 Task frame (DESIGN.md): the origin of ``r_foot`` with world orientation.
 Spatial vectors are Drake's ``[angular; linear]``, world-expressed.
@@ -35,6 +36,13 @@ class TaskTerms:
     M: np.ndarray  # n x n
     h: np.ndarray  # C(q, v) v + G(q) + joint damping (n)
     B: np.ndarray  # n x nu, the actuation matrix
+    Minv_B: np.ndarray  # M^-1 B, from one solve with the two below
+    Minv_JT: np.ndarray  # M^-1 J^T (J_c = J: wrenches act at the task frame)
+    Minv_h: np.ndarray  # M^-1 h
+
+    def wrench_acceleration(self, wrench: np.ndarray) -> np.ndarray:
+        """``Omega f = J M^-1 J_c^T f`` for a wrench ``[torque; force]`` at the task frame."""
+        return self.J @ (self.Minv_JT @ wrench)
 
 
 class TaskDynamics:
@@ -49,7 +57,7 @@ class TaskDynamics:
         self._nq = plant.num_positions()
         self._damping = joint_damping(plant)
         self._B = plant.MakeActuationMatrix()
-        self._key: np.ndarray | None = None
+        self._key: bytes | None = None
         self._terms: TaskTerms | None = None
 
     @property
@@ -58,7 +66,8 @@ class TaskDynamics:
 
     def at(self, state: np.ndarray) -> TaskTerms:
         """The terms at plant ``state = [q; v]``, recomputed only on change."""
-        if self._key is not None and np.array_equal(state, self._key):
+        key = state.tobytes()
+        if key == self._key:
             return self._terms
         plant, context = self._plant, self._context
         plant.SetPositionsAndVelocities(context, state)
@@ -73,9 +82,13 @@ class TaskDynamics:
         h = (plant.CalcBiasTerm(context)
              - plant.CalcGravityGeneralizedForces(context)
              + self._damping * v)
+        M = plant.CalcMassMatrix(context)
+        nu, nc = self._B.shape[1], J.shape[0]
+        solved = np.linalg.solve(M, np.column_stack([self._B, J.T, h]))
         self._terms = TaskTerms(
             q=q, v=v, position=X_WF.translation().copy(),
             rotation=X_WF.rotation().matrix().copy(), twist=J @ v, J=J,
-            Jdot_v=Jdot_v, M=plant.CalcMassMatrix(context), h=h, B=self._B)
-        self._key = np.array(state, copy=True)
+            Jdot_v=Jdot_v, M=M, h=h, B=self._B, Minv_B=solved[:, :nu],
+            Minv_JT=solved[:, nu:nu + nc], Minv_h=solved[:, nu + nc])
+        self._key = key
         return self._terms

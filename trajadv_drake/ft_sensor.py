@@ -1,0 +1,122 @@
+"""The foot's six-axis force/torque sensor, as the robot sees the human's wrench.
+
+iCub reads its foot sensor at the ``r_foot_ft_sensor`` weld, between
+``r_ankle_2`` and ``r_foot``. Here the weld's reaction force (the plant's
+``reaction_forces`` output: the force of the ankle on the foot, at the foot
+origin, in the foot frame) plays the sensor. What the foot's dynamics do not
+explain is external (paper, Wrench Classification, expressed at the foot
+origin with world orientation):
+
+``F_ext = F_net - F_weld - F_gravity``
+
+with ``F_net`` the foot's Newton-Euler wrench at its origin from its spatial
+acceleration (the plant's ``body_spatial_accelerations`` output) and twist:
+``f = m a_cm``, ``tau = I_cm alpha + w x (I_cm w) + p x f``, where
+``a_cm = a_o + alpha x p + w x (w x p)`` and ``p`` runs from the foot origin to
+its centre of mass. Without this compensation the sensor would read the
+foot's 3.76 N weight and its inertial force as a push.
+
+``compensation`` is ``full`` (the above), ``weight`` (gravity only, no
+inertial force) or ``none`` (the bare weld force), to study the sensor.
+
+The noise model adds white Gaussian noise (``noise_std`` times a unit sample
+from Drake's ``RandomSource`` on the ``noise`` port) and a constant ``bias``,
+then an optional first-order low-pass with cutoff ``cutoff`` (Hz):
+``y_k = (1 - a) y_{k-1} + a u_k``, ``a = 1 - exp(-2 pi f_c h)``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.systems.framework import LeafSystem
+
+from .plant import FOOT, FT_SENSOR_JOINT
+from .task_dynamics import TaskDynamics
+
+
+class ForceTorqueSensor(LeafSystem):
+    """The external wrench at the foot from the sensor weld's reaction force.
+
+    All 6-vectors are Drake's ``[torque; force]``, world orientation, at the
+    foot origin. The sensor is sampled once per control period, right after
+    the plant's step, and ``wrench_measured`` is its latest (filtered) sample:
+    discrete state, zero before the first step, with no feedthrough.
+
+    .. pydrake_system::
+
+        name: ft_sensor
+        input_ports:
+        - plant_state
+        - reaction_forces
+        - body_spatial_accelerations
+        - noise
+        output_ports:
+        - wrench_measured
+    """
+
+    def __init__(self, dynamics: TaskDynamics, *, period: float,
+                 noise_std: np.ndarray, bias: np.ndarray, cutoff: float = 0.0,
+                 compensation: str = "full"):
+        super().__init__()
+        plant: MultibodyPlant = dynamics.plant
+        self._dynamics = dynamics
+        self._joint = plant.GetJointByName(FT_SENSOR_JOINT).index()
+        foot = plant.GetBodyByName(FOOT)
+        self._foot = foot.index()
+        inertia = foot.default_spatial_inertia()
+        self._mass = inertia.get_mass()
+        self._p_FoFcm_F = inertia.get_com()
+        self._I_Fcm_F = inertia.Shift(self._p_FoFcm_F).CalcRotationalInertia() \
+            .CopyToFullMatrix3()
+        self._gravity = plant.gravity_field().gravity_vector()
+        self._inertial = compensation == "full"
+        self._weight = compensation in ("full", "weight")
+        self._noise_std = np.asarray(noise_std, dtype=float)
+        self._bias = np.asarray(bias, dtype=float)
+        self._gain = 1.0 - math.exp(-2.0 * math.pi * cutoff * period) \
+            if cutoff > 0 else 1.0
+
+        self._state = self.DeclareVectorInputPort(
+            "plant_state", plant.num_multibody_states())
+        self._reactions = self.DeclareAbstractInputPort(
+            "reaction_forces",
+            plant.get_reaction_forces_output_port().Allocate())
+        self._accelerations = self.DeclareAbstractInputPort(
+            "body_spatial_accelerations",
+            plant.get_body_spatial_accelerations_output_port().Allocate())
+        self._noise = self.DeclareVectorInputPort("noise", 6)
+        self._reading = self.DeclareDiscreteState(6)
+        self.DeclareStateOutputPort("wrench_measured", self._reading)
+        self.DeclarePeriodicDiscreteUpdateEvent(
+            period_sec=period, offset_sec=0.0, update=self._update)
+
+    def external_wrench(self, context) -> np.ndarray:
+        """The noise-free compensated wrench ``F_net - F_weld - F_gravity``."""
+        terms = self._dynamics.at(self._state.Eval(context))
+        R = terms.rotation
+        p = R @ self._p_FoFcm_F
+        weld = self._reactions.Eval(context)[int(self._joint)]
+        wrench = -np.concatenate([R @ weld.rotational(), R @ weld.translational()])
+        if self._weight:
+            f_gravity = self._mass * self._gravity
+            wrench -= np.concatenate([np.cross(p, f_gravity), f_gravity])
+        if self._inertial:
+            w = terms.twist[:3]
+            A = self._accelerations.Eval(context)[int(self._foot)]
+            alpha, a_o = A.rotational(), A.translational()
+            I_cm = R @ self._I_Fcm_F @ R.T
+            a_cm = a_o + np.cross(alpha, p) + np.cross(w, np.cross(w, p))
+            f_net = self._mass * a_cm
+            tau_net = I_cm @ alpha + np.cross(w, I_cm @ w) + np.cross(p, f_net)
+            wrench += np.concatenate([tau_net, f_net])
+        return wrench
+
+    def _update(self, context, discrete_state):
+        raw = (self.external_wrench(context) + self._bias
+               + self._noise_std * self._noise.Eval(context))
+        previous = context.get_discrete_state(self._reading).value()
+        discrete_state.set_value(self._reading,
+                                 previous + self._gain * (raw - previous))

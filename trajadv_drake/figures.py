@@ -55,11 +55,11 @@ def fig5(runs: Mapping[str, RunLog], assistive: Mapping[str, bool],
     for name, log in runs.items():
         t, color = log["t"], colors[name]
         label = f"({name}) {'assistive' if assistive.get(name) else 'agnostic'}"
-        force = log["wrench_applied"][:, :3]
+        applied = log["wrench_applied"][:, :3]
         for k, style in enumerate(FORCE_STYLES):
-            if np.any(force[:, k]):
-                ax_f.plot(t, force[:, k], style, color=color,
-                          label=f"{label}: f{'xyz'[k]}")
+            if np.any(applied[:, k]):
+                ax_f.plot(t, log["wrench_measured"][:, k], style, color=color,
+                          lw=1, label=f"{label}: f{'xyz'[k]}")
         axis = "xyz".index(log.scenario.reference.axis)
         ax_c.plot(t, log["correction"][:, axis], color=color, label=label)
         ax_pd.plot(t, log["psi_dot"], color=color, label=label)
@@ -71,8 +71,8 @@ def fig5(runs: Mapping[str, RunLog], assistive: Mapping[str, bool],
     ax_x.plot(first["t"], _time_reference(first), "k:", lw=1,
               label="reference with psi = t")
     axis_name = first.scenario.reference.axis
-    ax_f.set_ylabel("external force (N)")
-    ax_f.set_title("(a) external interaction wrench at the foot")
+    ax_f.set_ylabel("measured force (N)")
+    ax_f.set_title("(a) external interaction wrench, as the F/T sensor reads it")
     ax_c.set_ylabel(f"correction, {axis_name} (m/s$^2$)")
     ax_c.set_title("(b) correction wrench alpha xdot_d / |xdot_d|")
     ax_pd.set_ylabel("psi_dot (-)")
@@ -113,6 +113,6 @@ def fig4(log: RunLog, out_dir: Path, stem: str = "fig4_tracking_error") -> list[
 
 def plot_run(log: RunLog, out_dir: Path) -> list[Path]:
     """Fig. 5's panels for one run (``trajadv run --plot``)."""
-    assistive = bool(np.any(log["alpha"] > 0))
+    assistive = bool(np.any(log["correction"] != 0))
     return fig5({"run": log}, {"run": assistive}, Path(out_dir), "run",
                 "trajectory advancement")

@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from .output import staged_dir
-from .scenario import Scenario, WrenchPulse, dump_scenario
+from .scenario import Scenario, SensorConfig, WrenchPulse, dump_scenario
 from .simulation import RunLog, simulate
 
 # Table I (forces in N); "assistive" is the paper's classification.
@@ -41,6 +41,12 @@ CONTINUOUS_START = 30.0  # s, as in the paper's real-robot run
 CONTINUOUS_DURATION = 60.0  # s
 CONTINUOUS_FORCE = 10.0  # N along +x
 CONTINUOUS_RAMP = 0.5  # s
+# An assumed F/T noise profile (no figures for iCub's foot sensor are given in
+# the paper): white noise of 0.2 N / 0.005 N m std, and residual offsets after
+# the usual zeroing at start-up of 0.1 N / 0.002 N m.
+REALISTIC_SENSOR = SensorConfig(
+    noise_std=[0.2, 0.2, 0.2, 0.005, 0.005, 0.005],
+    bias=[0.1, -0.1, 0.1, 0.002, -0.002, 0.002])
 
 ADVANCES_S = 0.1  # psi(T) - T of an assistive run (the closed-loop test's bound)
 STILL_S = 1e-3  # |psi(T) - T| of an agnostic run
@@ -51,8 +57,12 @@ SETTLE_S = 2.0
 
 
 def paper_scenarios(base: Scenario | None = None) -> dict[str, Scenario]:
-    """The runs of the reproduction: Table I's a..f, ``none``, ``continuous``."""
-    base = base or Scenario()
+    """The runs of the reproduction: Table I's a..f, ``none``, ``continuous``.
+
+    ``base`` gives every setting but the pushes and the duration; by default
+    the paper's, with the assumed realistic sensor noise.
+    """
+    base = base or Scenario(sensor=REALISTIC_SENSOR)
 
     def with_pushes(duration, pushes):
         return dataclasses.replace(base, duration=duration, wrenches=pushes)
@@ -89,9 +99,22 @@ def push_windows(log: RunLog) -> np.ndarray:
 
 
 def classification(log: RunLog) -> str:
-    """``assistive`` if the classifier produced a correction during a push."""
-    helped = np.any(log["correction"][push_windows(log)] != 0.0)
-    return "assistive" if helped else "agnostic"
+    """The push as the classifier saw it, from its mean alpha.
+
+    The push's samples are split by the reference's direction of motion; in
+    each part the mean alpha (which averages out sensor noise) is compared
+    with the classifier's dead-band.
+    """
+    on = push_windows(log)
+    axis = "xyz".index(log.scenario.reference.axis)
+    forward = log["xdot_d"][:, axis] > 0
+    kinds = set()
+    for part in (on & forward, on & ~forward):
+        if part.any():
+            kinds.add(log["alpha"][part].mean() > log.scenario.alpha_min)
+    if kinds == {True, False}:
+        return "assistive while the reference moves +x, agnostic while -x"
+    return "assistive" if kinds == {True} else "agnostic"
 
 
 def tracking_ok(log: RunLog) -> bool:
@@ -139,7 +162,8 @@ def table_rows(logs: dict[str, RunLog]) -> list[Row]:
             holds = bool(np.abs(log["psi"] - log["t"]).max() < PSI_EQUALS_T)
         else:
             claim = "advances only while the reference moves in +x"
-            holds = advances_only_in_plus_x(log) and advancement[name] > ADVANCES_S
+            holds = (advances_only_in_plus_x(log) and kind.startswith("assistive while")
+                     and advancement[name] > ADVANCES_S)
         rows.append(Row(
             run=name, classification=kind, advancement_s=s["advancement_s"],
             max_psi_dot=s["max_psi_dot"],

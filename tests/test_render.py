@@ -1,0 +1,126 @@
+"""The rendered closed loop: its systems, DESIGN.md's edges, the committed DOT."""
+
+import re
+from pathlib import Path
+
+import pytest
+from pydrake.systems.primitives import VectorLogSink
+
+from trajadv_drake.diagram import build_closed_loop
+from trajadv_drake.render import STEM, graphviz_text, node_ids, render_diagram
+from trajadv_drake.scenario import Scenario
+
+COMMITTED = Path(__file__).resolve().parents[1] / "diagrams" / f"{STEM}.dot"
+SYSTEMS = ("plant", "human", "advancement", "psi_ddot_delay", "reference",
+           "classifier", "controller")
+# DESIGN.md's closed loop, (source, output port, target, input port).
+# wrench_measured's source is ft_sensor when it is there (checked apart).
+EDGES = {
+    ("human", "applied_spatial_force", "plant", "applied_spatial_force"),
+    ("plant", "state", "advancement", "plant_state"),
+    ("advancement", "psi_dot", "psi_ddot_delay", "psi_dot"),
+    ("advancement", "psi", "reference", "psi"),
+    ("advancement", "psi_dot", "reference", "psi_dot"),
+    ("psi_ddot_delay", "psi_ddot", "reference", "psi_ddot"),
+    ("plant", "state", "classifier", "plant_state"),
+    ("reference", "xdot_d", "classifier", "xdot_d"),
+    ("plant", "state", "controller", "plant_state"),
+    ("reference", "x_d", "controller", "x_d"),
+    ("reference", "xdot_d", "controller", "xdot_d"),
+    ("reference", "xddot_d", "controller", "xddot_d"),
+    ("classifier", "correction", "controller", "correction"),
+    ("controller", "tau", "plant", "actuation"),
+}
+DOT_EDGE = re.compile(r"^(\w+):y(\d+):e -> (\w+):u(\d+):w$", re.M)
+
+
+@pytest.fixture(scope="module")
+def diagram():
+    return build_closed_loop(Scenario()).diagram
+
+
+@pytest.fixture(scope="module")
+def dot(diagram):
+    return graphviz_text(diagram)
+
+
+def expected_systems(diagram) -> tuple[str, ...]:
+    return SYSTEMS + (("ft_sensor",) if diagram.HasSubsystemNamed("ft_sensor")
+                      else ())
+
+
+def connections(diagram) -> set[tuple[str, str, str, str]]:
+    """Every port-to-port connection, loggers left out, by name."""
+    found = set()
+    for (target, i), (source, j) in diagram.connection_map().items():
+        if isinstance(target, VectorLogSink):
+            continue
+        found.add((source.get_name(), source.get_output_port(j).get_name(),
+                   target.get_name(), target.get_input_port(i).get_name()))
+    return found
+
+
+def dot_edges(dot: str, diagram) -> set[tuple[str, str, str, str]]:
+    """The DOT's edges, with node ids and port indices turned back into names."""
+    system_of = {node: name for name, node in node_ids(diagram).items()}
+
+    def system(node: str):
+        return diagram.GetSubsystemByName(
+            system_of[re.sub(r"_(in|out)$", "", node)])
+
+    found = set()
+    for source, j, target, i in DOT_EDGE.findall(dot):
+        s, t = system(source), system(target)
+        found.add((s.get_name(), s.get_output_port(int(j)).get_name(),
+                   t.get_name(), t.get_input_port(int(i)).get_name()))
+    return found
+
+
+def test_dot_has_the_systems_and_no_loggers(diagram, dot):
+    ids = node_ids(diagram)
+    for name in expected_systems(diagram):
+        assert f"name={name}\n" in dot, name
+        assert re.search(rf"^{ids[name]}(_in|_out)? \[", dot, re.M), name
+    assert "VectorLogSink" not in dot
+    # No memory addresses or Drake system ids, which change from run to run.
+    assert not re.search(r"@[0-9a-f]{8}|^s\d+|_\d+ \{", dot, re.M)
+
+
+def test_design_edges_are_port_to_port_connections(diagram, dot):
+    wired = connections(diagram)
+    assert EDGES <= wired, EDGES - wired
+    # Both consumers of wrench_measured read the same output port: ft_sensor's
+    # (fed by the plant's reaction forces) once it exists.
+    measured = {(s, out, t) for s, out, t, port in wired
+                if port == "wrench_measured"}
+    assert {t for *_, t in measured} == {"classifier", "controller"}
+    sources = {(s, out) for s, out, _ in measured}
+    assert len(sources) == 1, sources
+    if diagram.HasSubsystemNamed("ft_sensor"):
+        assert {s for s, _ in sources} == {"ft_sensor"}
+        assert any(s == "plant" and out == "reaction_forces" and t == "ft_sensor"
+                   for s, out, t, _ in wired)
+    # The picture shows exactly the diagram's connections.
+    assert dot_edges(dot, diagram) == wired
+
+
+def test_dot_is_reproducible_and_committed_copy_is_current(dot, tmp_path):
+    # A second build in this process has new system ids; the text must not.
+    assert graphviz_text(build_closed_loop(Scenario()).diagram) == dot
+    written = render_diagram(tmp_path / "diagrams")
+    assert written[0] == tmp_path / "diagrams" / f"{STEM}.dot"
+    assert written[0].read_text() == dot
+    assert COMMITTED.read_text() == dot, (
+        "diagrams/closed_loop.dot is stale: run `trajadv diagram --out diagrams/`")
+
+
+def test_without_dot_the_dot_file_is_still_written(monkeypatch, capsys, tmp_path):
+    monkeypatch.setenv("PATH", "")  # pydot runs `dot` through PATH
+    out = tmp_path / "out"
+    written = render_diagram(out)
+    assert written == [out / f"{STEM}.dot"]
+    assert sorted(p.name for p in out.iterdir()) == [f"{STEM}.dot"]
+    assert written[0].read_text().startswith("digraph closed_loop {")
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "apt-get install graphviz" in err
+    assert not list(tmp_path.glob(".out.*"))  # the temporary folder is gone

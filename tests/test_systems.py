@@ -464,7 +464,9 @@ def test_path_derivatives_by_finite_differences():
         np.testing.assert_allclose(point.d_psi2[3:], fd2, atol=1e-8)
         np.testing.assert_array_equal(point.d_psi[:3], 0.0)  # orientation held
         np.testing.assert_array_equal(point.d_psi2[:3], 0.0)
-        np.testing.assert_array_equal(point.rotation, R_WD)
+        np.testing.assert_allclose(
+            RotationMatrix(Quaternion(point.quaternion)).matrix(), R_WD,
+            atol=1e-12)
 
 
 # --------------------------------------------------------------------------

@@ -62,6 +62,7 @@ class Classifier(LeafSystem):
         super().__init__()
         self._dynamics = dynamics
         self._alpha_min = alpha_min
+        self._last_terms = self._last_key = self._last_split = None
         n = dynamics.plant.num_multibody_states()
         self._state = self.DeclareVectorInputPort("plant_state", n)
         self._wrench = self.DeclareVectorInputPort("wrench_measured", 6)
@@ -75,10 +76,16 @@ class Classifier(LeafSystem):
         self.DeclareVectorOutputPort("correction", 6, self._calc_correction)
 
     def _calc_split(self, context, value):
+        # The plant's sampled outputs refresh each step, which makes Drake
+        # recompute this entry for unchanged inputs; skip the work then.
         terms = self._dynamics.at(self._state.Eval(context))
-        omega_f = terms.wrench_acceleration(self._wrench.Eval(context))
-        value.set_value(classify(omega_f, self._xdot_d.Eval(context),
-                                 self._alpha_min))
+        wrench, xdot_d = self._wrench.Eval(context), self._xdot_d.Eval(context)
+        key = (wrench.tobytes(), xdot_d.tobytes())
+        if terms is not self._last_terms or key != self._last_key:
+            omega_f = terms.wrench_acceleration(wrench)
+            self._last_split = classify(omega_f, xdot_d, self._alpha_min)
+            self._last_terms, self._last_key = terms, key
+        value.set_value(self._last_split)
 
     def _calc_alpha(self, context, output):
         output.SetAtIndex(0, self._split.Eval(context)[0])

@@ -22,6 +22,7 @@ posture in the null space.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -46,13 +47,24 @@ class Gains:
     posture_kd: float = 5.0
 
 
-def rotation_from_wxyz(wxyz: np.ndarray) -> np.ndarray:
-    """The rotation matrix of a (normalized here) quaternion ``[w, x, y, z]``."""
+@functools.lru_cache(maxsize=4)
+def _rotation_from_bytes(wxyz_bytes: bytes) -> np.ndarray:
+    wxyz = np.frombuffer(wxyz_bytes)
     w, x, y, z = wxyz / np.sqrt(wxyz @ wxyz)
-    return np.array([
+    R = np.array([
         [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
         [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
         [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+    R.setflags(write=False)  # shared by every caller of the cache
+    return R
+
+
+def rotation_from_wxyz(wxyz: np.ndarray) -> np.ndarray:
+    """The rotation matrix of a (normalized here) quaternion ``[w, x, y, z]``.
+
+    Memoized: a held orientation converts once, not every step.
+    """
+    return _rotation_from_bytes(np.ascontiguousarray(wxyz, dtype=float).tobytes())
 
 
 def rotation_log(R: np.ndarray) -> np.ndarray:
@@ -184,9 +196,8 @@ class Controller(LeafSystem):
         tau = control_torques(terms, self._gains, xddot_star,
                               self._wrench.Eval(context), self._q_home)
         limit = self._gains.torque_limit
-        discrete_state.set_value(self._tau, np.clip(tau, -limit, limit))
-        discrete_state.set_value(self._saturated,
-                                 (np.abs(tau) > limit).astype(float))
+        discrete_state.set_value(self._tau, np.minimum(np.maximum(tau, -limit), limit))
+        discrete_state.set_value(self._saturated, np.abs(tau) > limit)
 
     def _calc_position(self, context, output):
         output.SetFromVector(self._terms(context).position)

@@ -9,12 +9,13 @@ origin with world orientation):
 
 ``F_ext = F_net - F_weld - F_gravity``
 
-with ``F_net`` the foot's Newton-Euler wrench at its origin from its spatial
-acceleration (the plant's ``body_spatial_accelerations`` output) and twist:
-``f = m a_cm``, ``tau = I_cm alpha + w x (I_cm w) + p x f``, where
-``a_cm = a_o + alpha x p + w x (w x p)`` and ``p`` runs from the foot origin to
-its centre of mass. Without this compensation the sensor would read the
-foot's 3.76 N weight and its inertial force as a push.
+with ``F_net`` the foot's Newton-Euler wrench at its origin, from its spatial
+acceleration ``A`` (the plant's ``body_spatial_accelerations`` output) and
+angular velocity ``w``: ``F_net = M_Fo A + [w x (I_Fo w); m w x (w x p)]``, with
+``M_Fo`` the foot's spatial inertia about its origin and ``p`` the offset of its
+centre of mass; its weight is ``F_gravity = M_Fo [0; g]``. Without this
+compensation the sensor would read the foot's 3.76 N weight and its inertial
+force as a push.
 
 ``compensation`` is ``full`` (the above), ``weight`` (gravity only, no
 inertial force) or ``none`` (the bare weld force), to study the sensor.
@@ -35,6 +36,12 @@ from pydrake.systems.framework import LeafSystem
 
 from .plant import FOOT, FT_SENSOR_JOINT
 from .task_dynamics import TaskDynamics
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``a x b`` for 3-vectors (``np.cross`` costs ~15 us a call, this ~1 us)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]])
 
 
 class ForceTorqueSensor(LeafSystem):
@@ -63,14 +70,14 @@ class ForceTorqueSensor(LeafSystem):
         super().__init__()
         plant: MultibodyPlant = dynamics.plant
         self._dynamics = dynamics
-        self._joint = plant.GetJointByName(FT_SENSOR_JOINT).index()
+        self._joint = int(plant.GetJointByName(FT_SENSOR_JOINT).index())
         foot = plant.GetBodyByName(FOOT)
-        self._foot = foot.index()
+        self._foot = int(foot.index())
         inertia = foot.default_spatial_inertia()
         self._mass = inertia.get_mass()
         self._p_FoFcm_F = inertia.get_com()
-        self._I_Fcm_F = inertia.Shift(self._p_FoFcm_F).CalcRotationalInertia() \
-            .CopyToFullMatrix3()
+        self._I_Fo_F = inertia.CalcRotationalInertia().CopyToFullMatrix3()
+        self._M_Fo_F = inertia.CopyToFullMatrix6()
         self._gravity = plant.gravity_field().gravity_vector()
         self._inertial = compensation == "full"
         self._weight = compensation in ("full", "weight")
@@ -97,22 +104,21 @@ class ForceTorqueSensor(LeafSystem):
         """The noise-free compensated wrench ``F_net - F_weld - F_gravity``."""
         terms = self._dynamics.at(self._state.Eval(context))
         R = terms.rotation
-        p = R @ self._p_FoFcm_F
-        weld = self._reactions.Eval(context)[int(self._joint)]
-        wrench = -np.concatenate([R @ weld.rotational(), R @ weld.translational()])
+        weld = self._reactions.Eval(context)[self._joint]
+        # In the foot frame F, about its origin.
+        wrench = -np.concatenate([weld.rotational(), weld.translational()])
+        acceleration = np.zeros(6)
         if self._weight:
-            f_gravity = self._mass * self._gravity
-            wrench -= np.concatenate([np.cross(p, f_gravity), f_gravity])
+            acceleration[3:] -= R.T @ self._gravity
         if self._inertial:
-            w = terms.twist[:3]
-            A = self._accelerations.Eval(context)[int(self._foot)]
-            alpha, a_o = A.rotational(), A.translational()
-            I_cm = R @ self._I_Fcm_F @ R.T
-            a_cm = a_o + np.cross(alpha, p) + np.cross(w, np.cross(w, p))
-            f_net = self._mass * a_cm
-            tau_net = I_cm @ alpha + np.cross(w, I_cm @ w) + np.cross(p, f_net)
-            wrench += np.concatenate([tau_net, f_net])
-        return wrench
+            A = self._accelerations.Eval(context)[self._foot]
+            acceleration += np.concatenate([R.T @ A.rotational(),
+                                            R.T @ A.translational()])
+            w = R.T @ terms.twist[:3]
+            wrench[:3] += _cross(w, self._I_Fo_F @ w)
+            wrench[3:] += self._mass * _cross(w, _cross(w, self._p_FoFcm_F))
+        wrench += self._M_Fo_F @ acceleration
+        return np.concatenate([R @ wrench[:3], R @ wrench[3:]])
 
     def _update(self, context, discrete_state):
         raw = (self.external_wrench(context) + self._bias

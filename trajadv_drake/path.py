@@ -14,6 +14,7 @@ import abc
 from dataclasses import dataclass
 
 import numpy as np
+from pydrake.math import RotationMatrix
 
 AXES = {"x": 0, "y": 1, "z": 2}
 
@@ -22,12 +23,13 @@ AXES = {"x": 0, "y": 1, "z": 2}
 class PathPoint:
     """``x_d(psi)``, ``d_psi x_d`` and ``d_psi^2 x_d`` at one psi.
 
-    ``position`` (3) and ``rotation`` (3x3, R_WD) give the pose; the
-    derivatives are 6-vectors ``[angular; linear]`` in world coordinates.
+    ``position`` (3, p_WD) and ``quaternion`` (``[w, x, y, z]`` of R_WD) give
+    the pose; the derivatives are 6-vectors ``[angular; linear]`` in world
+    coordinates.
     """
 
     position: np.ndarray
-    rotation: np.ndarray
+    quaternion: np.ndarray
     d_psi: np.ndarray
     d_psi2: np.ndarray
 
@@ -52,7 +54,8 @@ class Sinusoid(ReferencePath):
                  axis: str = "x", amplitude: float = 0.05,
                  frequency: float = 0.1):
         self._center = np.array(center, dtype=float)
-        self._rotation = np.array(rotation, dtype=float)
+        self._quaternion = RotationMatrix(np.asarray(rotation, dtype=float)) \
+            .ToQuaternion().wxyz()
         self._direction = np.zeros(3)
         self._direction[AXES[axis]] = 1.0
         self._amplitude = amplitude
@@ -65,5 +68,5 @@ class Sinusoid(ReferencePath):
         d_psi2 = np.zeros(6)
         d_psi[3:] = a * self._omega * np.cos(phase)
         d_psi2[3:] = -a * self._omega**2 * np.sin(phase)
-        return PathPoint(self._center + a * np.sin(phase), self._rotation,
+        return PathPoint(self._center + a * np.sin(phase), self._quaternion,
                          d_psi, d_psi2)

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import numpy as np
 from pydrake.common.value import AbstractValue
-from pydrake.math import RotationMatrix
 from pydrake.systems.framework import LeafSystem, ValueProducer
 
 from .path import ReferencePath
@@ -58,8 +57,7 @@ class Reference(LeafSystem):
 
     def _calc_pose(self, context, output):
         point = self._point(context)
-        quaternion = RotationMatrix(point.rotation).ToQuaternion().wxyz()
-        output.SetFromVector(np.concatenate([quaternion, point.position]))
+        output.SetFromVector(np.concatenate([point.quaternion, point.position]))
 
     def _calc_velocity(self, context, output):
         psi_dot = self._psi_dot.Eval(context)[0]

@@ -122,3 +122,13 @@ def test_log_contract(along):
     assert np.all(along["wrench_applied"][:, 1:] == 0.0)
     # The reference moves along x only, so xdot_d has only a vx component.
     assert np.all(along["xdot_d"][:, 1:] == 0.0)
+
+
+def test_meshcat_shows_every_link_of_the_leg():
+    from pydrake.geometry import Meshcat
+
+    meshcat = Meshcat()  # serves on localhost only
+    log = simulate(Scenario(duration=0.05), meshcat=meshcat)
+    assert len(log["t"]) == 51
+    for link in ("root_link", "r_upper_leg", "r_lower_leg", "r_foot"):
+        assert meshcat.HasPath(f"/drake/illustration/icub_right_leg/{link}"), link

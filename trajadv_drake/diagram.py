@@ -93,6 +93,12 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
         dynamics, alpha_min=scenario.alpha_min))
     controller = builder.AddNamedSystem("controller", Controller(
         dynamics, gains, period=h, q_home=q0))
+    sensor = builder.AddNamedSystem("ft_sensor", ForceTorqueSensor(
+        dynamics, period=h, noise_std=paper_to_drake(scenario.sensor.noise_std),
+        bias=paper_to_drake(scenario.sensor.bias), cutoff=scenario.sensor.cutoff,
+        compensation=scenario.sensor.compensation))
+    noise = builder.AddNamedSystem("ft_noise", RandomSource(
+        RandomDistribution.kGaussian, 6, h))
 
     connect = builder.Connect
     state = plant.get_state_output_port()
@@ -103,12 +109,6 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
     for name in ("psi", "psi_dot"):
         connect(advancement.GetOutputPort(name), reference.GetInputPort(name))
     connect(psi_ddot.GetOutputPort("psi_ddot"), reference.GetInputPort("psi_ddot"))
-    sensor = builder.AddNamedSystem("ft_sensor", ForceTorqueSensor(
-        dynamics, period=h, noise_std=paper_to_drake(scenario.sensor.noise_std),
-        bias=paper_to_drake(scenario.sensor.bias), cutoff=scenario.sensor.cutoff,
-        compensation=scenario.sensor.compensation))
-    noise = builder.AddNamedSystem("ft_noise", RandomSource(
-        RandomDistribution.kGaussian, 6, h))
     connect(state, sensor.GetInputPort("plant_state"))
     connect(plant.get_reaction_forces_output_port(),
             sensor.GetInputPort("reaction_forces"))

@@ -25,14 +25,13 @@ from __future__ import annotations
 
 import copy
 import importlib.metadata
-import os
 import pathlib
-import shutil
-import tempfile
 import xml.etree.ElementTree as ET
 
 import icub_models
 import numpy as np
+
+from .output import staged_dir
 
 URDF_NAME = "icub_right_leg.urdf"
 MESH_DIR = "meshes"
@@ -81,11 +80,8 @@ def generate(out_dir: pathlib.Path, robot: str = "iCubGazeboV2_5") -> pathlib.Pa
     version = importlib.metadata.version("icub-models")
     robot_xml, meshes = _build_leg(ET.parse(source).getroot())
 
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
-    tmp = pathlib.Path(
-        tempfile.mkdtemp(prefix=f".{out_dir.name}-", dir=out_dir.parent)
-    )
-    try:
+    # Only the URDF and meshes/ are replaced; LICENSE.md stays.
+    with staged_dir(out_dir) as tmp:
         (tmp / MESH_DIR).mkdir()
         provenance = f"icub-models {version} {robot}"
         for obj_name, (stl_path, scale) in meshes.items():
@@ -94,9 +90,6 @@ def generate(out_dir: pathlib.Path, robot: str = "iCubGazeboV2_5") -> pathlib.Pa
         body = ET.tostring(robot_xml, encoding="unicode")
         text = _header(version, robot) + body + "\n"
         (tmp / URDF_NAME).write_bytes(text.encode("utf-8"))
-        _move_into_place(tmp, out_dir)
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
     return out_dir / URDF_NAME
 
 
@@ -254,11 +247,3 @@ def _stl_to_obj(
         np.savetxt(f, faces + 1, fmt="f %d %d %d")
 
 
-def _move_into_place(tmp: pathlib.Path, out_dir: pathlib.Path) -> None:
-    """Replace ``out_dir/meshes`` and the URDF by their fresh versions."""
-    out_dir.mkdir(exist_ok=True)
-    old_meshes = tmp / "old_meshes"
-    if (out_dir / MESH_DIR).exists():
-        os.replace(out_dir / MESH_DIR, old_meshes)
-    os.replace(tmp / MESH_DIR, out_dir / MESH_DIR)
-    os.replace(tmp / URDF_NAME, out_dir / URDF_NAME)

@@ -12,11 +12,8 @@ which calls Graphviz's ``dot`` program.
 
 from __future__ import annotations
 
-import os
 import re
-import shutil
 import sys
-import tempfile
 from pathlib import Path
 
 import pydot
@@ -24,6 +21,7 @@ from pydrake.systems.framework import Diagram
 from pydrake.systems.primitives import VectorLogSink
 
 from .diagram import build_closed_loop
+from .output import staged_dir
 from .scenario import Scenario
 
 STEM = "closed_loop"
@@ -54,9 +52,7 @@ def render_diagram(out_dir: Path, scenario=None) -> list[Path]:
     dot = graphviz_text(loop.diagram)
 
     out_dir = Path(out_dir)
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", dir=out_dir.parent))
-    try:
+    with staged_dir(out_dir) as tmp:
         names = [f"{STEM}.dot"]
         (tmp / names[0]).write_text(dot)
         graph = pydot.graph_from_dot_data(dot)[0]
@@ -68,11 +64,9 @@ def render_diagram(out_dir: Path, scenario=None) -> list[Path]:
             print(f"trajadv diagram: Graphviz's `dot` was not found, wrote only "
                   f"{out_dir / names[0]}; {INSTALL_DOT}", file=sys.stderr)
             names = names[:1]
-        out_dir.mkdir(exist_ok=True)
-        for name in names:
-            os.replace(tmp / name, out_dir / name)
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
+            for partial in tmp.iterdir():
+                if partial.name not in names:
+                    partial.unlink()
     return [out_dir / name for name in names]
 
 

@@ -47,10 +47,14 @@ def _time_reference(log: RunLog) -> np.ndarray:
 
 
 def fig5(runs: Mapping[str, RunLog], assistive: Mapping[str, bool],
-         out_dir: Path, stem: str, title: str) -> list[Path]:
-    """The six panels of Fig. 5 for a set of runs; returns the PNG and SVG paths."""
+         out_dir: Path, stem: str, title: str,
+         zoom: tuple[float, float] | None = None) -> list[Path]:
+    """The six panels of Fig. 5 for a set of runs; returns the PNG and SVG paths.
+
+    ``zoom`` (s) narrows panels (a) to (c) to the pushes.
+    """
     colors = _colors(runs, assistive)
-    fig, axes = plt.subplots(3, 2, figsize=(13, 10), sharex=True)
+    fig, axes = plt.subplots(3, 2, figsize=(13, 10))
     (ax_f, ax_c), (ax_pd, ax_p), (ax_x, ax_e) = axes
     for name, log in runs.items():
         t, color = log["t"], colors[name]
@@ -85,8 +89,10 @@ def fig5(runs: Mapping[str, RunLog], assistive: Mapping[str, bool],
     ax_e.set_title("(f) tracking error")
     for ax in axes.flat:
         ax.grid(alpha=0.3)
-    for ax in axes[-1]:
         ax.set_xlabel("time (s)")
+    if zoom is not None:
+        for ax in (ax_f, ax_c, ax_pd):
+            ax.set_xlim(*zoom)
     ax_f.legend(fontsize=7, ncol=2, loc="upper left")
     ax_p.legend(fontsize=7, loc="upper left")
     ax_x.legend(fontsize=7, ncol=2, loc="lower left")

@@ -247,7 +247,8 @@ def reproduce(out_dir: Path, *, jobs: int | None = None,
         kinds = {r.run: r.classification == "assistive" for r in rows}
         table = {name: logs[name] for name in TABLE_I}
         fig5(table, kinds, tmp, "fig5_simulation",
-             "Table I test wrenches, one run each (reference moving in +x)")
+             "Table I test wrenches, one run each (reference moving in +x)",
+             zoom=(PUSH_START - 1.0, PUSH_START + 3.0))
         fig5({"continuous": logs["continuous"]}, {"continuous": True}, tmp,
              "fig5_real_robot_scenario",
              "Continuous +x wrench from t = 30 s (the paper's real-robot run)")

@@ -5,13 +5,14 @@ speed (0.0314 m/s) and keeps moving in +x until psi = 2.5 s, so a push at
 t = 1 s for 0.75 s meets a reference moving in +x.
 """
 
-import dataclasses
-
 import numpy as np
 import pytest
-from pydrake.systems.framework import DiagramBuilder
+from pydrake.common.eigen_geometry import Quaternion
+from pydrake.math import RollPitchYaw, RotationMatrix
 
 from trajadv_drake.diagram import build_closed_loop
+from trajadv_drake.path import PathPoint, ReferencePath
+from trajadv_drake.plant import make_leg_plant
 from trajadv_drake.scenario import Scenario, WrenchPulse
 from trajadv_drake.simulation import simulate
 
@@ -132,3 +133,50 @@ def test_meshcat_shows_every_link_of_the_leg():
     assert len(log["t"]) == 51
     for link in ("root_link", "r_upper_leg", "r_lower_leg", "r_foot"):
         assert meshcat.HasPath(f"/drake/illustration/icub_right_leg/{link}"), link
+
+
+class TiltingCircle(ReferencePath):
+    """A 3D path with an orientation profile: a 2 cm circle in the y-z plane
+    while the foot yaws by up to 0.1 rad, starting at rest at the given pose."""
+
+    def __init__(self, position, rotation):
+        self._p0, self._R0 = np.asarray(position), np.asarray(rotation)
+
+    def evaluate(self, psi):
+        # s(psi) eases in from rest: s = psi^3 / (1 + psi^2), so d_psi x_d(0) = 0.
+        s = psi**3 / (1 + psi**2)
+        ds = (3 * psi**2 + psi**4) / (1 + psi**2) ** 2
+        dds = (6 * psi - 2 * psi**3) / (1 + psi**2) ** 3
+        r, w, yaw_max = 0.02, 2.0, 0.1
+        c, si = np.cos(w * s), np.sin(w * s)
+        offset = r * np.array([0.0, c - 1.0, si])
+        d_offset = r * w * np.array([0.0, -si, c])
+        dd_offset = -r * w**2 * np.array([0.0, c, si])
+        yaw = yaw_max * si
+        d_yaw, dd_yaw = yaw_max * w * c, -yaw_max * w**2 * si
+        R = RotationMatrix.MakeZRotation(yaw).matrix() @ self._R0
+        d_psi = np.concatenate([[0, 0, d_yaw * ds], d_offset * ds])
+        d_psi2 = np.concatenate([[0, 0, dd_yaw * ds**2 + d_yaw * dds],
+                                 dd_offset * ds**2 + d_offset * dds])
+        return PathPoint(self._p0 + offset, RotationMatrix(R).ToQuaternion().wxyz(),
+                         d_psi, d_psi2)
+
+
+def test_a_new_path_needs_no_system_change_and_is_tracked_in_pose():
+    scenario = Scenario(duration=4.0)
+    plant = make_leg_plant()
+    context = plant.CreateDefaultContext()
+    X_WF = plant.GetFrameByName("r_foot").CalcPoseInWorld(context)
+    path = TiltingCircle(X_WF.translation(), X_WF.rotation().matrix())
+    log = simulate(scenario, path=path)
+    # The foot went around: 4 cm across in y and z, and turned.
+    assert np.ptp(log["x"][:, 1]) > 0.03 and np.ptp(log["x"][:, 2]) > 0.03
+    # Position and orientation both tracked to well under a millimetre and a
+    # milliradian: the same controller, now with a moving orientation.
+    assert log.tracking_error().max() < 1e-3
+    q_final = log["q"][-1]
+    plant.SetPositions(context, q_final)
+    R_final = plant.GetFrameByName("r_foot").CalcPoseInWorld(context).rotation()
+    R_d = RotationMatrix(Quaternion(path.evaluate(log["psi"][-1]).quaternion))
+    assert R_d.InvertAndCompose(R_final).ToAngleAxis().angle() < 1e-3
+    assert abs(RollPitchYaw(R_d.multiply(X_WF.rotation().inverse())).yaw_angle()) > 0.05

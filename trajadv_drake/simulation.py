@@ -18,7 +18,6 @@ from pydrake.systems.analysis import Simulator
 
 from .conventions import drake_to_paper
 from .diagram import ClosedLoop, build_closed_loop
-from .output import staged_dir
 from .path import ReferencePath
 from .scenario import Scenario, dump_scenario, load_scenario
 
@@ -55,15 +54,9 @@ class RunLog:
             "versions": _versions(),
         }
 
-    def save(self, out_dir: str | Path) -> Path:
-        """Writes the run into ``out_dir``, which gets all files or none."""
-        with staged_dir(out_dir) as tmp:
-            self.write(tmp)
-        return Path(out_dir)
-
     @classmethod
     def load(cls, folder: str | Path) -> "RunLog":
-        """Reads a run written by ``save``."""
+        """Reads a run written by ``write``."""
         folder = Path(folder)
         with np.load(folder / "log.npz") as data:
             arrays = {name: data[name] for name in data.files}

@@ -93,3 +93,32 @@ def test_frame_not_in_model_names_it(tmp_path):
     urdf.write_text('<robot name="stick"><link name="root_link"/></robot>\n')
     with pytest.raises(ValueError, match="'r_foot'"):
         make_leg_plant(model_file=urdf)
+
+
+def test_home_outside_joint_limits_names_the_joint(tmp_path, capsys):
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text("model: {home: [0.3, 0.1, 0.0, 0.5, -0.3, 0.0]}\n")
+    assert main(["run", str(scenario), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err
+    assert "r_knee" in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "out").exists()
+
+
+def test_out_that_is_a_file_is_one_line(tmp_path, capsys):
+    (tmp_path / "taken").write_text("")
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text("duration: 0.01\n")
+    assert main(["run", str(scenario), "--out", str(tmp_path / "taken")]) == 2
+    assert len(capsys.readouterr().err.strip().splitlines()) == 1
+    assert (tmp_path / "taken").read_text() == ""
+
+
+def test_a_diverged_run_is_an_error_not_a_silent_nan():
+    from trajadv_drake.simulation import DivergedError, _require_finite
+
+    t = np.arange(5) * 1e-3
+    tau = np.zeros((5, 6))
+    tau[3, 2] = np.inf
+    with pytest.raises(DivergedError, match=r"tau is not finite from t = 0\.003 s"):
+        _require_finite({"t": t, "psi": t.copy(), "tau": tau})
+    _require_finite({"t": t, "tau": np.zeros((5, 6))})  # finite logs pass

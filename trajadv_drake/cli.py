@@ -91,7 +91,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
         args.func(args)
-    except (ScenarioError, FileNotFoundError, ValueError) as e:
+    except (ScenarioError, OSError, ValueError) as e:
         print(f"trajadv {args.command}: error: {e}", file=sys.stderr)
         return 2
     return 0

@@ -59,6 +59,11 @@ def add_leg_plant(builder: DiagramBuilder, *, time_step: float = 0.001,
     if len(home) != plant.num_positions():
         raise ValueError(f"home posture has {len(home)} angles, the model "
                          f"{plant.num_positions()}")
+    lower, upper = plant.GetPositionLowerLimits(), plant.GetPositionUpperLimits()
+    for i, (name, angle) in enumerate(zip(joint_names(plant), home)):
+        if not lower[i] <= angle <= upper[i]:
+            raise ValueError(f"home posture: {name} = {angle} rad is outside "
+                             f"its limits [{lower[i]:.3f}, {upper[i]:.3f}]")
     plant.SetDefaultPositions(np.asarray(home, dtype=float))
     return plant
 

@@ -91,7 +91,24 @@ def simulate(scenario: Scenario, *, path: ReferencePath | None = None,
         loop.plant.GetMyMutableContextFromRoot(context), loop.initial_state)
     simulator.Initialize()
     simulator.AdvanceTo(scenario.duration)
-    return RunLog(scenario, collect_logs(loop, context))
+    arrays = collect_logs(loop, context)
+    _require_finite(arrays)
+    return RunLog(scenario, arrays)
+
+
+class DivergedError(ValueError):
+    """The closed loop blew up (e.g. gains too high for the control period)."""
+
+
+def _require_finite(arrays: dict[str, np.ndarray]) -> None:
+    bad = {name: np.flatnonzero(~np.isfinite(a).reshape(len(a), -1).all(axis=1))
+           for name, a in arrays.items()}
+    bad = {name: rows[0] for name, rows in bad.items() if rows.size}
+    if bad:
+        name = min(bad, key=bad.get)
+        raise DivergedError(
+            f"the closed loop diverged: {name} is not finite from t = "
+            f"{arrays['t'][bad[name]]:.3f} s; check the gains and control_period")
 
 
 def collect_logs(loop: ClosedLoop, root_context) -> dict[str, np.ndarray]:

@@ -149,7 +149,8 @@ def controller_step_us(steps: int = STEPS, seed: int = 0) -> dict[str, float]:
     Each call perturbs the plant state by ~1e-6 so that the inputs (reference,
     classifier) and TaskDynamics recompute, as in a simulation step.
     ``task_dynamics_us_median`` times ``TaskDynamics.at`` alone on the same
-    states.
+    states; ``controller_own_us_median`` the controller's update handler with
+    its inputs and the dynamics already computed.
     """
     loop = build_closed_loop(Scenario())
     context = loop.diagram.CreateDefaultContext()
@@ -169,8 +170,17 @@ def controller_step_us(steps: int = STEPS, seed: int = 0) -> dict[str, float]:
         start = time.perf_counter_ns()
         loop.dynamics.at(x)
         dynamics.append((time.perf_counter_ns() - start) / 1e3)
+    # The controller's own work: its update handler, called directly, with its
+    # inputs and the shared dynamics already computed (cached) for this state.
+    discrete = controller.AllocateDiscreteVariables()
+    own = []
+    for _ in range(steps):
+        start = time.perf_counter_ns()
+        controller._update(controller_context, discrete)
+        own.append((time.perf_counter_ns() - start) / 1e3)
     return {"controller_step_us_median": statistics.median(step),
             "controller_step_us_p99": float(np.percentile(step, 99)),
+            "controller_own_us_median": statistics.median(own),
             "task_dynamics_us_median": statistics.median(dynamics)}
 
 
@@ -221,7 +231,8 @@ def table(results: dict) -> str:
         "bare_plant_rtf", "cpp_controller_rtf", "closed_loop_rtf",
         "closed_loop_rtf_wrench_a", "closed_loop_over_bare",
         "closed_loop_over_cpp", "controller_step_us_median",
-        "controller_step_us_p99", "task_dynamics_us_median", "peak_rss_mb",
+        "controller_step_us_p99", "controller_own_us_median",
+        "task_dynamics_us_median", "peak_rss_mb",
         "reproduce_wall_s")]
     lines = [f"{'measure':<28} {'value':>10}"]
     for key, value in rows:

@@ -86,7 +86,7 @@ class Advancement(LeafSystem):
 
     def _update(self, context, discrete_state):
         psi = context.get_discrete_state(self._psi).GetAtIndex(0)
-        if self._gate and not self._correction_port.Eval(context).any():
+        if self._gate and not np.count_nonzero(self._correction_port.Eval(context)):
             psi_dot = 1.0
         else:
             terms = self._dynamics.at(self._state_port.Eval(context))

@@ -17,6 +17,8 @@ continuous in alpha. ``alpha_min = 0`` is the paper's classifier.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem, ValueProducer
@@ -30,14 +32,14 @@ def classify(omega_f: np.ndarray, xdot_d: np.ndarray, alpha_min: float = 0.0
 
     Both are zero when ``||xdot_d|| = 0``: there is no desired direction.
     """
-    speed = float(np.linalg.norm(xdot_d))
+    speed = math.sqrt(xdot_d @ xdot_d)  # what np.linalg.norm computes, faster
     if speed == 0.0:
-        return 0.0, np.zeros_like(omega_f)
+        return 0.0, np.zeros(omega_f.shape)
     direction = xdot_d / speed
     alpha = float(direction @ omega_f)
     if alpha > alpha_min:
         return alpha, (alpha - alpha_min) * direction
-    return alpha, np.zeros_like(omega_f)
+    return alpha, np.zeros(omega_f.shape)
 
 
 class Classifier(LeafSystem):
@@ -62,7 +64,6 @@ class Classifier(LeafSystem):
         super().__init__()
         self._dynamics = dynamics
         self._alpha_min = alpha_min
-        self._last_terms = self._last_key = self._last_split = None
         n = dynamics.plant.num_multibody_states()
         self._state = self.DeclareVectorInputPort("plant_state", n)
         self._wrench = self.DeclareVectorInputPort("wrench_measured", 6)
@@ -76,16 +77,12 @@ class Classifier(LeafSystem):
         self.DeclareVectorOutputPort("correction", 6, self._calc_correction)
 
     def _calc_split(self, context, value):
-        # The plant's sampled outputs refresh each step, which makes Drake
-        # recompute this entry for unchanged inputs; skip the work then.
+        # Drake recomputes this entry when an input changes: after the plant's
+        # step and after the discrete updates, twice a step with new values.
         terms = self._dynamics.at(self._state.Eval(context))
-        wrench, xdot_d = self._wrench.Eval(context), self._xdot_d.Eval(context)
-        key = (wrench.tobytes(), xdot_d.tobytes())
-        if terms is not self._last_terms or key != self._last_key:
-            omega_f = terms.wrench_acceleration(wrench)
-            self._last_split = classify(omega_f, xdot_d, self._alpha_min)
-            self._last_terms, self._last_key = terms, key
-        value.set_value(self._last_split)
+        omega_f = terms.wrench_acceleration(self._wrench.Eval(context))
+        value.set_value(classify(omega_f, self._xdot_d.Eval(context),
+                                 self._alpha_min))
 
     def _calc_alpha(self, context, output):
         output.SetAtIndex(0, self._split.Eval(context)[0])

@@ -69,9 +69,11 @@ def rotation_from_wxyz(wxyz: np.ndarray) -> np.ndarray:
 
 def rotation_log(R: np.ndarray) -> np.ndarray:
     """The rotation vector ``theta * axis`` of ``R`` (the log map of SO(3))."""
-    cos = min(1.0, max(-1.0, 0.5 * (R[0, 0] + R[1, 1] + R[2, 2] - 1.0)))
+    # Python floats: indexing a numpy array element by element is slower.
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R.tolist()
+    cos = min(1.0, max(-1.0, 0.5 * (r00 + r11 + r22 - 1.0)))
     theta = np.arccos(cos)
-    vee = 0.5 * np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    vee = 0.5 * np.array([r21 - r12, r02 - r20, r10 - r01])
     if theta < 1e-6:
         return vee  # sin(theta) / theta = 1 to within 2e-13
     if np.pi - theta < 1e-3:

@@ -55,6 +55,7 @@ class Human(LeafSystem):
         self._force = ExternallyAppliedSpatialForce()
         self._force.body_index = foot_body_index
         self._force.p_BoBq_B = np.zeros(3)
+        self._memo_time = self._memo_wrench = None  # see _wrench_now
         self.DeclareAbstractOutputPort(
             "applied_spatial_force",
             lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
@@ -71,10 +72,17 @@ class Human(LeafSystem):
             total += pulse_profile(t, pulse) * wrench
         return total
 
+    def _wrench_now(self, context) -> np.ndarray:
+        """``wrench_at`` the context's time, computed once for both outputs."""
+        t = context.get_time()
+        if t != self._memo_time:
+            self._memo_time, self._memo_wrench = t, self.wrench_at(t)
+        return self._memo_wrench
+
     def _calc_wrench(self, context, output):
-        output.SetFromVector(self.wrench_at(context.get_time()))
+        output.SetFromVector(self._wrench_now(context))
 
     def _calc_spatial_force(self, context, output):
-        wrench = self.wrench_at(context.get_time())
+        wrench = self._wrench_now(context)
         self._force.F_Bq_W = SpatialForce(tau=wrench[:3], f=wrench[3:])
         output.set_value([self._force])

@@ -11,6 +11,7 @@ a new subclass of ``ReferencePath`` and nothing else.
 from __future__ import annotations
 
 import abc
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -56,17 +57,20 @@ class Sinusoid(ReferencePath):
         self._center = np.array(center, dtype=float)
         self._quaternion = RotationMatrix(np.asarray(rotation, dtype=float)) \
             .ToQuaternion().wxyz()
-        self._direction = np.zeros(3)
-        self._direction[AXES[axis]] = 1.0
-        self._amplitude = amplitude
+        direction = np.zeros(3)
+        direction[AXES[axis]] = 1.0
         self._omega = 2.0 * np.pi * frequency
+        # The constant factors of x_d, d_psi x_d and d_psi^2 x_d.
+        self._a = amplitude * direction
+        self._a_omega = self._a * self._omega
+        self._minus_a_omega2 = -self._a * self._omega**2
 
     def evaluate(self, psi: float) -> PathPoint:
         phase = self._omega * psi
-        a = self._amplitude * self._direction
+        sin, cos = math.sin(phase), math.cos(phase)
         d_psi = np.zeros(6)
         d_psi2 = np.zeros(6)
-        d_psi[3:] = a * self._omega * np.cos(phase)
-        d_psi2[3:] = -a * self._omega**2 * np.sin(phase)
-        return PathPoint(self._center + a * np.sin(phase), self._quaternion,
+        d_psi[3:] = self._a_omega * cos
+        d_psi2[3:] = self._minus_a_omega2 * sin
+        return PathPoint(self._center + self._a * sin, self._quaternion,
                          d_psi, d_psi2)

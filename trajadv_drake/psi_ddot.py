@@ -46,8 +46,8 @@ class PsiDdotDelay(LeafSystem):
             period_sec=period, offset_sec=0.0, update=self._update)
 
     def _update(self, context, discrete_state):
-        previous, _ = context.get_discrete_state(self._history).value()
-        (filtered,) = context.get_discrete_state(self._psi_ddot).value()
+        previous = context.get_discrete_state(self._history).GetAtIndex(0)
+        filtered = context.get_discrete_state(self._psi_ddot).GetAtIndex(0)
         psi_dot = self._input.Eval(context)[0]
         raw = (psi_dot - previous) / self._period
         discrete_state.set_value(self._history, [psi_dot, previous])

@@ -7,8 +7,7 @@
 from __future__ import annotations
 
 import numpy as np
-from pydrake.common.value import AbstractValue
-from pydrake.systems.framework import LeafSystem, ValueProducer
+from pydrake.systems.framework import LeafSystem
 
 from .path import ReferencePath
 
@@ -40,20 +39,19 @@ class Reference(LeafSystem):
         self._psi = self.DeclareVectorInputPort("psi", 1)
         self._psi_dot = self.DeclareVectorInputPort("psi_dot", 1)
         self._psi_ddot = self.DeclareVectorInputPort("psi_ddot", 1)
-        self._sample = self.DeclareCacheEntry(
-            "path point at psi", ValueProducer(
-                allocate=AbstractValue.Make(path.evaluate(0.0)).Clone,
-                calc=self._calc_sample),
-            prerequisites_of_calc={self._psi.ticket()})
+        # The path point at the last psi, shared by the three outputs: a plain
+        # memo is cheaper than a Drake cache entry (~2 us an Eval) here.
+        self._memo_psi, self._memo_point = None, None
         self.DeclareVectorOutputPort("x_d", 7, self._calc_pose)
         self.DeclareVectorOutputPort("xdot_d", 6, self._calc_velocity)
         self.DeclareVectorOutputPort("xddot_d", 6, self._calc_acceleration)
 
-    def _calc_sample(self, context, value):
-        value.set_value(self._path.evaluate(self._psi.Eval(context)[0]))
-
     def _point(self, context):
-        return self._sample.Eval(context)
+        """``path.evaluate(psi)``, computed once per value of psi."""
+        psi = self._psi.Eval(context)[0]
+        if psi != self._memo_psi:
+            self._memo_psi, self._memo_point = psi, self._path.evaluate(psi)
+        return self._memo_point
 
     def _calc_pose(self, context, output):
         point = self._point(context)

@@ -22,7 +22,9 @@ from pydrake.multibody.tree import JacobianWrtVariable
 from .plant import FOOT, joint_damping
 
 
-@dataclass(frozen=True)
+# Not frozen: a frozen dataclass's __init__ sets each field through
+# object.__setattr__ (~1.5 us more, once a step). Shared: do not modify.
+@dataclass(slots=True)
 class TaskTerms:
     """Eq. equations-of-motion terms at one state, fixed base (nu = v)."""
 
@@ -57,6 +59,12 @@ class TaskDynamics:
         self._nq = plant.num_positions()
         self._damping = joint_damping(plant)
         self._B = plant.MakeActuationMatrix()
+        self._origin = np.zeros(3)  # the point of the foot where J is taken
+        # The right-hand sides [B, J^T, h] of the one solve, filled in place;
+        # B never changes.
+        nu = self._B.shape[1]
+        self._rhs = np.zeros((plant.num_velocities(), nu + 6 + 1))
+        self._rhs[:, :nu] = self._B
         self._key: bytes | None = None
         self._terms: TaskTerms | None = None
 
@@ -72,22 +80,25 @@ class TaskDynamics:
         plant, context = self._plant, self._context
         plant.SetPositionsAndVelocities(context, state)
         q, v = state[:self._nq].copy(), state[self._nq:].copy()
-        X_WF = plant.EvalBodyPoseInWorld(context, self._foot)
+        # [R_WF | p_WF] in one call: cheaper than rotation() and translation().
+        pose = plant.EvalBodyPoseInWorld(context, self._foot).GetAsMatrix34()
         J = plant.CalcJacobianSpatialVelocity(
-            context, JacobianWrtVariable.kV, self._frame, np.zeros(3),
+            context, JacobianWrtVariable.kV, self._frame, self._origin,
             self._world, self._world)
         Jdot_v = plant.CalcBiasSpatialAcceleration(
-            context, JacobianWrtVariable.kV, self._frame, np.zeros(3),
+            context, JacobianWrtVariable.kV, self._frame, self._origin,
             self._world, self._world).get_coeffs()
         h = (plant.CalcBiasTerm(context)
              - plant.CalcGravityGeneralizedForces(context)
              + self._damping * v)
         M = plant.CalcMassMatrix(context)
         nu, nc = self._B.shape[1], J.shape[0]
-        solved = np.linalg.solve(M, np.column_stack([self._B, J.T, h]))
+        self._rhs[:, nu:nu + nc] = J.T
+        self._rhs[:, nu + nc] = h
+        solved = np.linalg.solve(M, self._rhs)
         self._terms = TaskTerms(
-            q=q, v=v, position=X_WF.translation().copy(),
-            rotation=X_WF.rotation().matrix().copy(), twist=J @ v, J=J,
+            q=q, v=v, position=pose[:, 3].copy(),
+            rotation=pose[:, :3].copy(), twist=J @ v, J=J,
             Jdot_v=Jdot_v, M=M, h=h, B=self._B, Minv_B=solved[:, :nu],
             Minv_JT=solved[:, nu:nu + nc], Minv_h=solved[:, nu + nc])
         self._key = key

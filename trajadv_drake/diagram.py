@@ -34,7 +34,6 @@ class ClosedLoop:
 
     diagram: Diagram
     plant: MultibodyPlant
-    path: ReferencePath
     dynamics: TaskDynamics
     loggers: dict[str, VectorLogSink]
     initial_state: np.ndarray
@@ -152,4 +151,4 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
         AddDefaultVisualization(builder, meshcat=meshcat)
     diagram = builder.Build()
     diagram.set_name("trajectory_advancement")
-    return ClosedLoop(diagram, plant, path, dynamics, loggers, initial_state)
+    return ClosedLoop(diagram, plant, dynamics, loggers, initial_state)

@@ -14,7 +14,11 @@ measures:
 4. ``controller_step_us_*``: one discrete update of the ``controller``
    system, its inputs (reference, classifier) and the task dynamics included,
    at a slightly different plant state each call so nothing is cached;
-5. ``peak_rss_mb`` of this process and ``reproduce_wall_s`` of
+5. ``framework_floor_rtf``: the same closed loop with every Python system's
+   per-step math replaced by a constant write (same diagram, ports, input
+   Evals, events and loggers): what Drake's framework and the Python
+   callbacks cost for this diagram's shape, the ceiling of any Python body;
+6. ``peak_rss_mb`` of this process and ``reproduce_wall_s`` of
    ``trajadv reproduce`` in a subprocess.
 
 A real-time factor is simulated seconds over wall seconds, the median of
@@ -26,6 +30,7 @@ prints a table.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import platform
@@ -47,7 +52,14 @@ from pydrake.systems.primitives import (ConstantVectorSource, TrajectorySource,
                                         ZeroOrderHold)
 from pydrake.trajectories import PiecewisePolynomial
 
+from trajadv_drake.advancement import Advancement
+from trajadv_drake.classifier import Classifier
+from trajadv_drake.controller import Controller
 from trajadv_drake.diagram import build_closed_loop
+from trajadv_drake.ft_sensor import ForceTorqueSensor
+from trajadv_drake.human import Human
+from trajadv_drake.psi_ddot import PsiDdotDelay
+from trajadv_drake.reference import Reference
 from trajadv_drake.plant import HOME, add_leg_plant
 from trajadv_drake.scenario import Scenario, WrenchPulse
 from trajadv_drake.simulation import simulate
@@ -143,6 +155,81 @@ def closed_loop_rtf(scenario: Scenario) -> float:
     return scenario.duration / (time.perf_counter() - start)
 
 
+@contextlib.contextmanager
+def constant_bodies():
+    """Replaces each Python system's per-step math by a constant write.
+
+    Every replaced handler evaluates the same input ports as the real one, so
+    upstream outputs are computed and cached as in the real loop; only the
+    numpy and MultibodyPlant work of the bodies themselves is gone.
+    """
+    zeros = {n: np.zeros(n) for n in (1, 3, 6)}
+    pose = np.array([1.0, 0, 0, 0, 0, 0, 0])
+
+    def vector(size):
+        return lambda self, context, output: output.SetFromVector(
+            pose if size == 7 else zeros[size])
+
+    def update(*indices):  # discrete state indices to hold at zero / one
+        def write(self, context, discrete_state):
+            for name, size, value in indices:
+                discrete_state.set_value(getattr(self, name), np.full(size, value))
+        return write
+
+    def evaluating(body, *ports):
+        def handler(self, context, out):
+            for port in ports:
+                getattr(self, port).Eval(context)
+            body(self, context, out)
+        return handler
+
+    patches = {
+        (Controller, "_update"): evaluating(
+            update(("_tau", 6, 0.0), ("_saturated", 6, 0.0)), "_state", "_x_d",
+            "_xdot_d", "_xddot_d", "_correction", "_wrench"),
+        (Controller, "_calc_position"): evaluating(vector(3), "_state"),
+        (Controller, "_calc_velocity"): evaluating(vector(6), "_state"),
+        (Controller, "_calc_lyapunov"): evaluating(
+            vector(1), "_state", "_x_d", "_xdot_d"),
+        (Classifier, "_calc_split"): evaluating(
+            lambda self, context, value: value.set_value((0.0, zeros[6])),
+            "_state", "_wrench", "_xdot_d"),
+        (Advancement, "_update"): evaluating(
+            update(("_psi", 1, 0.0), ("_psi_dot", 1, 1.0)),
+            "_correction_port", "_state_port"),
+        (ForceTorqueSensor, "_update"): evaluating(
+            update(("_reading", 6, 0.0)), "_state", "_reactions",
+            "_accelerations", "_noise"),
+        (Reference, "_calc_pose"): evaluating(vector(7), "_psi"),
+        (Reference, "_calc_velocity"): evaluating(vector(6), "_psi", "_psi_dot"),
+        (Reference, "_calc_acceleration"): evaluating(
+            vector(6), "_psi", "_psi_dot", "_psi_ddot"),
+        (Human, "_calc_wrench"): vector(6),
+        (PsiDdotDelay, "_update"): evaluating(
+            update(("_history", 2, 1.0), ("_psi_ddot", 1, 0.0)), "_input"),
+    }
+    saved = {key: getattr(*key) for key in patches}
+    try:
+        for (cls, name), body in patches.items():
+            setattr(cls, name, body)
+        yield
+    finally:
+        for (cls, name), body in saved.items():
+            setattr(cls, name, body)
+
+
+def framework_floor_rtf() -> float:
+    """The RTF of the closed loop whose Python bodies do no math."""
+    with constant_bodies():
+        loop = build_closed_loop(Scenario(duration=DURATION))
+
+    def start_on_reference(context):
+        loop.plant.SetPositionsAndVelocities(
+            loop.plant.GetMyMutableContextFromRoot(context), loop.initial_state)
+
+    return real_time_factor(loop.diagram, start_on_reference)
+
+
 def controller_step_us(steps: int = STEPS, seed: int = 0) -> dict[str, float]:
     """Wall time of the controller's discrete update, in microseconds.
 
@@ -230,7 +317,10 @@ def table(results: dict) -> str:
     rows = [(key, results[key]) for key in (
         "bare_plant_rtf", "cpp_controller_rtf", "closed_loop_rtf",
         "closed_loop_rtf_wrench_a", "closed_loop_over_bare",
-        "closed_loop_over_cpp", "controller_step_us_median",
+        "closed_loop_over_cpp", "framework_floor_rtf",
+        "framework_floor_over_bare", "bare_plant_us_per_step",
+        "framework_floor_us_per_step", "closed_loop_us_per_step",
+        "controller_step_us_median",
         "controller_step_us_p99", "controller_own_us_median",
         "task_dynamics_us_median", "peak_rss_mb",
         "reproduce_wall_s")]
@@ -267,6 +357,13 @@ def main(argv: list[str] | None = None) -> int:
                                         / results["bare_plant_rtf"])
     results["closed_loop_over_cpp"] = (results["closed_loop_rtf"]
                                        / results["cpp_controller_rtf"])
+    results["framework_floor_rtf"], runs["framework_floor_rtf"] = median_of(
+        framework_floor_rtf)
+    results["framework_floor_over_bare"] = (results["framework_floor_rtf"]
+                                            / results["bare_plant_rtf"])
+    # Wall time per 1 ms step.
+    for key in ("bare_plant", "framework_floor", "closed_loop"):
+        results[f"{key}_us_per_step"] = PERIOD / results[f"{key}_rtf"] * 1e6
     results.update(controller_step_us())
     results["peak_rss_mb"] = resource.getrusage(
         resource.RUSAGE_SELF).ru_maxrss / 1024  # KiB on Linux

@@ -23,6 +23,7 @@ posture in the null space.
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -72,15 +73,16 @@ def rotation_log(R: np.ndarray) -> np.ndarray:
     # Python floats: indexing a numpy array element by element is slower.
     (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R.tolist()
     cos = min(1.0, max(-1.0, 0.5 * (r00 + r11 + r22 - 1.0)))
-    theta = np.arccos(cos)
-    vee = 0.5 * np.array([r21 - r12, r02 - r20, r10 - r01])
+    theta = math.acos(cos)
+    vee = [0.5 * (r21 - r12), 0.5 * (r02 - r20), 0.5 * (r10 - r01)]
     if theta < 1e-6:
-        return vee  # sin(theta) / theta = 1 to within 2e-13
-    if np.pi - theta < 1e-3:
+        return np.array(vee)  # sin(theta) / theta = 1 to within 2e-13
+    if math.pi - theta < 1e-3:
         # Near pi the skew part vanishes: let Drake find the axis.
         angle_axis = RotationMatrix(R).ToAngleAxis()
         return angle_axis.angle() * angle_axis.axis()
-    return vee * (theta / np.sin(theta))
+    scale = theta / math.sin(theta)
+    return np.array([scale * e for e in vee])
 
 
 def pose_error(terms: TaskTerms, x_d: np.ndarray) -> np.ndarray:
@@ -110,14 +112,11 @@ def control_torques(terms: TaskTerms, gains: Gains, xddot_star: np.ndarray,
                     wrench: np.ndarray, q_home: np.ndarray) -> np.ndarray:
     """Eq. normal-control-torques-compact, before saturation."""
     rows = TASK_ROWS[gains.task]
-    J = terms.J[rows]
-    nu = terms.B.shape[1]
-    Delta = J @ terms.Minv_B
-    omega_f = terms.wrench_acceleration(wrench)[rows]
-    Lambda = J @ terms.Minv_h - terms.Jdot_v[rows]
-    rhs = xddot_star[rows] - omega_f + Lambda
+    Delta = terms.Delta[rows]
+    rhs = (xddot_star - terms.Omega @ wrench + terms.Lambda)[rows]
     if Delta.shape[0] == Delta.shape[1]:
         return np.linalg.solve(Delta, rhs)
+    nu = Delta.shape[1]
     DDt = Delta @ Delta.T + gains.pinv_damping * np.eye(Delta.shape[0])
     Delta_pinv = Delta.T @ np.linalg.solve(DDt, np.eye(Delta.shape[0]))
     N = np.eye(nu) - Delta_pinv @ Delta

@@ -78,9 +78,10 @@ class ForceTorqueSensor(LeafSystem):
         self._p_FoFcm_F = inertia.get_com()
         self._I_Fo_F = inertia.CalcRotationalInertia().CopyToFullMatrix3()
         self._M_Fo_F = inertia.CopyToFullMatrix6()
-        self._gravity = plant.gravity_field().gravity_vector()
+        # [0; g] if the weight is compensated: a spatial acceleration in world.
+        self._G_W = np.concatenate([np.zeros(3), plant.gravity_field(
+        ).gravity_vector() if compensation in ("full", "weight") else np.zeros(3)])
         self._inertial = compensation == "full"
-        self._weight = compensation in ("full", "weight")
         self._noise_std = np.asarray(noise_std, dtype=float)
         self._bias = np.asarray(bias, dtype=float)
         self._gain = 1.0 - math.exp(-2.0 * math.pi * cutoff * period) \
@@ -103,21 +104,22 @@ class ForceTorqueSensor(LeafSystem):
     def external_wrench(self, context) -> np.ndarray:
         """The noise-free compensated wrench ``F_net - F_weld - F_gravity``."""
         terms = self._dynamics.at(self._state.Eval(context))
-        R = terms.rotation
-        # In the foot frame F, about its origin; get_coeffs() is [torque; force].
-        wrench = -self._reactions.Eval(context)[self._joint].get_coeffs()
-        angular, linear = np.zeros(3), np.zeros(3)  # the foot's acceleration
+        R6 = terms.rotation6  # blockdiag(R_WF, R_WF): F to world, [torque; force]
+        # The foot's acceleration less gravity's, expressed in F: M_Fo times it
+        # is F_net - F_gravity, up to the velocity terms added below.
+        acceleration = -self._G_W
         if self._inertial:
-            A = self._accelerations.Eval(context)[self._foot].get_coeffs()
-            angular, linear = R.T @ A[:3], R.T @ A[3:]
-            w = R.T @ terms.twist[:3]
+            acceleration = acceleration + self._accelerations.Eval(
+                context)[self._foot].get_coeffs()
+        # get_coeffs() is [torque; force], in F, about the foot origin.
+        wrench = (self._M_Fo_F @ (R6.T @ acceleration)
+                  - self._reactions.Eval(context)[self._joint].get_coeffs())
+        if self._inertial:
+            w = terms.rotation.T @ terms.twist[:3]
             wrench += np.concatenate([
                 _cross(w, self._I_Fo_F @ w),
                 self._mass * _cross(w, _cross(w, self._p_FoFcm_F))])
-        if self._weight:
-            linear = linear - R.T @ self._gravity
-        wrench += self._M_Fo_F @ np.concatenate([angular, linear])
-        return np.concatenate([R @ wrench[:3], R @ wrench[3:]])
+        return R6 @ wrench
 
     def _update(self, context, discrete_state):
         raw = (self.external_wrench(context) + self._bias

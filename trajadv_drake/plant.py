@@ -89,17 +89,6 @@ def joint_names(plant: MultibodyPlant) -> list[str]:
     return names
 
 
-def joint_damping(plant: MultibodyPlant) -> np.ndarray:
-    """The model's viscous joint damping, per velocity (N m s / rad)."""
-    damping = np.zeros(plant.num_velocities())
-    for index in plant.GetJointIndices():
-        joint = plant.get_joint(index)
-        if joint.num_velocities():
-            damping[joint.velocity_start():joint.velocity_start()
-                    + joint.num_velocities()] = joint.default_damping_vector()
-    return damping
-
-
 def gravity_compensation(plant: MultibodyPlant, context: Context,
                          q: np.ndarray) -> np.ndarray:
     """The actuation that holds the leg still at posture ``q``.

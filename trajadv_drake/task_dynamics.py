@@ -2,8 +2,9 @@
 
 The advancement law, the classifier and the controller all need terms of the
 paper's eq. normal-control-torques at the same plant state: the foot pose and
-twist, ``J``, ``Jdot nu``, ``M``, ``h``, and ``M^-1`` applied to ``B``, ``J^T``
-and ``h`` (one linear solve). ``TaskDynamics`` owns one plant context,
+twist, ``J``, ``Jdot nu``, ``M``, ``h``, and the task-space terms
+``Delta``, ``Omega`` and ``Lambda`` (``J M^-1`` applied to ``B``, ``J^T`` and
+``h``: one linear solve). ``TaskDynamics`` owns one plant context,
 computes every term with MultibodyPlant calls when the state changes, and
 hands the same result to each system that asks in that step.
 
@@ -17,9 +18,9 @@ from dataclasses import dataclass
 
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
-from pydrake.multibody.tree import JacobianWrtVariable
+from pydrake.multibody.tree import JacobianWrtVariable, MultibodyForces
 
-from .plant import FOOT, joint_damping
+from .plant import FOOT
 
 
 # Not frozen: a frozen dataclass's __init__ sets each field through
@@ -32,19 +33,21 @@ class TaskTerms:
     v: np.ndarray
     position: np.ndarray  # p_WF (3)
     rotation: np.ndarray  # R_WF (3x3)
+    rotation6: np.ndarray  # blockdiag(R_WF, R_WF), for [angular; linear] vectors
     twist: np.ndarray  # xdot = J v (6)
     J: np.ndarray  # 6 x n, at the foot origin
     Jdot_v: np.ndarray  # 6
     M: np.ndarray  # n x n
-    h: np.ndarray  # C(q, v) v + G(q) + joint damping (n)
+    h: np.ndarray  # C(q, v) v + G(q) + joint damping (n): the force elements'
     B: np.ndarray  # n x nu, the actuation matrix
-    Minv_B: np.ndarray  # M^-1 B, from one solve with the two below
-    Minv_JT: np.ndarray  # M^-1 J^T (J_c = J: wrenches act at the task frame)
-    Minv_h: np.ndarray  # M^-1 h
+    # J M^-1 [B, J_c^T, h] from one solve (J_c = J: wrenches act at the task frame):
+    Delta: np.ndarray  # J M^-1 B (6 x nu)
+    Omega: np.ndarray  # J M^-1 J_c^T (6 x 6)
+    Lambda: np.ndarray  # J M^-1 h - Jdot nu (6)
 
     def wrench_acceleration(self, wrench: np.ndarray) -> np.ndarray:
-        """``Omega f = J M^-1 J_c^T f`` for a wrench ``[torque; force]`` at the task frame."""
-        return self.J @ (self.Minv_JT @ wrench)
+        """``Omega f`` for a wrench ``f = [torque; force]`` at the task frame."""
+        return self.Omega @ wrench
 
 
 class TaskDynamics:
@@ -57,7 +60,8 @@ class TaskDynamics:
         self._frame = self._foot.body_frame()
         self._world = plant.world_frame()
         self._nq = plant.num_positions()
-        self._damping = joint_damping(plant)
+        self._forces = MultibodyForces(plant)
+        self._zero = np.zeros(plant.num_velocities())
         self._B = plant.MakeActuationMatrix()
         self._origin = np.zeros(3)  # the point of the foot where J is taken
         # The right-hand sides [B, J^T, h] of the one solve, filled in place;
@@ -79,27 +83,32 @@ class TaskDynamics:
             return self._terms
         plant, context = self._plant, self._context
         plant.SetPositionsAndVelocities(context, state)
-        q, v = state[:self._nq].copy(), state[self._nq:].copy()
         # [R_WF | p_WF] in one call: cheaper than rotation() and translation().
         pose = plant.EvalBodyPoseInWorld(context, self._foot).GetAsMatrix34()
+        R = pose[:, :3]
+        rotation6 = np.zeros((6, 6))
+        rotation6[:3, :3] = rotation6[3:, 3:] = R
         J = plant.CalcJacobianSpatialVelocity(
             context, JacobianWrtVariable.kV, self._frame, self._origin,
             self._world, self._world)
         Jdot_v = plant.CalcBiasSpatialAcceleration(
             context, JacobianWrtVariable.kV, self._frame, self._origin,
             self._world, self._world).get_coeffs()
-        h = (plant.CalcBiasTerm(context)
-             - plant.CalcGravityGeneralizedForces(context)
-             + self._damping * v)
+        # h = C v - tau_g + damping v: inverse dynamics at zero acceleration
+        # under the force elements (gravity and joint damping).
+        plant.CalcForceElementsContribution(context, self._forces)
+        h = plant.CalcInverseDynamics(context, self._zero, self._forces)
         M = plant.CalcMassMatrix(context)
         nu, nc = self._B.shape[1], J.shape[0]
         self._rhs[:, nu:nu + nc] = J.T
         self._rhs[:, nu + nc] = h
-        solved = np.linalg.solve(M, self._rhs)
+        J_solved = J @ np.linalg.solve(M, self._rhs)
+        state = state.copy()  # q and v below are views of it, kept
+        v = state[self._nq:]
         self._terms = TaskTerms(
-            q=q, v=v, position=pose[:, 3].copy(),
-            rotation=pose[:, :3].copy(), twist=J @ v, J=J,
-            Jdot_v=Jdot_v, M=M, h=h, B=self._B, Minv_B=solved[:, :nu],
-            Minv_JT=solved[:, nu:nu + nc], Minv_h=solved[:, nu + nc])
+            q=state[:self._nq], v=v, position=pose[:, 3], rotation=R,
+            rotation6=rotation6, twist=J @ v, J=J, Jdot_v=Jdot_v, M=M, h=h,
+            B=self._B, Delta=J_solved[:, :nu], Omega=J_solved[:, nu:nu + nc],
+            Lambda=J_solved[:, nu + nc] - Jdot_v)
         self._key = key
         return self._terms

@@ -4,9 +4,8 @@ import re
 from pathlib import Path
 
 import pytest
-from pydrake.systems.primitives import VectorLogSink
 
-from trajadv_drake.diagram import build_closed_loop
+from trajadv_drake.diagram import LOGGING, build_closed_loop
 from trajadv_drake.render import STEM, graphviz_text, node_ids, render_diagram
 from trajadv_drake.scenario import Scenario
 
@@ -53,7 +52,7 @@ def connections(diagram) -> set[tuple[str, str, str, str]]:
     """Every port-to-port connection, loggers left out, by name."""
     found = set()
     for (target, i), (source, j) in diagram.connection_map().items():
-        if isinstance(target, VectorLogSink):
+        if target.get_name() in LOGGING:
             continue
         found.add((source.get_name(), source.get_output_port(j).get_name(),
                    target.get_name(), target.get_input_port(i).get_name()))
@@ -81,7 +80,9 @@ def test_dot_has_the_systems_and_no_loggers(diagram, dot):
     for name in expected_systems(diagram):
         assert f"name={name}\n" in dot, name
         assert re.search(rf"^{ids[name]}(_in|_out)? \[", dot, re.M), name
-    assert "VectorLogSink" not in dot
+    assert "VectorLogSink" not in dot and "Multiplexer" not in dot
+    for name in LOGGING:
+        assert f"name={name}\n" not in dot, name
     # No memory addresses or Drake system ids, which change from run to run.
     assert not re.search(r"@[0-9a-f]{8}|^s\d+|_\d+ \{", dot, re.M)
 

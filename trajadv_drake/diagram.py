@@ -13,7 +13,8 @@ import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.common import RandomDistribution
-from pydrake.systems.primitives import LogVectorOutput, RandomSource, VectorLogSink
+from pydrake.systems.primitives import (LogVectorOutput, Multiplexer,
+                                        RandomSource, VectorLogSink)
 
 from .advancement import Advancement
 from .classifier import Classifier
@@ -28,14 +29,22 @@ from .reference import Reference
 from .scenario import Scenario
 from .task_dynamics import TaskDynamics, TaskTerms
 
+# The logging systems, which the diagram's pictures leave out.
+LOGGING = ("log_multiplexer", "logger")
+
+
 @dataclass
 class ClosedLoop:
-    """The built diagram, its named systems, loggers and initial plant state."""
+    """The built diagram, its named systems, logger and initial plant state.
+
+    ``log_rows`` gives each logged signal's rows in the logger's vector.
+    """
 
     diagram: Diagram
     plant: MultibodyPlant
     dynamics: TaskDynamics
-    loggers: dict[str, VectorLogSink]
+    logger: VectorLogSink
+    log_rows: dict[str, slice]
     initial_state: np.ndarray
 
     def system(self, name: str):
@@ -63,8 +72,10 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
 
     The foot starts on the reference: at home, with the joint velocities that
     give it ``xdot_d(0)``; the controller computes its first torque there at
-    initialization, so nothing steps at t = 0. Every logged signal has a
-    VectorLogSink sampling it once per control period.
+    initialization, so nothing steps at t = 0. The logged signals are stacked
+    by one Multiplexer into one VectorLogSink (``LOGGING``), which samples
+    them once per control period: one logger, not one per signal, costs less
+    per step.
     """
     h = scenario.control_period
     builder = DiagramBuilder()
@@ -144,11 +155,19 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
         "lyapunov": controller.GetOutputPort("lyapunov"),
         "state": state,
     }
-    loggers = {name: LogVectorOutput(port, builder, publish_period=h)
-               for name, port in logged.items()}
+    sizes = [port.size() for port in logged.values()]
+    stack = builder.AddNamedSystem(LOGGING[0], Multiplexer(sizes))
+    for i, port in enumerate(logged.values()):
+        connect(port, stack.get_input_port(i))
+    logger = LogVectorOutput(stack.get_output_port(), builder, publish_period=h)
+    logger.set_name(LOGGING[1])
+    ends = np.cumsum(sizes)
+    log_rows = {name: slice(end - size, end)
+                for name, size, end in zip(logged, sizes, ends)}
     if meshcat is not None:
         from pydrake.visualization import AddDefaultVisualization
         AddDefaultVisualization(builder, meshcat=meshcat)
     diagram = builder.Build()
     diagram.set_name("trajectory_advancement")
-    return ClosedLoop(diagram, plant, dynamics, loggers, initial_state)
+    return ClosedLoop(diagram, plant, dynamics, logger, log_rows,
+                      initial_state)

@@ -2,7 +2,7 @@
 
 ``render_diagram`` builds the closed loop, asks Drake for its Graphviz text
 (``GetGraphvizString``, one level deep), and makes it read like the paper's
-block diagram: the VectorLogSink loggers are dropped, the plant is split into
+block diagram: the logging systems (``LOGGING``) are dropped, the plant is split into
 an inputs node and an outputs node (Drake's ``split`` option) so the loop
 reads left to right, and Drake's node ids, which are process-wide system
 counters, are replaced by the system names (``plant_in``, ``controller``, ...)
@@ -18,9 +18,7 @@ from pathlib import Path
 
 import pydot
 from pydrake.systems.framework import Diagram
-from pydrake.systems.primitives import VectorLogSink
-
-from .diagram import build_closed_loop
+from .diagram import LOGGING, build_closed_loop
 from .output import staged_dir
 from .scenario import Scenario
 
@@ -83,7 +81,7 @@ def node_ids(diagram: Diagram) -> dict[str, str]:
     """
     ids, taken = {}, set()
     for system in diagram.GetSystems():
-        if isinstance(system, VectorLogSink):
+        if system.get_name() in LOGGING:
             continue
         name = system.get_name()
         node = name if _IDENTIFIER.fullmatch(name) else ""
@@ -121,7 +119,7 @@ def normalize(dot: str, diagram: Diagram) -> str:
 
     def node(match: re.Match) -> str:
         new = renamed[match.group(1)]
-        if new is None:  # a logger
+        if new is None:  # a logging system
             return ""
         side = f"_{match.group(2)}" if match.group(2) else ""
         return new + side + match.group(3)

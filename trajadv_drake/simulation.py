@@ -112,13 +112,13 @@ def _require_finite(arrays: dict[str, np.ndarray]) -> None:
 
 
 def collect_logs(loop: ClosedLoop, root_context) -> dict[str, np.ndarray]:
-    """The loggers' data as named arrays, time first, in the paper's order."""
-    arrays = {}
-    for name, logger in loop.loggers.items():
-        log = logger.FindLog(root_context)
-        arrays.setdefault("t", log.sample_times().copy())
-        data = log.data().T.copy()
-        arrays[name] = data[:, 0] if data.shape[1] == 1 else data
+    """The logger's data as named arrays, time first, in the paper's order."""
+    log = loop.logger.FindLog(root_context)
+    data = log.data()
+    arrays = {"t": log.sample_times().copy()}
+    for name, rows in loop.log_rows.items():
+        block = data[rows].T.copy()
+        arrays[name] = block[:, 0] if block.shape[1] == 1 else block
     nq = loop.plant.num_positions()
     state = arrays.pop("state")
     arrays["q"], arrays["v"] = state[:, :nq], state[:, nq:]

@@ -161,7 +161,8 @@ def constant_bodies():
 
     Every replaced handler evaluates the same input ports as the real one, so
     upstream outputs are computed and cached as in the real loop; only the
-    numpy and MultibodyPlant work of the bodies themselves is gone.
+    numpy and MultibodyPlant work of the bodies themselves is gone. The
+    human's force on the plant stays as it is (a memoized time lookup).
     """
     zeros = {n: np.zeros(n) for n in (1, 3, 6)}
     pose = np.array([1.0, 0, 0, 0, 0, 0, 0])

@@ -58,9 +58,9 @@ from trajadv_drake.controller import Controller
 from trajadv_drake.diagram import build_closed_loop
 from trajadv_drake.ft_sensor import ForceTorqueSensor
 from trajadv_drake.human import Human
+from trajadv_drake.plant import HOME, add_leg_plant
 from trajadv_drake.psi_ddot import PsiDdotDelay
 from trajadv_drake.reference import Reference
-from trajadv_drake.plant import HOME, add_leg_plant
 from trajadv_drake.scenario import Scenario, WrenchPulse
 from trajadv_drake.simulation import simulate
 
@@ -165,16 +165,18 @@ def constant_bodies():
     human's force on the plant stays as it is (a memoized time lookup).
     """
     zeros = {n: np.zeros(n) for n in (1, 3, 6)}
-    pose = np.array([1.0, 0, 0, 0, 0, 0, 0])
+    pose = np.array([1.0, 0, 0, 0, 0, 0, 0])  # the identity quaternion, origin
 
     def vector(size):
-        return lambda self, context, output: output.SetFromVector(
-            pose if size == 7 else zeros[size])
+        value = pose if size == 7 else zeros[size]
+        return lambda self, context, output: output.SetFromVector(value)
 
-    def update(*indices):  # discrete state indices to hold at zero / one
+    def update(*states):  # (attribute of the state index, size, held value)
+        held = [(name, np.full(size, value)) for name, size, value in states]
+
         def write(self, context, discrete_state):
-            for name, size, value in indices:
-                discrete_state.set_value(getattr(self, name), np.full(size, value))
+            for name, value in held:
+                discrete_state.set_value(getattr(self, name), value)
         return write
 
     def evaluating(body, *ports):

@@ -78,10 +78,12 @@ class ForceTorqueSensor(LeafSystem):
         self._p_FoFcm_F = inertia.get_com()
         self._I_Fo_F = inertia.CalcRotationalInertia().CopyToFullMatrix3()
         self._M_Fo_F = inertia.CopyToFullMatrix6()
-        # [0; g] if the weight is compensated: a spatial acceleration in world.
-        self._G_W = np.concatenate([np.zeros(3), plant.gravity_field(
-        ).gravity_vector() if compensation in ("full", "weight") else np.zeros(3)])
+        # [0; g], a spatial acceleration in world, if the weight is compensated.
+        self._G_W = np.zeros(6)
+        if compensation in ("full", "weight"):
+            self._G_W[3:] = plant.gravity_field().gravity_vector()
         self._inertial = compensation == "full"
+        self._R6 = np.zeros((6, 6))  # filled in place each sample
         self._noise_std = np.asarray(noise_std, dtype=float)
         self._bias = np.asarray(bias, dtype=float)
         self._gain = 1.0 - math.exp(-2.0 * math.pi * cutoff * period) \
@@ -104,21 +106,22 @@ class ForceTorqueSensor(LeafSystem):
     def external_wrench(self, context) -> np.ndarray:
         """The noise-free compensated wrench ``F_net - F_weld - F_gravity``."""
         terms = self._dynamics.at(self._state.Eval(context))
-        R6 = terms.rotation6  # blockdiag(R_WF, R_WF): F to world, [torque; force]
-        # The foot's acceleration less gravity's, expressed in F: M_Fo times it
-        # is F_net - F_gravity, up to the velocity terms added below.
-        acceleration = -self._G_W
+        R = terms.rotation
+        R6 = self._R6  # blockdiag(R_WF, R_WF): F to world, [torque; force]
+        R6[:3, :3] = R6[3:, 3:] = R
+        # get_coeffs() is [torque; force], in F, about the foot origin.
+        wrench = -self._reactions.Eval(context)[self._joint].get_coeffs()
+        acceleration = -self._G_W  # the foot's, less gravity's, in world
         if self._inertial:
             acceleration = acceleration + self._accelerations.Eval(
                 context)[self._foot].get_coeffs()
-        # get_coeffs() is [torque; force], in F, about the foot origin.
-        wrench = (self._M_Fo_F @ (R6.T @ acceleration)
-                  - self._reactions.Eval(context)[self._joint].get_coeffs())
-        if self._inertial:
-            w = terms.rotation.T @ terms.twist[:3]
+            w = R.T @ terms.twist[:3]
             wrench += np.concatenate([
                 _cross(w, self._I_Fo_F @ w),
                 self._mass * _cross(w, _cross(w, self._p_FoFcm_F))])
+        # M_Fo times the acceleration in F: F_net - F_gravity, less the
+        # velocity terms above.
+        wrench += self._M_Fo_F @ (R6.T @ acceleration)
         return R6 @ wrench
 
     def _update(self, context, discrete_state):

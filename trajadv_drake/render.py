@@ -2,9 +2,9 @@
 
 ``render_diagram`` builds the closed loop, asks Drake for its Graphviz text
 (``GetGraphvizString``, one level deep), and makes it read like the paper's
-block diagram: the logging systems (``LOGGING``) are dropped, the plant is split into
-an inputs node and an outputs node (Drake's ``split`` option) so the loop
-reads left to right, and Drake's node ids, which are process-wide system
+block diagram: the logging systems (``LOGGING``) are dropped, the plant is
+split into an inputs node and an outputs node (Drake's ``split`` option) so
+the loop reads left to right, and Drake's node ids, which are process-wide system
 counters, are replaced by the system names (``plant_in``, ``controller``, ...)
 so the DOT text is the same on every run. SVG and PNG are drawn with pydot,
 which calls Graphviz's ``dot`` program.
@@ -18,6 +18,7 @@ from pathlib import Path
 
 import pydot
 from pydrake.systems.framework import Diagram
+
 from .diagram import LOGGING, build_closed_loop
 from .output import staged_dir
 from .scenario import Scenario

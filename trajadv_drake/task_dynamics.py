@@ -33,12 +33,11 @@ class TaskTerms:
     v: np.ndarray
     position: np.ndarray  # p_WF (3)
     rotation: np.ndarray  # R_WF (3x3)
-    rotation6: np.ndarray  # blockdiag(R_WF, R_WF), for [angular; linear] vectors
     twist: np.ndarray  # xdot = J v (6)
     J: np.ndarray  # 6 x n, at the foot origin
     Jdot_v: np.ndarray  # 6
     M: np.ndarray  # n x n
-    h: np.ndarray  # C(q, v) v + G(q) + joint damping (n): the force elements'
+    h: np.ndarray  # C(q, v) v - tau_g(q) + joint damping (n)
     B: np.ndarray  # n x nu, the actuation matrix
     # J M^-1 [B, J_c^T, h] from one solve (J_c = J: wrenches act at the task frame):
     Delta: np.ndarray  # J M^-1 B (6 x nu)
@@ -85,9 +84,6 @@ class TaskDynamics:
         plant.SetPositionsAndVelocities(context, state)
         # [R_WF | p_WF] in one call: cheaper than rotation() and translation().
         pose = plant.EvalBodyPoseInWorld(context, self._foot).GetAsMatrix34()
-        R = pose[:, :3]
-        rotation6 = np.zeros((6, 6))
-        rotation6[:3, :3] = rotation6[3:, 3:] = R
         J = plant.CalcJacobianSpatialVelocity(
             context, JacobianWrtVariable.kV, self._frame, self._origin,
             self._world, self._world)
@@ -106,8 +102,8 @@ class TaskDynamics:
         state = state.copy()  # q and v below are views of it, kept
         v = state[self._nq:]
         self._terms = TaskTerms(
-            q=state[:self._nq], v=v, position=pose[:, 3], rotation=R,
-            rotation6=rotation6, twist=J @ v, J=J, Jdot_v=Jdot_v, M=M, h=h,
+            q=state[:self._nq], v=v, position=pose[:, 3],
+            rotation=pose[:, :3], twist=J @ v, J=J, Jdot_v=Jdot_v, M=M, h=h,
             B=self._B, Delta=J_solved[:, :nu], Omega=J_solved[:, nu:nu + nc],
             Lambda=J_solved[:, nu + nc] - Jdot_v)
         self._key = key

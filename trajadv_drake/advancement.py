@@ -6,7 +6,7 @@ The paper's law has ``reg = 0``. It is 0/0 at the path's turning points, where
 ``d_psi x_d -> 0``, so any tracking error or sensor noise there drives psi_dot
 to its upper bound. The paper's real-robot runs mention "a regularization
 parameter"; here it is ``reg`` (m^2 for a position path, since
-``d_psi x_d`` is in m per unit psi). With the foot on the reference,
+``d_psi x_d`` is in m per unit psi). With the frame on the reference,
 ``xdot = d_psi x_d psi_dot`` and the ratio is ``psi_dot * r / (r + reg)`` with
 ``r = ||d_psi x_d||^2``: the regularization makes advancement decay back to
 ``psi = t`` once the push is gone, at a rate set by ``reg / r``.
@@ -16,7 +16,7 @@ The law applies while the classifier's correction is active, and
 condition ``psi_dot >= xdot^T d_psi x_d / ||d_psi x_d||^2`` (eq. sdot-condition)
 is what keeps ``dV/dt <= 0`` only when ``alpha > 0``; with no correction,
 ``dV/dt = -xdot~^T K_D xdot~ <= 0`` already at ``psi_dot = 1``. Without the gate,
-the foot's recoil after a push that overshoots a turning point reads as help
+the frame's recoil after a push that overshoots a turning point reads as help
 and advances psi while the reference moves against the push (see the
 continuous-push scenario). ``gate=False`` gives the literal law.
 """
@@ -26,12 +26,9 @@ from __future__ import annotations
 import numpy as np
 from pydrake.systems.framework import LeafSystem
 
-from .path import ReferencePath
-from .task_dynamics import TaskDynamics
 
-
-def advancement_rate(xdot: np.ndarray, d_psi_xd: np.ndarray, *,
-                     psi_dot_upper: float, regularization: float) -> float:
+def advancement_rate(xdot, d_psi_xd, *, psi_dot_upper: float,
+                     regularization: float) -> float:
     """Eq. update-rule with the regularization ``reg`` in the denominator.
 
     Returns 1 where the denominator vanishes (``reg = 0`` at a turning point).
@@ -47,36 +44,34 @@ class Advancement(LeafSystem):
     """Integrates psi with eq. update-rule once per control period.
 
     The state is ``[psi, psi_dot]``, starting at ``[0, 1]``. At each update,
-    ``psi_dot`` is computed from the foot twist at the current plant state and
-    ``d_psi x_d(psi)`` (or is 1 while the gate is closed: no correction), then
-    ``psi += h * psi_dot`` (forward Euler). Both
-    outputs read only state, so no input feeds through.
+    ``psi_dot`` is computed from the task frame's twist ``xdot`` (6) and
+    ``d_psi x_d(psi)`` (6), both ``[angular; linear]`` (or is 1 while the
+    gate is closed: no ``correction``, 6), then ``psi += h psi_dot``
+    (forward Euler, ``h`` the period). Both outputs (1 each) read only state,
+    so no input feeds through.
 
     .. pydrake_system::
 
         name: advancement
         input_ports:
-        - plant_state
+        - xdot
+        - d_psi_x_d
         - correction
         output_ports:
         - psi
         - psi_dot
     """
 
-    def __init__(self, dynamics: TaskDynamics, path: ReferencePath, *,
-                 period: float, psi_dot_upper: float, regularization: float,
-                 gate: bool = True):
+    def __init__(self, *, period: float, psi_dot_upper: float,
+                 regularization: float, gate: bool = True):
         super().__init__()
-        self._dynamics = dynamics
-        self._path = path
         self._period = period
         self._upper = psi_dot_upper
         self._reg = regularization
         self._gate = gate
-        plant = dynamics.plant
-        self._state_port = self.DeclareVectorInputPort(
-            "plant_state", plant.num_multibody_states())
-        self._correction_port = self.DeclareVectorInputPort("correction", 6)
+        self._xdot = self.DeclareVectorInputPort("xdot", 6)
+        self._tangent = self.DeclareVectorInputPort("d_psi_x_d", 6)
+        self._correction = self.DeclareVectorInputPort("correction", 6)
         self._psi = self.DeclareDiscreteState([0.0])
         self._psi_dot = self.DeclareDiscreteState([1.0])
         self.DeclareStateOutputPort("psi", self._psi)
@@ -86,12 +81,11 @@ class Advancement(LeafSystem):
 
     def _update(self, context, discrete_state):
         psi = context.get_discrete_state(self._psi).GetAtIndex(0)
-        if self._gate and not np.count_nonzero(self._correction_port.Eval(context)):
+        if self._gate and not np.count_nonzero(self._correction.Eval(context)):
             psi_dot = 1.0
         else:
-            terms = self._dynamics.at(self._state_port.Eval(context))
             psi_dot = advancement_rate(
-                terms.twist, self._path.evaluate(psi).d_psi,
+                self._xdot.Eval(context), self._tangent.Eval(context),
                 psi_dot_upper=self._upper, regularization=self._reg)
         discrete_state.set_value(self._psi, [psi + self._period * psi_dot])
         discrete_state.set_value(self._psi_dot, [psi_dot])

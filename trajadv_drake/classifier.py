@@ -4,13 +4,13 @@
 with ``Omega = J M^-1 J_c^T``. Its component along the desired velocity is
 ``alpha = xdot_d^T Omega f / ||xdot_d||``; the *correction wrench* is
 ``alpha xdot_d / ||xdot_d||`` when ``alpha > 0`` (assistive), else zero
-(agnostic). The wrench is measured at the task frame (the foot origin with
-world orientation), so ``J_c = J``.
+(agnostic). The wrench is measured at the task frame (its origin with world
+orientation), so ``J_c = J``.
 
 A measured wrench is never exactly zero: sensor noise, and the cross-coupling
-of ``Omega`` (a sideways push accelerates the foot slightly along x), give
-small positive alphas. The paper "tunes out" such noisy wrenches; here a soft
-dead-band ``alpha_min`` (m/s^2) does: the correction is
+of ``Omega`` (a sideways push accelerates the frame slightly along the path),
+give small positive alphas. The paper "tunes out" such noisy wrenches; here a
+soft dead-band ``alpha_min`` (m/s^2) does: the correction is
 ``(alpha - alpha_min) xdot_d / ||xdot_d||`` for ``alpha > alpha_min``, which is
 continuous in alpha. ``alpha_min = 0`` is the paper's classifier.
 """
@@ -21,9 +21,9 @@ import math
 
 import numpy as np
 from pydrake.common.value import AbstractValue
-from pydrake.systems.framework import LeafSystem, ValueProducer
+from pydrake.systems.framework import LeafSystem
 
-from .task_dynamics import TaskDynamics
+from .task_space import TaskTerms
 
 
 def classify(omega_f: np.ndarray, xdot_d: np.ndarray, alpha_min: float = 0.0
@@ -32,7 +32,7 @@ def classify(omega_f: np.ndarray, xdot_d: np.ndarray, alpha_min: float = 0.0
 
     Both are zero when ``||xdot_d|| = 0``: there is no desired direction.
     """
-    speed = math.sqrt(xdot_d @ xdot_d)  # what np.linalg.norm computes, faster
+    speed = math.sqrt(xdot_d @ xdot_d)
     if speed == 0.0:
         return 0.0, np.zeros(omega_f.shape)
     direction = xdot_d / speed
@@ -43,16 +43,18 @@ def classify(omega_f: np.ndarray, xdot_d: np.ndarray, alpha_min: float = 0.0
 
 
 class Classifier(LeafSystem):
-    """Splits the measured wrench's acceleration into helpful and not.
+    """Splits the measured wrench's acceleration ``Omega f`` into helpful and not.
 
-    ``wrench_measured`` is ``[torque; force]`` at the foot origin, world
-    orientation; ``xdot_d`` and ``correction`` are ``[angular; linear]``.
+    ``wrench_measured`` (6) is ``[torque; force]`` at the task frame's origin,
+    world orientation; ``xdot_d`` and ``correction`` (6) are
+    ``[angular; linear]``; ``alpha`` (1) is in m/s^2 (or rad/s^2).
+    ``task_terms`` is ``task_space``'s output.
 
     .. pydrake_system::
 
         name: classifier
         input_ports:
-        - plant_state
+        - task_terms
         - wrench_measured
         - xdot_d
         output_ports:
@@ -60,32 +62,23 @@ class Classifier(LeafSystem):
         - correction
     """
 
-    def __init__(self, dynamics: TaskDynamics, *, alpha_min: float = 0.0):
+    def __init__(self, *, alpha_min: float = 0.0):
         super().__init__()
-        self._dynamics = dynamics
         self._alpha_min = alpha_min
-        n = dynamics.plant.num_multibody_states()
-        self._state = self.DeclareVectorInputPort("plant_state", n)
+        self._terms = self.DeclareAbstractInputPort(
+            "task_terms", AbstractValue.Make(None))
         self._wrench = self.DeclareVectorInputPort("wrench_measured", 6)
         self._xdot_d = self.DeclareVectorInputPort("xdot_d", 6)
-        initial = AbstractValue.Make((0.0, np.zeros(6)))
-        self._split = self.DeclareCacheEntry(
-            "alpha and correction", ValueProducer(
-                allocate=initial.Clone, calc=self._calc_split),
-            prerequisites_of_calc={self.all_input_ports_ticket()})
         self.DeclareVectorOutputPort("alpha", 1, self._calc_alpha)
         self.DeclareVectorOutputPort("correction", 6, self._calc_correction)
 
-    def _calc_split(self, context, value):
-        # Drake recomputes this entry when an input changes: after the plant's
-        # step and after the discrete updates, twice a step with new values.
-        terms = self._dynamics.at(self._state.Eval(context))
-        omega_f = terms.wrench_acceleration(self._wrench.Eval(context))
-        value.set_value(classify(omega_f, self._xdot_d.Eval(context),
-                                 self._alpha_min))
+    def _classify(self, context) -> tuple[float, np.ndarray]:
+        terms: TaskTerms = self._terms.Eval(context)
+        return classify(terms.Omega @ self._wrench.Eval(context),
+                        self._xdot_d.Eval(context), self._alpha_min)
 
     def _calc_alpha(self, context, output):
-        output.SetAtIndex(0, self._split.Eval(context)[0])
+        output.SetAtIndex(0, self._classify(context)[0])
 
     def _calc_correction(self, context, output):
-        output.SetFromVector(self._split.Eval(context)[1])
+        output.SetFromVector(self._classify(context)[1])

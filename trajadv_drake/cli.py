@@ -46,7 +46,7 @@ def _model(args) -> None:
 
 
 def _info(args) -> None:
-    from .plant import make_leg_plant, summary
+    from .icub_leg import make_leg_plant, summary
 
     print(summary(make_leg_plant()))
 

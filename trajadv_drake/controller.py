@@ -9,7 +9,7 @@ and the desired task acceleration of eq. control-objective-updated,
 where ``alpha xdot_d^par`` is the classifier's correction (zero for an
 agnostic wrench). The integral of the linear velocity error needs no
 numerical integrator: ``int_0^t (pdot - pdot_d) du = (p - p_d) - (p(0) - p_d(0))``
-because ``pdot_d = d/dt p_d(psi(t))``, and the loop starts the foot on the
+because ``pdot_d = d/dt p_d(psi(t))``, and the loop starts the frame on the
 reference, so it is the position error, free of drift. Its orientation part
 is taken on SO(3), ``log(R_WF R_WD^T)``, whose rate is ``w_F - w_D`` to first
 order.
@@ -17,55 +17,30 @@ order.
 Where ``Delta`` is square and invertible (the 6D task of a 6-joint leg) the
 torques come from one linear solve and ``N_Delta = 0``. Otherwise ``Delta^+``
 is a damped pseudo-inverse and ``tau_0`` a postural task that holds the home
-posture in the null space.
+posture in the null space (gravity and bias compensated).
 """
 
 from __future__ import annotations
 
-import functools
 import math
-from dataclasses import dataclass
 
 import numpy as np
+from pydrake.common.value import AbstractValue
 from pydrake.math import RotationMatrix
 from pydrake.systems.framework import LeafSystem
 
-from .task_dynamics import TaskDynamics, TaskTerms
-
-TASK_ROWS = {"pose": slice(0, 6), "position": slice(3, 6)}
-
-
-@dataclass(frozen=True)
-class Gains:
-    """Diagonal K_P, K_D in Drake order, and the torque and postural settings."""
-
-    kp: np.ndarray
-    kd: np.ndarray
-    torque_limit: float
-    task: str = "pose"
-    pinv_damping: float = 1e-6
-    posture_kp: float = 50.0
-    posture_kd: float = 5.0
+from .config import Gains
+from .task_space import TaskTerms
 
 
-@functools.lru_cache(maxsize=4)
-def _rotation_from_bytes(wxyz_bytes: bytes) -> np.ndarray:
-    wxyz = np.frombuffer(wxyz_bytes)
-    w, x, y, z = wxyz / np.sqrt(wxyz @ wxyz)
-    R = np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
-    R.setflags(write=False)  # shared by every caller of the cache
-    return R
-
-
-def rotation_from_wxyz(wxyz: np.ndarray) -> np.ndarray:
-    """The rotation matrix of a (normalized here) quaternion ``[w, x, y, z]``.
-
-    Memoized: a held orientation converts once, not every step.
-    """
-    return _rotation_from_bytes(np.ascontiguousarray(wxyz, dtype=float).tobytes())
+def rotation_from_wxyz(wxyz) -> np.ndarray:
+    """The rotation matrix of a (normalized here) quaternion ``[w, x, y, z]``."""
+    w, x, y, z = wxyz
+    s = 2.0 / (w * w + x * x + y * y + z * z)
+    return np.array([
+        [1 - s * (y * y + z * z), s * (x * y - w * z), s * (x * z + w * y)],
+        [s * (x * y + w * z), 1 - s * (x * x + z * z), s * (y * z - w * x)],
+        [s * (x * z - w * y), s * (y * z + w * x), 1 - s * (x * x + y * y)]])
 
 
 def rotation_log(R: np.ndarray) -> np.ndarray:
@@ -87,41 +62,42 @@ def rotation_log(R: np.ndarray) -> np.ndarray:
 
 def pose_error(terms: TaskTerms, x_d: np.ndarray) -> np.ndarray:
     """``[log(R_WF R_WD^T); p_WF - p_WD]``, the integral of the velocity error."""
-    R_WD = rotation_from_wxyz(x_d[:4])
+    R_WD = rotation_from_wxyz(x_d[:4].tolist())
     return np.concatenate([rotation_log(terms.rotation @ R_WD.T),
                            terms.position - x_d[4:]])
 
 
-def desired_acceleration(terms: TaskTerms, gains: Gains, x_d, xdot_d, xddot_d,
-                         correction) -> np.ndarray:
-    """``xddot*`` of eq. control-objective-updated."""
-    return (xddot_d - gains.kd * (terms.twist - xdot_d)
-            - gains.kp * pose_error(terms, x_d) + correction)
+def desired_acceleration(terms: TaskTerms, kp: np.ndarray, kd: np.ndarray,
+                         x_d, xdot_d, xddot_d, correction) -> np.ndarray:
+    """``xddot*`` of eq. control-objective-updated (``kp``, ``kd`` diagonals)."""
+    return (xddot_d - kd * (terms.twist - xdot_d)
+            - kp * pose_error(terms, x_d) + correction)
 
 
 def lyapunov(terms: TaskTerms, gains: Gains, x_d, xdot_d) -> float:
     """V of eq. lyapunov-function, over the controlled task rows."""
-    rows = TASK_ROWS[gains.task]
+    rows = gains.rows()
     velocity_error = (terms.twist - xdot_d)[rows]
     integral = pose_error(terms, x_d)[rows]
     return 0.5 * float(velocity_error @ velocity_error
-                       + integral @ (gains.kp[rows] * integral))
+                       + integral @ (gains.kp()[rows] * integral))
 
 
 def control_torques(terms: TaskTerms, gains: Gains, xddot_star: np.ndarray,
-                    wrench: np.ndarray, q_home: np.ndarray) -> np.ndarray:
+                    wrench: np.ndarray, posture: np.ndarray) -> np.ndarray:
     """Eq. normal-control-torques-compact, before saturation."""
-    rows = TASK_ROWS[gains.task]
+    rows = gains.rows()
     Delta = terms.Delta[rows]
     rhs = (xddot_star - terms.Omega @ wrench + terms.Lambda)[rows]
     if Delta.shape[0] == Delta.shape[1]:
         return np.linalg.solve(Delta, rhs)
     nu = Delta.shape[1]
     DDt = Delta @ Delta.T + gains.pinv_damping * np.eye(Delta.shape[0])
-    Delta_pinv = Delta.T @ np.linalg.solve(DDt, np.eye(Delta.shape[0]))
+    Delta_pinv = Delta.T @ np.linalg.inv(DDt)
     N = np.eye(nu) - Delta_pinv @ Delta
+    # Holds the posture: B^+ h compensates gravity and bias, plus a PD.
     tau_0 = (np.linalg.lstsq(terms.B, terms.h, rcond=None)[0]
-             + gains.posture_kp * (q_home - terms.q)
+             + gains.posture_kp * (posture - terms.q)
              - gains.posture_kd * terms.v)
     return Delta_pinv @ rhs + N @ tau_0
 
@@ -129,19 +105,21 @@ def control_torques(terms: TaskTerms, gains: Gains, xddot_star: np.ndarray,
 class Controller(LeafSystem):
     """Computes the joint torques once per control period.
 
-    ``tau`` and ``saturated`` (1 where a joint's torque hit the limit) are
-    discrete state, computed at initialization and at each update, so they do
-    not feed through. The discrete plant steps in an unrestricted update,
-    which Drake's Simulator runs before discrete updates: each update sees
-    the plant's newest state, and its torque drives the plant's next step.
-    ``task_position``, ``task_velocity`` and ``lyapunov`` report the foot and
-    V at the current plant state, for logging.
+    ``tau`` and ``saturated`` (1 where a joint's torque hit the limit), nu
+    each, are discrete state, computed at initialization and at each update,
+    so they do not feed through: each update sees the plant's newest state,
+    and its torque drives the plant's steps until the next update.
+    ``lyapunov`` (1) is V at the current inputs. ``task_terms`` is
+    ``task_space``'s output; ``x_d`` (7) ``[qw, qx, qy, qz, x, y, z]``;
+    ``xdot_d``, ``xddot_d``, ``correction`` (6) ``[angular; linear]``;
+    ``wrench_measured`` (6) ``[torque; force]`` at the task frame's origin,
+    world orientation.
 
     .. pydrake_system::
 
         name: controller
         input_ports:
-        - plant_state
+        - task_terms
         - x_d
         - xdot_d
         - xddot_d
@@ -150,63 +128,46 @@ class Controller(LeafSystem):
         output_ports:
         - tau
         - saturated
-        - task_position
-        - task_velocity
         - lyapunov
     """
 
-    def __init__(self, dynamics: TaskDynamics, gains: Gains, *, period: float,
-                 q_home: np.ndarray):
+    def __init__(self, gains: Gains, *, num_actuators: int, period: float,
+                 posture: np.ndarray):
         super().__init__()
-        self._dynamics = dynamics
         self._gains = gains
-        self._q_home = np.asarray(q_home, dtype=float)
-        plant = dynamics.plant
-        nu = plant.num_actuated_dofs()
-        self._state = self.DeclareVectorInputPort(
-            "plant_state", plant.num_multibody_states())
+        self._kp, self._kd = gains.kp(), gains.kd()
+        self._minus_limit = -gains.torque_limit
+        self._limit = gains.torque_limit
+        self._posture = np.asarray(posture, dtype=float)
+        self._terms = self.DeclareAbstractInputPort(
+            "task_terms", AbstractValue.Make(None))
         self._x_d = self.DeclareVectorInputPort("x_d", 7)
         self._xdot_d = self.DeclareVectorInputPort("xdot_d", 6)
         self._xddot_d = self.DeclareVectorInputPort("xddot_d", 6)
         self._correction = self.DeclareVectorInputPort("correction", 6)
         self._wrench = self.DeclareVectorInputPort("wrench_measured", 6)
-        self._tau = self.DeclareDiscreteState(nu)
-        self._saturated = self.DeclareDiscreteState(nu)
+        self._tau = self.DeclareDiscreteState(num_actuators)
+        self._saturated = self.DeclareDiscreteState(num_actuators)
         self.DeclareStateOutputPort("tau", self._tau)
         self.DeclareStateOutputPort("saturated", self._saturated)
-        self.DeclareVectorOutputPort(
-            "task_position", 3, self._calc_position,
-            prerequisites_of_calc={self._state.ticket()})
-        self.DeclareVectorOutputPort(
-            "task_velocity", 6, self._calc_velocity,
-            prerequisites_of_calc={self._state.ticket()})
         self.DeclareVectorOutputPort("lyapunov", 1, self._calc_lyapunov)
         self.DeclareInitializationDiscreteUpdateEvent(self._update)
         self.DeclarePeriodicDiscreteUpdateEvent(
             period_sec=period, offset_sec=0.0, update=self._update)
 
-    def _terms(self, context) -> TaskTerms:
-        return self._dynamics.at(self._state.Eval(context))
-
     def _update(self, context, discrete_state):
-        terms = self._terms(context)
+        terms = self._terms.Eval(context)
         xddot_star = desired_acceleration(
-            terms, self._gains, self._x_d.Eval(context),
+            terms, self._kp, self._kd, self._x_d.Eval(context),
             self._xdot_d.Eval(context), self._xddot_d.Eval(context),
             self._correction.Eval(context))
         tau = control_torques(terms, self._gains, xddot_star,
-                              self._wrench.Eval(context), self._q_home)
-        limit = self._gains.torque_limit
-        discrete_state.set_value(self._tau, np.minimum(np.maximum(tau, -limit), limit))
-        discrete_state.set_value(self._saturated, np.abs(tau) > limit)
-
-    def _calc_position(self, context, output):
-        output.SetFromVector(self._terms(context).position)
-
-    def _calc_velocity(self, context, output):
-        output.SetFromVector(self._terms(context).twist)
+                              self._wrench.Eval(context), self._posture)
+        clipped = np.minimum(np.maximum(tau, self._minus_limit), self._limit)
+        discrete_state.set_value(self._tau, clipped)
+        discrete_state.set_value(self._saturated, clipped != tau)
 
     def _calc_lyapunov(self, context, output):
         output.SetAtIndex(0, lyapunov(
-            self._terms(context), self._gains, self._x_d.Eval(context),
+            self._terms.Eval(context), self._gains, self._x_d.Eval(context),
             self._xdot_d.Eval(context)))

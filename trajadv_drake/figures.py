@@ -17,7 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .simulation import RunLog  # noqa: E402
+from .run_log import RunLog  # noqa: E402
 
 ASSISTIVE = ("#1f4e9c", "#2a9d8f", "#6a4c93", "#3a86ff")
 AGNOSTIC = ("#d62828", "#f77f00", "#b5651d", "#e76f51")

@@ -1,21 +1,21 @@
-"""The foot's six-axis force/torque sensor, as the robot sees the human's wrench.
+"""A six-axis force/torque sensor at a weld, as the robot sees an external wrench.
 
 iCub reads its foot sensor at the ``r_foot_ft_sensor`` weld, between
-``r_ankle_2`` and ``r_foot``. Here the weld's reaction force (the plant's
-``reaction_forces`` output: the force of the ankle on the foot, at the foot
-origin, in the foot frame) plays the sensor. What the foot's dynamics do not
-explain is external (paper, Wrench Classification, expressed at the foot
-origin with world orientation):
+``r_ankle_2`` and ``r_foot``. Here a weld's reaction force (the plant's
+``reaction_forces`` output: the force of the parent on the child body, at
+the child's origin, in the child frame) plays the sensor. What the child
+body's dynamics do not explain is external (paper, Wrench Classification,
+expressed at the body origin with world orientation):
 
 ``F_ext = F_net - F_weld - F_gravity``
 
-with ``F_net`` the foot's Newton-Euler wrench at its origin, from its spatial
+with ``F_net`` the body's Newton-Euler wrench at its origin, from its spatial
 acceleration ``A`` (the plant's ``body_spatial_accelerations`` output) and
-angular velocity ``w``: ``F_net = M_Fo A + [w x (I_Fo w); m w x (w x p)]``, with
-``M_Fo`` the foot's spatial inertia about its origin and ``p`` the offset of its
-centre of mass; its weight is ``F_gravity = M_Fo [0; g]``. Without this
-compensation the sensor would read the foot's 3.76 N weight and its inertial
-force as a push.
+angular velocity ``w``: ``F_net = M_Bo A + [w x (I_Bo w); m w x (w x p)]``, with
+``M_Bo`` the body's spatial inertia about its origin and ``p`` the offset of its
+centre of mass; its weight is ``F_gravity = M_Bo [0; g]``. Without this
+compensation the iCub foot's sensor would read the foot's 3.76 N weight and
+its inertial force as a push.
 
 ``compensation`` is ``full`` (the above), ``weight`` (gravity only, no
 inertial force) or ``none`` (the bare weld force), to study the sensor.
@@ -32,10 +32,10 @@ import math
 
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
+from pydrake.multibody.tree import Joint
 from pydrake.systems.framework import LeafSystem
 
-from .plant import FOOT, FT_SENSOR_JOINT
-from .task_dynamics import TaskDynamics
+COMPENSATIONS = ("full", "weight", "none")
 
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -45,58 +45,65 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 class ForceTorqueSensor(LeafSystem):
-    """The external wrench at the foot from the sensor weld's reaction force.
+    """The external wrench on a weld's child body from the weld's reaction force.
 
     All 6-vectors are Drake's ``[torque; force]``, world orientation, at the
-    foot origin. The sensor is sampled once per control period, right after
-    the plant's step, and ``wrench_measured`` is its latest (filtered) sample:
-    discrete state, zero before the first step, with no feedthrough.
+    child body's origin. The sensor is sampled once per period and
+    ``wrench_measured`` (6) is its latest (filtered) sample: discrete state,
+    zero before the first sample, with no feedthrough. The inputs are the
+    plant's outputs of the same names, and ``noise`` (6), a unit Gaussian.
 
     .. pydrake_system::
 
         name: ft_sensor
         input_ports:
-        - plant_state
         - reaction_forces
+        - body_poses
+        - body_spatial_velocities
         - body_spatial_accelerations
         - noise
         output_ports:
         - wrench_measured
     """
 
-    def __init__(self, dynamics: TaskDynamics, *, period: float,
-                 noise_std: np.ndarray, bias: np.ndarray, cutoff: float = 0.0,
+    def __init__(self, plant: MultibodyPlant, joint: Joint, *, period: float,
+                 noise_std=np.zeros(6), bias=np.zeros(6), cutoff: float = 0.0,
                  compensation: str = "full"):
         super().__init__()
-        plant: MultibodyPlant = dynamics.plant
-        self._dynamics = dynamics
-        self._joint = int(plant.GetJointByName(FT_SENSOR_JOINT).index())
-        foot = plant.GetBodyByName(FOOT)
-        self._foot = int(foot.index())
-        inertia = foot.default_spatial_inertia()
+        if compensation not in COMPENSATIONS:
+            raise ValueError(f"compensation must be one of {COMPENSATIONS}, "
+                             f"got {compensation!r}")
+        self._joint = int(joint.index())
+        body = joint.child_body()
+        self._body = int(body.index())
+        inertia = body.default_spatial_inertia()
         self._mass = inertia.get_mass()
-        self._p_FoFcm_F = inertia.get_com()
-        self._I_Fo_F = inertia.CalcRotationalInertia().CopyToFullMatrix3()
-        self._M_Fo_F = inertia.CopyToFullMatrix6()
+        self._p_BoBcm_B = inertia.get_com()
+        self._I_Bo_B = inertia.CalcRotationalInertia().CopyToFullMatrix3()
+        self._M_Bo_B = inertia.CopyToFullMatrix6()
         # [0; g], a spatial acceleration in world, if the weight is compensated.
         self._G_W = np.zeros(6)
         if compensation in ("full", "weight"):
             self._G_W[3:] = plant.gravity_field().gravity_vector()
         self._inertial = compensation == "full"
-        self._R6 = np.zeros((6, 6))  # filled in place each sample
         self._noise_std = np.asarray(noise_std, dtype=float)
         self._bias = np.asarray(bias, dtype=float)
         self._gain = 1.0 - math.exp(-2.0 * math.pi * cutoff * period) \
             if cutoff > 0 else 1.0
 
-        self._state = self.DeclareVectorInputPort(
-            "plant_state", plant.num_multibody_states())
-        self._reactions = self.DeclareAbstractInputPort(
-            "reaction_forces",
-            plant.get_reaction_forces_output_port().Allocate())
-        self._accelerations = self.DeclareAbstractInputPort(
+        def abstract_input(name, port):
+            return self.DeclareAbstractInputPort(name, port.Allocate())
+
+        self._reactions = abstract_input(
+            "reaction_forces", plant.get_reaction_forces_output_port())
+        self._poses = abstract_input(
+            "body_poses", plant.get_body_poses_output_port())
+        self._velocities = abstract_input(
+            "body_spatial_velocities",
+            plant.get_body_spatial_velocities_output_port())
+        self._accelerations = abstract_input(
             "body_spatial_accelerations",
-            plant.get_body_spatial_accelerations_output_port().Allocate())
+            plant.get_body_spatial_accelerations_output_port())
         self._noise = self.DeclareVectorInputPort("noise", 6)
         self._reading = self.DeclareDiscreteState(6)
         self.DeclareStateOutputPort("wrench_measured", self._reading)
@@ -105,24 +112,23 @@ class ForceTorqueSensor(LeafSystem):
 
     def external_wrench(self, context) -> np.ndarray:
         """The noise-free compensated wrench ``F_net - F_weld - F_gravity``."""
-        terms = self._dynamics.at(self._state.Eval(context))
-        R = terms.rotation
-        R6 = self._R6  # blockdiag(R_WF, R_WF): F to world, [torque; force]
-        R6[:3, :3] = R6[3:, 3:] = R
-        # get_coeffs() is [torque; force], in F, about the foot origin.
-        wrench = -self._reactions.Eval(context)[self._joint].get_coeffs()
-        acceleration = -self._G_W  # the foot's, less gravity's, in world
+        R_WB = self._poses.Eval(context)[self._body].rotation().matrix()
+        # The body's acceleration less gravity's, world; both halves to B at
+        # once: rows [t; f] of a (2 x 3) times R_WB are (R_BW t)^T, (R_BW f)^T.
+        acceleration = -self._G_W
         if self._inertial:
             acceleration = acceleration + self._accelerations.Eval(
-                context)[self._foot].get_coeffs()
-            w = R.T @ terms.twist[:3]
-            wrench += np.concatenate([
-                _cross(w, self._I_Fo_F @ w),
-                self._mass * _cross(w, _cross(w, self._p_FoFcm_F))])
-        # M_Fo times the acceleration in F: F_net - F_gravity, less the
-        # velocity terms above.
-        wrench += self._M_Fo_F @ (R6.T @ acceleration)
-        return R6 @ wrench
+                context)[self._body].get_coeffs()
+        a_B = (acceleration.reshape(2, 3) @ R_WB).ravel()
+        # get_coeffs() is [torque; force], in B, about the body origin.
+        wrench_B = (self._M_Bo_B @ a_B
+                    - self._reactions.Eval(context)[self._joint].get_coeffs())
+        if self._inertial:
+            w_W = self._velocities.Eval(context)[self._body].rotational()
+            w = w_W @ R_WB  # (R_BW w_W)^T
+            wrench_B[:3] += _cross(w, self._I_Bo_B @ w)
+            wrench_B[3:] += self._mass * _cross(w, _cross(w, self._p_BoBcm_B))
+        return (wrench_B.reshape(2, 3) @ R_WB.T).ravel()
 
     def _update(self, context, discrete_state):
         raw = (self.external_wrench(context) + self._bias

@@ -7,18 +7,37 @@
 from __future__ import annotations
 
 import numpy as np
-from pydrake.systems.framework import LeafSystem
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import LeafSystem, ValueProducer
 
-from .path import ReferencePath
+from .path import PathPoint, ReferencePath
+
+
+def pose_vector(point: PathPoint) -> np.ndarray:
+    """``x_d`` as ``[qw, qx, qy, qz, x, y, z]``."""
+    return np.concatenate([point.quaternion, point.position])
+
+
+def velocity(point: PathPoint, psi_dot: float) -> np.ndarray:
+    """``xdot_d``, eq. trajectory-first-derivative."""
+    return point.d_psi * psi_dot
+
+
+def acceleration(point: PathPoint, psi_dot: float, psi_ddot: float
+                 ) -> np.ndarray:
+    """``xddot_d``, eq. trajectory-second-derivative."""
+    return point.d_psi2 * psi_dot**2 + point.d_psi * psi_ddot
 
 
 class Reference(LeafSystem):
     """Samples a ``ReferencePath`` at psi and scales it into time derivatives.
 
     ``x_d`` is the pose as ``[qw, qx, qy, qz, x, y, z]`` (Drake's free-body
-    order, R_WD and p_WD); ``xdot_d`` and ``xddot_d`` are ``[angular; linear]``
-    in world. The outputs feed through from the inputs, which are state
-    outputs of ``advancement`` and ``psi_ddot_delay``.
+    order: R_WD and p_WD, 7); ``xdot_d``, ``xddot_d`` and ``d_psi_x_d``
+    (``d_psi x_d(psi)``, for the advancement law) are ``[angular; linear]``
+    in world (6). The path is evaluated once per value of psi, in a cache
+    entry. The outputs feed through from the inputs, which are state outputs
+    of ``advancement`` and ``psi_ddot_delay``.
 
     .. pydrake_system::
 
@@ -31,6 +50,7 @@ class Reference(LeafSystem):
         - x_d
         - xdot_d
         - xddot_d
+        - d_psi_x_d
     """
 
     def __init__(self, path: ReferencePath):
@@ -39,30 +59,35 @@ class Reference(LeafSystem):
         self._psi = self.DeclareVectorInputPort("psi", 1)
         self._psi_dot = self.DeclareVectorInputPort("psi_dot", 1)
         self._psi_ddot = self.DeclareVectorInputPort("psi_ddot", 1)
-        # The path point at the last psi, shared by the three outputs: a plain
-        # memo is cheaper than a Drake cache entry (~2 us an Eval) here.
-        self._memo_psi, self._memo_point = None, None
-        self.DeclareVectorOutputPort("x_d", 7, self._calc_pose)
-        self.DeclareVectorOutputPort("xdot_d", 6, self._calc_velocity)
+        self._point = self.DeclareCacheEntry(
+            "path_point", ValueProducer(
+                allocate=AbstractValue.Make(path.evaluate(0.0)).Clone,
+                calc=self._calc_point),
+            prerequisites_of_calc={self._psi.ticket()})
+        self.DeclareVectorOutputPort(
+            "x_d", 7, self._calc_pose, prerequisites_of_calc={self._psi.ticket()})
+        self.DeclareVectorOutputPort(
+            "xdot_d", 6, self._calc_velocity,
+            prerequisites_of_calc={self._psi.ticket(), self._psi_dot.ticket()})
         self.DeclareVectorOutputPort("xddot_d", 6, self._calc_acceleration)
+        self.DeclareVectorOutputPort(
+            "d_psi_x_d", 6, self._calc_tangent,
+            prerequisites_of_calc={self._psi.ticket()})
 
-    def _point(self, context):
-        """``path.evaluate(psi)``, computed once per value of psi."""
-        psi = self._psi.Eval(context)[0]
-        if psi != self._memo_psi:
-            self._memo_psi, self._memo_point = psi, self._path.evaluate(psi)
-        return self._memo_point
+    def _calc_point(self, context, value):
+        value.set_value(self._path.evaluate(self._psi.Eval(context)[0]))
 
     def _calc_pose(self, context, output):
-        point = self._point(context)
-        output.SetFromVector(np.concatenate([point.quaternion, point.position]))
+        output.SetFromVector(pose_vector(self._point.Eval(context)))
 
     def _calc_velocity(self, context, output):
-        psi_dot = self._psi_dot.Eval(context)[0]
-        output.SetFromVector(self._point(context).d_psi * psi_dot)
+        output.SetFromVector(velocity(self._point.Eval(context),
+                                      self._psi_dot.Eval(context)[0]))
 
     def _calc_acceleration(self, context, output):
-        point = self._point(context)
-        psi_dot = self._psi_dot.Eval(context)[0]
-        psi_ddot = self._psi_ddot.Eval(context)[0]
-        output.SetFromVector(point.d_psi2 * psi_dot**2 + point.d_psi * psi_ddot)
+        output.SetFromVector(acceleration(
+            self._point.Eval(context), self._psi_dot.Eval(context)[0],
+            self._psi_ddot.Eval(context)[0]))
+
+    def _calc_tangent(self, context, output):
+        output.SetFromVector(self._point.Eval(context).d_psi)

@@ -1,4 +1,4 @@
-"""The closed loop of DESIGN.md as a picture: ``diagrams/closed_loop.{dot,svg,png}``.
+"""The closed loop of docs/design.md as a picture: ``diagrams/closed_loop.{dot,svg,png}``.
 
 ``render_diagram`` builds the closed loop, asks Drake for its Graphviz text
 (``GetGraphvizString``, one level deep), and makes it read like the paper's
@@ -19,9 +19,10 @@ from pathlib import Path
 import pydot
 from pydrake.systems.framework import Diagram
 
-from .diagram import LOGGING, build_closed_loop
+from .run_log import LOGGING
 from .output import staged_dir
 from .scenario import Scenario
+from .simulation import build_closed_loop
 
 STEM = "closed_loop"
 GRAPHVIZ_OPTIONS = {"plant/split": "I/O"}

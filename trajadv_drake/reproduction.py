@@ -2,9 +2,11 @@
 
 Table I's six test wrenches each run on their own while the reference moves
 in +x, with ``psi_dot_upper = 10``; a seventh run has no wrench. The
-real-robot scenario pushes in +x continuously from t = 30 s to the end. The
-runs go in parallel over the cores; each run's scenario is written beside its
-log, so any row re-runs alone with ``trajadv run``.
+real-robot scenario pushes in +x continuously from t = 30 s to the end. All
+eight runs are alike until the first push at t = 8 s: that prefix runs once,
+and the runs branch from a copy of it, in parallel over the cores (the logs
+are those of each run alone). Each run's scenario is written beside its log,
+so any row re-runs alone with ``trajadv run``.
 """
 
 from __future__ import annotations
@@ -23,8 +25,9 @@ from pathlib import Path
 import numpy as np
 
 from .output import staged_dir
+from .run_log import RunLog
 from .scenario import Scenario, SensorConfig, WrenchPulse, dump_scenario
-from .simulation import RunLog, simulate
+from .simulation import simulate_branches
 
 # Table I (forces in N); "assistive" is the paper's classification.
 TABLE_I = {
@@ -46,7 +49,7 @@ CONTINUOUS_RAMP = 0.5  # s
 # the usual zeroing at start-up of 0.1 N / 0.002 N m.
 REALISTIC_SENSOR = SensorConfig(
     noise_std=[0.2, 0.2, 0.2, 0.005, 0.005, 0.005],
-    bias=[0.1, -0.1, 0.1, 0.002, -0.002, 0.002])
+    bias=[0.1, -0.1, 0.1, 0.002, -0.002, 0.002], cutoff=20.0)
 
 ADVANCES_S = 0.1  # psi(T) - T of an assistive run (the closed-loop test's bound)
 STILL_S = 1e-3  # |psi(T) - T| of an agnostic run
@@ -207,30 +210,37 @@ def table_markdown(rows: list[Row]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _run_one(job: tuple[str, Scenario, Path]) -> tuple[str, float]:
-    name, scenario, folder = job
-    start = time.perf_counter()
-    folder.mkdir(parents=True)
-    simulate(scenario).write(folder)
-    return name, time.perf_counter() - start
+def _process_pool(jobs: int):
+    """``map_branches`` for ``simulate_branches``: a pool forked after the prefix."""
+    def run(function, names):
+        with multiprocessing.get_context("fork").Pool(jobs) as pool:
+            yield from pool.imap_unordered(function, names)
+    return run
 
 
 def run_all(scenarios: dict[str, Scenario], folder: Path, *,
             jobs: int | None = None, progress=sys.stderr) -> dict[str, RunLog]:
-    """Runs the scenarios in parallel into ``folder/NAME``; returns their logs."""
-    jobs = jobs or os.cpu_count() or 1
-    work = [(name, s, folder / name) for name, s in scenarios.items()]
+    """Runs the scenarios into ``folder/NAME`` (shared prefix, parallel branches)."""
+    jobs = min(jobs or os.cpu_count() or 1, len(scenarios))
     # The longest run first, so the last worker does not start it alone.
-    work.sort(key=lambda job: -job[1].duration)
+    ordered = dict(sorted(scenarios.items(), key=lambda item: -item[1].duration))
     start = time.perf_counter()
-    print(f"running {len(work)} scenarios on {jobs} processes", file=progress)
-    with multiprocessing.get_context("fork").Pool(min(jobs, len(work))) as pool:
-        for done, (name, seconds) in enumerate(
-                pool.imap_unordered(_run_one, work), start=1):
-            print(f"  [{done}/{len(work)}] {name:<10} {seconds:5.1f} s "
-                  f"(elapsed {time.perf_counter() - start:5.1f} s)",
-                  file=progress, flush=True)
-    return {name: RunLog.load(folder / name) for name in scenarios}
+    print(f"running {len(ordered)} scenarios on {jobs} processes", file=progress)
+    logs = {}
+
+    def report(results):
+        for done, (name, log) in enumerate(results, start=1):
+            (folder / name).mkdir(parents=True)
+            log.write(folder / name)
+            logs[name] = log
+            print(f"  [{done}/{len(ordered)}] {name:<10} (elapsed "
+                  f"{time.perf_counter() - start:5.1f} s)", file=progress,
+                  flush=True)
+            yield name, log
+
+    simulate_branches(ordered, map_branches=lambda function, names: report(
+        _process_pool(jobs)(function, names)))
+    return {name: logs[name] for name in scenarios}
 
 
 def reproduce(out_dir: Path, *, jobs: int | None = None,

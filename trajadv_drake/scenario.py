@@ -1,6 +1,6 @@
 """The scenario: every setting of one closed-loop run, loaded from YAML.
 
-The keys are the public contract of ``../shared/DESIGN.md``. Every key has a
+The keys are the public contract of ``docs/design.md``. Every key has a
 default, so ``{}`` is a valid scenario. Loading goes through Drake's
 ``yaml_load_typed``; before that, the YAML is walked once against the
 dataclasses so that an unknown key, a wrong type or an out-of-range value is
@@ -19,7 +19,8 @@ from pathlib import Path
 import yaml
 from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
 
-from .plant import HOME
+from .config import TASKS, Config, Gains
+from .icub_leg import HOME
 
 
 class ScenarioError(ValueError):
@@ -65,25 +66,6 @@ class SensorConfig:
 
 
 @dataclass
-class ControllerConfig:
-    """Gains and limits of the feedback-linearization controller.
-
-    ``kp`` and ``kd`` are the diagonals of K_P and K_D of eq.
-    cartesian-control-objective, in paper order ``[linear(3); angular(3)]``.
-    ``task`` selects the task rows: ``pose`` (6D, the paper's) or ``position``
-    (3D, redundant, so the postural null-space task acts).
-    """
-
-    kp: list[float] = field(default_factory=lambda: [400.0] * 3 + [400.0] * 3)
-    kd: list[float] = field(default_factory=lambda: [40.0] * 3 + [40.0] * 3)
-    torque_limit: float = 20.0  # N m, symmetric; the authors' code used 20
-    task: str = "pose"
-    pinv_damping: float = 1e-6  # damped pseudo-inverse, used only if non-square
-    posture_kp: float = 50.0  # N m / rad, the null-space task tau_0
-    posture_kd: float = 5.0  # N m s / rad
-
-
-@dataclass
 class ModelConfig:
     """The robot model and its initial posture (joint order of plant.JOINTS)."""
 
@@ -92,10 +74,11 @@ class ModelConfig:
 
 @dataclass
 class Scenario:
-    """One closed-loop run. See ``../shared/DESIGN.md`` for the contract."""
+    """One closed-loop run of the iCub experiment. See ``docs/design.md``."""
 
     duration: float = 20.0  # s of simulated time
-    control_period: float = 0.001  # s; also the discrete plant's time step
+    plant_time_step: float = 0.001  # s, the physics step of the discrete plant
+    control_period: float = 0.01  # s, every block of the method; a whole multiple of plant_time_step
     psi_dot_upper: float = 10.0
     regularization: float = 1e-4  # m^2, see advancement.advancement_rate
     advance_only_when_assistive: bool = True  # see advancement.Advancement
@@ -104,9 +87,25 @@ class Scenario:
     reference: ReferenceConfig = field(default_factory=ReferenceConfig)
     wrenches: list[WrenchPulse] = field(default_factory=list)
     sensor: SensorConfig = field(default_factory=SensorConfig)
-    controller: ControllerConfig = field(default_factory=ControllerConfig)
+    controller: Gains = field(default_factory=Gains)
     model: ModelConfig = field(default_factory=ModelConfig)
     seed: int = 0
+
+
+def method_config(scenario: Scenario) -> Config:
+    """The settings of ``AddTrajectoryAdvancement`` that ``scenario`` gives."""
+    return Config(
+        control_period=scenario.control_period,
+        psi_dot_upper=scenario.psi_dot_upper,
+        regularization=scenario.regularization, alpha_min=scenario.alpha_min,
+        advance_only_when_assistive=scenario.advance_only_when_assistive,
+        psi_ddot_cutoff=scenario.psi_ddot_cutoff, gains=scenario.controller,
+        posture=list(scenario.model.home))
+
+
+def control_steps(scenario: Scenario) -> int:
+    """Plant steps per control period (``validate`` checks it is whole)."""
+    return round(scenario.control_period / scenario.plant_time_step)
 
 
 def load_scenario(path: "str | Path | None" = None, *, data: "str | None" = None
@@ -155,7 +154,8 @@ def _check_types(schema, value, where: str) -> None:
         for i, item in enumerate(value):
             _check_types(item_type, item, f"{where}[{i}]")
     elif schema is float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
+        if isinstance(value, bool) or not (isinstance(value, (int, float))
+                                           or _is_float_text(value)):
             raise ScenarioError(f"{where}: expected a number, got {value!r}")
     elif schema is int:
         if isinstance(value, bool) or not isinstance(value, int):
@@ -166,6 +166,17 @@ def _check_types(schema, value, where: str) -> None:
     elif schema is str:
         if not isinstance(value, str):
             raise ScenarioError(f"{where}: expected a string, got {value!r}")
+
+
+def _is_float_text(value) -> bool:
+    """A YAML 1.2 float that PyYAML's 1.1 resolver leaves as text (``1e-4``)."""
+    if not isinstance(value, str):
+        return False
+    try:
+        float(value)
+    except ValueError:
+        return False
+    return True
 
 
 def _require(ok: bool, where: str, message: str, value) -> None:
@@ -186,12 +197,19 @@ def _six(values, where: str) -> None:
 
 def validate(s: Scenario) -> None:
     """Range checks that the types alone do not express."""
-    for name in ("duration", "control_period", "psi_dot_upper"):
+    for name in ("duration", "plant_time_step", "control_period",
+                 "psi_dot_upper"):
         v = getattr(s, name)
         _require(math.isfinite(v), name, "must be finite", v)
     _require(s.duration > 0, "duration", "must be > 0 s", s.duration)
-    _require(0 < s.control_period <= 0.01, "control_period",
-             "must be in (0, 0.01] s", s.control_period)
+    _require(0 < s.plant_time_step <= 0.002, "plant_time_step",
+             "must be in (0, 0.002] s", s.plant_time_step)
+    _require(0 < s.control_period <= 0.02, "control_period",
+             "must be in (0, 0.02] s", s.control_period)
+    steps = s.control_period / s.plant_time_step
+    _require(steps >= 1 - 1e-9 and abs(steps - round(steps)) < 1e-9,
+             "control_period", "must be a whole multiple of plant_time_step "
+             f"({s.plant_time_step} s)", s.control_period)
     _require(s.duration >= s.control_period, "duration",
              "must be at least one control_period", s.duration)
     _require(s.psi_dot_upper >= 1, "psi_dot_upper", "must be >= 1",
@@ -230,15 +248,15 @@ def validate(s: Scenario) -> None:
     _require(math.isfinite(s.sensor.cutoff) and s.sensor.cutoff >= 0,
              "sensor.cutoff", "must be finite and >= 0 Hz", s.sensor.cutoff)
     c = s.controller
-    for name in ("kp", "kd"):
+    for name in ("kp_linear", "kp_angular", "kd_linear", "kd_angular"):
         gains = getattr(c, name)
-        _require(len(gains) == 6, f"controller.{name}",
-                 "must have 6 diagonal gains [x, y, z, rx, ry, rz]", gains)
+        _require(len(gains) == 3, f"controller.{name}",
+                 "must have 3 diagonal gains [x, y, z]", gains)
         _finite(gains, f"controller.{name}")
         for i, g in enumerate(gains):
             _require(g > 0, f"controller.{name}[{i}]", "must be > 0", g)
-    _require(c.task in ("pose", "position"), "controller.task",
-             "must be pose or position", c.task)
+    _require(c.task in TASKS, "controller.task", "must be pose or position",
+             c.task)
     for name in ("torque_limit", "pinv_damping", "posture_kp", "posture_kd"):
         v = getattr(c, name)
         _require(math.isfinite(v) and v >= 0, f"controller.{name}",

@@ -1,102 +1,93 @@
-"""``simulate(scenario) -> RunLog``: the single entry point that runs a closed loop.
+"""``simulate(scenario) -> RunLog``: the iCub experiment's closed loop, run.
 
-Tests, the CLI and the reproduction all call it. A ``RunLog`` holds the
-``log.npz`` arrays of DESIGN.md, sampled once per control period, 6-vectors in
-the paper's ``[linear; angular]`` order, and computes ``summary.json``.
+``build_closed_loop`` wires the station (``AddIcubLegStation``), the method
+(``AddTrajectoryAdvancement``) and the run's logger in one diagram; the
+initial state is part of the result and ``simulate`` applies it. Tests, the
+CLI and the reproduction all call ``simulate`` (or ``simulate_branches``,
+which runs a shared prefix once).
 """
 
 from __future__ import annotations
 
-import json
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from importlib.metadata import PackageNotFoundError, version
-from pathlib import Path
 
 import numpy as np
 from pydrake.common import RandomGenerator
-from pydrake.systems.analysis import Simulator
+from pydrake.systems.analysis import InitializeParams, Simulator
+from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
-from .conventions import drake_to_paper
-from .diagram import ClosedLoop, build_closed_loop
+from .method import AddTrajectoryAdvancement, TrajectoryAdvancement
 from .path import ReferencePath
-from .scenario import Scenario, dump_scenario, load_scenario
-
-SIX_VECTORS = ("xdot", "xdot_d", "wrench_applied", "wrench_measured",
-               "correction")
-PACKAGES = ("trajadv-drake", "drake", "numpy", "icub-models")
+from .run_log import (RunLog, RunLogger, AddRunLogger, collect_logs,
+                      recorded_ports)
+from .scenario import Scenario, method_config
+from .station import AddIcubLegStation, Station, paper_path, pushes
+from .icub_leg import FOOT
 
 
 @dataclass
-class RunLog:
-    """The arrays of one run (first axis time) and the scenario that made them."""
+class ClosedLoop:
+    """The built diagram, its parts and the initial plant state ``[q; v]``."""
 
-    scenario: Scenario
-    arrays: dict[str, np.ndarray]
+    diagram: Diagram
+    station: Station
+    method: TrajectoryAdvancement
+    run_logger: RunLogger
+    path: ReferencePath
+    initial_state: np.ndarray
 
-    def __getitem__(self, name: str) -> np.ndarray:
-        return self.arrays[name]
+    @property
+    def plant(self):
+        return self.station.plant
 
-    def tracking_error(self) -> np.ndarray:
-        """``||x - x_d||`` per sample, m."""
-        return np.linalg.norm(self["x"] - self["x_d"], axis=1)
+    def system(self, name: str):
+        return self.diagram.GetSubsystemByName(name)
 
-    def summary(self) -> dict:
-        """The ``summary.json`` contents of DESIGN.md, plus saturation counts."""
-        t, psi = self["t"], self["psi"]
-        return {
-            "advancement_s": float(psi[-1] - t[-1]),
-            "max_psi_dot": float(self["psi_dot"].max()),
-            "min_psi_dot": float(self["psi_dot"].min()),
-            "max_tracking_error_m": float(self.tracking_error().max()),
-            "max_abs_tau": float(np.abs(self["tau"]).max()),
-            "saturated_steps": int(self["tau_saturated"].any(axis=1).sum()),
-            "scenario": dump_scenario(self.scenario),
-            "versions": _versions(),
-        }
+    def set_initial_state(self, root_context: Context, seed: int) -> None:
+        """The foot on the reference at t = 0, and the noise seeded."""
+        self.diagram.SetRandomContext(root_context, RandomGenerator(seed))
+        self.plant.SetPositionsAndVelocities(
+            self.plant.GetMyMutableContextFromRoot(root_context),
+            self.initial_state)
 
-    @classmethod
-    def load(cls, folder: str | Path) -> "RunLog":
-        """Reads a run written by ``write``."""
-        folder = Path(folder)
-        with np.load(folder / "log.npz") as data:
-            arrays = {name: data[name] for name in data.files}
-        return cls(load_scenario(folder / "scenario.yaml"), arrays)
-
-    def write(self, folder: Path) -> None:
-        """Writes ``log.npz``, ``summary.json`` and ``scenario.yaml`` into ``folder``."""
-        np.savez_compressed(folder / "log.npz", **self.arrays)
-        (folder / "summary.json").write_text(
-            json.dumps(self.summary(), indent=2) + "\n")
-        (folder / "scenario.yaml").write_text(dump_scenario(self.scenario))
+    def logs(self, root_context: Context) -> dict[str, np.ndarray]:
+        return collect_logs(self.run_logger, root_context, plant=self.plant,
+                            method=self.method, path=self.path)
 
 
-def _versions() -> dict[str, str]:
-    found = {}
-    for name in PACKAGES:
-        try:
-            found[name] = version(name)
-        except PackageNotFoundError:
-            found[name] = "not installed"
-    return found
+def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
+                      meshcat=None) -> ClosedLoop:
+    """Builds the closed loop for ``scenario``; ``path`` overrides its sinusoid.
+
+    The foot starts on the reference: at home, with the joint velocities that
+    give it ``xdot_d(0)``; the controller computes its first torque there at
+    initialization, so nothing steps at t = 0.
+    """
+    builder = DiagramBuilder()
+    station = AddIcubLegStation(builder, scenario)
+    plant = station.plant
+    foot = plant.GetFrameByName(FOOT)
+    home = plant.CreateDefaultContext()
+    path = path or paper_path(foot.CalcPoseInWorld(home), scenario)
+    method = AddTrajectoryAdvancement(builder, plant=plant, frame=foot,
+                                      path=path, config=method_config(scenario))
+    builder.Connect(station.wrench_measured_output, method.wrench_measured_input)
+    run_logger = AddRunLogger(builder, recorded_ports(
+        plant, method, station.wrench_measured_output,
+        station.human.GetOutputPort("wrench")), period=scenario.control_period)
+    if meshcat is not None:
+        from pydrake.visualization import AddDefaultVisualization
+        AddDefaultVisualization(builder, meshcat=meshcat)
+    diagram = builder.Build()
+    diagram.set_name("trajectory_advancement")
+    J = method.task_space.calculator.calc(home).J
+    v0 = np.linalg.lstsq(J, path.evaluate(0.0).d_psi, rcond=None)[0]
+    initial_state = np.concatenate([plant.GetPositions(home), v0])
+    return ClosedLoop(diagram, station, method, run_logger, path, initial_state)
 
 
-def simulate(scenario: Scenario, *, path: ReferencePath | None = None,
-             meshcat=None) -> RunLog:
-    """Runs ``scenario`` for its duration and returns its logs."""
-    loop = build_closed_loop(scenario, path=path, meshcat=meshcat)
-    simulator = Simulator(loop.diagram)
-    context = simulator.get_mutable_context()
-    loop.diagram.SetRandomContext(context, RandomGenerator(scenario.seed))
-    loop.plant.SetPositionsAndVelocities(
-        loop.plant.GetMyMutableContextFromRoot(context), loop.initial_state)
-    simulator.Initialize()
-    simulator.AdvanceTo(scenario.duration)
-    arrays = collect_logs(loop, context)
-    _require_finite(arrays)
-    return RunLog(scenario, arrays)
-
-
-class DivergedError(ValueError):
+class DivergedError(RuntimeError):
     """The closed loop blew up (e.g. gains too high for the control period)."""
 
 
@@ -111,18 +102,90 @@ def _require_finite(arrays: dict[str, np.ndarray]) -> None:
             f"{arrays['t'][bad[name]]:.3f} s; check the gains and control_period")
 
 
-def collect_logs(loop: ClosedLoop, root_context) -> dict[str, np.ndarray]:
-    """The logger's data as named arrays, time first, in the paper's order."""
-    log = loop.logger.FindLog(root_context)
-    data = log.data()
-    arrays = {"t": log.sample_times().copy()}
-    for name, rows in loop.log_rows.items():
-        block = data[rows].T.copy()
-        arrays[name] = block[:, 0] if block.shape[1] == 1 else block
-    nq = loop.plant.num_positions()
-    state = arrays.pop("state")
-    arrays["q"], arrays["v"] = state[:, :nq], state[:, nq:]
-    arrays["x_d"] = arrays["x_d"][:, 4:]
-    for name in SIX_VECTORS:
-        arrays[name] = drake_to_paper(arrays[name])
-    return arrays
+def _finish(loop: ClosedLoop, scenario: Scenario, context: Context) -> RunLog:
+    arrays = loop.logs(context)
+    _require_finite(arrays)
+    return RunLog(scenario, arrays)
+
+
+def simulate(scenario: Scenario, *, path: ReferencePath | None = None,
+             meshcat=None) -> RunLog:
+    """Runs ``scenario`` for its duration and returns its logs."""
+    loop = build_closed_loop(scenario, path=path, meshcat=meshcat)
+    simulator = Simulator(loop.diagram)
+    context = simulator.get_mutable_context()
+    loop.set_initial_state(context, scenario.seed)
+    simulator.Initialize()
+    simulator.AdvanceTo(scenario.duration)
+    return _finish(loop, scenario, context)
+
+
+def shared_prefix(scenarios: Mapping[str, Scenario]) -> float:
+    """The time up to which ``scenarios`` run alike: the earliest push start.
+
+    They must differ only in ``wrenches`` and ``duration``; a push starting
+    at ``t`` is zero at ``t``, so the runs agree through the updates before
+    ``t``. The prefix ends on a control step.
+    """
+    first, *others = scenarios.values()
+    strip = lambda s: (s.__class__(**{**vars(s), "wrenches": [],  # noqa: E731
+                                      "duration": 0.0}))
+    for other in others:
+        if strip(other) != strip(first):
+            raise ValueError("branches must differ only in wrenches and duration")
+    starts = [p.start for s in scenarios.values() for p in s.wrenches]
+    end = min(starts + [s.duration for s in scenarios.values()])
+    period = first.control_period
+    return float(np.floor(end / period + 1e-9) * period)
+
+
+def simulate_branches(scenarios: Mapping[str, Scenario], *,
+                      map_branches: Callable = map) -> dict[str, RunLog]:
+    """Runs ``scenarios`` as one shared prefix and a branch each.
+
+    The prefix (every setting alike, no push yet) runs once; each branch
+    continues from a copy of its Context, the noise generator included, with
+    its own pushes. The logs are those of running each scenario alone.
+    ``map_branches(function, names)`` runs the branches (for example a
+    process pool's ``imap_unordered`` after the prefix, in a forked pool);
+    it must yield ``(name, RunLog)`` pairs' results of ``function``.
+    """
+    global _BRANCHING
+    first = next(iter(scenarios.values()))
+    prefix = shared_prefix(scenarios)
+    loop = build_closed_loop(first)
+    simulator = Simulator(loop.diagram)
+    context = simulator.get_mutable_context()
+    loop.station.human.set_pushes(
+        loop.station.human.GetMyMutableContextFromRoot(context), [])
+    loop.set_initial_state(context, first.seed)
+    simulator.Initialize()
+    simulator.AdvanceTo(prefix)
+    _BRANCHING = (loop, context, dict(scenarios))
+    try:
+        return dict(map_branches(_run_branch, list(scenarios)))
+    finally:
+        _BRANCHING = None
+
+
+_BRANCHING = None  # (loop, prefix context, scenarios) while branches run
+
+
+def _run_branch(name: str) -> tuple[str, RunLog]:
+    loop, prefix_context, scenarios = _BRANCHING
+    scenario = scenarios[name]
+    context = prefix_context.Clone()
+    human = loop.station.human
+    human.set_pushes(human.GetMyMutableContextFromRoot(context),
+                     pushes(scenario.wrenches))
+    simulator = Simulator(loop.diagram, context)
+    simulator.Initialize(InitializeParams(suppress_initialization_events=True))
+    # Initialize publishes the prefix's last sample again: drop the copy.
+    log = loop.run_logger.logger.FindMutableLog(context)
+    times, data = log.sample_times().copy(), log.data().copy()
+    assert times[-1] == times[-2] and np.array_equal(data[:, -1], data[:, -2])
+    log.Clear()
+    for time, sample in zip(times[:-1], data.T[:-1]):
+        log.AddData(time, sample)
+    simulator.AdvanceTo(scenario.duration)
+    return name, _finish(loop, scenario, context)

@@ -1,6 +1,6 @@
 """The iCub right leg as a discrete MultibodyPlant, its base welded to the pole.
 
-World frame ``A`` (DESIGN.md): origin at the pelvis (``root_link``), x forward,
+World frame ``A`` (docs/design.md): origin at the pelvis (``root_link``), x forward,
 y left, z up. iCub's own ``root_link`` has x backward, so the weld to the pole
 turns it by pi about z.
 """

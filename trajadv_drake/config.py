@@ -1,0 +1,67 @@
+"""The method's settings: the gains of the controller and the advancement law's.
+
+``Gains`` is the one gains type: the library takes it in ``Config`` and a
+scenario's ``controller:`` section is loaded into it. Its 6D gains are given
+as linear and angular halves, so no 6-vector order is involved; ``kp()`` and
+``kd()`` assemble the diagonals in the task vector's order, Drake's
+``[angular; linear]``.
+"""
+
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+TASKS = ("pose", "position")
+
+
+def _three(value: float):
+    return field(default_factory=lambda: [value] * 3)
+
+
+@dataclass
+class Gains:
+    """K_P, K_D of eq. cartesian-control-objective (diagonal) and the torque settings.
+
+    ``task`` selects the controlled rows of the task vector: ``pose`` (6D, the
+    paper's) or ``position`` (3D; the rest of the joint space is redundant and
+    the postural task ``tau_0`` of eq. normal-control-torques-compact acts in
+    the null space of Delta, as it also does for a 6D task on 7 joints).
+    """
+
+    kp_linear: list[float] = _three(400.0)  # 1/s^2
+    kp_angular: list[float] = _three(400.0)  # 1/s^2
+    kd_linear: list[float] = _three(40.0)  # 1/s
+    kd_angular: list[float] = _three(40.0)  # 1/s
+    torque_limit: float = 20.0  # N m, symmetric; the authors' code used 20
+    task: str = "pose"
+    pinv_damping: float = 1e-6  # damped pseudo-inverse, used only if Delta is not square
+    posture_kp: float = 50.0  # N m / rad, the null-space task tau_0
+    posture_kd: float = 5.0  # N m s / rad
+
+    def kp(self) -> np.ndarray:
+        """The diagonal of K_P, ``[angular; linear]``."""
+        return np.array([*self.kp_angular, *self.kp_linear], dtype=float)
+
+    def kd(self) -> np.ndarray:
+        """The diagonal of K_D, ``[angular; linear]``."""
+        return np.array([*self.kd_angular, *self.kd_linear], dtype=float)
+
+    def rows(self) -> slice:
+        """The controlled rows of a ``[angular; linear]`` task vector."""
+        return slice(0, 6) if self.task == "pose" else slice(3, 6)
+
+
+@dataclass
+class Config:
+    """Everything ``AddTrajectoryAdvancement`` needs besides the plant, frame and path."""
+
+    control_period: float = 0.01  # s, every block of the method (the authors' Ts)
+    psi_dot_upper: float = 10.0
+    regularization: float = 1e-4  # m^2, see advancement.advancement_rate
+    alpha_min: float = 0.1  # m/s^2, the classifier's dead-band
+    advance_only_when_assistive: bool = True  # see advancement.Advancement
+    psi_ddot_cutoff: float = 0.0  # Hz; 0: the plain one-step-delayed difference
+    gains: Gains = field(default_factory=Gains)
+    # The null-space posture (rad, velocity order); None: the plant's default positions.
+    posture: list[float] | None = None

@@ -1,5 +1,6 @@
 duration: 20.0
-control_period: 0.001
+plant_time_step: 0.001
+control_period: 0.01
 psi_dot_upper: 10.0
 regularization: 0.0001
 advance_only_when_assistive: true
@@ -17,11 +18,13 @@ wrenches:
 sensor:
   noise_std: [0.2, 0.2, 0.2, 0.005, 0.005, 0.005]
   bias: [0.1, -0.1, 0.1, 0.002, -0.002, 0.002]
-  cutoff: 0.0
+  cutoff: 20.0
   compensation: full
 controller:
-  kp: [400.0, 400.0, 400.0, 400.0, 400.0, 400.0]
-  kd: [40.0, 40.0, 40.0, 40.0, 40.0, 40.0]
+  kp_linear: [400.0, 400.0, 400.0]
+  kp_angular: [400.0, 400.0, 400.0]
+  kd_linear: [40.0, 40.0, 40.0]
+  kd_angular: [40.0, 40.0, 40.0]
   torque_limit: 20.0
   task: pose
   pinv_damping: 1.0e-06

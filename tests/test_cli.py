@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 
 from trajadv_drake.cli import main
-from trajadv_drake.plant import make_leg_plant
+from trajadv_drake.icub_leg import make_leg_plant
 
 BAD_SCENARIOS = {
     "unknown key": ("reference: {axis: x, speed: 2}\n", "reference.speed"),
-    "negative gain": ("controller: {kp: [400, 400, -1, 400, 400, 400]}\n",
-                      "controller.kp[2]"),
+    "negative gain": ("controller: {kp_linear: [400, 400, -1]}\n",
+                      "controller.kp_linear[2]"),
     "psi_dot_upper below 1": ("psi_dot_upper: 0.5\n", "psi_dot_upper"),
     "five-component wrench": ("wrenches: [{wrench: [1, 0, 0, 0, 0]}]\n",
                               "wrenches[0].wrench"),

@@ -10,11 +10,10 @@ import pytest
 from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RollPitchYaw, RotationMatrix
 
-from trajadv_drake.diagram import build_closed_loop
+from trajadv_drake.icub_leg import make_leg_plant
 from trajadv_drake.path import PathPoint, ReferencePath
-from trajadv_drake.plant import make_leg_plant
 from trajadv_drake.scenario import Scenario, WrenchPulse
-from trajadv_drake.simulation import simulate
+from trajadv_drake.simulation import build_closed_loop, simulate
 
 PUSH = dict(start=1.0, duration=0.75)
 
@@ -34,30 +33,87 @@ def along():
     return simulate(pushed([10, 0, 0, 0, 0, 0]))
 
 
-def test_diagram_has_no_algebraic_loop_and_controller_does_not_feed_through():
+def feedthrough_cycle(diagram, extra=()):
+    """A cycle of same-instant dependencies through the diagram, or None.
+
+    Nodes are (system, "u", i) and (system, "y", j); edges are the diagram's
+    connections (y -> u) and each system's direct feedthrough (u -> y), plus
+    ``extra`` ((system, i, j): pretend input i feeds output j through).
+    This is the algebraic-loop check, done here independently of Drake's.
+    """
+    edges = {}
+    for system in diagram.GetSystems():
+        for i in range(system.num_input_ports()):
+            for j in range(system.num_output_ports()):
+                if system.HasDirectFeedthrough(i, j):
+                    edges.setdefault((system, "u", i), []).append((system, "y", j))
+    for system, i, j in extra:
+        edges.setdefault((system, "u", int(i)), []).append((system, "y", int(j)))
+    for (target, i), (source, j) in diagram.connection_map().items():
+        edges.setdefault((source, "y", int(j)), []).append((target, "u", int(i)))
+    state, path = {}, []
+
+    def visit(node):
+        state[node] = "open"
+        path.append(node)
+        for nxt in edges.get(node, []):
+            if state.get(nxt) == "open":
+                return path[path.index(nxt):]
+            if nxt not in state and (found := visit(nxt)):
+                return found
+        state[node] = "done"
+        path.pop()
+        return None
+
+    for node in list(edges):
+        if node not in state and (found := visit(node)):
+            return found
+    return None
+
+
+def test_diagram_has_no_algebraic_loop_and_the_delay_is_what_breaks_it():
     loop = build_closed_loop(Scenario(duration=1.0))
-    # Build() raises on an algebraic loop; a second check with the API:
-    context = loop.diagram.CreateDefaultContext()
-    loop.diagram.ValidateContext(context)
+    assert feedthrough_cycle(loop.diagram) is None
+    # The Remark's loop, literally: psi_dot from the current xdot, psi_ddot its
+    # undelayed derivative, tau from the current reference, and xdot from the
+    # current tau. With those feedthroughs the check finds the cycle, so the
+    # check above can fail; the state outputs of advancement, psi_ddot_delay,
+    # controller and the discrete plant are what break it.
+    method, plant = loop.method, loop.plant
+    def index(system, name):
+        return system.GetInputPort(name).get_index()
+    def out(system, name):
+        return system.GetOutputPort(name).get_index()
+    remark = [
+        (method.advancement, index(method.advancement, "xdot"),
+         out(method.advancement, "psi_dot")),
+        (method.psi_ddot_delay, 0, 0),
+        (method.controller, index(method.controller, "xddot_d"),
+         out(method.controller, "tau")),
+        (plant, plant.get_actuation_input_port().get_index(),
+         plant.get_state_output_port().get_index()),
+    ]
+    cycle = feedthrough_cycle(loop.diagram, remark)
+    assert cycle is not None
+    names = {node[0].get_name() for node in cycle}
+    assert {"advancement", "psi_ddot_delay", "reference", "controller",
+            "plant", "task_space"} <= names
+    for name in ("advancement", "psi_ddot_delay"):
+        assert not loop.system(name).HasAnyDirectFeedthrough(), name
     controller = loop.system("controller")
     tau = controller.GetOutputPort("tau").get_index()
     for i in range(controller.num_input_ports()):
         assert not controller.HasDirectFeedthrough(i, tau)
-    for name in ("advancement", "psi_ddot_delay"):
-        system = loop.system(name)
-        for i in range(system.num_input_ports()):
-            for j in range(system.num_output_ports()):
-                assert not system.HasDirectFeedthrough(i, j), name
 
 
 def test_no_wrench_keeps_psi_equal_to_t_and_tracks(no_wrench):
     t = no_wrench["t"]
     assert t[-1] == pytest.approx(20.0)
-    # psi is a sum of 20000 steps of 1 ms: its rounding error is ~1e-12.
+    # psi is a sum of 2000 steps of 10 ms: its rounding error is ~1e-13.
     assert np.abs(no_wrench["psi"] - t).max() < 1e-9
     assert np.all(no_wrench["psi_dot"] == 1.0)
     # The loop starts on the reference, so there is no start transient; the
-    # error comes from the one-step torque delay of a 1 kHz discrete loop.
+    # error comes from the torque held over each 10 ms control period.
     assert no_wrench.tracking_error().max() < 1e-3
     # And the foot really moved along the sinusoid.
     assert np.ptp(no_wrench["x"][:, 0]) == pytest.approx(0.1, rel=0.01)
@@ -73,14 +129,25 @@ def test_push_along_the_motion_advances_and_the_lead_stays(along):
     assert np.all(along["psi_dot"][end] == 1.0)
 
 
-@pytest.mark.parametrize("wrench", [[-10, 0, 0, 0, 0, 0], [0, 10, 0, 0, 0, 0],
-                                    [0, -10, 0, 0, 0, 0], [0, 0, 10, 0, 0, 0]],
-                         ids=["against", "left", "right", "up"])
-def test_push_against_or_across_the_motion_does_not_advance(wrench):
-    log = simulate(pushed(wrench))
+# The rejected push's tracking error: the controller cancels the wrench of the
+# sensor's last sample, one control period old, so the part it misses grows
+# with the period: under 1 mm at 1 kHz, ~1.3 mm at the authors' 10 ms (the
+# paper calls the error under an agnostic push "of low order"). 3 mm is 6 %
+# of the path's amplitude and a fifth of an assistive push's 16 mm.
+REJECTED_ERROR_M = {0.01: 3e-3, 0.001: 1e-3}
+
+
+@pytest.mark.parametrize("wrench, period", [
+    ([-10, 0, 0, 0, 0, 0], 0.01), ([0, 10, 0, 0, 0, 0], 0.01),
+    ([0, -10, 0, 0, 0, 0], 0.01), ([0, 0, 10, 0, 0, 0], 0.01),
+    ([-10, 0, 0, 0, 0, 0], 0.001)],
+    ids=["against", "left", "right", "up", "against-1kHz"])
+def test_push_against_or_across_the_motion_does_not_advance(wrench, period):
+    log = simulate(pushed(wrench, control_period=period))
     assert abs(log.summary()["advancement_s"]) < 1e-3
-    # Rejected: the foot stays on the reference within a fraction of a mm.
-    assert log.tracking_error().max() < 1e-3
+    assert np.all(log["psi_dot"] == 1.0)
+    # Rejected: the foot stays on the reference within a few mm.
+    assert log.tracking_error().max() < REJECTED_ERROR_M[period]
 
 
 @pytest.mark.parametrize("force", [10.0, 200.0])
@@ -117,7 +184,8 @@ def test_log_contract(along):
               "q": (n, nv), "v": (n, nv), "lyapunov": (n,)}
     for name, shape in shapes.items():
         assert along[name].shape == shape, name
-    np.testing.assert_allclose(np.diff(along["t"]), 1e-3, atol=1e-12)
+    # One sample per control period (10 ms), not per 1 ms physics step.
+    np.testing.assert_allclose(np.diff(along["t"]), 1e-2, atol=1e-12)
     # User-facing 6-vectors are [linear; angular]: the +x push is column 0.
     assert along["wrench_applied"][:, 0].max() == pytest.approx(10.0, rel=1e-3)
     assert np.all(along["wrench_applied"][:, 1:] == 0.0)
@@ -130,7 +198,7 @@ def test_meshcat_shows_every_link_of_the_leg():
 
     meshcat = Meshcat()  # serves on localhost only
     log = simulate(Scenario(duration=0.05), meshcat=meshcat)
-    assert len(log["t"]) == 51
+    assert len(log["t"]) == 6  # t = 0, 0.01, ..., 0.05
     for link in ("root_link", "r_upper_leg", "r_lower_leg", "r_foot"):
         assert meshcat.HasPath(f"/drake/illustration/icub_right_leg/{link}"), link
 

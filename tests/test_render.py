@@ -1,33 +1,40 @@
-"""The rendered closed loop: its systems, DESIGN.md's edges, the committed DOT."""
+"""The rendered closed loop: its systems, docs/design.md's edges, the committed DOT."""
 
 import re
 from pathlib import Path
 
 import pytest
 
-from trajadv_drake.diagram import LOGGING, build_closed_loop
 from trajadv_drake.render import STEM, graphviz_text, node_ids, render_diagram
+from trajadv_drake.run_log import LOGGING
 from trajadv_drake.scenario import Scenario
+from trajadv_drake.simulation import build_closed_loop
 
 COMMITTED = Path(__file__).resolve().parents[1] / "diagrams" / f"{STEM}.dot"
-SYSTEMS = ("plant", "human", "advancement", "psi_ddot_delay", "reference",
-           "classifier", "controller")
-# DESIGN.md's closed loop, (source, output port, target, input port).
-# wrench_measured's source is ft_sensor when it is there (checked apart).
+SYSTEMS = ("plant", "human", "ft_sensor", "ft_noise", "task_space",
+           "advancement", "psi_ddot_delay", "reference", "classifier",
+           "controller", "wrench_measured")
+# docs/design.md's closed loop, (source, output port, target, input port).
 EDGES = {
     ("human", "applied_spatial_force", "plant", "applied_spatial_force"),
-    ("plant", "state", "advancement", "plant_state"),
-    ("advancement", "psi_dot", "psi_ddot_delay", "psi_dot"),
+    ("plant", "reaction_forces", "ft_sensor", "reaction_forces"),
+    ("ft_noise", "output", "ft_sensor", "noise"),
+    ("ft_sensor", "wrench_measured", "wrench_measured", "u"),
+    ("plant", "state", "task_space", "plant_state"),
+    ("task_space", "twist", "advancement", "xdot"),
+    ("reference", "d_psi_x_d", "advancement", "d_psi_x_d"),
+    ("advancement", "psi_dot", "psi_ddot_delay", "u"),
     ("advancement", "psi", "reference", "psi"),
     ("advancement", "psi_dot", "reference", "psi_dot"),
-    ("psi_ddot_delay", "psi_ddot", "reference", "psi_ddot"),
-    ("plant", "state", "classifier", "plant_state"),
+    ("psi_ddot_delay", "dudt", "reference", "psi_ddot"),
+    ("task_space", "task_terms", "classifier", "task_terms"),
     ("reference", "xdot_d", "classifier", "xdot_d"),
-    ("plant", "state", "controller", "plant_state"),
+    ("task_space", "task_terms", "controller", "task_terms"),
     ("reference", "x_d", "controller", "x_d"),
     ("reference", "xdot_d", "controller", "xdot_d"),
     ("reference", "xddot_d", "controller", "xddot_d"),
     ("classifier", "correction", "controller", "correction"),
+    ("classifier", "correction", "advancement", "correction"),
     ("controller", "tau", "plant", "actuation"),
 }
 DOT_EDGE = re.compile(r"^(\w+):y(\d+):e -> (\w+):u(\d+):w$", re.M)
@@ -41,11 +48,6 @@ def diagram():
 @pytest.fixture(scope="module")
 def dot(diagram):
     return graphviz_text(diagram)
-
-
-def expected_systems(diagram) -> tuple[str, ...]:
-    return SYSTEMS + (("ft_sensor",) if diagram.HasSubsystemNamed("ft_sensor")
-                      else ())
 
 
 def connections(diagram) -> set[tuple[str, str, str, str]]:
@@ -77,7 +79,7 @@ def dot_edges(dot: str, diagram) -> set[tuple[str, str, str, str]]:
 
 def test_dot_has_the_systems_and_no_loggers(diagram, dot):
     ids = node_ids(diagram)
-    for name in expected_systems(diagram):
+    for name in SYSTEMS:
         assert f"name={name}\n" in dot, name
         assert re.search(rf"^{ids[name]}(_in|_out)? \[", dot, re.M), name
     assert "VectorLogSink" not in dot and "Multiplexer" not in dot
@@ -90,17 +92,12 @@ def test_dot_has_the_systems_and_no_loggers(diagram, dot):
 def test_design_edges_are_port_to_port_connections(diagram, dot):
     wired = connections(diagram)
     assert EDGES <= wired, EDGES - wired
-    # Both consumers of wrench_measured read the same output port: ft_sensor's
-    # (fed by the plant's reaction forces) once it exists.
+    # Both consumers of wrench_measured read the one input's fan-out, which
+    # the sensor (fed by the plant's reaction forces) drives.
     measured = {(s, out, t) for s, out, t, port in wired
                 if port == "wrench_measured"}
-    assert {t for *_, t in measured} == {"classifier", "controller"}
-    sources = {(s, out) for s, out, _ in measured}
-    assert len(sources) == 1, sources
-    if diagram.HasSubsystemNamed("ft_sensor"):
-        assert {s for s, _ in sources} == {"ft_sensor"}
-        assert any(s == "plant" and out == "reaction_forces" and t == "ft_sensor"
-                   for s, out, t, _ in wired)
+    assert measured == {("wrench_measured", "y", "classifier"),
+                        ("wrench_measured", "y", "controller")}
     # The picture shows exactly the diagram's connections.
     assert dot_edges(dot, diagram) == wired
 

@@ -86,12 +86,12 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from .scenario import ScenarioError
+    from .errors import InputError
 
     args = parser().parse_args(argv)
     try:
         args.func(args)
-    except (ScenarioError, OSError, ValueError) as e:
+    except (InputError, OSError) as e:
         print(f"trajadv {args.command}: error: {e}", file=sys.stderr)
         return 2
     return 0

@@ -35,6 +35,8 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Joint
 from pydrake.systems.framework import LeafSystem
 
+from .errors import InputError
+
 COMPENSATIONS = ("full", "weight", "none")
 
 
@@ -71,7 +73,7 @@ class ForceTorqueSensor(LeafSystem):
                  compensation: str = "full"):
         super().__init__()
         if compensation not in COMPENSATIONS:
-            raise ValueError(f"compensation must be one of {COMPENSATIONS}, "
+            raise InputError(f"compensation must be one of {COMPENSATIONS}, "
                              f"got {compensation!r}")
         self._joint = int(joint.index())
         body = joint.child_body()

@@ -17,6 +17,8 @@ from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
 from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.systems.framework import Context, DiagramBuilder
 
+from .errors import InputError
+
 MODEL_FILE = "icub_right_leg.urdf"
 JOINTS = ("r_hip_pitch", "r_hip_roll", "r_hip_yaw", "r_knee", "r_ankle_pitch",
           "r_ankle_roll")
@@ -57,12 +59,12 @@ def add_leg_plant(builder: DiagramBuilder, *, time_step: float = 0.001,
     plant.WeldFrames(plant.world_frame(), base, X_WRoot)
     plant.Finalize()
     if len(home) != plant.num_positions():
-        raise ValueError(f"home posture has {len(home)} angles, the model "
+        raise InputError(f"home posture has {len(home)} angles, the model "
                          f"{plant.num_positions()}")
     lower, upper = plant.GetPositionLowerLimits(), plant.GetPositionUpperLimits()
     for i, (name, angle) in enumerate(zip(joint_names(plant), home)):
         if not lower[i] <= angle <= upper[i]:
-            raise ValueError(f"home posture: {name} = {angle} rad is outside "
+            raise InputError(f"home posture: {name} = {angle} rad is outside "
                              f"its limits [{lower[i]:.3f}, {upper[i]:.3f}]")
     plant.SetDefaultPositions(np.asarray(home, dtype=float))
     return plant
@@ -75,7 +77,7 @@ def make_leg_plant(**kwargs) -> MultibodyPlant:
 
 def _require_frame(plant: MultibodyPlant, name: str, model_file: Path):
     if not plant.HasFrameNamed(name):
-        raise ValueError(f"frame '{name}' is not in the model {model_file.name}")
+        raise InputError(f"frame '{name}' is not in the model {model_file.name}")
     return plant.GetFrameByName(name)
 
 

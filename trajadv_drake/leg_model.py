@@ -31,6 +31,7 @@ import xml.etree.ElementTree as ET
 import icub_models
 import numpy as np
 
+from .errors import InputError
 from .output import staged_dir
 
 URDF_NAME = "icub_right_leg.urdf"
@@ -71,7 +72,7 @@ def generate(out_dir: pathlib.Path, robot: str = "iCubGazeboV2_5") -> pathlib.Pa
     out_dir = pathlib.Path(out_dir)
     robots = sorted(icub_models.get_robot_names())
     if robot not in robots:
-        raise ValueError(
+        raise InputError(
             f"unknown robot {robot!r}; available: {', '.join(robots)}"
         )
     # Same file as icub_models.get_model_file(robot), with our error message.
@@ -108,7 +109,7 @@ def _build_leg(src: ET.Element) -> tuple[ET.Element, dict]:
     link = TIP_LINK
     while link != ROOT_LINK:
         if link not in joint_to_child:
-            raise ValueError(
+            raise InputError(
                 f"source model has no joint chain {ROOT_LINK} -> {TIP_LINK}"
                 f" (no parent joint for {link!r})"
             )
@@ -117,7 +118,7 @@ def _build_leg(src: ET.Element) -> tuple[ET.Element, dict]:
     joints.reverse()
     extra = joint_to_child.get(EXTRA_LINK)
     if extra is None or extra.find("parent").get("link") != TIP_LINK:
-        raise ValueError(
+        raise InputError(
             f"source model has no link {EXTRA_LINK!r} attached to {TIP_LINK!r}"
         )
     joints.append(extra)
@@ -146,7 +147,7 @@ def _copy_link(src: ET.Element, meshes: dict) -> ET.Element:
             scale = tuple(float(s) for s in mesh.get("scale", "1 1 1").split())
             obj_name = stl_path.stem + ".obj"
             if meshes.setdefault(obj_name, (stl_path, scale)) != (stl_path, scale):
-                raise ValueError(
+                raise InputError(
                     f"mesh {obj_name} is used with two different files or scales"
                 )
             mesh.attrib = {"filename": f"{MESH_DIR}/{obj_name}"}
@@ -195,7 +196,7 @@ def _header(version: str, robot: str) -> str:
 def _resolve(uri: str) -> pathlib.Path:
     """Map ``package://iCub/...`` to the file installed by icub-models."""
     if not uri.startswith(_PACKAGE_PREFIX):
-        raise ValueError(
+        raise InputError(
             f"unsupported mesh URI {uri!r} (expected {_PACKAGE_PREFIX}...)"
         )
     path = icub_models.get_models_path().parent / uri[len(_PACKAGE_PREFIX):]
@@ -213,7 +214,7 @@ def _read_binary_stl(path: pathlib.Path) -> np.ndarray:
     data = path.read_bytes()
     count = int.from_bytes(data[80:84], "little") if len(data) >= 84 else -1
     if count < 0 or len(data) != 84 + count * _STL_RECORD.itemsize:
-        raise ValueError(f"not a binary STL file: {path}")
+        raise InputError(f"not a binary STL file: {path}")
     return np.frombuffer(data, _STL_RECORD, count, offset=84)["vertices"]
 
 

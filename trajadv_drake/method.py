@@ -29,6 +29,7 @@ from .advancement import Advancement
 from .classifier import Classifier
 from .config import TASKS, Config
 from .controller import Controller
+from .errors import InputError
 from .path import ReferencePath
 from .reference import Reference
 from .task_space import TaskSpace
@@ -88,7 +89,7 @@ def check_config(config: Config, plant: MultibodyPlant) -> None:
     ]
     for ok, name, message in checks:
         if not ok:
-            raise ValueError(f"config.{name} {message}")
+            raise InputError(f"config.{name} {message}")
 
 
 def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
@@ -105,7 +106,7 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     """
     config = config or Config()
     if not plant.is_finalized():
-        raise ValueError("AddTrajectoryAdvancement: the plant must be finalized")
+        raise InputError("AddTrajectoryAdvancement: the plant must be finalized")
     check_config(config, plant)
     period = config.control_period
     posture = (plant.GetDefaultPositions() if config.posture is None

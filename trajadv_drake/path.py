@@ -17,6 +17,8 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.math import RotationMatrix
 
+from .errors import InputError
+
 AXES = {"x": 0, "y": 1, "z": 2}
 
 
@@ -51,12 +53,16 @@ class Sinusoid(ReferencePath):
     closed loop starts the foot on the reference velocity (no step at t = 0).
     """
 
-    def __init__(self, center: np.ndarray, rotation: np.ndarray, *,
-                 axis: str = "x", amplitude: float = 0.05,
-                 frequency: float = 0.1):
+    def __init__(self, center, rotation, *, axis: str = "x",
+                 amplitude: float = 0.05, frequency: float = 0.1):
+        """``center`` (3, m) and ``rotation`` (R_WD: a 3x3 array or a
+        RotationMatrix) give the pose at psi = 0."""
+        if axis not in AXES:
+            raise InputError(f"axis must be x, y or z, got {axis!r}")
         self._center = np.array(center, dtype=float)
-        self._quaternion = RotationMatrix(np.asarray(rotation, dtype=float)) \
-            .ToQuaternion().wxyz()
+        if not isinstance(rotation, RotationMatrix):
+            rotation = RotationMatrix(np.asarray(rotation, dtype=float))
+        self._quaternion = rotation.ToQuaternion().wxyz()
         direction = np.zeros(3)
         direction[AXES[axis]] = 1.0
         self._omega = 2.0 * np.pi * frequency

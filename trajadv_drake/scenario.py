@@ -20,10 +20,11 @@ import yaml
 from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
 
 from .config import TASKS, Config, Gains
+from .errors import InputError
 from .icub_leg import HOME
 
 
-class ScenarioError(ValueError):
+class ScenarioError(InputError):
     """A scenario that cannot be run; the message is one line naming the field."""
 
 

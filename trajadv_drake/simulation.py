@@ -17,6 +17,7 @@ from pydrake.common import RandomGenerator
 from pydrake.systems.analysis import InitializeParams, Simulator
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
+from .errors import InputError
 from .method import AddTrajectoryAdvancement, TrajectoryAdvancement
 from .path import ReferencePath
 from .run_log import (RunLog, RunLogger, AddRunLogger, collect_logs,
@@ -87,7 +88,7 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
     return ClosedLoop(diagram, station, method, run_logger, path, initial_state)
 
 
-class DivergedError(RuntimeError):
+class DivergedError(InputError):
     """The closed loop blew up (e.g. gains too high for the control period)."""
 
 

@@ -1,0 +1,138 @@
+"""The method as a library: on a robot that is not the iCub leg, and as the README shows it.
+
+``six_joint_arm.urdf`` (in this folder) is a 6-joint serial arm of about
+3.7 kg with its base welded to the world; the task frame is its ``hand``.
+Nothing in the method knows it.
+"""
+
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+from pydrake.multibody.parsing import Parser
+from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import LogVectorOutput
+
+import trajadv_drake as ta
+from trajadv_drake.human import Human, Push
+
+ROOT = Path(__file__).resolve().parents[1]
+ARM = Path(__file__).with_name("six_joint_arm.urdf")
+HOME = [0.0, 0.5, -1.0, 0.3, 0.6, 0.2]
+
+
+def run_arm(force_x: float, duration: float = 4.0):
+    """The arm tracking a 5 cm, 0.1 Hz sinusoid in x; a push along x at t = 1 s.
+
+    The arm is lighter than the leg, so its pushes are 5 N (10 N moves the
+    hand 2.8 cm off the path, where the leg's foot moves 1.7 cm).
+
+    Returns (t, psi, tracking error) sampled every control period.
+    """
+    builder = DiagramBuilder()
+    plant, _ = AddMultibodyPlantSceneGraph(builder, time_step=0.001)
+    Parser(plant).AddModels(str(ARM))
+    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base"))
+    plant.Finalize()
+    plant.SetDefaultPositions(HOME)
+    hand = plant.GetFrameByName("hand")
+    X_WH = hand.CalcPoseInWorld(plant.CreateDefaultContext())
+    path = ta.Sinusoid(X_WH.translation(), X_WH.rotation().matrix(), axis="x",
+                       amplitude=0.05, frequency=0.1)
+    method = ta.AddTrajectoryAdvancement(builder, plant=plant, frame=hand,
+                                         path=path)
+    push = Push(start=1.0, duration=0.75,
+                wrench=np.array([0, 0, 0, force_x, 0, 0]))
+    human = builder.AddSystem(Human(hand.body().index(), [push],
+                                    period=method.config.control_period))
+    builder.Connect(human.GetOutputPort("applied_spatial_force"),
+                    plant.get_applied_spatial_force_input_port())
+    builder.Connect(human.GetOutputPort("wrench"), method.wrench_measured_input)
+    period = method.config.control_period
+    psi_log = LogVectorOutput(method.psi_output, builder, publish_period=period)
+    twist_log = LogVectorOutput(method.task_space.GetOutputPort("twist"),
+                                builder, publish_period=period)
+    state_log = LogVectorOutput(plant.get_state_output_port(), builder,
+                                publish_period=period)
+    diagram = builder.Build()
+    simulator = Simulator(diagram)
+    simulator.AdvanceTo(duration)
+    context = simulator.get_context()
+    t = psi_log.FindLog(context).sample_times()
+    psi = psi_log.FindLog(context).data()[0]
+    assert twist_log.FindLog(context).data().shape == (6, len(t))
+    # The hand's position from the logged states, against x_d(psi).
+    plant_context = plant.CreateDefaultContext()
+    error = []
+    for x, p in zip(state_log.FindLog(context).data().T, psi):
+        plant.SetPositionsAndVelocities(plant_context, x)
+        position = hand.CalcPoseInWorld(plant_context).translation()
+        error.append(np.linalg.norm(position - path.evaluate(p).position))
+    return t, psi, np.array(error)
+
+
+@pytest.fixture(scope="module")
+def along():
+    return run_arm(+5.0)
+
+
+def test_a_push_along_the_motion_advances_psi_on_another_robot(along):
+    t, psi, error = along
+    lead = psi - t
+    assert np.abs(lead[t <= 1.0]).max() < 1e-9  # psi = t before the push
+    # 0.1 s is 10 control periods, far above rounding (the leg's bound).
+    assert lead[-1] > 0.1
+    # Tracked throughout: within 2 cm during the push (as for the leg), and
+    # within 1 mm from 2 s after it.
+    assert error.max() < 0.02
+    assert error[t >= 3.75].max() < 1e-3
+
+
+def test_a_push_against_the_motion_is_rejected_on_another_robot():
+    t, psi, error = run_arm(-5.0)
+    assert np.abs(psi - t).max() < 1e-9  # psi = t: the 10 ms steps' sum
+    assert error.max() < 3e-3  # as for the leg at 10 ms (test_closed_loop)
+
+
+def readme_example() -> str:
+    """The Python block of the README's "Use it in your own diagram" section."""
+    text = (ROOT / "README.md").read_text()
+    section = text.split("## Use it in your own diagram", 1)[1]
+    return re.search(r"```python\n(.*?)```", section, re.S).group(1)
+
+
+def test_the_readme_example_runs_and_advances(monkeypatch, capsys):
+    monkeypatch.chdir(ROOT)
+    namespace = {}
+    exec(compile(readme_example(), "README.md", "exec"), namespace)
+    assert namespace["lead"] > 0.1
+    assert "psi - t" in capsys.readouterr().out
+
+
+def test_the_package_root_exports_the_public_api():
+    for name in ("AddTrajectoryAdvancement", "Config", "Gains", "ReferencePath",
+                 "Sinusoid", "simulate", "TaskSpace"):
+        assert hasattr(ta, name), name
+    assert ta.TrajectoryAdvancement.__dataclass_fields__.keys() >= {
+        "wrench_measured_input", "psi_output", "psi_dot_output"}
+
+
+def test_an_unfinalized_plant_or_bad_config_is_an_input_error():
+    from trajadv_drake.errors import InputError
+
+    builder = DiagramBuilder()
+    plant, _ = AddMultibodyPlantSceneGraph(builder, time_step=0.001)
+    Parser(plant).AddModels(str(ARM))
+    frame = plant.GetFrameByName("hand")
+    path = ta.Sinusoid(np.zeros(3), np.eye(3), axis="x", amplitude=0.05,
+                       frequency=0.1)
+    with pytest.raises(InputError, match="finalized"):
+        ta.AddTrajectoryAdvancement(builder, plant=plant, frame=frame, path=path)
+    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base"))
+    plant.Finalize()
+    with pytest.raises(InputError, match="psi_dot_upper"):
+        ta.AddTrajectoryAdvancement(builder, plant=plant, frame=frame, path=path,
+                                    config=ta.Config(psi_dot_upper=0.5))

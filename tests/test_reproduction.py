@@ -7,8 +7,9 @@ import pytest
 
 from trajadv_drake.reproduction import (
     CONTINUOUS_START, PUSH_START, TABLE_I, paper_scenarios, reproduce)
+from trajadv_drake.run_log import RunLog
 from trajadv_drake.scenario import load_scenario
-from trajadv_drake.simulation import RunLog
+from trajadv_drake.simulation import simulate
 
 ASSISTIVE = [n for n, (_, helps) in TABLE_I.items() if helps]
 AGNOSTIC = [n for n, (_, helps) in TABLE_I.items() if not helps]
@@ -81,9 +82,19 @@ def test_continuous_wrench_advances_only_in_plus_x_phases(results):
     assert np.all(log["xdot_d"][:-1, 0][advancing] > 0.0)
     # ...and there are -x phases under the push in which psi did not advance.
     pushed_backwards = (log["t"][:-1] > CONTINUOUS_START + 1) & (log["xdot_d"][:-1, 0] < 0)
-    assert pushed_backwards.sum() > 5000
+    # Over 10 s of the push's 29 s are -x motion (one sample per control period).
+    assert pushed_backwards.sum() * log.scenario.control_period > 10.0
     assert np.all(log["psi_dot"][1:][pushed_backwards] == 1.0)
     assert rows["continuous"].claim == "pass"
+
+
+def test_a_branch_is_the_run_alone(results):
+    """The shared prefix and the branch give the stand-alone run, bit for bit."""
+    _, _, logs = results
+    alone = simulate(paper_scenarios()["b"])
+    assert logs["b"].arrays.keys() == alone.arrays.keys()
+    for name, array in alone.arrays.items():
+        np.testing.assert_array_equal(logs["b"][name], array, err_msg=name)
 
 
 def test_every_claim_passes_in_the_table(results):

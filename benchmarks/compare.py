@@ -45,7 +45,7 @@ def unpack(revision: str, folder: Path) -> str:
 def start(package: str, rounds: int) -> Simulator:
     """A simulator of ``package``'s closed loop under push (a), initialized."""
     scenario = importlib.import_module(f"{package}.scenario")
-    diagram = importlib.import_module(f"{package}.diagram")
+    diagram = importlib.import_module(f"{package}.simulation")
     push = scenario.WrenchPulse(start=0.0, duration=CHUNK * (rounds + 1),
                                 wrench=[10.0, 0, 0, 0, 0, 0])
     loop = diagram.build_closed_loop(scenario.Scenario(wrenches=[push]))

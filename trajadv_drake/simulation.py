@@ -18,13 +18,13 @@ from pydrake.systems.analysis import InitializeParams, Simulator
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
 from .errors import InputError
+from .icub_leg import FOOT
 from .method import AddTrajectoryAdvancement, TrajectoryAdvancement
 from .path import ReferencePath
-from .run_log import (RunLog, RunLogger, AddRunLogger, collect_logs,
+from .run_log import (AddRunLogger, RunLog, RunLogger, collect_logs,
                       recorded_ports)
 from .scenario import Scenario, method_config
 from .station import AddIcubLegStation, Station, paper_path, pushes
-from .icub_leg import FOOT
 
 
 @dataclass
@@ -147,9 +147,9 @@ def simulate_branches(scenarios: Mapping[str, Scenario], *,
     The prefix (every setting alike, no push yet) runs once; each branch
     continues from a copy of its Context, the noise generator included, with
     its own pushes. The logs are those of running each scenario alone.
-    ``map_branches(function, names)`` runs the branches (for example a
-    process pool's ``imap_unordered`` after the prefix, in a forked pool);
-    it must yield ``(name, RunLog)`` pairs' results of ``function``.
+    ``map_branches(function, names)`` runs ``function`` on each name and
+    yields its ``(name, RunLog)`` results: ``map`` (the default) in this
+    process, or a process pool forked after the prefix has run.
     """
     global _BRANCHING
     first = next(iter(scenarios.values()))

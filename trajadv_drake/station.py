@@ -13,7 +13,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
 from pydrake.common import RandomDistribution
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import MultibodyPlant

@@ -1,18 +1,56 @@
-"""The foot force/torque sensor: compensation, noise model, and noise rejection."""
+"""The foot force/torque sensor: compensation, noise model, and noise rejection.
+
+Timing at ``Scenario()``'s rates (1 ms plant step, 10 ms control period
+``h``): every block updates at ``t_k = k h``, and the logger records at
+``t_k`` the state that the updates at ``t_k`` read. So
+
+* ``wrench_applied[k]`` is the human's held wrench, sampled at ``t_{k-1}``;
+* ``wrench_measured[k]`` is the sensor's sample taken at ``t_{k-1}``, which
+  reads the plant step that ended at ``t_{k-1}``: it was driven by the wrench
+  held since ``t_{k-2}``, i.e. ``wrench_applied[k-1]``.
+
+The sensor therefore reads the applied wrench one sample late. Its
+``sin^2`` pushes change by at most ``|W| sin(pi h / T) <= |W| pi h / T``
+between samples (``|sin^2(x + d) - sin^2 x| = |sin(2x + d) sin d|``).
+"""
 
 import math
 
 import numpy as np
 import pytest
 
-from trajadv_drake.reproduction import PUSH_START, TABLE_I
+from trajadv_drake.reproduction import PUSH_START, REALISTIC_SENSOR, TABLE_I
 from trajadv_drake.scenario import Scenario, SensorConfig, WrenchPulse
 from trajadv_drake.simulation import simulate
+
+PUSH_DURATION = 0.75  # s, the pushes of pushed()
+H = Scenario().control_period  # s, the sensor's and the human's sample period
+# The compensation's residual: what the sensor reads beyond the wrench that
+# drove the plant step it samples. Measured: ~0.2 mN and ~1e-5 N m in free
+# motion, up to ~1.5 mN and ~1e-5 N m during the Table I pushes (it grows
+# with the foot's acceleration). The bounds are those these tests have
+# always used for the force (free motion) and the torque (during pushes):
+# 1e-3 of a 10 N push, and 5x above the largest residual seen.
+RESIDUAL_N = 1e-2
+RESIDUAL_NM = 1e-2
 
 
 def pushed(wrench, **kwargs) -> Scenario:
     return Scenario(duration=2.5, wrenches=[WrenchPulse(
-        start=1.0, duration=0.75, wrench=[float(f) for f in wrench])], **kwargs)
+        start=1.0, duration=PUSH_DURATION, wrench=[float(f) for f in wrench])],
+        **kwargs)
+
+
+def previous(samples: np.ndarray) -> np.ndarray:
+    """``samples[k-1]`` at row k (zero at row 0, before any push)."""
+    return np.vstack([np.zeros((1, samples.shape[1])), samples[:-1]])
+
+
+def test_the_rates_these_bounds_are_derived_for():
+    # The numbers in the comments below are for these defaults; the bounds
+    # themselves are computed from H.
+    assert Scenario().plant_time_step == 0.001
+    assert H == 0.01
 
 
 @pytest.fixture(scope="module")
@@ -22,80 +60,155 @@ def table_runs():
 
 def test_free_motion_reads_about_zero(table_runs):
     for name, log in table_runs.items():
-        free = np.all(log["wrench_applied"] == 0, axis=1)
+        applied = log["wrench_applied"]
+        # Free: no push held at the sample, nor at the one the sensor read
+        # (wrench_applied[k-1], see the module docstring). The sample right
+        # after a push ends still reads its last held value, 10 N
+        # sin^2(pi h / T) = 18 mN, so it is not free motion.
+        free = np.all(applied == 0, axis=1) & np.all(previous(applied) == 0,
+                                                      axis=1)
+        assert free.sum() > 100, name  # 1 s before and 0.7 s after the push
         force = np.linalg.norm(log["wrench_measured"][free, :3], axis=1)
         # The issue's bound; the compensated weld reads ~0.2 mN here, while
         # the foot's uncompensated weight alone is 3.76 N.
         assert force.max() < 0.5, name
-        assert force.max() < 1e-2, name
+        assert force.max() < RESIDUAL_N, name
+        torque = np.linalg.norm(log["wrench_measured"][free, 3:], axis=1)
+        assert torque.max() < RESIDUAL_NM, name
 
 
 def test_measured_matches_applied_during_the_papers_pushes(table_runs):
-    for name, log in table_runs.items():
-        on = np.any(log["wrench_applied"] != 0, axis=1)
-        error = log["wrench_measured"][on] - log["wrench_applied"][on]
-        # The sensor is sampled one control period after the push it reads:
-        # its lag is the pulse's slope times 1 ms, at most 10 N * pi / 0.75 s
-        # * 1 ms = 0.042 N, far below the issue's 0.5 N.
+    for name, (wrench, _) in TABLE_I.items():
+        log = table_runs[name]
+        measured, applied = log["wrench_measured"], log["wrench_applied"]
+        on = np.any(applied != 0, axis=1)
+        error = measured[on] - applied[on]
+        # Unaligned, the error is the one-sample lag: at most the push's
+        # change over one period, |F| pi h / T (|F| = 10 N: 0.419 N; Table I
+        # b and c, |F| = 11.2 N: 0.468 N), plus the residual. It is within
+        # the issue's 0.5 N for every Table I push.
+        lag_bound = np.linalg.norm(wrench[:3]) * math.pi * H / PUSH_DURATION
+        assert lag_bound + RESIDUAL_N < 0.5, name
         assert np.linalg.norm(error[:, :3], axis=1).max() < 0.5, name
-        assert np.linalg.norm(error[:, :3], axis=1).max() < 0.05, name
-        assert np.linalg.norm(error[:, 3:], axis=1).max() < 0.01, name
+        assert (np.linalg.norm(error[:, :3], axis=1).max()
+                < lag_bound + RESIDUAL_N), name
+        # The pushes have no torque: the torque error is the residual only.
+        assert np.linalg.norm(error[:, 3:], axis=1).max() < RESIDUAL_NM, name
+        # Aligned with the wrench it read, the sensor is exact to the
+        # residual, over the whole run.
+        aligned = measured - previous(applied)
+        assert np.linalg.norm(aligned[:, :3], axis=1).max() < RESIDUAL_N, name
+        assert np.linalg.norm(aligned[:, 3:], axis=1).max() < RESIDUAL_NM, name
+        # ... and the lag is really there: the unaligned error is the
+        # push's slope, not round-off (half the bound is reached).
+        assert (np.linalg.norm(error[:, :3], axis=1).max()
+                > 0.5 * lag_bound), name
 
 
 def test_without_inertia_compensation_the_push_reads_wrong():
     full = simulate(pushed([10, 0, 0, 0, 0, 0]))
     weight_only = simulate(pushed(
         [10, 0, 0, 0, 0, 0], sensor=SensorConfig(compensation="weight")))
-    on = np.any(full["wrench_applied"] != 0, axis=1)
-    error = lambda log: np.abs(log["wrench_measured"][on, 0]
-                               - log["wrench_applied"][on, 0]).max()
+
+    def error(log):
+        # Against the wrench the sample read (wrench_applied[k-1]), over the
+        # samples that read the push: the one-sample lag (up to 0.42 N here)
+        # is taken out, so what is left is the compensation's error alone.
+        read = previous(log["wrench_applied"])
+        on = np.any(read != 0, axis=1)
+        return np.abs(log["wrench_measured"][on, 0] - read[on, 0]).max()
+
     # The foot (0.38 kg) accelerates at several m/s^2 under the push: its
     # inertial force is over 1 N, which only the full compensation removes.
     assert error(weight_only) > 1.0
-    assert error(full) < 0.05
+    assert error(full) < RESIDUAL_N
 
 
 def test_noise_has_the_configured_statistics_and_is_seeded():
-    std = [0.5, 0.4, 0.3, 0.02, 0.03, 0.01]
-    bias = [0.2, -0.1, 0.05, 0.0, 0.01, -0.02]
-    sensor = SensorConfig(noise_std=std, bias=bias)
-    log = simulate(Scenario(duration=4.0, sensor=sensor))
-    noise = log["wrench_measured"][1:]  # the first sample precedes any step
+    std = np.array([0.5, 0.4, 0.3, 0.02, 0.03, 0.01])
+    bias = np.array([0.2, -0.1, 0.05, 0.0, 0.01, -0.02])
+    sensor = SensorConfig(noise_std=list(std), bias=list(bias))
+    # 40 s at 10 ms: 4000 samples, as many as the 4 s at 1 ms this test
+    # used to take, so the bounds below are as tight as before.
+    log = simulate(Scenario(duration=40.0, sensor=sensor))
+    noise = log["wrench_measured"][1:]  # row 0 is the state before any sample
     n = len(noise)
-    # The compensated reading is ~0 in free motion (1e-3 of the std), so the
-    # sample mean and std are the bias and std to within their sampling error
-    # (5 sigma: std/sqrt(n) for the mean, std/sqrt(2n) for the std).
-    np.testing.assert_allclose(noise.mean(axis=0), bias,
-                               atol=5 * max(std) / math.sqrt(n))
+    assert n == 4000
+    # The compensated reading is ~0 in free motion (at most 1e-3 of each
+    # std), so the sample mean and std are the bias and std to within their
+    # sampling error (5 sigma: std/sqrt(n) for the mean, per component,
+    # std/sqrt(2n) for the std).
+    mean_error = np.abs(noise.mean(axis=0) - bias)
+    assert np.all(mean_error < 5 * std / math.sqrt(n)), mean_error
     np.testing.assert_allclose(noise.std(axis=0), std,
                                rtol=5 / math.sqrt(2 * n))
+    # A fresh sample each period (the noise source runs at the sensor's
+    # period): the lag-1 autocorrelation is 0 to within 5 / sqrt(n).
+    centered = noise - noise.mean(axis=0)
+    rho_1 = ((centered[1:] * centered[:-1]).sum(axis=0)
+             / (centered * centered).sum(axis=0))
+    assert np.abs(rho_1).max() < 5 / math.sqrt(n)
+    # Seeded: the same seed gives the same samples (a shorter run is the
+    # long one's prefix), another seed others.
     again = simulate(Scenario(duration=4.0, sensor=sensor))
-    np.testing.assert_array_equal(again["wrench_measured"], log["wrench_measured"])
+    m = len(again["t"])
+    np.testing.assert_array_equal(again["wrench_measured"],
+                                  log["wrench_measured"][:m])
     other = simulate(Scenario(duration=4.0, sensor=sensor, seed=1))
-    assert not np.array_equal(other["wrench_measured"], log["wrench_measured"])
+    assert not np.array_equal(other["wrench_measured"],
+                              log["wrench_measured"][:m])
 
 
 def test_low_pass_reduces_the_noise_as_a_first_order_filter():
-    cutoff, h = 10.0, 1e-3
+    cutoff = 10.0
     sensor = SensorConfig(noise_std=[0.5] * 3 + [0.0] * 3, cutoff=cutoff)
-    log = simulate(Scenario(duration=8.0, sensor=sensor))
-    a = 1 - math.exp(-2 * math.pi * cutoff * h)
+    log = simulate(Scenario(duration=10.0, sensor=sensor))
+    # The filter runs at the sensor's period h = 10 ms: a = 0.467.
+    a = 1 - math.exp(-2 * math.pi * cutoff * H)
+    rho = 1 - a
     # White noise through y_k = (1-a) y_{k-1} + a u_k has the variance
-    # a / (2 - a) of its input (in steady state, after the 16 ms rise).
+    # a / (2 - a) of its input (in steady state, after the ~1/a = 2-sample
+    # rise; the first 0.2 s are left out).
     expected = 0.5 * math.sqrt(a / (2 - a))
-    std = log["wrench_measured"][200:, :3].std(axis=0)
-    # The samples are correlated over ~1/a = 16 steps: 8000 samples hold ~500
-    # independent ones, so the std is known to ~5/sqrt(2*500) = 16%.
-    np.testing.assert_allclose(std, expected, rtol=0.16)
+    filtered = log["wrench_measured"][20:, :3]
+    n = len(filtered)
+    std = filtered.std(axis=0)
+    # The samples are an AR(1) series with coefficient rho: the sample
+    # variance's error is that of n (1 - rho^2) / (1 + rho^2) independent
+    # samples (~550 here, ~500 for the 8 s at 1 ms this test used to run),
+    # so the std is known to 5 / sqrt(2 n_eff) (5 sigma; 15% here).
+    n_eff = n * (1 - rho**2) / (1 + rho**2)
+    np.testing.assert_allclose(std, expected, rtol=5 / math.sqrt(2 * n_eff))
+    # First order: the lag-1 autocorrelation is rho (white noise: 0), known
+    # to sqrt((1 - rho^2) / n) (5 sigma: 0.14).
+    centered = filtered - filtered.mean(axis=0)
+    rho_1 = ((centered[1:] * centered[:-1]).sum(axis=0)
+             / (centered * centered).sum(axis=0))
+    np.testing.assert_allclose(rho_1, rho,
+                               atol=5 * math.sqrt((1 - rho**2) / n))
 
 
-def test_half_newton_noise_does_not_advance_psi_in_60_s():
+def test_half_newton_noise_does_not_advance_psi_at_1_khz():
+    # 0.5 N white noise, 2.5 times the reproduction's: at 1 kHz control the
+    # regularization tunes it out entirely (~1e-10 s in 60 s measured).
     sensor = SensorConfig(noise_std=[0.5, 0.5, 0.5, 0.0, 0.0, 0.0])
-    log = simulate(Scenario(duration=60.0, sensor=sensor))
-    # The noisy wrench does open the classifier (positive alpha about half
-    # of the time), so the rejection is the regularization's, not a switch.
+    log = simulate(Scenario(duration=20.0, control_period=0.001, sensor=sensor))
+    # The noisy wrench does open the classifier (alpha above the dead-band
+    # about a third of the time), so the rejection is the regularization's,
+    # not a switch.
     assert np.mean(np.any(log["correction"] != 0, axis=1)) > 0.2
-    assert log.summary()["advancement_s"] < 0.01
+    assert log.summary()["advancement_s"] < 1e-3  # one 1 ms step
+
+
+def test_realistic_noise_does_not_advance_psi_in_60_s_at_10_ms():
+    # At the 10 ms control period each noise sample is held for 10 ms, and
+    # the correction it opens kicks the foot along the path by ~alpha h:
+    # 0.5 N unfiltered advances psi 0.12 s in 60 s (0.04 s with a 20 Hz
+    # low-pass). The reproduction's sensor (0.2 N, 20 Hz, the anti-aliasing
+    # a 100 Hz loop needs) must leave psi = t to well under a control step.
+    log = simulate(Scenario(duration=60.0, sensor=REALISTIC_SENSOR))
+    assert np.mean(np.any(log["correction"] != 0, axis=1)) > 0.05
+    assert abs(log.summary()["advancement_s"]) < 1e-3
 
 
 def test_noise_still_lets_an_assistive_push_advance():

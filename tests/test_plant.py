@@ -1,4 +1,5 @@
-"""The plant: the leg on its pole, in DESIGN.md's world frame, and gravity compensation."""
+"""The plant: the leg on its pole, in docs/design.md's world frame (x forward,
+y left, z up), and gravity compensation."""
 
 import numpy as np
 import pytest
@@ -6,9 +7,9 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
-from trajadv_drake.plant import (BASE, FOOT, HOME, JOINTS, add_leg_plant,
-                                 foot_jacobian, gravity_compensation,
-                                 joint_names, make_leg_plant)
+from trajadv_drake.icub_leg import (BASE, FOOT, HOME, JOINTS, add_leg_plant,
+                                    foot_jacobian, gravity_compensation,
+                                    joint_names, make_leg_plant)
 
 
 @pytest.fixture(scope="module")

@@ -5,15 +5,18 @@ plant state with nonzero velocities, and its outputs or its one periodic
 discrete update are compared with the paper's equations evaluated here, with
 numpy and MultibodyPlant calls on a separate plant context. Nothing in
 ``trajadv_drake`` computes an expected value: the library's helpers
-(``TaskDynamics.at``, ``wrench_acceleration``, ``classify``, ``pose_error``,
-``desired_acceleration``, ``control_torques``, ``lyapunov``, ...) are what is
-under test.
+(``TaskTermsCalculator.calc``, ``advancement_rate``, ``classify``,
+``pose_error``, ``desired_acceleration``, ``control_torques``, ``lyapunov``,
+``wrench_at``, ...) are what is under test. The ``task_terms`` that the
+classifier and the controller read are the library's ``TaskTerms`` (checked
+against independent calls first); their expected values use only the
+independent ones.
 
 Spatial vectors on ports are Drake's ``[angular; linear]``: a wrench is
 ``[tx, ty, tz, fx, fy, fz]``, a twist ``[wx, wy, wz, vx, vy, vz]``. The
 paper's ``[linear; angular]`` appears only where a user writes it (YAML).
 
-Equations (labels of the paper, ../shared/seed/000_4fd6c6e3cdae1a38.txt):
+Equations (labels of the paper, Tirupachuri et al., RO-MAN 2019):
 update-rule, trajectory-first/second-derivative, the classifier's
 ``alpha = xdot_d^T Omega f / ||xdot_d||``, normal-control-torques-compact,
 control-objective-updated, lyapunov-function.
@@ -27,29 +30,32 @@ import math
 import numpy as np
 import pytest
 from pydrake.common.eigen_geometry import Quaternion
+from pydrake.common.value import AbstractValue
 from pydrake.math import RollPitchYaw, RotationMatrix
 from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.multibody.tree import JacobianWrtVariable
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import DiscreteDerivative
 
 from trajadv_drake.advancement import Advancement, advancement_rate
 from trajadv_drake.classifier import Classifier
-from trajadv_drake.controller import Controller, Gains
-from trajadv_drake.diagram import gains_from
-from trajadv_drake.human import Human
+from trajadv_drake.config import Gains
+from trajadv_drake.controller import Controller
+from trajadv_drake.human import Human, Push
+from trajadv_drake.icub_leg import FOOT, HOME, make_leg_plant
+from trajadv_drake.method import _add_low_pass
 from trajadv_drake.path import Sinusoid
-from trajadv_drake.plant import FOOT, HOME, make_leg_plant
-from trajadv_drake.psi_ddot import PsiDdotDelay
 from trajadv_drake.reference import Reference
-from trajadv_drake.scenario import ControllerConfig, Scenario, WrenchPulse
-from trajadv_drake.task_dynamics import TaskDynamics
+from trajadv_drake.scenario import load_scenario
+from trajadv_drake.task_space import TaskSpace, TaskTerms, TaskTermsCalculator
 
-H = 0.001  # s, the control period of Scenario()
+H = 0.001  # s, a control period; every system takes it as an argument
 SEED = 20190
 
 # Tolerances. The library and the test evaluate the same formulas in double
 # precision, but in a different order and with different Drake calls (e.g.
-# CalcMassMatrixViaInverseDynamics against CalcMassMatrix), so results agree
+# CalcMassMatrix against CalcMassMatrixViaInverseDynamics), so results agree
 # to round-off: ~1e-15 relative for plain arithmetic, up to cond(A) * 1e-16
 # after a linear solve.
 SAME_ARITHMETIC = 1e-10  # relative; plain products and sums of O(1) terms
@@ -75,17 +81,25 @@ def continuous_plant():
 
 
 @pytest.fixture(scope="module")
-def dynamics(plant):
-    return TaskDynamics(plant)
-
-
-@pytest.fixture(scope="module")
 def state(plant):
     """A seeded non-home state: q = home + offsets up to 0.15 rad, v != 0."""
     rng = np.random.default_rng(SEED)
     q = np.asarray(HOME) + rng.uniform(-0.15, 0.15, plant.num_positions())
     v = rng.uniform(-0.6, 0.6, plant.num_velocities())
     return np.concatenate([q, v])
+
+
+def task_space_terms(plant, state) -> TaskTerms:
+    """The ``task_terms`` output of a TaskSpace at ``state`` (the systems' input)."""
+    system = TaskSpace(plant, plant.GetFrameByName(FOOT))
+    context = system.CreateDefaultContext()
+    system.GetInputPort("plant_state").FixValue(context, state)
+    return system.GetOutputPort("task_terms").Eval(context)
+
+
+@pytest.fixture(scope="module")
+def terms(plant, state) -> TaskTerms:
+    return task_space_terms(plant, state)
 
 
 def _damping(plant) -> np.ndarray:
@@ -123,6 +137,14 @@ class Expected:
     @property
     def Omega(self) -> np.ndarray:
         return self.J @ self.Minv @ self.J.T
+
+    @property
+    def Delta(self) -> np.ndarray:
+        return self.J @ self.Minv @ self.B
+
+    @property
+    def Lambda(self) -> np.ndarray:
+        return self.J @ self.Minv @ self.h - self.Jdot_v
 
 
 def expected_terms(plant, state) -> Expected:
@@ -185,15 +207,21 @@ KD = np.array([31.0, 32.0, 33.0, 41.0, 42.0, 43.0])
 
 
 def make_gains(**changes) -> Gains:
-    gains = Gains(kp=KP, kd=KD, torque_limit=1e6)  # 1e6 N m: never saturates
+    """``Gains`` whose kp(), kd() are KP, KD: angular halves first in Drake order."""
+    gains = Gains(kp_angular=list(KP[:3]), kp_linear=list(KP[3:]),
+                  kd_angular=list(KD[:3]), kd_linear=list(KD[3:]),
+                  torque_limit=1e6)  # 1e6 N m: never saturates
     return dataclasses.replace(gains, **changes)
 
 
-def test_task_dynamics_terms_match_plant(plant, dynamics, state):
-    """TaskDynamics (shared by three systems) against independent calls."""
-    terms = dynamics.at(state)
-    ref = expected_terms(plant, state)
+# --------------------------------------------------------------------------
+# 0. TaskSpace: the terms that the advancement, classifier and controller read
+# --------------------------------------------------------------------------
+
+def _assert_terms_match(terms: TaskTerms, ref: Expected):
     # Same Drake kinematics: agreement to round-off.
+    np.testing.assert_array_equal(terms.q, ref.q)
+    np.testing.assert_array_equal(terms.v, ref.v)
     np.testing.assert_allclose(terms.position, ref.p_WF, atol=1e-12)
     np.testing.assert_allclose(terms.rotation, ref.R_WF, atol=1e-12)
     np.testing.assert_allclose(terms.J, ref.J, atol=1e-12)
@@ -204,7 +232,43 @@ def test_task_dynamics_terms_match_plant(plant, dynamics, state):
                                atol=SAME_ARITHMETIC * np.abs(ref.M).max())
     np.testing.assert_allclose(terms.h, ref.h, atol=1e-10)
     np.testing.assert_array_equal(terms.B, ref.B)
+    # The task-space terms go through a solve with M: 1e-8 relative to scale.
+    for name in ("Delta", "Omega", "Lambda"):
+        got, expected = getattr(terms, name), getattr(ref, name)
+        np.testing.assert_allclose(
+            got, expected, rtol=AFTER_SOLVE,
+            atol=AFTER_SOLVE * np.abs(expected).max(), err_msg=name)
+
+
+def test_task_space_terms_match_plant(plant, state):
+    """TaskSpace's outputs (read by three systems) against independent calls."""
+    frame = plant.GetFrameByName(FOOT)
+    system = TaskSpace(plant, frame)
+    context = system.CreateDefaultContext()
+    system.GetInputPort("plant_state").FixValue(context, state)
+    terms = system.GetOutputPort("task_terms").Eval(context)
+    assert isinstance(terms, TaskTerms)
+    ref = expected_terms(plant, state)
+    _assert_terms_match(terms, ref)
+    np.testing.assert_allclose(system.GetOutputPort("twist").Eval(context),
+                               ref.J @ ref.v, atol=1e-12)
     assert np.abs(_damping(plant)).max() > 0  # the damping term is exercised
+    assert np.abs(ref.v).min() > 1e-3  # and the velocity terms
+    # A new plant_state invalidates the cached plant context and terms.
+    other = state + np.concatenate([np.full(6, 0.05), np.full(6, -0.2)])
+    system.GetInputPort("plant_state").FixValue(context, other)
+    ref_other = expected_terms(plant, other)
+    _assert_terms_match(system.GetOutputPort("task_terms").Eval(context),
+                        ref_other)
+    np.testing.assert_allclose(system.GetOutputPort("twist").Eval(context),
+                               ref_other.J @ ref_other.v, atol=1e-12)
+    assert np.abs(ref_other.J @ ref_other.v - ref.J @ ref.v).max() > 1e-2
+    # The calculator alone, on a plant context, gives the same terms.
+    plant_context = plant.CreateDefaultContext()
+    plant.SetPositionsAndVelocities(plant_context, state)
+    _assert_terms_match(TaskTermsCalculator(plant, frame).calc(plant_context),
+                        ref)
+    _assert_terms_match(system.calculator.calc(plant_context), ref)
 
 
 # --------------------------------------------------------------------------
@@ -259,48 +323,43 @@ def test_rate_at_turning_point_is_one_not_nan():
         assert got == 1.0 and not math.isnan(got)
 
 
-def _sinusoid(ref: Expected, axis="x", amplitude=0.05, frequency=0.1):
-    return Sinusoid(ref.p_WF, ref.R_WF, axis=axis, amplitude=amplitude,
-                    frequency=frequency)
-
-
 ASSISTING = np.array([0.0, 0.0, 0.0, 0.4, 0.0, 0.0])  # a nonzero correction
 ADV_UPPER, ADV_REG = 10.0, 1e-5  # psi_dot_upper, regularization (m^2)
 
 
 def _advancement_case(plant, state, k):
-    """A state whose foot twist is k d_psi x_d(psi0) plus sideways motion.
+    """A foot twist of k d_psi x_d(psi0) plus sideways motion.
 
-    Returns (path, psi0, plant state, expected psi_dot of eq. update-rule).
+    Returns (xdot, d_psi x_d(psi0), psi0, expected psi_dot of eq. update-rule):
+    d_psi x_d of the paper's sinusoid along x, written out here, and xdot the
+    foot's twist J v at a plant state with the joint velocities that give it.
     """
     amplitude, frequency = 0.05, 0.1
-    home = expected_terms(plant, state)
-    path = _sinusoid(home, amplitude=amplitude, frequency=frequency)
     psi0 = 1.3
     omega = 2 * np.pi * frequency
     d = np.zeros(6)
     d[3] = amplitude * omega * np.cos(omega * psi0)  # d_psi x_d along x
     twist = k * d + np.array([0.05, -0.04, 0.03, 0.0, 0.02, -0.03])
+    home = expected_terms(plant, state)
     v = np.linalg.solve(home.J, twist)
     x = np.concatenate([state[:plant.num_positions()], v])
     ref = expected_terms(plant, x)
     xdot = ref.J @ ref.v  # the foot's twist, independently
     ratio = float(xdot @ d) / (float(d @ d) + ADV_REG)
-    return path, psi0, x, min(ADV_UPPER, max(1.0, ratio))
+    return xdot, d, psi0, min(ADV_UPPER, max(1.0, ratio))
 
 
-
-def _advance_once(dynamics, path, psi0, x, correction, **kwargs):
-    system = Advancement(dynamics, path, period=H, psi_dot_upper=ADV_UPPER,
+def _advance_once(xdot, d, psi0, correction, **kwargs):
+    system = Advancement(period=H, psi_dot_upper=ADV_UPPER,
                          regularization=ADV_REG, **kwargs)
     context = system.CreateDefaultContext()
     # Initial state [psi, psi_dot] = [0, 1] is the documented start.
     assert system.GetOutputPort("psi").Eval(context)[0] == 0.0
     assert system.GetOutputPort("psi_dot").Eval(context)[0] == 1.0
     context.SetDiscreteState(0, [psi0])
-    system.GetInputPort("plant_state").FixValue(context, x)
-    if system.HasInputPort("correction"):
-        system.GetInputPort("correction").FixValue(context, correction)
+    system.GetInputPort("xdot").FixValue(context, xdot)
+    system.GetInputPort("d_psi_x_d").FixValue(context, d)
+    system.GetInputPort("correction").FixValue(context, correction)
     step(system, context)
     return (system.GetOutputPort("psi").Eval(context)[0],
             system.GetOutputPort("psi_dot").Eval(context)[0])
@@ -312,51 +371,61 @@ def _advance_once(dynamics, path, psi0, x, correction, **kwargs):
     (3.7, "interior"),
     (60.0, "upper"),
 ])
-def test_advancement_update(plant, dynamics, state, k, expected_branch, gate):
-    """psi_{k+1} = psi_k + h psi_dot, psi_dot from J v at the fixed state.
+def test_advancement_update(plant, state, k, expected_branch, gate):
+    """psi_{k+1} = psi_k + h psi_dot, psi_dot from xdot and d_psi x_d.
 
     With a nonzero correction the gate is open, so the gated and the literal
     (gate=False) law agree.
     """
-    path, psi0, x, expected_psi_dot = _advancement_case(plant, state, k)
+    xdot, d, psi0, expected_psi_dot = _advancement_case(plant, state, k)
     branch = ("lower" if expected_psi_dot == 1.0 else
               "upper" if expected_psi_dot == ADV_UPPER else "interior")
     assert branch == expected_branch
-    psi, psi_dot = _advance_once(dynamics, path, psi0, x, ASSISTING, gate=gate)
-    # J from the same Drake call, then a 6-term dot product: round-off only.
+    psi, psi_dot = _advance_once(xdot, d, psi0, ASSISTING, gate=gate)
+    # The same 6-term dot products on the same inputs: round-off only.
     assert psi_dot == pytest.approx(expected_psi_dot, rel=1e-9)
     assert psi == pytest.approx(psi0 + H * expected_psi_dot, rel=1e-12)
 
 
-def test_advancement_gate_closed_without_correction(plant, dynamics, state):
+def test_advancement_gate_closed_without_correction(plant, state):
     """No correction (agnostic or no wrench): psi_dot = 1 whatever xdot is.
 
-    The literal law (gate=False) still advances at the same state.
+    The literal law (gate=False) still advances at the same inputs.
     """
-    path, psi0, x, literal = _advancement_case(plant, state, 3.7)
+    xdot, d, psi0, literal = _advancement_case(plant, state, 3.7)
     assert literal > 3.0
-    psi, psi_dot = _advance_once(dynamics, path, psi0, x, np.zeros(6),
-                                 gate=True)
+    psi, psi_dot = _advance_once(xdot, d, psi0, np.zeros(6), gate=True)
     assert psi_dot == 1.0
     assert psi == pytest.approx(psi0 + H, rel=1e-12)
-    _, psi_dot = _advance_once(dynamics, path, psi0, x, np.zeros(6),
-                               gate=False)
+    _, psi_dot = _advance_once(xdot, d, psi0, np.zeros(6), gate=False)
     assert psi_dot == pytest.approx(literal, rel=1e-9)
 
 
-def test_advancement_outputs_do_not_feed_through(dynamics, plant, state):
-    path = _sinusoid(expected_terms(plant, state))
-    system = Advancement(dynamics, path, period=H, psi_dot_upper=10.0,
-                         regularization=1e-4)
+def test_advancement_outputs_do_not_feed_through():
+    system = Advancement(period=H, psi_dot_upper=10.0, regularization=1e-4)
     assert_no_feedthrough(system, ["psi", "psi_dot"])
     assert system.GetUniquePeriodicDiscreteUpdateAttribute().period_sec() == H
 
 
 # --------------------------------------------------------------------------
-# 2. PsiDdotDelay: one-step-delayed difference, optional low-pass
+# 2. psi_ddot: Drake's DiscreteDerivative (the one-step-delayed difference)
+#    and method._add_low_pass's optional first-order filter
 # --------------------------------------------------------------------------
 
 PSI_DOT_SEQUENCE = [1.0, 1.0, 1.3, 2.1, 2.6, 1.7, 1.0, 4.0, 4.0, 1.2]
+
+
+def _psi_ddot_diagram(cutoff: float):
+    """DiscreteDerivative(1, H), then the low-pass if cutoff > 0, as the method
+    wires them; input ``psi_dot``, output ``psi_ddot``."""
+    builder = DiagramBuilder()
+    derivative = builder.AddSystem(DiscreteDerivative(1, H))
+    psi_ddot = derivative.get_output_port()
+    if cutoff > 0:
+        psi_ddot = _add_low_pass(builder, psi_ddot, cutoff, H)
+    builder.ExportInput(derivative.get_input_port(), "psi_dot")
+    builder.ExportOutput(psi_ddot, "psi_ddot")
+    return builder.Build()
 
 
 def _run_delay(system):
@@ -366,8 +435,8 @@ def _run_delay(system):
     step k is psi_dot_k = PSI_DOT_SEQUENCE[k].
     """
     context = system.CreateDefaultContext()
-    port = system.GetInputPort("psi_dot")
-    out = system.GetOutputPort("psi_ddot")
+    port = system.get_input_port(0)
+    out = system.get_output_port(0)
     outputs = [out.Eval(context)[0]]
     for psi_dot in PSI_DOT_SEQUENCE:
         port.FixValue(context, [psi_dot])
@@ -378,9 +447,15 @@ def _run_delay(system):
     return outputs
 
 
-def test_psi_ddot_delay_without_filter():
-    outputs = _run_delay(PsiDdotDelay(period=H, cutoff=0.0))
-    history = [1.0] + PSI_DOT_SEQUENCE  # the state starts at rest, psi_dot = 1
+@pytest.mark.parametrize("leaf", [True, False], ids=["leaf", "diagram"])
+def test_psi_ddot_delay_without_filter(leaf):
+    system = DiscreteDerivative(1, H) if leaf else _psi_ddot_diagram(0.0)
+    outputs = _run_delay(system)
+    # The first two inputs are 1: Drake's suppressed initial transient (zero
+    # output until two samples are taken) is then the same as a history
+    # starting at rest, psi_dot = 1 (the advancement's initial state).
+    assert PSI_DOT_SEQUENCE[:2] == [1.0, 1.0]
+    history = [1.0] + PSI_DOT_SEQUENCE
     assert outputs[0] == 0.0
     for k in range(1, len(outputs)):
         # (psi_dot_{k-1} - psi_dot_{k-2}) / h, with psi_dot_{-1} = 1.
@@ -392,8 +467,15 @@ def test_psi_ddot_delay_without_filter():
 
 @pytest.mark.parametrize("cutoff", [5.0, 40.0])
 def test_psi_ddot_delay_with_low_pass(cutoff):
-    outputs = _run_delay(PsiDdotDelay(period=H, cutoff=cutoff))
+    diagram = _psi_ddot_diagram(cutoff)
+    outputs = _run_delay(diagram)
     a = 1.0 - np.exp(-2.0 * np.pi * cutoff * H)
+    # The filter is the documented LinearSystem, named for the diagrams.
+    low_pass = diagram.GetSubsystemByName("psi_ddot_filter")
+    for matrix, value in (("A", 1 - a), ("B", a), ("C", 1 - a), ("D", a)):
+        np.testing.assert_allclose(getattr(low_pass, matrix)(), [[value]],
+                                   rtol=1e-15, err_msg=matrix)
+    assert low_pass.time_period() == H
     history = [1.0] + PSI_DOT_SEQUENCE
     y = 0.0
     for k in range(1, len(outputs)):
@@ -407,7 +489,14 @@ def test_psi_ddot_delay_with_low_pass(cutoff):
 
 
 def test_psi_ddot_delay_does_not_feed_through():
-    assert_no_feedthrough(PsiDdotDelay(period=H, cutoff=5.0), ["psi_ddot"])
+    derivative = DiscreteDerivative(1, H)
+    assert derivative.suppress_initial_transient()  # the default, relied on
+    assert derivative.GetUniquePeriodicDiscreteUpdateAttribute().period_sec() == H
+    assert_no_feedthrough(derivative, ["dudt"])
+    # The low-pass has D = a, but reads the derivative's state: the pair has
+    # no feedthrough either.
+    diagram = _psi_ddot_diagram(5.0)
+    assert_no_feedthrough(diagram, ["psi_ddot"])
 
 
 # --------------------------------------------------------------------------
@@ -436,17 +525,26 @@ def test_reference_outputs(axis):
     x_d = system.GetOutputPort("x_d").Eval(context)
     xdot_d = system.GetOutputPort("xdot_d").Eval(context)
     xddot_d = system.GetOutputPort("xddot_d").Eval(context)
+    d_psi_x_d = system.GetOutputPort("d_psi_x_d").Eval(context)
     # Same closed-form expressions: round-off only.
     np.testing.assert_allclose(x_d[4:], p, atol=1e-14)
     np.testing.assert_allclose(xdot_d, d1 * psi_dot, atol=1e-14)
     np.testing.assert_allclose(xddot_d, d2 * psi_dot**2 + d1 * psi_ddot,
                                atol=1e-13)
+    np.testing.assert_allclose(d_psi_x_d, d1, atol=1e-14)
     assert abs(xddot_d["xyz".index(axis) + 3]) > 0.05  # nontrivial
+    assert abs(d_psi_x_d["xyz".index(axis) + 3]) > 1e-3  # nontrivial (3.9e-3)
     # The pose's quaternion (w, x, y, z) is the held rotation.
     quaternion = x_d[:4]
     assert np.linalg.norm(quaternion) == pytest.approx(1.0, abs=1e-12)
     np.testing.assert_allclose(
         RotationMatrix(Quaternion(quaternion)).matrix(), R_WD, atol=1e-12)
+    # A new psi invalidates the cached path point.
+    system.GetInputPort("psi").FixValue(context, [psi + 1.0])
+    d1_next = np.concatenate([np.zeros(3), A * w * np.cos(w * (psi + 1.0)) * e])
+    np.testing.assert_allclose(system.GetOutputPort("d_psi_x_d").Eval(context),
+                               d1_next, atol=1e-14)
+    assert np.abs(d1_next - d1).max() > 1e-3
 
 
 def test_path_derivatives_by_finite_differences():
@@ -473,10 +571,11 @@ def test_path_derivatives_by_finite_differences():
 # 4. Classifier: alpha = xdot_d^T Omega f / ||xdot_d||
 # --------------------------------------------------------------------------
 
-def _classify_context(dynamics, state, wrench, xdot_d, **kwargs):
-    system = Classifier(dynamics, **kwargs)
+def _classify_context(terms, wrench, xdot_d, **kwargs):
+    system = Classifier(**kwargs)
     context = system.CreateDefaultContext()
-    system.GetInputPort("plant_state").FixValue(context, state)
+    system.GetInputPort("task_terms").FixValue(context,
+                                               AbstractValue.Make(terms))
     system.GetInputPort("wrench_measured").FixValue(context, wrench)
     system.GetInputPort("xdot_d").FixValue(context, xdot_d)
     alpha = system.GetOutputPort("alpha").Eval(context)[0]
@@ -484,35 +583,33 @@ def _classify_context(dynamics, state, wrench, xdot_d, **kwargs):
     return alpha, correction
 
 
-def test_classifier_general_wrench(plant, dynamics, state):
+def test_classifier_general_wrench(plant, terms, state):
     ref = expected_terms(plant, state)
     wrench = np.array([0.4, -0.3, 0.2, 6.0, -3.0, 8.0])  # [t; f], Drake order
     xdot_d = np.array([0.02, -0.01, 0.03, 0.025, 0.01, -0.015])
-    alpha, correction = _classify_context(dynamics, state, wrench, xdot_d)
     omega_f = ref.Omega @ wrench
     expected = float(xdot_d @ omega_f) / np.linalg.norm(xdot_d)
+    # The wrench is chosen assistive at this state, so that the correction
+    # below is checked against a nonzero value.
+    assert expected > 0
+    alpha, correction = _classify_context(terms, wrench, xdot_d)
     # Through one solve with M (cond ~70): 1e-8 relative.
     assert alpha == pytest.approx(expected, rel=AFTER_SOLVE)
-    if expected > 0:
-        np.testing.assert_allclose(
-            correction, expected * xdot_d / np.linalg.norm(xdot_d),
-            rtol=AFTER_SOLVE, atol=AFTER_SOLVE * abs(expected))
-    else:
-        np.testing.assert_array_equal(correction, 0.0)
-    # The opposite wrench flips alpha and so the branch.
-    alpha_neg, correction_neg = _classify_context(dynamics, state, -wrench,
-                                                  xdot_d)
+    np.testing.assert_allclose(
+        correction, expected * xdot_d / np.linalg.norm(xdot_d),
+        rtol=AFTER_SOLVE, atol=AFTER_SOLVE * abs(expected))
+    # The opposite wrench flips alpha, and is agnostic: exactly no correction.
+    alpha_neg, correction_neg = _classify_context(terms, -wrench, xdot_d)
     assert alpha_neg == pytest.approx(-expected, rel=AFTER_SOLVE)
-    # Exactly one of f and -f is assistive.
-    assert correction.any() != correction_neg.any()
+    np.testing.assert_array_equal(correction_neg, np.zeros(6))
 
 
-def test_classifier_x_push_along_x_motion_is_assistive(plant, dynamics, state):
+def test_classifier_x_push_along_x_motion_is_assistive(plant, terms, state):
     ref = expected_terms(plant, state)
     paper_wrench = [10.0, 0, 0, 0, 0, 0]  # +x force, the paper's order
     wrench = paper_to_drake_by_hand(paper_wrench)
     xdot_d = np.array([0, 0, 0, 0.0314, 0, 0])  # +x motion
-    alpha, correction = _classify_context(dynamics, state, wrench, xdot_d)
+    alpha, correction = _classify_context(terms, wrench, xdot_d)
     # Omega is positive definite, so a push along the motion has alpha > 0,
     # and here alpha = 10 Omega[vx, vx].
     assert alpha > 0
@@ -523,18 +620,18 @@ def test_classifier_x_push_along_x_motion_is_assistive(plant, dynamics, state):
 
 
 def test_classifier_push_against_motion_gives_zero_correction(
-        plant, dynamics, state):
+        plant, terms, state):
     ref = expected_terms(plant, state)
     wrench = paper_to_drake_by_hand([-10.0, 2.0, 0, 0, 0, 0])
     xdot_d = np.array([0, 0, 0, 0.0314, 0, 0])
-    alpha, correction = _classify_context(dynamics, state, wrench, xdot_d)
+    alpha, correction = _classify_context(terms, wrench, xdot_d)
     expected = float(xdot_d @ ref.Omega @ wrench) / np.linalg.norm(xdot_d)
     assert expected < 0
     assert alpha == pytest.approx(expected, rel=AFTER_SOLVE)
     np.testing.assert_array_equal(correction, np.zeros(6))  # exactly zero
 
 
-def test_classifier_dead_band(plant, dynamics, state):
+def test_classifier_dead_band(plant, terms, state):
     """With alpha_min > 0: correction (alpha - alpha_min) xdot_d/||xdot_d||
     above the band, exactly zero inside it; alpha itself is unchanged."""
     ref = expected_terms(plant, state)
@@ -542,7 +639,7 @@ def test_classifier_dead_band(plant, dynamics, state):
     wrench = paper_to_drake_by_hand([10.0, 0, 0, 0, 0, 0])
     alpha_expected = 10.0 * ref.Omega[3, 3]
     for alpha_min in (0.5 * alpha_expected, 2.0 * alpha_expected):
-        alpha, correction = _classify_context(dynamics, state, wrench, xdot_d,
+        alpha, correction = _classify_context(terms, wrench, xdot_d,
                                               alpha_min=alpha_min)
         assert alpha == pytest.approx(alpha_expected, rel=AFTER_SOLVE)
         expected = np.zeros(6)
@@ -551,11 +648,13 @@ def test_classifier_dead_band(plant, dynamics, state):
                                    atol=AFTER_SOLVE * alpha_expected)
         if alpha_min > alpha_expected:
             np.testing.assert_array_equal(correction, 0.0)
+        else:
+            assert correction[3] > 0.4 * alpha_expected
 
 
-def test_classifier_zero_desired_velocity(dynamics, state):
+def test_classifier_zero_desired_velocity(terms):
     wrench = paper_to_drake_by_hand([10.0, 0, 0, 0, 0, 0])
-    alpha, correction = _classify_context(dynamics, state, wrench, np.zeros(6))
+    alpha, correction = _classify_context(terms, wrench, np.zeros(6))
     assert not np.isnan(alpha) and not np.isnan(correction).any()
     np.testing.assert_array_equal(correction, np.zeros(6))
 
@@ -601,20 +700,21 @@ def xddot_star_expected(ref: Expected, c: ControllerCase, kp, kd) -> np.ndarray:
             - kp * pose_error_expected(ref, c) + c.correction)
 
 
-def _controller_context(dynamics, gains, state, c: ControllerCase,
-                        q_home=HOME):
-    system = Controller(dynamics, gains, period=H, q_home=np.asarray(q_home))
+def _controller_context(gains, terms, c: ControllerCase, posture=HOME):
+    system = Controller(gains, num_actuators=6, period=H,
+                        posture=np.asarray(posture))
     context = system.CreateDefaultContext()
-    fix = {"plant_state": state, "x_d": c.x_d, "xdot_d": c.xdot_d,
-           "xddot_d": c.xddot_d, "correction": c.correction,
-           "wrench_measured": c.wrench}
+    system.GetInputPort("task_terms").FixValue(context,
+                                               AbstractValue.Make(terms))
+    fix = {"x_d": c.x_d, "xdot_d": c.xdot_d, "xddot_d": c.xddot_d,
+           "correction": c.correction, "wrench_measured": c.wrench}
     for name, value in fix.items():
         system.GetInputPort(name).FixValue(context, value)
     return system, context
 
 
-def _controller_tau(dynamics, gains, state, c, q_home=HOME):
-    system, context = _controller_context(dynamics, gains, state, c, q_home)
+def _controller_tau(gains, terms, c, posture=HOME):
+    system, context = _controller_context(gains, terms, c, posture)
     step(system, context)
     return (system.GetOutputPort("tau").Eval(context).copy(),
             system.GetOutputPort("saturated").Eval(context).copy())
@@ -641,7 +741,7 @@ def _physical_task_acceleration(continuous_plant, state, tau, wrench):
     return ref.J @ vdot + ref.Jdot_v, vdot
 
 
-def test_controller_pose_task_torques(plant, continuous_plant, dynamics, state,
+def test_controller_pose_task_torques(plant, continuous_plant, terms, state,
                                       case):
     gains = make_gains()
     ref = expected_terms(plant, state)
@@ -652,7 +752,7 @@ def test_controller_pose_task_torques(plant, continuous_plant, dynamics, state,
            + ref.J @ Minv @ ref.h - ref.Jdot_v)
     expected_tau = np.linalg.solve(Delta, rhs)
 
-    tau, saturated = _controller_tau(dynamics, gains, state, case)
+    tau, saturated = _controller_tau(gains, terms, case)
     # Solves with M and Delta: 1e-8 relative to the torque scale.
     np.testing.assert_allclose(tau, expected_tau, rtol=AFTER_SOLVE,
                                atol=AFTER_SOLVE * np.abs(expected_tau).max())
@@ -672,15 +772,15 @@ def test_controller_pose_task_torques(plant, continuous_plant, dynamics, state,
     np.testing.assert_allclose(achieved, xddot_star, atol=1e-8)  # solves, O(1-10)
 
 
-def test_controller_saturation(plant, dynamics, state, case):
-    free, _ = _controller_tau(dynamics, make_gains(), state, case)
+def test_controller_saturation(terms, case):
+    free, _ = _controller_tau(make_gains(), terms, case)
     magnitudes = np.sort(np.abs(free))
     # A limit between the 3rd and 4th largest |tau|: 3 joints clip, 3 do not,
     # none within round-off of the limit.
     limit = 0.5 * (magnitudes[2] + magnitudes[3])
     assert magnitudes[3] - magnitudes[2] > 1e-3
-    tau, saturated = _controller_tau(dynamics, make_gains(torque_limit=limit),
-                                     state, case)
+    tau, saturated = _controller_tau(make_gains(torque_limit=limit), terms,
+                                     case)
     np.testing.assert_allclose(tau, np.clip(free, -limit, limit), rtol=1e-12)
     np.testing.assert_array_equal(saturated,
                                   (np.abs(free) > limit).astype(float))
@@ -688,8 +788,7 @@ def test_controller_saturation(plant, dynamics, state, case):
     assert np.all(np.abs(tau) <= limit)
 
 
-def test_controller_position_task(plant, continuous_plant, dynamics, state,
-                                  case):
+def test_controller_position_task(plant, continuous_plant, terms, state, case):
     damping = 1e-6
     gains = make_gains(task="position", pinv_damping=damping)
     ref = expected_terms(plant, state)
@@ -707,7 +806,7 @@ def test_controller_position_task(plant, continuous_plant, dynamics, state,
              - gains.posture_kd * ref.v)
     expected_tau = Delta_pinv @ rhs + N @ tau_0
 
-    tau, _ = _controller_tau(dynamics, gains, state, case)
+    tau, _ = _controller_tau(gains, terms, case)
     np.testing.assert_allclose(tau, expected_tau, rtol=AFTER_SOLVE,
                                atol=AFTER_SOLVE * np.abs(expected_tau).max())
 
@@ -725,11 +824,11 @@ def test_controller_position_task(plant, continuous_plant, dynamics, state,
     assert np.abs(Delta @ N).max() <= 2 * damping / sigma_min + 1e-12
     # Changing only the postural target changes tau (the null space acts) but
     # not the task acceleration.
-    q_home_2 = np.asarray(HOME) + np.array([0.2, -0.1, 0.15, 0.3, -0.2, 0.1])
-    tau_2, _ = _controller_tau(dynamics, gains, state, case, q_home_2)
+    posture_2 = np.asarray(HOME) + np.array([0.2, -0.1, 0.15, 0.3, -0.2, 0.1])
+    tau_2, _ = _controller_tau(gains, terms, case, posture_2)
     assert np.abs(tau_2 - tau).max() > 1.0
     bound_2 = 2 * damping / sigma_min * np.linalg.norm(
-        gains.posture_kp * (q_home_2 - np.asarray(HOME))) + 1e-9
+        gains.posture_kp * (posture_2 - np.asarray(HOME))) + 1e-9
     assert np.linalg.norm(Delta @ (tau_2 - tau)) <= bound_2
     achieved_2, _ = _physical_task_acceleration(continuous_plant, state, tau_2,
                                                 case.wrench)
@@ -737,28 +836,64 @@ def test_controller_position_task(plant, continuous_plant, dynamics, state,
                                atol=bound_2 + 1e-8)
 
 
-def test_controller_outputs_do_not_feed_through(dynamics):
-    system = Controller(dynamics, make_gains(), period=H, q_home=np.asarray(HOME))
+def test_controller_outputs_do_not_feed_through(terms, case):
+    system, context = _controller_context(make_gains(), terms, case)
     assert_no_feedthrough(system, ["tau", "saturated"])
+    assert system.GetUniquePeriodicDiscreteUpdateAttribute().period_sec() == H
+    # tau is state, zero until the first update; the initialization update
+    # computes the same torque as a periodic one (so nothing steps at t = 0).
+    np.testing.assert_array_equal(system.GetOutputPort("tau").Eval(context),
+                                  np.zeros(6))
+    periodic = system.EvalUniquePeriodicDiscreteUpdate(context).Clone()
+    system.ExecuteInitializationEvents(context)
+    tau = system.GetOutputPort("tau").Eval(context)
+    assert np.abs(tau).max() > 1.0
+    np.testing.assert_array_equal(tau, periodic.get_vector(0).CopyToVector())
 
 
-def test_gains_from_scenario_swaps_to_drake_order():
-    config = ControllerConfig(kp=[1.0, 2, 3, 4, 5, 6], kd=[7.0, 8, 9, 10, 11, 12],
-                              torque_limit=15.0, task="position")
-    gains = gains_from(Scenario(controller=config))
-    np.testing.assert_array_equal(gains.kp, [4, 5, 6, 1, 2, 3])
-    np.testing.assert_array_equal(gains.kd, [10, 11, 12, 7, 8, 9])
+def test_gains_assemble_drake_order_from_halves():
+    gains = Gains(kp_linear=[1.0, 2, 3], kp_angular=[4.0, 5, 6],
+                  kd_linear=[7.0, 8, 9], kd_angular=[10.0, 11, 12])
+    # [angular; linear], each half in x, y, z order.
+    np.testing.assert_array_equal(gains.kp(), [4, 5, 6, 1, 2, 3])
+    np.testing.assert_array_equal(gains.kd(), [10, 11, 12, 7, 8, 9])
+    assert gains.rows() == slice(0, 6)  # task "pose": all six rows
+    assert dataclasses.replace(gains, task="position").rows() == slice(3, 6)
+    np.testing.assert_array_equal(make_gains().kp(), KP)
+    np.testing.assert_array_equal(make_gains().kd(), KD)
+
+
+def test_gains_from_scenario_yaml_in_drake_order():
+    scenario = load_scenario(
+        data="controller: {kp_linear: [1,2,3], kp_angular: [4,5,6]}")
+    np.testing.assert_array_equal(scenario.controller.kp(), [4, 5, 6, 1, 2, 3])
+    scenario = load_scenario(data=(
+        "controller: {kd_linear: [7, 8, 9], kd_angular: [10, 11, 12], "
+        "torque_limit: 15.0, task: position}"))
+    gains = scenario.controller
+    np.testing.assert_array_equal(gains.kd(), [10, 11, 12, 7, 8, 9])
     assert gains.torque_limit == 15.0 and gains.task == "position"
 
 
 # --------------------------------------------------------------------------
-# 6. Human: sin^2 pulses at the foot origin, world orientation
+# 6. Human: sin^2 pushes at the foot origin, world orientation, sampled and
+#    held each period
 # --------------------------------------------------------------------------
 
-def _human_outputs(plant, pulses, t):
-    system = Human(plant.GetBodyByName(FOOT).index(), pulses)
+def _human_update(system, context):
+    """The human's one periodic update at the context's time, written back."""
+    values = system.EvalUniquePeriodicDiscreteUpdate(context).Clone()
+    context.SetDiscreteState(values)
+
+
+def _human_outputs(plant, pushes, t):
+    system = Human(plant.GetBodyByName(FOOT).index(), pushes, period=H)
     context = system.CreateDefaultContext()
     context.SetTime(t)
+    # Before any update the held wrench is the initial zero state.
+    np.testing.assert_array_equal(
+        system.GetOutputPort("wrench").Eval(context), np.zeros(6))
+    _human_update(system, context)
     forces = system.GetOutputPort("applied_spatial_force").Eval(context)
     wrench = system.GetOutputPort("wrench").Eval(context).copy()
     return forces, wrench
@@ -770,8 +905,9 @@ PAPER_WRENCH = [10.0, -4.0, 2.0, 0.5, -0.3, 0.2]  # [fx, fy, fz, tx, ty, tz]
 @pytest.mark.parametrize("t", [0.0, 0.99, 1.0, 1.1, 1.375, 1.6, 1.75, 1.9, 5.0])
 def test_human_pulse_profile(plant, t):
     start, duration = 1.0, 0.75
-    pulse = WrenchPulse(start=start, duration=duration, wrench=PAPER_WRENCH)
-    forces, wrench = _human_outputs(plant, [pulse], t)
+    push = Push(start=start, duration=duration,
+                wrench=paper_to_drake_by_hand(PAPER_WRENCH))
+    forces, wrench = _human_outputs(plant, [push], t)
     inside = start < t < start + duration
     scale = np.sin(np.pi * (t - start) / duration) ** 2 if inside else 0.0
     expected = scale * paper_to_drake_by_hand(PAPER_WRENCH)
@@ -791,27 +927,80 @@ def test_human_pulse_profile(plant, t):
 
 def test_human_continuous_push_ramps_then_holds(plant):
     start, ramp = 0.5, 0.2
-    pulse = WrenchPulse(start=start, duration=math.inf, ramp=ramp,
-                        wrench=PAPER_WRENCH)
     full = paper_to_drake_by_hand(PAPER_WRENCH)
+    push = Push(start=start, duration=math.inf, ramp=ramp, wrench=full)
     for t, scale in [(0.0, 0.0), (start, 0.0),
                      (start + 0.25 * ramp, np.sin(np.pi / 8) ** 2),
                      (start + 0.5 * ramp, 0.5),
                      (start + ramp, 1.0), (start + 3 * ramp, 1.0),
                      (start + 100.0, 1.0)]:
-        _, wrench = _human_outputs(plant, [pulse], t)
+        _, wrench = _human_outputs(plant, [push], t)
         np.testing.assert_allclose(wrench, scale * full, atol=1e-12, err_msg=t)
 
 
 def test_human_pulses_add(plant):
-    a = WrenchPulse(start=1.0, duration=1.0, wrench=[10.0, 0, 0, 0, 0, 0])
-    b = WrenchPulse(start=1.25, duration=0.5, wrench=[0, 0, -5.0, 0, 0, 1.0])
+    a_paper, b_paper = [10.0, 0, 0, 0, 0, 0], [0, 0, -5.0, 0, 0, 1.0]
+    a = Push(start=1.0, duration=1.0, wrench=paper_to_drake_by_hand(a_paper))
+    b = Push(start=1.25, duration=0.5, wrench=paper_to_drake_by_hand(b_paper))
     forces, wrench = _human_outputs(plant, [a, b], 1.5)
-    expected = (paper_to_drake_by_hand(a.wrench) * np.sin(np.pi * 0.5) ** 2
-                + paper_to_drake_by_hand(b.wrench) * np.sin(np.pi * 0.5) ** 2)
+    expected = (paper_to_drake_by_hand(a_paper) * np.sin(np.pi * 0.5) ** 2
+                + paper_to_drake_by_hand(b_paper) * np.sin(np.pi * 0.5) ** 2)
     np.testing.assert_allclose(wrench, expected, atol=1e-12)
     np.testing.assert_allclose(forces[0].F_Bq_W.get_coeffs(), expected,
                                atol=1e-12)
+
+
+def test_human_holds_its_sample_between_updates(plant):
+    """A zero-order hold: the outputs change only at an update."""
+    full = paper_to_drake_by_hand(PAPER_WRENCH)
+    push = Push(start=1.0, duration=0.75, wrench=full)
+    system = Human(plant.GetBodyByName(FOOT).index(), [push], period=H)
+    assert system.GetUniquePeriodicDiscreteUpdateAttribute().period_sec() == H
+    assert system.num_input_ports() == 0
+    context = system.CreateDefaultContext()
+    context.SetTime(1.1)
+    # The initialization update samples the pushes as the periodic one does.
+    system.ExecuteInitializationEvents(context)
+    held = np.sin(np.pi * 0.1 / 0.75) ** 2 * full
+    np.testing.assert_allclose(system.GetOutputPort("wrench").Eval(context),
+                               held, atol=1e-12)
+    context.SetTime(1.375)  # mid-push, but no update yet: still the sample
+    np.testing.assert_allclose(system.GetOutputPort("wrench").Eval(context),
+                               held, atol=1e-12)
+    (force,) = system.GetOutputPort("applied_spatial_force").Eval(context)
+    np.testing.assert_allclose(force.F_Bq_W.get_coeffs(), held, atol=1e-12)
+    _human_update(system, context)
+    np.testing.assert_allclose(system.GetOutputPort("wrench").Eval(context),
+                               full, atol=1e-12)
+    (force,) = system.GetOutputPort("applied_spatial_force").Eval(context)
+    np.testing.assert_allclose(force.F_Bq_W.get_coeffs(), full, atol=1e-12)
+
+
+def test_human_set_pushes_changes_the_schedule(plant):
+    system = Human(plant.GetBodyByName(FOOT).index(), [], period=H)
+    context = system.CreateDefaultContext()
+    assert system.pushes(context) == ()
+    full = paper_to_drake_by_hand(PAPER_WRENCH)
+    push = Push(start=1.0, duration=0.75, wrench=full)
+    system.set_pushes(context, [push])
+    (stored,) = system.pushes(context)
+    assert stored is push
+    context.SetTime(1.375)
+    _human_update(system, context)
+    np.testing.assert_allclose(system.GetOutputPort("wrench").Eval(context),
+                               full, atol=1e-12)
+    # The schedule is the context's: a new context has the constructor's.
+    fresh = system.CreateDefaultContext()
+    assert system.pushes(fresh) == ()
+    fresh.SetTime(1.375)
+    _human_update(system, fresh)
+    np.testing.assert_array_equal(system.GetOutputPort("wrench").Eval(fresh),
+                                  np.zeros(6))
+    # An emptied schedule pushes no more.
+    system.set_pushes(context, [])
+    _human_update(system, context)
+    np.testing.assert_array_equal(system.GetOutputPort("wrench").Eval(context),
+                                  np.zeros(6))
 
 
 # --------------------------------------------------------------------------
@@ -820,10 +1009,9 @@ def test_human_pulses_add(plant):
 
 @pytest.mark.parametrize("task, rows", [("pose", slice(0, 6)),
                                         ("position", slice(3, 6))])
-def test_lyapunov_output(plant, dynamics, state, case, task, rows):
+def test_lyapunov_output(plant, terms, state, case, task, rows):
     ref = expected_terms(plant, state)
-    system, context = _controller_context(dynamics, make_gains(task=task),
-                                          state, case)
+    system, context = _controller_context(make_gains(task=task), terms, case)
     V = system.GetOutputPort("lyapunov").Eval(context)[0]
     velocity_error = (ref.J @ ref.v - case.xdot_d)[rows]
     e = pose_error_expected(ref, case)[rows]
@@ -832,10 +1020,3 @@ def test_lyapunov_output(plant, dynamics, state, case, task, rows):
     assert 0.5 * e @ (KP[rows] * e) > 1e-3
     # Products of O(1) numbers from the same kinematics: round-off only.
     assert V == pytest.approx(expected, rel=SAME_ARITHMETIC)
-    # task_position / task_velocity report the foot at the current state.
-    np.testing.assert_allclose(
-        system.GetOutputPort("task_position").Eval(context), ref.p_WF,
-        atol=1e-12)
-    np.testing.assert_allclose(
-        system.GetOutputPort("task_velocity").Eval(context), ref.J @ ref.v,
-        atol=1e-12)

@@ -63,5 +63,5 @@ class Config:
     advance_only_when_assistive: bool = True  # see advancement.Advancement
     psi_ddot_cutoff: float = 0.0  # Hz; 0: the plain one-step-delayed difference
     gains: Gains = field(default_factory=Gains)
-    # The null-space posture (rad, velocity order); None: the plant's default positions.
+    # The null-space posture (rad, position order); None: the plant's default positions.
     posture: list[float] | None = None

@@ -27,7 +27,7 @@ from pydrake.multibody.tree import BodyIndex
 from pydrake.systems.framework import LeafSystem
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # eq=False: compared by identity (ndarray field)
 class Push:
     """One push: ``wrench`` is ``[torque; force]`` (Drake order), N m and N."""
 

@@ -36,8 +36,9 @@ class Reference(LeafSystem):
     order: R_WD and p_WD, 7); ``xdot_d``, ``xddot_d`` and ``d_psi_x_d``
     (``d_psi x_d(psi)``, for the advancement law) are ``[angular; linear]``
     in world (6). The path is evaluated once per value of psi, in a cache
-    entry. The outputs feed through from the inputs, which are state outputs
-    of ``advancement`` and ``psi_ddot_delay``.
+    entry. The outputs feed through from the inputs, which come from state
+    outputs (``advancement``, ``psi_ddot_delay``; the optional
+    ``psi_ddot_filter`` feeds through from the delay's state), so no loop.
 
     .. pydrake_system::
 

@@ -122,3 +122,16 @@ def test_a_diverged_run_is_an_error_not_a_silent_nan():
     with pytest.raises(DivergedError, match=r"tau is not finite from t = 0\.003 s"):
         _require_finite({"t": t, "psi": t.copy(), "tau": tau})
     _require_finite({"t": t, "tau": np.zeros((5, 6))})  # finite logs pass
+
+
+def test_a_bug_is_a_traceback_not_an_input_error(tmp_path, monkeypatch):
+    """Only the project's InputError is reported as bad input (exit 2)."""
+    import trajadv_drake.simulation as simulation
+
+    def broken(scenario):
+        raise ValueError("operands could not be broadcast together")
+
+    monkeypatch.setattr(simulation, "simulate", broken)
+    with pytest.raises(ValueError, match="broadcast"):
+        main(["run", "--out", str(tmp_path / "out")])
+    assert not (tmp_path / "out").exists()

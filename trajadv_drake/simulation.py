@@ -9,6 +9,7 @@ which runs a shared prefix once).
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
@@ -129,8 +130,10 @@ def shared_prefix(scenarios: Mapping[str, Scenario]) -> float:
     ``t``. The prefix ends on a control step.
     """
     first, *others = scenarios.values()
-    strip = lambda s: (s.__class__(**{**vars(s), "wrenches": [],  # noqa: E731
-                                      "duration": 0.0}))
+
+    def strip(scenario: Scenario) -> Scenario:
+        return dataclasses.replace(scenario, wrenches=[], duration=0.0)
+
     for other in others:
         if strip(other) != strip(first):
             raise ValueError("branches must differ only in wrenches and duration")

@@ -39,10 +39,10 @@ control period. Measures:
     As ``closed_loop_rtf`` with ``Scenario(control_period=0.001)``: every
     block at 1 kHz, one control step per physics step.
 ``python_us_per_control_step_median``, ``_p99``
-    At 1 kHz, the 1 kHz closed loop is stepped one control period at a time
-    (``AdvanceTo(k * 1 ms)``, each call timed with ``perf_counter_ns``, after
-    a 0.1 s warm-up, no push), and the bare plant the same way one physics
-    step at a time, ``STEPS`` calls each, in the same round. The Python cost
+    At 1 kHz, each step of the 1 kHz closed loop is timed (one
+    ``AdvanceTo`` over ``STEPS`` steps after a 0.1 s warm-up, no push; a
+    Simulator monitor timestamps each step with ``perf_counter_ns``), and
+    each step of the bare plant the same way, in the same round. The Python cost
     of a control step is ``closed_step_us[k] - median(bare_step_us)``: the
     callbacks, the Drake framework work they cause (port evaluations,
     caching, the pybind11 crossings) and the plant outputs only the method
@@ -71,11 +71,11 @@ control period. Measures:
     Wall microseconds per 1 ms physics step, ``1 ms / RTF * 1e6``, of the
     bare plant, the floor, the default and the 1 kHz closed loop.
 ``controller_step_us_median``, ``_p99``
-    One discrete update of the ``controller`` system
-    (``EvalUniquePeriodicDiscreteUpdate``) in the default loop, its inputs
+    One evaluation of the ``controller``'s ``tau`` output in the default
+    loop, its inputs
     (task terms, reference, classifier) included, at a plant state perturbed
     by ~1e-6 each call so that nothing is cached. ``controller_own_us_median``:
-    its ``_update`` handler alone with the inputs already cached.
+    its ``_calc_tau`` alone with the inputs already cached.
     ``task_dynamics_us_median``: ``TaskTermsCalculator.calc`` alone on the
     same states.
 ``breakdown_us_per_control_step``
@@ -122,7 +122,7 @@ import numpy as np
 from pydrake.multibody.math import SpatialForce
 from pydrake.systems.analysis import ResetIntegratorFromFlags, Simulator
 from pydrake.systems.controllers import InverseDynamicsController
-from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.framework import BasicVector, DiagramBuilder, EventStatus
 from pydrake.systems.primitives import (ConstantVectorSource, TrajectorySource,
                                         ZeroOrderHold)
 from pydrake.trajectories import PiecewisePolynomial
@@ -158,10 +158,10 @@ CALLBACKS = {
     Reference: ("_calc_point", "_calc_pose", "_calc_velocity",
                 "_calc_acceleration", "_calc_tangent"),
     Classifier: ("_calc_alpha", "_calc_correction"),
-    Controller: ("_update", "_calc_lyapunov"),
+    Controller: ("_calc_tau", "_calc_lyapunov"),
     Advancement: ("_update",),
-    ForceTorqueSensor: ("_update",),
-    Human: ("_update", "_calc_spatial_force"),
+    ForceTorqueSensor: ("_calc_wrench",),
+    Human: ("_calc_wrench", "_calc_spatial_force"),
 }
 GOALS = {  # key: (comparison, threshold, what)
     "closed_loop_over_bare": (">=", 0.5,
@@ -286,23 +286,30 @@ def simulate_rtf(scenario: Scenario) -> float:
 
 # ---------------------------------------------------------- per-step timing
 
-def step_us(simulator: Simulator, period: float, steps: int) -> np.ndarray:
-    """Wall microseconds of each of ``steps`` calls ``AdvanceTo(k period)``.
+def step_us(simulator: Simulator, steps: int) -> np.ndarray:
+    """Wall microseconds of each of the simulator's next ``steps`` steps.
 
-    The boundaries are ``k * period`` with ``k`` whole, the times at which
-    Drake's periodic events fall, so each call takes one whole step.
+    One ``AdvanceTo`` runs them all; a monitor (called by the Simulator
+    after each step) takes a timestamp, and a step's time is the difference
+    of consecutive ones. (One ``AdvanceTo`` per step would add the per-call
+    work, such as collecting every system's witness functions, to each.)
     """
-    first = round(simulator.get_context().get_time() / period) + 1
     clock = time.perf_counter_ns
-    advance = simulator.AdvanceTo
-    out = np.empty(steps)
+    stamps = np.empty(steps + 1, dtype=np.int64)
+    taken = [0]
+
+    def monitor(context):
+        if taken[0] <= steps:
+            stamps[taken[0]] = clock()
+        taken[0] += 1
+        return EventStatus.Succeeded()
+
+    simulator.set_monitor(monitor)
+    start = simulator.get_context().get_time()
     gc.collect()
-    for i, k in enumerate(range(first, first + steps)):
-        target = k * period
-        start = clock()
-        advance(target)
-        out[i] = clock() - start
-    return out / 1e3
+    simulator.AdvanceTo(start + (steps + 0.5) * PHYSICS_STEP)
+    simulator.clear_monitor()
+    return np.diff(stamps) / 1e3
 
 
 def python_step_us(steps: int) -> tuple[dict, dict]:
@@ -311,12 +318,12 @@ def python_step_us(steps: int) -> tuple[dict, dict]:
     closed = loop_simulator(loop)
     closed.AdvanceTo(WARM_UP)
     taken = closed.get_num_steps_taken()
-    closed_us = step_us(closed, KHZ, steps)
+    closed_us = step_us(closed, steps)
     closed_steps = closed.get_num_steps_taken() - taken
     bare = bare_simulator()
     bare.AdvanceTo(WARM_UP)
     taken = bare.get_num_steps_taken()
-    bare_us = step_us(bare, PHYSICS_STEP, steps)
+    bare_us = step_us(bare, steps)
     bare_steps = bare.get_num_steps_taken() - taken
     python = closed_us - np.median(bare_us)
     values = {"python_us_per_control_step_median": float(np.median(python)),
@@ -400,12 +407,11 @@ def constant_bodies(held: dict) -> dict:
         classifier_inputs(self, context)
         output.SetFromVector(z6)
 
-    def controller_update(self, context, discrete_state):
+    def controller_tau(self, context, output):
         for port in (self._terms, self._x_d, self._xdot_d, self._xddot_d,
                      self._correction, self._wrench):
             port.Eval(context)
-        discrete_state.set_value(self._tau, z6)
-        discrete_state.set_value(self._saturated, z6)
+        output.SetFromVector(z6)
 
     def calc_lyapunov(self, context, output):
         for port in (self._terms, self._x_d, self._xdot_d):
@@ -421,22 +427,21 @@ def constant_bodies(held: dict) -> dict:
         discrete_state.set_value(self._psi, z1)
         discrete_state.set_value(self._psi_dot, z1 + 1.0)
 
-    def sensor_update(self, context, discrete_state):
+    def sensor_wrench(self, context, output):
         self._poses.Eval(context)
         if self._inertial:
             self._accelerations.Eval(context)
         self._reactions.Eval(context)
         if self._inertial:
             self._velocities.Eval(context)
-        self._noise.Eval(context)
-        context.get_discrete_state(self._reading).value()
-        discrete_state.set_value(self._reading, z6)
+        output.SetFromVector(z6)
 
-    def human_update(self, context, discrete_state):
-        discrete_state.set_value(self._wrench, z6)
+    def human_wrench(self, context, output):
+        self.pushes(context)
+        output.SetFromVector(z6)
 
     def human_force(self, context, output):
-        context.get_discrete_state(self._wrench).value()
+        self.pushes(context)
         output.set_value(held["forces"])
 
     patches = {
@@ -450,11 +455,11 @@ def constant_bodies(held: dict) -> dict:
         (Reference, "_calc_tangent"): calc_tangent,
         (Classifier, "_calc_alpha"): calc_alpha,
         (Classifier, "_calc_correction"): calc_correction,
-        (Controller, "_update"): controller_update,
+        (Controller, "_calc_tau"): controller_tau,
         (Controller, "_calc_lyapunov"): calc_lyapunov,
         (Advancement, "_update"): advancement_update,
-        (ForceTorqueSensor, "_update"): sensor_update,
-        (Human, "_update"): human_update,
+        (ForceTorqueSensor, "_calc_wrench"): sensor_wrench,
+        (Human, "_calc_wrench"): human_wrench,
         (Human, "_calc_spatial_force"): human_force,
     }
     assert set(patches) == set(callback_names()), "the floor misses a callback"
@@ -637,7 +642,7 @@ def breakdown(repeats: int) -> dict:
 # ------------------------------------------------------- controller step
 
 def controller_step_us(steps: int, seed: int = 0) -> dict[str, float]:
-    """Wall time of the controller's discrete update, in microseconds."""
+    """Wall time of the controller's torque, in microseconds."""
     loop = build_closed_loop(Scenario())
     context = loop.diagram.CreateDefaultContext()
     loop.set_initial_state(context, seed)
@@ -645,6 +650,7 @@ def controller_step_us(steps: int, seed: int = 0) -> dict[str, float]:
     plant_context = plant.GetMyMutableContextFromRoot(context)
     controller = loop.method.controller
     controller_context = controller.GetMyContextFromRoot(context)
+    tau = controller.GetOutputPort("tau")
     rng = np.random.default_rng(seed)
     states = loop.initial_state + 1e-6 * rng.standard_normal(
         (steps, loop.initial_state.size))
@@ -654,13 +660,13 @@ def controller_step_us(steps: int, seed: int = 0) -> dict[str, float]:
     for x in states:
         plant.SetPositionsAndVelocities(plant_context, x)
         start = clock()
-        controller.EvalUniquePeriodicDiscreteUpdate(controller_context)
+        tau.Eval(controller_context)
         step.append((clock() - start) / 1e3)
-    # The handler alone, its inputs cached for the last state.
-    discrete = controller.AllocateDiscreteVariables()
+    # The calc alone, its inputs cached for the last state.
+    output = BasicVector(tau.size())
     for _ in range(steps):
         start = clock()
-        controller._update(controller_context, discrete)
+        controller._calc_tau(controller_context, output)
         own.append((clock() - start) / 1e3)
     calculator = loop.method.task_space.calculator
     scratch = plant.CreateDefaultContext()

@@ -33,13 +33,12 @@ def along():
     return simulate(pushed([10, 0, 0, 0, 0, 0]))
 
 
-def feedthrough_cycle(diagram, extra=()):
-    """A cycle of same-instant dependencies through the diagram, or None.
+def feedthrough_edges(diagram, extra=()):
+    """The same-instant dependency graph of ``diagram``.
 
     Nodes are (system, "u", i) and (system, "y", j); edges are the diagram's
     connections (y -> u) and each system's direct feedthrough (u -> y), plus
     ``extra`` ((system, i, j): pretend input i feeds output j through).
-    This is the algebraic-loop check, done here independently of Drake's.
     """
     edges = {}
     for system in diagram.GetSystems():
@@ -51,12 +50,21 @@ def feedthrough_cycle(diagram, extra=()):
         edges.setdefault((system, "u", int(i)), []).append((system, "y", int(j)))
     for (target, i), (source, j) in diagram.connection_map().items():
         edges.setdefault((source, "y", int(j)), []).append((target, "u", int(i)))
+    return edges
+
+
+def feedthrough_cycle(diagram, extra=()):
+    """A cycle of same-instant dependencies through the diagram, or None.
+
+    This is the algebraic-loop check, done here independently of Drake's.
+    """
+    edges = feedthrough_edges(diagram, extra)
     state, path = {}, []
 
     def visit(node):
         state[node] = "open"
         path.append(node)
-        for nxt in edges.get(node, []):
+        for nxt in edges.get(node, ()):
             if state.get(nxt) == "open":
                 return path[path.index(nxt):]
             if nxt not in state and (found := visit(nxt)):
@@ -71,6 +79,24 @@ def feedthrough_cycle(diagram, extra=()):
     return None
 
 
+def cycle_through(diagram, start, extra=()):
+    """A dependency path from node ``start`` back to itself, or None (BFS)."""
+    edges = feedthrough_edges(diagram, extra)
+    parent, frontier = {}, [start]
+    while frontier:
+        node = frontier.pop(0)
+        for nxt in edges.get(node, ()):
+            if nxt == start:
+                path = [node]
+                while path[-1] != start:
+                    path.append(parent[path[-1]])
+                return path[::-1]
+            if nxt not in parent:
+                parent[nxt] = node
+                frontier.append(nxt)
+    return None
+
+
 def test_diagram_has_no_algebraic_loop_and_the_delay_is_what_breaks_it():
     loop = build_closed_loop(Scenario(duration=1.0))
     assert feedthrough_cycle(loop.diagram) is None
@@ -78,7 +104,7 @@ def test_diagram_has_no_algebraic_loop_and_the_delay_is_what_breaks_it():
     # undelayed derivative, tau from the current reference, and xdot from the
     # current tau. With those feedthroughs the check finds the cycle, so the
     # check above can fail; the state outputs of advancement, psi_ddot_delay,
-    # controller and the discrete plant are what break it.
+    # tau_hold and the discrete plant are what break it.
     method, plant = loop.method, loop.plant
     def index(system, name):
         return system.GetInputPort(name).get_index()
@@ -88,22 +114,18 @@ def test_diagram_has_no_algebraic_loop_and_the_delay_is_what_breaks_it():
         (method.advancement, index(method.advancement, "xdot"),
          out(method.advancement, "psi_dot")),
         (method.psi_ddot_delay, 0, 0),
-        (method.controller, index(method.controller, "xddot_d"),
-         out(method.controller, "tau")),
+        (method.tau_hold, 0, 0),
         (plant, plant.get_actuation_input_port().get_index(),
          plant.get_state_output_port().get_index()),
     ]
-    cycle = feedthrough_cycle(loop.diagram, remark)
+    assert feedthrough_cycle(loop.diagram, remark) is not None
+    cycle = cycle_through(loop.diagram, (method.psi_ddot_delay, "u", 0), remark)
     assert cycle is not None
     names = {node[0].get_name() for node in cycle}
     assert {"advancement", "psi_ddot_delay", "reference", "controller",
-            "plant", "task_space"} <= names
-    for name in ("advancement", "psi_ddot_delay"):
+            "tau_hold", "plant", "task_space"} <= names
+    for name in ("advancement", "psi_ddot_delay", "tau_hold"):
         assert not loop.system(name).HasAnyDirectFeedthrough(), name
-    controller = loop.system("controller")
-    tau = controller.GetOutputPort("tau").get_index()
-    for i in range(controller.num_input_ports()):
-        assert not controller.HasDirectFeedthrough(i, tau)
 
 
 def test_no_wrench_keeps_psi_equal_to_t_and_tracks(no_wrench):

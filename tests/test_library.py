@@ -17,7 +17,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput
 
 import trajadv_drake as ta
-from trajadv_drake.human import Human, Push
+from trajadv_drake.human import AddHuman, Push
 
 ROOT = Path(__file__).resolve().parents[1]
 ARM = Path(__file__).with_name("six_joint_arm.urdf")
@@ -46,10 +46,8 @@ def run_arm(force_x: float, duration: float = 4.0):
                                          path=path)
     push = Push(start=1.0, duration=0.75,
                 wrench=np.array([0, 0, 0, force_x, 0, 0]))
-    human = builder.AddSystem(Human(hand.body().index(), [push],
-                                    period=method.config.control_period))
-    builder.Connect(human.GetOutputPort("applied_spatial_force"),
-                    plant.get_applied_spatial_force_input_port())
+    human = AddHuman(builder, plant=plant, body=hand.body(), pushes=[push],
+                     period=method.config.control_period)
     builder.Connect(human.GetOutputPort("wrench"), method.wrench_measured_input)
     period = method.config.control_period
     psi_log = LogVectorOutput(method.psi_output, builder, publish_period=period)
@@ -59,6 +57,7 @@ def run_arm(force_x: float, duration: float = 4.0):
                                 publish_period=period)
     diagram = builder.Build()
     simulator = Simulator(diagram)
+    method.latch_initial_torque(simulator.get_mutable_context())
     simulator.AdvanceTo(duration)
     context = simulator.get_context()
     t = psi_log.FindLog(context).sample_times()

@@ -11,15 +11,19 @@ from trajadv_drake.scenario import Scenario
 from trajadv_drake.simulation import build_closed_loop
 
 COMMITTED = Path(__file__).resolve().parents[1] / "diagrams" / f"{STEM}.dot"
-SYSTEMS = ("plant", "human", "ft_sensor", "ft_noise", "task_space",
-           "advancement", "psi_ddot_delay", "reference", "classifier",
-           "controller", "wrench_measured")
+SYSTEMS = ("plant", "human", "human_hold", "ft_sensor", "ft_noise",
+           "ft_inputs", "ft_reading", "task_space", "advancement",
+           "psi_ddot_delay", "reference", "classifier", "controller",
+           "tau_hold", "wrench_measured")
 # docs/design.md's closed loop, (source, output port, target, input port).
 EDGES = {
-    ("human", "applied_spatial_force", "plant", "applied_spatial_force"),
+    ("human", "applied_spatial_force", "human_hold", "u"),
+    ("human_hold", "y", "plant", "applied_spatial_force"),
     ("plant", "reaction_forces", "ft_sensor", "reaction_forces"),
-    ("ft_noise", "output", "ft_sensor", "noise"),
-    ("ft_sensor", "wrench_measured", "wrench_measured", "u"),
+    ("ft_sensor", "wrench", "ft_inputs", "u0"),
+    ("ft_noise", "output", "ft_inputs", "u1"),
+    ("ft_inputs", "y0", "ft_reading", "u0"),
+    ("ft_reading", "y0", "wrench_measured", "u"),
     ("plant", "state", "task_space", "plant_state"),
     ("task_space", "twist", "advancement", "xdot"),
     ("reference", "d_psi_x_d", "advancement", "d_psi_x_d"),
@@ -35,7 +39,8 @@ EDGES = {
     ("reference", "xddot_d", "controller", "xddot_d"),
     ("classifier", "correction", "controller", "correction"),
     ("classifier", "correction", "advancement", "correction"),
-    ("controller", "tau", "plant", "actuation"),
+    ("controller", "tau", "tau_hold", "u"),
+    ("tau_hold", "y", "plant", "actuation"),
 }
 DOT_EDGE = re.compile(r"^(\w+):y(\d+):e -> (\w+):u(\d+):w$", re.M)
 
@@ -82,7 +87,7 @@ def test_dot_has_the_systems_and_no_loggers(diagram, dot):
     for name in SYSTEMS:
         assert f"name={name}\n" in dot, name
         assert re.search(rf"^{ids[name]}(_in|_out)? \[", dot, re.M), name
-    assert "VectorLogSink" not in dot and "Multiplexer" not in dot
+    assert "VectorLogSink" not in dot
     for name in LOGGING:
         assert f"name={name}\n" not in dot, name
     # No memory addresses or Drake system ids, which change from run to run.

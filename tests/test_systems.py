@@ -701,8 +701,7 @@ def xddot_star_expected(ref: Expected, c: ControllerCase, kp, kd) -> np.ndarray:
 
 
 def _controller_context(gains, terms, c: ControllerCase, posture=HOME):
-    system = Controller(gains, num_actuators=6, period=H,
-                        posture=np.asarray(posture))
+    system = Controller(gains, actuation=np.eye(6), posture=np.asarray(posture))
     context = system.CreateDefaultContext()
     system.GetInputPort("task_terms").FixValue(context,
                                                AbstractValue.Make(terms))
@@ -715,9 +714,7 @@ def _controller_context(gains, terms, c: ControllerCase, posture=HOME):
 
 def _controller_tau(gains, terms, c, posture=HOME):
     system, context = _controller_context(gains, terms, c, posture)
-    step(system, context)
-    return (system.GetOutputPort("tau").Eval(context).copy(),
-            system.GetOutputPort("saturated").Eval(context).copy())
+    return system.GetOutputPort("tau").Eval(context).copy()
 
 
 def _physical_task_acceleration(continuous_plant, state, tau, wrench):
@@ -752,11 +749,11 @@ def test_controller_pose_task_torques(plant, continuous_plant, terms, state,
            + ref.J @ Minv @ ref.h - ref.Jdot_v)
     expected_tau = np.linalg.solve(Delta, rhs)
 
-    tau, saturated = _controller_tau(gains, terms, case)
+    tau = _controller_tau(gains, terms, case)
     # Solves with M and Delta: 1e-8 relative to the torque scale.
     np.testing.assert_allclose(tau, expected_tau, rtol=AFTER_SOLVE,
                                atol=AFTER_SOLVE * np.abs(expected_tau).max())
-    np.testing.assert_array_equal(saturated, np.zeros(6))
+    assert np.abs(tau).max() < gains.torque_limit  # nothing clipped
     # Every term is exercised: the pose error, the velocity error, the wrench.
     assert np.abs(pose_error_expected(ref, case)).min() > 1e-3
     assert np.abs(expected_tau).max() > 1.0
@@ -773,19 +770,19 @@ def test_controller_pose_task_torques(plant, continuous_plant, terms, state,
 
 
 def test_controller_saturation(terms, case):
-    free, _ = _controller_tau(make_gains(), terms, case)
+    free = _controller_tau(make_gains(), terms, case)
     magnitudes = np.sort(np.abs(free))
     # A limit between the 3rd and 4th largest |tau|: 3 joints clip, 3 do not,
     # none within round-off of the limit.
     limit = 0.5 * (magnitudes[2] + magnitudes[3])
     assert magnitudes[3] - magnitudes[2] > 1e-3
-    tau, saturated = _controller_tau(make_gains(torque_limit=limit), terms,
-                                     case)
+    tau = _controller_tau(make_gains(torque_limit=limit), terms, case)
     np.testing.assert_allclose(tau, np.clip(free, -limit, limit), rtol=1e-12)
-    np.testing.assert_array_equal(saturated,
-                                  (np.abs(free) > limit).astype(float))
-    assert saturated.sum() == 3
-    assert np.all(np.abs(tau) <= limit)
+    # The clipped joints sit exactly at the limit (how the log finds them),
+    # the others strictly inside it.
+    at_limit = np.abs(tau) == limit
+    np.testing.assert_array_equal(at_limit, np.abs(free) > limit)
+    assert at_limit.sum() == 3
 
 
 def test_controller_position_task(plant, continuous_plant, terms, state, case):
@@ -806,7 +803,7 @@ def test_controller_position_task(plant, continuous_plant, terms, state, case):
              - gains.posture_kd * ref.v)
     expected_tau = Delta_pinv @ rhs + N @ tau_0
 
-    tau, _ = _controller_tau(gains, terms, case)
+    tau = _controller_tau(gains, terms, case)
     np.testing.assert_allclose(tau, expected_tau, rtol=AFTER_SOLVE,
                                atol=AFTER_SOLVE * np.abs(expected_tau).max())
 
@@ -825,7 +822,7 @@ def test_controller_position_task(plant, continuous_plant, terms, state, case):
     # Changing only the postural target changes tau (the null space acts) but
     # not the task acceleration.
     posture_2 = np.asarray(HOME) + np.array([0.2, -0.1, 0.15, 0.3, -0.2, 0.1])
-    tau_2, _ = _controller_tau(gains, terms, case, posture_2)
+    tau_2 = _controller_tau(gains, terms, case, posture_2)
     assert np.abs(tau_2 - tau).max() > 1.0
     bound_2 = 2 * damping / sigma_min * np.linalg.norm(
         gains.posture_kp * (posture_2 - np.asarray(HOME))) + 1e-9
@@ -836,19 +833,28 @@ def test_controller_position_task(plant, continuous_plant, terms, state, case):
                                atol=bound_2 + 1e-8)
 
 
-def test_controller_outputs_do_not_feed_through(terms, case):
-    system, context = _controller_context(make_gains(), terms, case)
-    assert_no_feedthrough(system, ["tau", "saturated"])
-    assert system.GetUniquePeriodicDiscreteUpdateAttribute().period_sec() == H
-    # tau is state, zero until the first update; the initialization update
-    # computes the same torque as a periodic one (so nothing steps at t = 0).
-    np.testing.assert_array_equal(system.GetOutputPort("tau").Eval(context),
-                                  np.zeros(6))
-    periodic = system.EvalUniquePeriodicDiscreteUpdate(context).Clone()
-    system.ExecuteInitializationEvents(context)
-    tau = system.GetOutputPort("tau").Eval(context)
-    assert np.abs(tau).max() > 1.0
-    np.testing.assert_array_equal(tau, periodic.get_vector(0).CopyToVector())
+def test_the_torque_is_held_one_control_period(plant):
+    """``tau_hold`` samples the controller every period; latching fills it at t = 0."""
+    from trajadv_drake.scenario import Scenario
+    from trajadv_drake.simulation import build_closed_loop
+
+    loop = build_closed_loop(Scenario(duration=1.0))
+    method = loop.method
+    hold = method.tau_hold
+    assert not hold.HasAnyDirectFeedthrough()
+    assert hold.period() == 0.01
+    assert method.controller.HasDirectFeedthrough(
+        method.controller.GetInputPort("task_terms").get_index(),
+        method.controller.GetOutputPort("tau").get_index())
+    context = loop.diagram.CreateDefaultContext()
+    hold_context = hold.GetMyContextFromRoot(context)
+    np.testing.assert_array_equal(method.tau_output.Eval(hold_context),
+                                  np.zeros(6))  # the hold's default
+    loop.set_initial_state(context, seed=0)  # sets the state, then latches
+    tau = method.controller.GetOutputPort("tau").Eval(
+        method.controller.GetMyContextFromRoot(context))
+    assert np.abs(tau).max() > 1.0  # gravity is held up
+    np.testing.assert_array_equal(method.tau_output.Eval(hold_context), tau)
 
 
 def test_gains_assemble_drake_order_from_halves():
@@ -876,24 +882,15 @@ def test_gains_from_scenario_yaml_in_drake_order():
 
 
 # --------------------------------------------------------------------------
-# 6. Human: sin^2 pushes at the foot origin, world orientation, sampled and
-#    held each period
+# 6. Human: sin^2 pushes at the foot origin, world orientation, held each
+#    period by AddHuman
 # --------------------------------------------------------------------------
 
-def _human_update(system, context):
-    """The human's one periodic update at the context's time, written back."""
-    values = system.EvalUniquePeriodicDiscreteUpdate(context).Clone()
-    context.SetDiscreteState(values)
-
-
 def _human_outputs(plant, pushes, t):
-    system = Human(plant.GetBodyByName(FOOT).index(), pushes, period=H)
+    system = Human(plant.GetBodyByName(FOOT).index(), pushes)
+    assert system.num_input_ports() == 0  # a function of time and the pushes
     context = system.CreateDefaultContext()
     context.SetTime(t)
-    # Before any update the held wrench is the initial zero state.
-    np.testing.assert_array_equal(
-        system.GetOutputPort("wrench").Eval(context), np.zeros(6))
-    _human_update(system, context)
     forces = system.GetOutputPort("applied_spatial_force").Eval(context)
     wrench = system.GetOutputPort("wrench").Eval(context).copy()
     return forces, wrench
@@ -950,34 +947,41 @@ def test_human_pulses_add(plant):
                                atol=1e-12)
 
 
-def test_human_holds_its_sample_between_updates(plant):
-    """A zero-order hold: the outputs change only at an update."""
+def test_the_plant_feels_the_human_held_one_period():
+    """``AddHuman``'s ZeroOrderHold: the plant's force changes only at samples."""
+    from pydrake.systems.analysis import Simulator
+    from trajadv_drake.human import AddHuman, wrench_at
+    from trajadv_drake.icub_leg import add_leg_plant
+    from pydrake.systems.primitives import ConstantVectorSource
+
+    period = 0.01
     full = paper_to_drake_by_hand(PAPER_WRENCH)
     push = Push(start=1.0, duration=0.75, wrench=full)
-    system = Human(plant.GetBodyByName(FOOT).index(), [push], period=H)
-    assert system.GetUniquePeriodicDiscreteUpdateAttribute().period_sec() == H
-    assert system.num_input_ports() == 0
-    context = system.CreateDefaultContext()
-    context.SetTime(1.1)
-    # The initialization update samples the pushes as the periodic one does.
-    system.ExecuteInitializationEvents(context)
-    held = np.sin(np.pi * 0.1 / 0.75) ** 2 * full
-    np.testing.assert_allclose(system.GetOutputPort("wrench").Eval(context),
-                               held, atol=1e-12)
-    context.SetTime(1.375)  # mid-push, but no update yet: still the sample
-    np.testing.assert_allclose(system.GetOutputPort("wrench").Eval(context),
-                               held, atol=1e-12)
-    (force,) = system.GetOutputPort("applied_spatial_force").Eval(context)
-    np.testing.assert_allclose(force.F_Bq_W.get_coeffs(), held, atol=1e-12)
-    _human_update(system, context)
-    np.testing.assert_allclose(system.GetOutputPort("wrench").Eval(context),
-                               full, atol=1e-12)
-    (force,) = system.GetOutputPort("applied_spatial_force").Eval(context)
-    np.testing.assert_allclose(force.F_Bq_W.get_coeffs(), full, atol=1e-12)
+    builder = DiagramBuilder()
+    leg = add_leg_plant(builder)
+    foot = leg.GetBodyByName(FOOT)
+    AddHuman(builder, plant=leg, body=foot, pushes=[push], period=period)
+    zero = builder.AddSystem(ConstantVectorSource(np.zeros(6)))
+    builder.Connect(zero.get_output_port(), leg.get_actuation_input_port())
+    diagram = builder.Build()
+    hold = diagram.GetSubsystemByName("human_hold")
+    assert hold.period() == period
+    simulator = Simulator(diagram)
+    context = simulator.get_mutable_context()
+    leg_context = leg.GetMyContextFromRoot(context)
+    for t, sample in [(1.105, 1.10), (1.109, 1.10), (1.375, 1.37)]:
+        simulator.AdvanceTo(t)
+        (force,) = leg.get_applied_spatial_force_input_port().Eval(leg_context)
+        assert force.body_index == foot.index()
+        expected = np.sin(np.pi * (sample - 1.0) / 0.75) ** 2 * full
+        # The sample time's wrench, not the current time's (1e-12: one sin).
+        np.testing.assert_allclose(force.F_Bq_W.get_coeffs(), expected,
+                                   atol=1e-12, err_msg=t)
+        assert np.abs(wrench_at([push], t) - expected).max() > 1e-3, t
 
 
 def test_human_set_pushes_changes_the_schedule(plant):
-    system = Human(plant.GetBodyByName(FOOT).index(), [], period=H)
+    system = Human(plant.GetBodyByName(FOOT).index(), [])
     context = system.CreateDefaultContext()
     assert system.pushes(context) == ()
     full = paper_to_drake_by_hand(PAPER_WRENCH)
@@ -986,19 +990,16 @@ def test_human_set_pushes_changes_the_schedule(plant):
     (stored,) = system.pushes(context)
     assert stored is push
     context.SetTime(1.375)
-    _human_update(system, context)
     np.testing.assert_allclose(system.GetOutputPort("wrench").Eval(context),
                                full, atol=1e-12)
     # The schedule is the context's: a new context has the constructor's.
     fresh = system.CreateDefaultContext()
     assert system.pushes(fresh) == ()
     fresh.SetTime(1.375)
-    _human_update(system, fresh)
     np.testing.assert_array_equal(system.GetOutputPort("wrench").Eval(fresh),
                                   np.zeros(6))
-    # An emptied schedule pushes no more.
+    # An emptied schedule pushes no more (the cached output is recomputed).
     system.set_pushes(context, [])
-    _human_update(system, context)
     np.testing.assert_array_equal(system.GetOutputPort("wrench").Eval(context),
                                   np.zeros(6))
 

@@ -23,7 +23,6 @@ continuous-push scenario). ``gate=False`` gives the literal law.
 
 from __future__ import annotations
 
-import numpy as np
 from pydrake.systems.framework import LeafSystem
 
 
@@ -81,7 +80,7 @@ class Advancement(LeafSystem):
 
     def _update(self, context, discrete_state):
         psi = context.get_discrete_state(self._psi).GetAtIndex(0)
-        if self._gate and not np.count_nonzero(self._correction.Eval(context)):
+        if self._gate and not self._correction.Eval(context).any():
             psi_dot = 1.0
         else:
             psi_dot = advancement_rate(

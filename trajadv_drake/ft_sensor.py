@@ -20,10 +20,11 @@ its inertial force as a push.
 ``compensation`` is ``full`` (the above), ``weight`` (gravity only, no
 inertial force) or ``none`` (the bare weld force), to study the sensor.
 
-The noise model adds white Gaussian noise (``noise_std`` times a unit sample
-from Drake's ``RandomSource`` on the ``noise`` port) and a constant ``bias``,
-then an optional first-order low-pass with cutoff ``cutoff`` (Hz):
-``y_k = (1 - a) y_{k-1} + a u_k``, ``a = 1 - exp(-2 pi f_c h)``.
+The noise model (``AddForceTorqueSensor``, all Drake C++ systems) adds white
+Gaussian noise (``noise_std`` times a unit sample from Drake's
+``RandomSource``) and a constant ``bias``, then an optional first-order
+low-pass with cutoff ``cutoff`` (Hz): ``y_k = (1 - a) y_{k-1} + a u_k``,
+``a = 1 - exp(-2 pi f_c h)``, sampled every period ``h``.
 """
 
 from __future__ import annotations
@@ -31,9 +32,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from pydrake.common import RandomDistribution
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Joint
-from pydrake.systems.framework import LeafSystem
+from pydrake.systems.framework import DiagramBuilder, LeafSystem, OutputPort
+from pydrake.systems.primitives import AffineSystem, Multiplexer, RandomSource
 
 from .errors import InputError
 
@@ -50,10 +53,10 @@ class ForceTorqueSensor(LeafSystem):
     """The external wrench on a weld's child body from the weld's reaction force.
 
     All 6-vectors are Drake's ``[torque; force]``, world orientation, at the
-    child body's origin. The sensor is sampled once per period and
-    ``wrench_measured`` (6) is its latest (filtered) sample: discrete state,
-    zero before the first sample, with no feedthrough. The inputs are the
-    plant's outputs of the same names, and ``noise`` (6), a unit Gaussian.
+    child body's origin. ``wrench`` (6) is the noise-free compensated wrench
+    at the plant's current outputs (the inputs, of the same names);
+    ``AddForceTorqueSensor`` adds the noise, the bias, the filter and the
+    sampling as Drake systems.
 
     .. pydrake_system::
 
@@ -63,13 +66,11 @@ class ForceTorqueSensor(LeafSystem):
         - body_poses
         - body_spatial_velocities
         - body_spatial_accelerations
-        - noise
         output_ports:
-        - wrench_measured
+        - wrench
     """
 
-    def __init__(self, plant: MultibodyPlant, joint: Joint, *, period: float,
-                 noise_std=np.zeros(6), bias=np.zeros(6), cutoff: float = 0.0,
+    def __init__(self, plant: MultibodyPlant, joint: Joint, *,
                  compensation: str = "full"):
         super().__init__()
         if compensation not in COMPENSATIONS:
@@ -88,10 +89,6 @@ class ForceTorqueSensor(LeafSystem):
         if compensation in ("full", "weight"):
             self._G_W[3:] = plant.gravity_field().gravity_vector()
         self._inertial = compensation == "full"
-        self._noise_std = np.asarray(noise_std, dtype=float)
-        self._bias = np.asarray(bias, dtype=float)
-        self._gain = 1.0 - math.exp(-2.0 * math.pi * cutoff * period) \
-            if cutoff > 0 else 1.0
 
         def abstract_input(name, port):
             return self.DeclareAbstractInputPort(name, port.Allocate())
@@ -106,14 +103,14 @@ class ForceTorqueSensor(LeafSystem):
         self._accelerations = abstract_input(
             "body_spatial_accelerations",
             plant.get_body_spatial_accelerations_output_port())
-        self._noise = self.DeclareVectorInputPort("noise", 6)
-        self._reading = self.DeclareDiscreteState(6)
-        self.DeclareStateOutputPort("wrench_measured", self._reading)
-        self.DeclarePeriodicDiscreteUpdateEvent(
-            period_sec=period, offset_sec=0.0, update=self._update)
+        self.DeclareVectorOutputPort(
+            "wrench", 6, self._calc_wrench, prerequisites_of_calc={
+                port.ticket() for port in (self._reactions, self._poses,
+                                           self._velocities,
+                                           self._accelerations)})
 
     def external_wrench(self, context) -> np.ndarray:
-        """The noise-free compensated wrench ``F_net - F_weld - F_gravity``."""
+        """The compensated wrench ``F_net - F_weld - F_gravity``."""
         R_WB = self._poses.Eval(context)[self._body].rotation().matrix()
         # The body's acceleration less gravity's, world; both halves to B at
         # once: rows [t; f] of a (2 x 3) times R_WB are (R_BW t)^T, (R_BW f)^T.
@@ -132,9 +129,45 @@ class ForceTorqueSensor(LeafSystem):
             wrench_B[3:] += self._mass * _cross(w, _cross(w, self._p_BoBcm_B))
         return (wrench_B.reshape(2, 3) @ R_WB.T).ravel()
 
-    def _update(self, context, discrete_state):
-        raw = (self.external_wrench(context) + self._bias
-               + self._noise_std * self._noise.Eval(context))
-        previous = context.get_discrete_state(self._reading).value()
-        discrete_state.set_value(self._reading,
-                                 previous + self._gain * (raw - previous))
+    def _calc_wrench(self, context, output):
+        output.SetFromVector(self.external_wrench(context))
+
+
+def AddForceTorqueSensor(builder: DiagramBuilder, *, plant: MultibodyPlant,
+                         joint: Joint, period: float, noise_std=np.zeros(6),
+                         bias=np.zeros(6), cutoff: float = 0.0,
+                         compensation: str = "full") -> OutputPort:
+    """Adds the sensor at ``joint`` of ``plant`` read every ``period``.
+
+    Returns the reading, ``wrench_measured`` (6): ``ft_sensor``'s wrench
+    plus ``noise_std`` times a unit Gaussian sample (Drake's RandomSource
+    ``ft_noise``, a fresh sample each period) plus ``bias``, through the
+    first-order low-pass above, sampled every period by ``ft_reading``, a
+    discrete AffineSystem whose state is the reading: ``y_k = (1 - a)
+    y_{k-1} + a (F_ext + noise + bias)`` (``a = 1`` without a filter: a
+    sample and hold). The reading is state, zero before the first sample.
+    """
+    sensor = builder.AddNamedSystem("ft_sensor", ForceTorqueSensor(
+        plant, joint, compensation=compensation))
+    for name, port in (
+            ("reaction_forces", plant.get_reaction_forces_output_port()),
+            ("body_poses", plant.get_body_poses_output_port()),
+            ("body_spatial_velocities",
+             plant.get_body_spatial_velocities_output_port()),
+            ("body_spatial_accelerations",
+             plant.get_body_spatial_accelerations_output_port())):
+        builder.Connect(port, sensor.GetInputPort(name))
+    noise = builder.AddNamedSystem("ft_noise", RandomSource(
+        RandomDistribution.kGaussian, 6, period))
+    inputs = builder.AddNamedSystem("ft_inputs", Multiplexer([6, 6]))
+    builder.Connect(sensor.get_output_port(), inputs.get_input_port(0))
+    builder.Connect(noise.get_output_port(), inputs.get_input_port(1))
+    a = 1.0 - math.exp(-2.0 * math.pi * cutoff * period) if cutoff > 0 else 1.0
+    identity = np.eye(6)
+    reading = builder.AddNamedSystem("ft_reading", AffineSystem(
+        A=(1.0 - a) * identity,
+        B=a * np.hstack([identity, np.diag(np.asarray(noise_std, float))]),
+        f0=a * np.asarray(bias, float), C=identity, D=np.zeros((6, 12)),
+        y0=np.zeros(6), time_period=period))
+    builder.Connect(inputs.get_output_port(), reading.get_input_port())
+    return reading.get_output_port()

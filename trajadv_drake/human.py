@@ -6,11 +6,8 @@ plant's ``applied_spatial_force`` port. Its profile is smooth at both ends,
 than an impulse". A continuous push (``duration = inf``) rises over ``ramp``
 seconds with the same ``sin^2`` edge and then stays.
 
-The human acts at the control period: the wrench is sampled at each period
-and held (a zero-order hold) over the plant's steps in between. The plant
-reads the held value with no Python call per physics step. With the 10 ms
-default, the held wrench of a 10 N, 0.75 s push is within
-``10 N pi / 0.75 s * 10 ms = 0.42 N`` of the smooth profile.
+The human acts at the control period: ``AddHuman`` samples its force at each
+period and holds it (Drake's ZeroOrderHold) over the plant's steps in between.
 """
 
 from __future__ import annotations
@@ -22,9 +19,11 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.multibody.math import SpatialForce
-from pydrake.multibody.plant import ExternallyAppliedSpatialForce
-from pydrake.multibody.tree import BodyIndex
-from pydrake.systems.framework import LeafSystem
+from pydrake.multibody.plant import (ExternallyAppliedSpatialForce,
+                                     MultibodyPlant)
+from pydrake.multibody.tree import BodyIndex, RigidBody
+from pydrake.systems.framework import DiagramBuilder, LeafSystem
+from pydrake.systems.primitives import ZeroOrderHold
 
 
 @dataclass(frozen=True, eq=False)  # eq=False: compared by identity (ndarray field)
@@ -59,12 +58,16 @@ def wrench_at(pushes: Sequence[Push], t: float) -> np.ndarray:
 
 
 class Human(LeafSystem):
-    """Sums the scripted pushes into one wrench on ``body``, held per period.
+    """Sums the scripted pushes into one wrench on ``body``, at the context's time.
 
     ``wrench`` (6) is ``[torque; force]`` (Drake order) at the body's origin
-    with world orientation: the ground truth that a sensor measures. The
-    pushes are a parameter of the Context (``set_pushes``), so one diagram
-    runs any schedule.
+    with world orientation: the ground truth that a sensor measures;
+    ``applied_spatial_force`` is the same wrench for the plant's
+    ``applied_spatial_force`` input. Both depend on time and the pushes only.
+    The pushes are a parameter of the Context (``set_pushes``), so one diagram
+    runs any schedule. ``AddHuman`` holds the force over each control period
+    with Drake's ZeroOrderHold, so the plant reads it with no Python call per
+    physics step.
 
     .. pydrake_system::
 
@@ -74,24 +77,20 @@ class Human(LeafSystem):
         - wrench
     """
 
-    def __init__(self, body_index: BodyIndex, pushes: Sequence[Push], *,
-                 period: float):
+    def __init__(self, body_index: BodyIndex, pushes: Sequence[Push]):
         super().__init__()
         self._force = ExternallyAppliedSpatialForce()
         self._force.body_index = body_index
         self._force.p_BoBq_B = np.zeros(3)
         self._pushes = self.DeclareAbstractParameter(
             AbstractValue.Make(tuple(pushes)))
-        self._wrench = self.DeclareDiscreteState(6)
-        self.DeclareStateOutputPort("wrench", self._wrench)
+        inputs = {self.time_ticket(), self.all_parameters_ticket()}
+        self.DeclareVectorOutputPort("wrench", 6, self._calc_wrench,
+                                     prerequisites_of_calc=inputs)
         self.DeclareAbstractOutputPort(
             "applied_spatial_force",
             lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
-            self._calc_spatial_force,
-            prerequisites_of_calc={self.discrete_state_ticket(self._wrench)})
-        self.DeclareInitializationDiscreteUpdateEvent(self._update)
-        self.DeclarePeriodicDiscreteUpdateEvent(
-            period_sec=period, offset_sec=0.0, update=self._update)
+            self._calc_spatial_force, prerequisites_of_calc=inputs)
 
     def pushes(self, context) -> tuple[Push, ...]:
         return context.get_abstract_parameter(self._pushes).get_value()
@@ -100,11 +99,32 @@ class Human(LeafSystem):
         context.get_mutable_abstract_parameter(self._pushes).set_value(
             tuple(pushes))
 
-    def _update(self, context, discrete_state):
-        discrete_state.set_value(
-            self._wrench, wrench_at(self.pushes(context), context.get_time()))
+    def _calc_wrench(self, context, output):
+        output.SetFromVector(wrench_at(self.pushes(context), context.get_time()))
 
     def _calc_spatial_force(self, context, output):
-        wrench = context.get_discrete_state(self._wrench).value()
+        wrench = wrench_at(self.pushes(context), context.get_time())
         self._force.F_Bq_W = SpatialForce(tau=wrench[:3], f=wrench[3:])
         output.set_value([self._force])
+
+
+def AddHuman(builder: DiagramBuilder, *, plant: MultibodyPlant, body: RigidBody,
+             pushes: Sequence[Push], period: float) -> Human:
+    """Adds ``human`` pushing ``body`` of ``plant``, its force held each ``period``.
+
+    The force is sampled every ``period`` s (from t = 0) by a ZeroOrderHold
+    named ``human_hold`` and drives the plant's ``applied_spatial_force``
+    input until the next sample. With the 10 ms default, the held wrench of a
+    10 N, 0.75 s push is within ``10 N pi / 0.75 s * 10 ms = 0.42 N`` of the
+    smooth profile.
+    """
+    human = builder.AddNamedSystem("human", Human(body.index(), pushes))
+    no_push = ExternallyAppliedSpatialForce()  # the hold's value before t = 0
+    no_push.body_index = body.index()
+    hold = builder.AddNamedSystem("human_hold", ZeroOrderHold(
+        period, AbstractValue.Make([no_push])))
+    builder.Connect(human.GetOutputPort("applied_spatial_force"),
+                    hold.get_input_port())
+    builder.Connect(hold.get_output_port(),
+                    plant.get_applied_spatial_force_input_port())
+    return human

@@ -13,7 +13,8 @@ from pathlib import Path
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.parsing import Parser
-from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
+from pydrake.multibody.plant import (AddMultibodyPlant, MultibodyPlant,
+                                     MultibodyPlantConfig)
 from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.systems.framework import Context, DiagramBuilder
 
@@ -48,8 +49,14 @@ def add_leg_plant(builder: DiagramBuilder, *, time_step: float = 0.001,
 
     A discrete plant (``time_step`` s), gravity on, ``root_link`` welded to
     the world with the pi turn about z. Its scene graph is added alongside.
+    Its outputs are not sampled (``use_sampled_output_ports=False``): a step
+    is then a discrete update, not an unrestricted one, which spares the
+    Simulator re-collecting every system's witness functions at each step
+    (a Python call per LeafSystem per step); outputs such as the reaction
+    forces are computed from the current state and inputs when read.
     """
-    plant, _ = AddMultibodyPlantSceneGraph(builder, time_step=time_step)
+    plant, _ = AddMultibodyPlant(MultibodyPlantConfig(
+        time_step=time_step, use_sampled_output_ports=False), builder)
     model_file = Path(model_file) if model_file else default_model_file()
     if not model_file.is_file():
         raise FileNotFoundError(f"robot model not found: {model_file}")

@@ -7,9 +7,14 @@ paper's closed loop (``docs/design.md``):
     plant.state -> task_space -> (task_terms, twist)
     advancement (psi, psi_dot) -> psi_ddot_delay -> reference (x_d, xdot_d, xddot_d)
     task_terms, wrench_measured, xdot_d -> classifier -> correction
-    task_terms, reference, correction, wrench_measured -> controller -> plant.actuation
+    task_terms, reference, correction, wrench_measured -> controller -> tau_hold
+        -> plant.actuation
 
 Every block updates at ``config.control_period``; the plant may step faster.
+``advancement`` integrates psi once per period; ``tau_hold`` (Drake's
+ZeroOrderHold) samples the controller once per period and holds its torque
+over the plant's steps in between; the other blocks are functions of their
+inputs, computed (and cached by Drake) when those samples ask for them.
 The caller connects a measured wrench to ``wrench_measured_input``.
 """
 
@@ -21,9 +26,10 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Frame
-from pydrake.systems.framework import DiagramBuilder, InputPort, OutputPort
+from pydrake.systems.framework import (Context, DiagramBuilder, InputPort,
+                                       OutputPort)
 from pydrake.systems.primitives import (DiscreteDerivative, LinearSystem,
-                                        PassThrough)
+                                        PassThrough, ZeroOrderHold)
 
 from .advancement import Advancement
 from .classifier import Classifier
@@ -43,6 +49,7 @@ class TrajectoryAdvancement:
     world orientation, Drake order ``[torque; force]`` (6).
     ``psi_output``, ``psi_dot_output``: the path parameter and its rate (1).
     ``psi_ddot_output``: the delayed (and optionally filtered) psi_ddot (1).
+    ``tau_output``: the held torque that drives the plant (nu).
     """
 
     task_space: TaskSpace
@@ -51,11 +58,26 @@ class TrajectoryAdvancement:
     reference: Reference
     classifier: Classifier
     controller: Controller
+    tau_hold: ZeroOrderHold
     wrench_measured_input: InputPort
     psi_output: OutputPort
     psi_dot_output: OutputPort
     psi_ddot_output: OutputPort
+    tau_output: OutputPort
     config: Config
+
+    def latch_initial_torque(self, root_context: Context) -> None:
+        """Sets the held torque to the controller's at ``root_context``.
+
+        Call it once the plant's initial state is set, so that the plant's
+        first step already runs on the controller's torque (a ZeroOrderHold
+        holds zero until its first sample, which takes effect after the
+        first step).
+        """
+        tau = self.controller.GetOutputPort("tau").Eval(
+            self.controller.GetMyContextFromRoot(root_context))
+        self.tau_hold.GetMyMutableContextFromRoot(
+            root_context).SetDiscreteState(tau)
 
     def systems(self) -> dict:
         """The method's systems by name (the filter only if one was added)."""
@@ -67,7 +89,7 @@ class TrajectoryAdvancement:
 
 
 SYSTEMS = ("task_space", "advancement", "psi_ddot_delay", "reference",
-           "classifier", "controller")
+           "classifier", "controller", "tau_hold")
 
 
 def check_config(config: Config, plant: MultibodyPlant) -> None:
@@ -100,9 +122,10 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
 
     ``plant`` must be finalized and in ``builder``, with a welded base and
     one actuator per joint velocity or more joints than the task's rows.
-    Its state output feeds ``task_space``; ``controller.tau`` drives its
-    actuation input. The path should start at the frame's initial pose (the
-    controller's position integral is the pose error, see ``controller``).
+    Its state output feeds ``task_space``; ``controller.tau``, held by
+    ``tau_hold``, drives its actuation input (see ``latch_initial_torque``).
+    The path should start at the frame's initial pose (the controller's
+    position integral is the pose error, see ``controller``).
     """
     config = config or Config()
     if not plant.is_finalized():
@@ -125,8 +148,9 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     reference = add("reference", Reference(path))
     classifier = add("classifier", Classifier(alpha_min=config.alpha_min))
     controller = add("controller", Controller(
-        config.gains, num_actuators=plant.num_actuated_dofs(), period=period,
-        posture=posture))
+        config.gains, actuation=plant.MakeActuationMatrix(), posture=posture))
+    tau_hold = add("tau_hold", ZeroOrderHold(period,
+                                             plant.num_actuated_dofs()))
 
     connect = builder.Connect
     connect(plant.get_state_output_port(), task_space.GetInputPort("plant_state"))
@@ -150,7 +174,8 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     for consumer in (controller, advancement):
         connect(classifier.GetOutputPort("correction"),
                 consumer.GetInputPort("correction"))
-    connect(controller.GetOutputPort("tau"), plant.get_actuation_input_port())
+    connect(controller.GetOutputPort("tau"), tau_hold.get_input_port())
+    connect(tau_hold.get_output_port(), plant.get_actuation_input_port())
     # One input for the measured wrench, fanned out to its two readers
     # (a C++ PassThrough: no Python in the loop).
     wrench = add("wrench_measured", PassThrough(6))
@@ -160,10 +185,11 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     return TrajectoryAdvancement(
         task_space=task_space, advancement=advancement, psi_ddot_delay=delay,
         reference=reference, classifier=classifier, controller=controller,
-        wrench_measured_input=wrench.get_input_port(),
+        tau_hold=tau_hold, wrench_measured_input=wrench.get_input_port(),
         psi_output=advancement.GetOutputPort("psi"),
         psi_dot_output=advancement.GetOutputPort("psi_dot"),
-        psi_ddot_output=psi_ddot, config=config)
+        psi_ddot_output=psi_ddot, tau_output=tau_hold.get_output_port(),
+        config=config)
 
 
 def _add_low_pass(builder: DiagramBuilder, signal: OutputPort, cutoff: float,

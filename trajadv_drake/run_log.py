@@ -2,13 +2,14 @@
 
 The logger records only state, which Drake's C++ systems output without a
 Python call: the plant's ``[q; v]``, ``psi``, ``psi_dot``, ``psi_ddot``, the
-torques and their saturation flags, the measured and the applied wrench. One
-Multiplexer stacks them into one VectorLogSink, sampled every control period
-at the values that period's updates see. The signals that the method
-computes from those (the task frame's pose and twist, the reference, alpha,
-the correction, V) are computed again after the run, sample by sample, with
-the same functions the systems use, so the logs hold exactly what the
-systems saw without a Python call per step for the logger.
+held torques and the measured wrench. One Multiplexer stacks them into one
+VectorLogSink, sampled every control period at the values that period's
+updates see. What follows from those, or from the scenario, is computed
+again after the run, sample by sample, with the same functions the systems
+use: the task frame's pose and twist, the reference, alpha, the correction,
+V, the saturation flags (a torque at its limit) and the human's wrench. So
+the logs hold exactly what the systems saw, without a Python call for the
+logger.
 
 ``log.npz`` (docs/design.md): arrays sampled every control period, first axis
 time; 6-vectors in the paper's order ``[linear; angular]``.
@@ -29,6 +30,7 @@ from pydrake.systems.primitives import LogVectorOutput, Multiplexer
 from .classifier import classify
 from .controller import lyapunov
 from .conventions import drake_to_paper
+from .human import Human, wrench_at
 from .method import TrajectoryAdvancement
 from .path import ReferencePath
 from .reference import pose_vector, velocity
@@ -65,25 +67,21 @@ def AddRunLogger(builder: DiagramBuilder, recorded: dict[str, OutputPort], *,
 
 
 def recorded_ports(plant: MultibodyPlant, method: TrajectoryAdvancement,
-                   wrench_measured: OutputPort, wrench_applied: OutputPort
-                   ) -> dict[str, OutputPort]:
+                   wrench_measured: OutputPort) -> dict[str, OutputPort]:
     """The state outputs the logger records, by log name."""
-    controller = method.controller
     return {
         "state": plant.get_state_output_port(),
         "psi": method.psi_output,
         "psi_dot": method.psi_dot_output,
         "psi_ddot": method.psi_ddot_output,
-        "tau": controller.GetOutputPort("tau"),
-        "tau_saturated": controller.GetOutputPort("saturated"),
+        "tau": method.tau_output,
         "wrench_measured": wrench_measured,
-        "wrench_applied": wrench_applied,
     }
 
 
 def collect_logs(run_logger: RunLogger, root_context, *, plant: MultibodyPlant,
-                 method: TrajectoryAdvancement, path: ReferencePath
-                 ) -> dict[str, np.ndarray]:
+                 method: TrajectoryAdvancement, path: ReferencePath,
+                 human: Human) -> dict[str, np.ndarray]:
     """The ``log.npz`` arrays: the recorded signals and those computed from them."""
     log = run_logger.logger.FindLog(root_context)
     data = log.data()
@@ -92,6 +90,12 @@ def collect_logs(run_logger: RunLogger, root_context, *, plant: MultibodyPlant,
         block = data[rows].T.copy()
         arrays[name] = block[:, 0] if block.shape[1] == 1 else block
     arrays.update(_computed(arrays, plant=plant, method=method, path=path))
+    arrays["tau_saturated"] = (np.abs(arrays["tau"])
+                               >= method.config.gains.torque_limit)
+    # The held wrench of each sample is the human's at the sample time.
+    pushes = human.pushes(human.GetMyContextFromRoot(root_context))
+    arrays["wrench_applied"] = np.array([wrench_at(pushes, t)
+                                         for t in arrays["t"]])
     nq = plant.num_positions()
     state = arrays.pop("state")
     arrays["q"], arrays["v"] = state[:, :nq], state[:, nq:]

@@ -52,10 +52,12 @@ class ClosedLoop:
         self.plant.SetPositionsAndVelocities(
             self.plant.GetMyMutableContextFromRoot(root_context),
             self.initial_state)
+        self.method.latch_initial_torque(root_context)
 
     def logs(self, root_context: Context) -> dict[str, np.ndarray]:
         return collect_logs(self.run_logger, root_context, plant=self.plant,
-                            method=self.method, path=self.path)
+                            method=self.method, path=self.path,
+                            human=self.station.human)
 
 
 def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
@@ -63,8 +65,8 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
     """Builds the closed loop for ``scenario``; ``path`` overrides its sinusoid.
 
     The foot starts on the reference: at home, with the joint velocities that
-    give it ``xdot_d(0)``; the controller computes its first torque there at
-    initialization, so nothing steps at t = 0.
+    give it ``xdot_d(0)``; ``set_initial_state`` latches the controller's
+    torque there, so the plant's first step already runs on it.
     """
     builder = DiagramBuilder()
     station = AddIcubLegStation(builder, scenario)
@@ -76,8 +78,8 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
                                       path=path, config=method_config(scenario))
     builder.Connect(station.wrench_measured_output, method.wrench_measured_input)
     run_logger = AddRunLogger(builder, recorded_ports(
-        plant, method, station.wrench_measured_output,
-        station.human.GetOutputPort("wrench")), period=scenario.control_period)
+        plant, method, station.wrench_measured_output),
+        period=scenario.control_period)
     if meshcat is not None:
         from pydrake.visualization import AddDefaultVisualization
         AddDefaultVisualization(builder, meshcat=meshcat)

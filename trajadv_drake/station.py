@@ -3,8 +3,9 @@
 ``AddIcubLegStation`` builds what the paper's experiment has besides the
 method (manipulation's ``MakeHardwareStation`` plays the same part): the
 right leg as a discrete MultibodyPlant stepping every ``plant_time_step``,
-its root welded to the pole; the scripted human pushing the foot; the F/T
-sensor at the ``r_foot_ft_sensor`` weld with its noise source. The scenario's
+its root welded to the pole; the scripted human pushing the foot, its force
+held over each control period; the F/T sensor at the ``r_foot_ft_sensor``
+weld with its noise, read every control period. The scenario's
 user-facing 6-vectors (paper order) become Drake's order here, where the
 scenario enters the diagram.
 """
@@ -13,15 +14,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from pydrake.common import RandomDistribution
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import DiagramBuilder, OutputPort
-from pydrake.systems.primitives import RandomSource
 
 from .conventions import paper_to_drake
-from .ft_sensor import ForceTorqueSensor
-from .human import Human, Push
+from .ft_sensor import AddForceTorqueSensor, ForceTorqueSensor
+from .human import AddHuman, Human, Push
 from .icub_leg import FOOT, FT_SENSOR_JOINT, add_leg_plant
 from .path import Sinusoid
 from .scenario import Scenario, WrenchPulse
@@ -49,30 +48,17 @@ def AddIcubLegStation(builder: DiagramBuilder, scenario: Scenario) -> Station:
     plant = add_leg_plant(builder, time_step=scenario.plant_time_step,
                           home=tuple(scenario.model.home))
     plant.set_name("plant")
-    foot = plant.GetBodyByName(FOOT)
-    human = builder.AddNamedSystem("human", Human(
-        foot.index(), pushes(scenario.wrenches), period=period))
+    human = AddHuman(builder, plant=plant, body=plant.GetBodyByName(FOOT),
+                     pushes=pushes(scenario.wrenches), period=period)
     s = scenario.sensor
-    sensor = builder.AddNamedSystem("ft_sensor", ForceTorqueSensor(
-        plant, plant.GetJointByName(FT_SENSOR_JOINT), period=period,
-        noise_std=paper_to_drake(s.noise_std), bias=paper_to_drake(s.bias),
-        cutoff=s.cutoff, compensation=s.compensation))
-    noise = builder.AddNamedSystem("ft_noise", RandomSource(
-        RandomDistribution.kGaussian, 6, period))
-    connect = builder.Connect
-    connect(human.GetOutputPort("applied_spatial_force"),
-            plant.get_applied_spatial_force_input_port())
-    for name, port in (
-            ("reaction_forces", plant.get_reaction_forces_output_port()),
-            ("body_poses", plant.get_body_poses_output_port()),
-            ("body_spatial_velocities",
-             plant.get_body_spatial_velocities_output_port()),
-            ("body_spatial_accelerations",
-             plant.get_body_spatial_accelerations_output_port())):
-        connect(port, sensor.GetInputPort(name))
-    connect(noise.get_output_port(), sensor.GetInputPort("noise"))
-    return Station(plant=plant, human=human, ft_sensor=sensor,
-                   wrench_measured_output=sensor.GetOutputPort("wrench_measured"))
+    wrench_measured = AddForceTorqueSensor(
+        builder, plant=plant, joint=plant.GetJointByName(FT_SENSOR_JOINT),
+        period=period, noise_std=paper_to_drake(s.noise_std),
+        bias=paper_to_drake(s.bias), cutoff=s.cutoff,
+        compensation=s.compensation)
+    return Station(plant=plant, human=human,
+                   ft_sensor=builder.GetSubsystemByName("ft_sensor"),
+                   wrench_measured_output=wrench_measured)
 
 
 def paper_path(X_WF: RigidTransform, scenario: Scenario) -> Sinusoid:

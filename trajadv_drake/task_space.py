@@ -4,11 +4,12 @@ The advancement law, the classifier and the controller all need terms of the
 paper's eq. equations-of-motion at the same plant state: the task frame's pose
 and twist, ``J``, ``Jdot nu``, ``M``, ``h``, and the task-space terms of eq.
 normal-control-torques-compact, ``Delta = J M^-1 B``, ``Omega = J M^-1 J_c^T``
-and ``Lambda = J M^-1 h - Jdot nu`` (``J M^-1`` applied to ``[B, J^T, h]``:
-one linear solve). ``TaskSpace`` computes them with MultibodyPlant calls on
-its own plant context, kept in a Drake cache entry (as Drake's
-``InverseDynamics`` does), and gives them on one output port, cached by
-Drake: every system that reads it in one control step gets the same value.
+and ``Lambda = J M^-1 h - Jdot nu`` (``J M^-1`` once, with Drake's Eigen
+inverse of the small, symmetric positive definite ``M``). ``TaskSpace``
+computes them with MultibodyPlant calls on its own plant context, kept in a
+Drake cache entry (as Drake's ``InverseDynamics`` does), and gives them on
+one output port, cached by Drake: every system that reads it in one control
+step gets the same value.
 
 The task frame is any frame of the plant; the terms are taken at its origin,
 with world orientation (the paper's Wrench Classification). The wrench acts
@@ -22,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from pydrake.common.value import AbstractValue
+from pydrake.math import inv
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Frame, JacobianWrtVariable, MultibodyForces
 from pydrake.systems.framework import LeafSystem, ValueProducer
@@ -51,8 +53,8 @@ class TaskTerms:
 class TaskTermsCalculator:
     """``TaskTerms`` of one plant and frame, from a plant context.
 
-    Holds only what never changes (the frame, ``B``) and a scratch buffer
-    that is overwritten before each use, so one calculator serves any context.
+    Holds only what never changes (the frame, ``B``), so one calculator
+    serves any context.
     """
 
     def __init__(self, plant: MultibodyPlant, frame: Frame):
@@ -65,10 +67,6 @@ class TaskTermsCalculator:
         self._origin = np.zeros(3)
         self._B = plant.MakeActuationMatrix()
         self._B.setflags(write=False)
-        self._nu = self._B.shape[1]
-        # The right-hand sides [B, J^T, h] of the one solve; B never changes.
-        self._rhs = np.zeros((plant.num_velocities(), self._nu + 7))
-        self._rhs[:, :self._nu] = self._B
 
     def calc(self, plant_context) -> TaskTerms:
         """The terms at the state in ``plant_context``."""
@@ -87,16 +85,14 @@ class TaskTermsCalculator:
         h = plant.CalcInverseDynamics(plant_context, self._zero_vdot,
                                       self._forces)
         M = plant.CalcMassMatrix(plant_context)
-        nu, rhs = self._nu, self._rhs
-        rhs[:, nu:nu + 6] = J.T
-        rhs[:, nu + 6] = h
-        J_Minv = J @ np.linalg.solve(M, rhs)  # J M^-1 [B, J^T, h]
+        # Drake's inverse: on a 6 x 6 it is ~4x faster than np.linalg.solve.
+        J_Minv = J @ inv(M)
         v = state[self._nq:]
         return TaskTerms(
             q=state[:self._nq], v=v, position=pose[:, 3], rotation=pose[:, :3],
             twist=J @ v, J=J, Jdot_v=Jdot_v, M=M, h=h, B=self._B,
-            Delta=J_Minv[:, :nu], Omega=J_Minv[:, nu:nu + 6],
-            Lambda=J_Minv[:, nu + 6] - Jdot_v)
+            Delta=J_Minv @ self._B, Omega=J_Minv @ J.T,
+            Lambda=J_Minv @ h - Jdot_v)
 
 
 class TaskSpace(LeafSystem):

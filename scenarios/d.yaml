@@ -7,15 +7,20 @@ advance_only_when_assistive: true
 alpha_min: 0.1
 psi_ddot_cutoff: 0.0
 reference:
+  kind: sinusoid
   axis: x
   amplitude: 0.05
   frequency: 0.1
+  points: []
+  times: []
+  orientations: []
 wrenches:
 - start: 8.0
   duration: 0.75
   wrench: [-10.0, 0.0, 0.0, 0.0, 0.0, 0.0]
   ramp: 0.0
 sensor:
+  kind: ft
   noise_std: [0.2, 0.2, 0.2, 0.005, 0.005, 0.005]
   bias: [0.1, -0.1, 0.1, 0.002, -0.002, 0.002]
   cutoff: 20.0
@@ -31,5 +36,10 @@ controller:
   posture_kp: 50.0
   posture_kd: 5.0
 model:
-  home: [0.35, 0.1, 0.0, -0.7, -0.35, -0.1]
+  robot: leg
+  urdf: ''
+  base: ''
+  frame: ''
+  ft_joint: ''
+  home: []
 seed: 0

@@ -78,9 +78,13 @@ def test_help_lists_the_subcommands():
 
 
 def test_unknown_robot_is_one_line(tmp_path, capsys):
-    assert main(["model", "--robot", "iCubMars01", "--out", str(tmp_path / "m")]) == 2
+    assert main(["model", "--source", "iCubMars01", "--out", str(tmp_path / "m")]) == 2
     err = capsys.readouterr().err
     assert len(err.strip().splitlines()) == 1 and "iCubMars01" in err
+    assert main(["model", "--robot", "hand", "--out", str(tmp_path / "m")]) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "--robot" in err and "hand" in err
+    assert not (tmp_path / "m").exists()
 
 
 def test_missing_model_file_names_it(tmp_path):

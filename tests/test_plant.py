@@ -8,8 +8,12 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
 from trajadv_drake.icub_leg import (BASE, FOOT, HOME, JOINTS, add_leg_plant,
-                                    foot_jacobian, gravity_compensation,
-                                    joint_names, make_leg_plant)
+                                    make_leg_plant)
+from trajadv_drake.robot import frame_jacobian, gravity_compensation, joint_names
+
+
+def foot_jacobian(plant, context):
+    return frame_jacobian(plant, context, plant.GetFrameByName(FOOT))
 
 
 @pytest.fixture(scope="module")

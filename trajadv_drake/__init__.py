@@ -19,7 +19,7 @@ from .classifier import Classifier, classify
 from .config import Config, Gains
 from .controller import Controller
 from .method import AddTrajectoryAdvancement, TrajectoryAdvancement
-from .path import PathPoint, ReferencePath, Sinusoid
+from .path import PathPoint, ReferencePath, Sinusoid, ViaPoints
 from .reference import Reference
 from .run_log import RunLog
 from .scenario import Scenario, ScenarioError, load_scenario
@@ -30,6 +30,6 @@ __all__ = [
     "AddTrajectoryAdvancement", "Advancement", "Classifier", "Config",
     "Controller", "Gains", "PathPoint", "Reference", "ReferencePath", "RunLog",
     "Scenario", "ScenarioError", "Sinusoid", "TaskSpace", "TaskTerms",
-    "TrajectoryAdvancement", "advancement_rate", "build_closed_loop",
+    "TrajectoryAdvancement", "ViaPoints", "advancement_rate", "build_closed_loop",
     "classify", "load_scenario", "simulate",
 ]

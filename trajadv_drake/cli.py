@@ -20,6 +20,12 @@ def _run(args) -> None:
             from .figures import plot_run
             plot_run(log, tmp)
     summary = log.summary()
+    if summary["time_to_goal_s"] is not None:
+        print(f"{args.out}: the reference reached its goal at "
+              f"{summary['time_to_goal_s']:.3f} s")
+    if summary["sensor_kind"] == "ideal":
+        print(f"{args.out}: ideal sensor (sensor.kind: ideal): the measured "
+              "wrench is the applied one")
     print(f"{args.out}: advancement {summary['advancement_s']:+.4f} s, psi_dot in "
           f"[{summary['min_psi_dot']:.3f}, {summary['max_psi_dot']:.3f}], max "
           f"tracking error {summary['max_tracking_error_m'] * 1e3:.3f} mm, max "
@@ -39,16 +45,29 @@ def _diagram(args) -> None:
         print(path)
 
 
-def _model(args) -> None:
-    from .leg_model import generate
+def _icub_robot(name: str):
+    from .errors import InputError
+    from .station import ICUB
 
-    print(generate(Path(args.out), args.robot))
+    if name not in ICUB:
+        raise InputError(f"--robot must be one of {', '.join(ICUB)}, got {name!r}")
+    return ICUB[name]
+
+
+def _model(args) -> None:
+    from .icub_model import generate
+
+    robot = _icub_robot(args.robot)
+    print(generate(Path(args.out), robot.limb, args.source))
 
 
 def _info(args) -> None:
-    from .icub_leg import make_leg_plant, summary
+    from pydrake.systems.framework import DiagramBuilder
 
-    print(summary(make_leg_plant()))
+    from .robot import add_robot_plant, summary
+
+    robot = _icub_robot(args.robot)
+    print(summary(add_robot_plant(DiagramBuilder(), robot), robot))
 
 
 def parser() -> argparse.ArgumentParser:
@@ -75,12 +94,16 @@ def parser() -> argparse.ArgumentParser:
     dia.add_argument("--out", default="diagrams", help="output folder")
     dia.set_defaults(func=_diagram)
 
-    mod = sub.add_parser("model", help="regenerate models/ from icub-models")
+    mod = sub.add_parser("model", help="regenerate a limb's model in models/ "
+                                       "from icub-models")
     mod.add_argument("--out", default="models", help="output folder")
-    mod.add_argument("--robot", default="iCubGazeboV2_5", help="icub-models robot")
+    mod.add_argument("--robot", default="leg", help="leg or arm (default: leg)")
+    mod.add_argument("--source", default="iCubGazeboV2_5",
+                     help="the icub-models robot it is taken from")
     mod.set_defaults(func=_model)
 
     info = sub.add_parser("info", help="summarize the plant at its home posture")
+    info.add_argument("--robot", default="leg", help="leg or arm (default: leg)")
     info.set_defaults(func=_info)
     return top
 

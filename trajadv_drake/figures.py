@@ -38,12 +38,21 @@ def _colors(runs: Mapping[str, RunLog], assistive: Mapping[str, bool]):
             for name in runs}
 
 
-def _time_reference(log: RunLog) -> np.ndarray:
-    """``x_d(t)``: the reference along the path if psi were t."""
+def _axis(log: RunLog) -> int:
+    """The world axis shown: the sinusoid's, or the one the path moves most along."""
     r = log.scenario.reference
-    axis = "xyz".index(r.axis)
-    center = log["x_d"][0, axis]
-    return center + r.amplitude * np.sin(2 * np.pi * r.frequency * log["t"])
+    if r.kind == "sinusoid":
+        return "xyz".index(r.axis)
+    return int(np.ptp(log["x_d"], axis=0).argmax())
+
+
+def _time_reference(log: RunLog, axis: int) -> np.ndarray:
+    """``x_d(t)``: the reference along the path if psi were t.
+
+    ``x_d`` is a function of psi, and psi >= t increases, so the logged
+    ``(psi, x_d)`` pairs give it at psi = t by interpolation.
+    """
+    return np.interp(log["t"], log["psi"], log["x_d"][:, axis])
 
 
 def fig5(runs: Mapping[str, RunLog], assistive: Mapping[str, bool],
@@ -64,7 +73,7 @@ def fig5(runs: Mapping[str, RunLog], assistive: Mapping[str, bool],
             if np.any(applied[:, k]):
                 ax_f.plot(t, log["wrench_measured"][:, k], style, color=color,
                           lw=1, label=f"{label}: f{'xyz'[k]}")
-        axis = "xyz".index(log.scenario.reference.axis)
+        axis = _axis(log)
         ax_c.plot(t, log["correction"][:, axis], color=color, label=label)
         ax_pd.plot(t, log["psi_dot"], color=color, label=label)
         ax_p.plot(t, log["psi"], color=color, label=label)
@@ -72,9 +81,9 @@ def fig5(runs: Mapping[str, RunLog], assistive: Mapping[str, bool],
         ax_e.plot(t, 1e3 * log.tracking_error(), color=color, label=label)
     first = next(iter(runs.values()))
     ax_p.plot(first["t"], first["t"], "k:", lw=1, label="psi = t")
-    ax_x.plot(first["t"], _time_reference(first), "k:", lw=1,
+    ax_x.plot(first["t"], _time_reference(first, _axis(first)), "k:", lw=1,
               label="reference with psi = t")
-    axis_name = first.scenario.reference.axis
+    axis_name = "xyz"[_axis(first)]
     ax_f.set_ylabel("measured force (N)")
     ax_f.set_title("(a) external interaction wrench, as the F/T sensor reads it")
     ax_c.set_ylabel(f"correction, {axis_name} (m/s$^2$)")

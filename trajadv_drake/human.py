@@ -1,6 +1,7 @@
 """The human: scripted wrench pushes on a body (EXPERIMENTS, Wrench Classification).
 
-Each push is applied at the body's origin in world orientation, through the
+Each push is applied at a point of the body (its origin, or the task frame's
+origin) in world orientation, through the
 plant's ``applied_spatial_force`` port. Its profile is smooth at both ends,
 ``sin^2(pi (t - start) / duration)``, as the paper's "smooth profile rather
 than an impulse". A continuous push (``duration = inf``) rises over ``ramp``
@@ -60,8 +61,9 @@ def wrench_at(pushes: Sequence[Push], t: float) -> np.ndarray:
 class Human(LeafSystem):
     """Sums the scripted pushes into one wrench on ``body``, at the context's time.
 
-    ``wrench`` (6) is ``[torque; force]`` (Drake order) at the body's origin
-    with world orientation: the ground truth that a sensor measures;
+    ``wrench`` (6) is ``[torque; force]`` (Drake order) at the point
+    ``p_BoBq_B`` of the body (default its origin) with world orientation:
+    the ground truth that a sensor measures;
     ``applied_spatial_force`` is the same wrench for the plant's
     ``applied_spatial_force`` input. Both depend on time and the pushes only.
     The pushes are a parameter of the Context (``set_pushes``), so one diagram
@@ -77,11 +79,12 @@ class Human(LeafSystem):
         - wrench
     """
 
-    def __init__(self, body_index: BodyIndex, pushes: Sequence[Push]):
+    def __init__(self, body_index: BodyIndex, pushes: Sequence[Push], *,
+                 p_BoBq_B=np.zeros(3)):
         super().__init__()
         self._force = ExternallyAppliedSpatialForce()
         self._force.body_index = body_index
-        self._force.p_BoBq_B = np.zeros(3)
+        self._force.p_BoBq_B = np.asarray(p_BoBq_B, dtype=float)
         self._pushes = self.DeclareAbstractParameter(
             AbstractValue.Make(tuple(pushes)))
         inputs = {self.time_ticket(), self.all_parameters_ticket()}
@@ -109,8 +112,11 @@ class Human(LeafSystem):
 
 
 def AddHuman(builder: DiagramBuilder, *, plant: MultibodyPlant, body: RigidBody,
-             pushes: Sequence[Push], period: float) -> Human:
+             pushes: Sequence[Push], period: float, p_BoBq_B=np.zeros(3)
+             ) -> Human:
     """Adds ``human`` pushing ``body`` of ``plant``, its force held each ``period``.
+
+    The pushes act at the point ``p_BoBq_B`` of the body (default its origin).
 
     The force is sampled every ``period`` s (from t = 0) by a ZeroOrderHold
     named ``human_hold`` and drives the plant's ``applied_spatial_force``
@@ -118,7 +124,8 @@ def AddHuman(builder: DiagramBuilder, *, plant: MultibodyPlant, body: RigidBody,
     10 N, 0.75 s push is within ``10 N pi / 0.75 s * 10 ms = 0.42 N`` of the
     smooth profile.
     """
-    human = builder.AddNamedSystem("human", Human(body.index(), pushes))
+    human = builder.AddNamedSystem("human", Human(body.index(), pushes,
+                                                  p_BoBq_B=p_BoBq_B))
     no_push = ExternallyAppliedSpatialForce()  # the hold's value before t = 0
     no_push.body_index = body.index()
     hold = builder.AddNamedSystem("human_hold", ZeroOrderHold(

@@ -34,7 +34,7 @@ from .human import Human, wrench_at
 from .method import TrajectoryAdvancement
 from .path import ReferencePath
 from .reference import pose_vector, velocity
-from .scenario import Scenario, dump_scenario, load_scenario
+from .scenario import Scenario, dump_scenario, goal_psi, load_scenario
 
 # The logging systems, which the diagram's pictures leave out.
 LOGGING = ("log_multiplexer", "logger")
@@ -146,6 +146,18 @@ class RunLog:
         """``||x - x_d||`` per sample, m."""
         return np.linalg.norm(self["x"] - self["x_d"], axis=1)
 
+    def time_to_goal(self) -> float | None:
+        """The first time the reference is at its last via point, s.
+
+        None for a path with no goal (the sinusoid) or one not reached.
+        """
+        goal = goal_psi(self.scenario.reference)
+        if goal is None:
+            return None
+        # psi is a sum of control periods: allow for its round-off.
+        reached = np.flatnonzero(self["psi"] >= goal - 1e-9)
+        return float(self["t"][reached[0]]) if reached.size else None
+
     def summary(self) -> dict:
         """The ``summary.json`` contents of docs/design.md."""
         t, psi = self["t"], self["psi"]
@@ -156,6 +168,8 @@ class RunLog:
             "max_tracking_error_m": float(self.tracking_error().max()),
             "max_abs_tau": float(np.abs(self["tau"]).max()),
             "saturated_steps": int(self["tau_saturated"].any(axis=1).sum()),
+            "time_to_goal_s": self.time_to_goal(),
+            "sensor_kind": self.scenario.sensor.kind,
             "scenario": dump_scenario(self.scenario),
             "versions": _versions(),
         }

@@ -16,12 +16,19 @@ import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
 import yaml
 from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
+from pydrake.math import RollPitchYaw, RotationMatrix
 
 from .config import TASKS, Config, Gains
 from .errors import InputError
-from .icub_leg import HOME
+from .path import ReferencePath, Sinusoid, ViaPoints
+from .wrench_estimation import COMPENSATIONS
+
+REFERENCE_KINDS = ("sinusoid", "via_points")
+ROBOTS = ("leg", "arm", "urdf")
+SENSOR_KINDS = ("ft", "ideal")
 
 
 class ScenarioError(InputError):
@@ -34,11 +41,24 @@ def _zeros6() -> list[float]:
 
 @dataclass
 class ReferenceConfig:
-    """The paper's 1D sinusoid about the foot's home position (EXPERIMENTS)."""
+    """The task frame's path, from its home pose (see ``path``).
 
+    ``kind: sinusoid`` is the paper's 1D sinusoid about the home position
+    (EXPERIMENTS): ``axis``, ``amplitude``, ``frequency``. ``kind: via_points``
+    starts at the home pose at rest and passes through ``points`` (m, offsets
+    from the home position along the world axes) at psi = ``times`` (s),
+    coming to rest at the last, the goal. ``orientations``, if given, are the
+    frame's orientation at each point: roll, pitch, yaw (rad) about the world
+    axes, applied to the home orientation; else it is held.
+    """
+
+    kind: str = "sinusoid"  # sinusoid or via_points
     axis: str = "x"  # world axis: x, y or z
     amplitude: float = 0.05  # m
     frequency: float = 0.1  # Hz
+    points: list[list[float]] = field(default_factory=list)  # m, [dx, dy, dz] each
+    times: list[float] = field(default_factory=list)  # s of psi, one per point
+    orientations: list[list[float]] = field(default_factory=list)  # rad, [r, p, y]
 
 
 @dataclass
@@ -58,8 +78,15 @@ class WrenchPulse:
 
 @dataclass
 class SensorConfig:
-    """The foot force/torque sensor's noise model (paper order, N and N m)."""
+    """The force/torque sensor: which, and its noise model (paper order, N and N m).
 
+    ``kind: ft`` is the robot's F/T sensor (``model.ft_joint``'s weld), the
+    distal links compensated (``compensation``, see ``wrench_estimation``).
+    ``kind: ideal`` measures the human's wrench exactly as applied: no
+    sensor model, noise, bias or filter.
+    """
+
+    kind: str = "ft"  # ft or ideal
     noise_std: list[float] = field(default_factory=_zeros6)
     bias: list[float] = field(default_factory=_zeros6)
     cutoff: float = 0.0  # Hz, first-order low-pass in the sensor; 0 = none
@@ -68,9 +95,23 @@ class SensorConfig:
 
 @dataclass
 class ModelConfig:
-    """The robot model and its initial posture (joint order of plant.JOINTS)."""
+    """The robot and its initial posture.
 
-    home: list[float] = field(default_factory=lambda: list(HOME))
+    ``robot: leg`` is the paper's iCub right leg on its pole, ``arm`` iCub's
+    right arm with its chest welded (``icub_leg``, ``icub_arm``). ``urdf`` is
+    any URDF: ``urdf`` (a path), ``base`` (the link welded to the world, at
+    the world's origin), ``frame`` (the task frame's body or frame), and
+    ``ft_joint`` (a weld for ``sensor.kind: ft``; empty: no F/T sensor).
+    ``home`` (rad, the plant's position order) is the initial posture and the
+    null-space posture; empty: the robot's own (zero for a URDF).
+    """
+
+    robot: str = "leg"
+    urdf: str = ""
+    base: str = ""
+    frame: str = ""
+    ft_joint: str = ""
+    home: list[float] = field(default_factory=list)
 
 
 @dataclass
@@ -101,7 +142,25 @@ def method_config(scenario: Scenario) -> Config:
         regularization=scenario.regularization, alpha_min=scenario.alpha_min,
         advance_only_when_assistive=scenario.advance_only_when_assistive,
         psi_ddot_cutoff=scenario.psi_ddot_cutoff, gains=scenario.controller,
-        posture=list(scenario.model.home))
+        posture=list(scenario.model.home) or None)
+
+
+def reference_path(reference: ReferenceConfig, X_WF) -> ReferencePath:
+    """The scenario's path about the task frame's home pose ``X_WF``."""
+    p_WF, R_WF = X_WF.translation(), X_WF.rotation()
+    if reference.kind == "sinusoid":
+        return Sinusoid(p_WF, R_WF, axis=reference.axis,
+                        amplitude=reference.amplitude,
+                        frequency=reference.frequency)
+    rotations = [RotationMatrix(RollPitchYaw(rpy)) @ R_WF
+                 for rpy in reference.orientations] or None
+    return ViaPoints(p_WF, R_WF, p_WF + np.array(reference.points),
+                     reference.times, rotations)
+
+
+def goal_psi(reference: ReferenceConfig) -> float | None:
+    """The psi at which a via-point path reaches its last point (else None)."""
+    return reference.times[-1] if reference.kind == "via_points" else None
 
 
 def control_steps(scenario: Scenario) -> int:
@@ -222,6 +281,10 @@ def validate(s: Scenario) -> None:
     _require(math.isfinite(s.psi_ddot_cutoff) and s.psi_ddot_cutoff >= 0,
              "psi_ddot_cutoff", "must be finite and >= 0 Hz", s.psi_ddot_cutoff)
     r = s.reference
+    _require(r.kind in REFERENCE_KINDS, "reference.kind",
+             "must be sinusoid or via_points", r.kind)
+    if r.kind == "via_points":
+        _validate_via_points(r)
     _require(r.axis in ("x", "y", "z"), "reference.axis", "must be x, y or z",
              r.axis)
     _require(math.isfinite(r.amplitude) and r.amplitude >= 0,
@@ -239,11 +302,20 @@ def validate(s: Scenario) -> None:
                  "must be finite and >= 0 s", w.ramp)
         _require(math.isfinite(w.duration) or w.ramp > 0, f"{where}.ramp",
                  "must be > 0 s for a continuous push (duration: .inf)", w.ramp)
+    _require(s.sensor.kind in SENSOR_KINDS, "sensor.kind",
+             "must be ft or ideal", s.sensor.kind)
+    if s.sensor.kind == "ideal":
+        for name in ("noise_std", "bias"):
+            _require(not any(getattr(s.sensor, name)), f"sensor.{name}",
+                     "must be zero for sensor.kind: ideal",
+                     getattr(s.sensor, name))
+        _require(s.sensor.cutoff == 0, "sensor.cutoff",
+                 "must be 0 for sensor.kind: ideal", s.sensor.cutoff)
     _six(s.sensor.noise_std, "sensor.noise_std")
     _require(min(s.sensor.noise_std) >= 0, "sensor.noise_std",
              "must be >= 0", s.sensor.noise_std)
     _six(s.sensor.bias, "sensor.bias")
-    _require(s.sensor.compensation in ("full", "weight", "none"),
+    _require(s.sensor.compensation in COMPENSATIONS,
              "sensor.compensation", "must be full, weight or none",
              s.sensor.compensation)
     _require(math.isfinite(s.sensor.cutoff) and s.sensor.cutoff >= 0,
@@ -264,7 +336,47 @@ def validate(s: Scenario) -> None:
                  "must be finite and >= 0", v)
     _require(c.torque_limit > 0, "controller.torque_limit", "must be > 0 N m",
              c.torque_limit)
-    _require(len(s.model.home) == 6, "model.home",
-             "must have 6 joint angles (rad)", s.model.home)
+    _validate_model(s.model, s.sensor)
     _finite(s.model.home, "model.home")
     _require(s.seed >= 0, "seed", "must be >= 0", s.seed)
+
+
+def _validate_via_points(r: ReferenceConfig) -> None:
+    _require(len(r.points) >= 1, "reference.points",
+             "must list at least one point for kind: via_points", r.points)
+    for i, point in enumerate(r.points):
+        _require(len(point) == 3, f"reference.points[{i}]",
+                 "must be [dx, dy, dz] (m)", point)
+        _finite(point, f"reference.points[{i}]")
+    _require(len(r.times) == len(r.points), "reference.times",
+             f"must give one psi per point ({len(r.points)})", r.times)
+    _finite(r.times, "reference.times")
+    for i, t in enumerate(r.times):
+        _require(t > (r.times[i - 1] if i else 0.0), f"reference.times[{i}]",
+                 "must be > 0 and increasing", t)
+    if r.orientations:
+        _require(len(r.orientations) == len(r.points), "reference.orientations",
+                 f"must give one [roll, pitch, yaw] per point ({len(r.points)})"
+                 " or none", r.orientations)
+        for i, rpy in enumerate(r.orientations):
+            _require(len(rpy) == 3, f"reference.orientations[{i}]",
+                     "must be [roll, pitch, yaw] (rad)", rpy)
+            _finite(rpy, f"reference.orientations[{i}]")
+
+
+def _validate_model(m: ModelConfig, sensor: SensorConfig) -> None:
+    _require(m.robot in ROBOTS, "model.robot", "must be leg, arm or urdf",
+             m.robot)
+    if m.robot != "urdf":
+        for name in ("urdf", "base", "frame", "ft_joint"):
+            _require(not getattr(m, name), f"model.{name}",
+                     "is only for model.robot: urdf", getattr(m, name))
+        return
+    _require(bool(m.urdf) and Path(m.urdf).is_file(), "model.urdf",
+             "must be an existing URDF file", m.urdf)
+    for name in ("base", "frame"):
+        _require(bool(getattr(m, name)), f"model.{name}",
+                 "must name a frame of the URDF for model.robot: urdf",
+                 getattr(m, name))
+    _require(bool(m.ft_joint) or sensor.kind == "ideal", "sensor.kind",
+             "must be ideal when the URDF has no model.ft_joint", sensor.kind)

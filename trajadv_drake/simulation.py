@@ -1,6 +1,6 @@
 """``simulate(scenario) -> RunLog``: the iCub experiment's closed loop, run.
 
-``build_closed_loop`` wires the station (``AddIcubLegStation``), the method
+``build_closed_loop`` wires the station (``AddStation``), the method
 (``AddTrajectoryAdvancement``) and the run's logger in one diagram; the
 initial state is part of the result and ``simulate`` applies it. Tests, the
 CLI and the reproduction all call ``simulate`` (or ``simulate_branches``,
@@ -19,13 +19,12 @@ from pydrake.systems.analysis import InitializeParams, Simulator
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
 from .errors import InputError
-from .icub_leg import FOOT
 from .method import AddTrajectoryAdvancement, TrajectoryAdvancement
 from .path import ReferencePath
 from .run_log import (AddRunLogger, RunLog, RunLogger, collect_logs,
                       recorded_ports)
-from .scenario import Scenario, method_config
-from .station import AddIcubLegStation, Station, paper_path, pushes
+from .scenario import Scenario, method_config, reference_path
+from .station import AddStation, Station, pushes
 
 
 @dataclass
@@ -47,7 +46,7 @@ class ClosedLoop:
         return self.diagram.GetSubsystemByName(name)
 
     def set_initial_state(self, root_context: Context, seed: int) -> None:
-        """The foot on the reference at t = 0, and the noise seeded."""
+        """The task frame on the reference at t = 0, and the noise seeded."""
         self.diagram.SetRandomContext(root_context, RandomGenerator(seed))
         self.plant.SetPositionsAndVelocities(
             self.plant.GetMyMutableContextFromRoot(root_context),
@@ -62,19 +61,21 @@ class ClosedLoop:
 
 def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
                       meshcat=None) -> ClosedLoop:
-    """Builds the closed loop for ``scenario``; ``path`` overrides its sinusoid.
+    """Builds the closed loop for ``scenario``; ``path`` overrides its reference.
 
-    The foot starts on the reference: at home, with the joint velocities that
-    give it ``xdot_d(0)``; ``set_initial_state`` latches the controller's
-    torque there, so the plant's first step already runs on it.
+    The task frame starts on the reference: at home, with the joint
+    velocities that give it ``xdot_d(0)`` (zero for via points);
+    ``set_initial_state`` latches the controller's torque there, so the
+    plant's first step already runs on it.
     """
     builder = DiagramBuilder()
-    station = AddIcubLegStation(builder, scenario)
+    station = AddStation(builder, scenario)
     plant = station.plant
-    foot = plant.GetFrameByName(FOOT)
+    frame = station.frame
     home = plant.CreateDefaultContext()
-    path = path or paper_path(foot.CalcPoseInWorld(home), scenario)
-    method = AddTrajectoryAdvancement(builder, plant=plant, frame=foot,
+    path = path or reference_path(scenario.reference,
+                                  frame.CalcPoseInWorld(home))
+    method = AddTrajectoryAdvancement(builder, plant=plant, frame=frame,
                                       path=path, config=method_config(scenario))
     builder.Connect(station.wrench_measured_output, method.wrench_measured_input)
     run_logger = AddRunLogger(builder, recorded_ports(
@@ -86,6 +87,11 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
     diagram = builder.Build()
     diagram.set_name("trajectory_advancement")
     J = method.task_space.calculator.calc(home).J
+    rows = J[scenario.controller.rows()]
+    if np.linalg.matrix_rank(rows) < rows.shape[0]:
+        raise InputError(f"model.home: the task frame's Jacobian is singular "
+                         f"there (rank {np.linalg.matrix_rank(rows)} of "
+                         f"{rows.shape[0]}); choose a posture away from it")
     v0 = np.linalg.lstsq(J, path.evaluate(0.0).d_psi, rcond=None)[0]
     initial_state = np.concatenate([plant.GetPositions(home), v0])
     return ClosedLoop(diagram, station, method, run_logger, path, initial_state)

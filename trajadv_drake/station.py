@@ -1,29 +1,34 @@
-"""The iCub experiment's world: the leg on its pole, the human, the foot F/T sensor.
+"""The experiment's world: the robot, the human, the F/T sensor.
 
-``AddIcubLegStation`` builds what the paper's experiment has besides the
-method (manipulation's ``MakeHardwareStation`` plays the same part): the
-right leg as a discrete MultibodyPlant stepping every ``plant_time_step``,
-its root welded to the pole; the scripted human pushing the foot, its force
-held over each control period; the F/T sensor at the ``r_foot_ft_sensor``
-weld with its noise, read every control period. The scenario's
-user-facing 6-vectors (paper order) become Drake's order here, where the
-scenario enters the diagram.
+``AddStation`` builds what the paper's experiment has besides the method
+(manipulation's ``MakeHardwareStation`` plays the same part): the scenario's
+robot (``model.robot``: iCub's right leg on its pole, its right arm, or any
+URDF; a ``robot.Robot``) as a discrete MultibodyPlant stepping every
+``plant_time_step``, its base welded; the scripted human pushing the task
+frame, its force held over each control period; the F/T sensor at the
+robot's sensor weld with its noise, read every control period, or an ideal
+sensor (``sensor.kind: ideal``: the human's wrench as applied). The
+scenario's user-facing 6-vectors (paper order) become Drake's order here,
+where the scenario enters the diagram.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
-from pydrake.math import RigidTransform
 from pydrake.multibody.plant import MultibodyPlant
+from pydrake.multibody.tree import Frame
 from pydrake.systems.framework import DiagramBuilder, OutputPort
 
+from . import icub_arm, icub_leg
 from .conventions import paper_to_drake
 from .ft_sensor import AddForceTorqueSensor, ForceTorqueSensor
 from .human import AddHuman, Human, Push
-from .icub_leg import FOOT, FT_SENSOR_JOINT, add_leg_plant
-from .path import Sinusoid
-from .scenario import Scenario, WrenchPulse
+from .robot import Robot, add_robot_plant, ft_joint, task_frame
+from .scenario import ModelConfig, Scenario, WrenchPulse
+
+ICUB = {"leg": icub_leg.ROBOT, "arm": icub_arm.ROBOT}  # model.robot's names
 
 
 @dataclass
@@ -31,9 +36,11 @@ class Station:
     """The station's systems and the ports the method connects to."""
 
     plant: MultibodyPlant
+    robot: Robot
+    frame: Frame  # the task frame
     human: Human
-    ft_sensor: ForceTorqueSensor
-    wrench_measured_output: OutputPort  # [torque; force] at the foot origin, world
+    ft_sensor: ForceTorqueSensor | None  # None for an ideal sensor
+    wrench_measured_output: OutputPort  # [torque; force] at the frame origin, world
 
 
 def pushes(pulses: list[WrenchPulse]) -> list[Push]:
@@ -42,27 +49,35 @@ def pushes(pulses: list[WrenchPulse]) -> list[Push]:
                  wrench=paper_to_drake(p.wrench)) for p in pulses]
 
 
-def AddIcubLegStation(builder: DiagramBuilder, scenario: Scenario) -> Station:
-    """Adds the leg, the human, the sensor and its noise for ``scenario``."""
+def scenario_robot(model: ModelConfig) -> Robot:
+    """The robot of a scenario's ``model`` section."""
+    if model.robot != "urdf":
+        return ICUB[model.robot]
+    return Robot(name=f"URDF {Path(model.urdf).name}", model_file=Path(model.urdf),
+                 base=model.base, frame=model.frame, home=tuple(model.home),
+                 ft_joint=model.ft_joint or None)
+
+
+def AddStation(builder: DiagramBuilder, scenario: Scenario) -> Station:
+    """Adds the robot, the human, the sensor and its noise for ``scenario``."""
     period = scenario.control_period
-    plant = add_leg_plant(builder, time_step=scenario.plant_time_step,
-                          home=tuple(scenario.model.home))
+    robot = scenario_robot(scenario.model)
+    plant = add_robot_plant(builder, robot, time_step=scenario.plant_time_step,
+                            home=tuple(scenario.model.home) or None)
     plant.set_name("plant")
-    human = AddHuman(builder, plant=plant, body=plant.GetBodyByName(FOOT),
-                     pushes=pushes(scenario.wrenches), period=period)
+    frame = task_frame(plant, robot)
+    human = AddHuman(builder, plant=plant, body=frame.body(),
+                     pushes=pushes(scenario.wrenches), period=period,
+                     p_BoBq_B=frame.GetFixedPoseInBodyFrame().translation())
     s = scenario.sensor
+    if s.kind == "ideal":
+        return Station(plant=plant, robot=robot, frame=frame, human=human,
+                       ft_sensor=None,
+                       wrench_measured_output=human.GetOutputPort("wrench"))
     wrench_measured = AddForceTorqueSensor(
-        builder, plant=plant, joint=plant.GetJointByName(FT_SENSOR_JOINT),
-        period=period, noise_std=paper_to_drake(s.noise_std),
-        bias=paper_to_drake(s.bias), cutoff=s.cutoff,
-        compensation=s.compensation)
-    return Station(plant=plant, human=human,
+        builder, plant=plant, joint=ft_joint(plant, robot), period=period,
+        noise_std=paper_to_drake(s.noise_std), bias=paper_to_drake(s.bias),
+        cutoff=s.cutoff, compensation=s.compensation, frame=frame)
+    return Station(plant=plant, robot=robot, frame=frame, human=human,
                    ft_sensor=builder.GetSubsystemByName("ft_sensor"),
                    wrench_measured_output=wrench_measured)
-
-
-def paper_path(X_WF: RigidTransform, scenario: Scenario) -> Sinusoid:
-    """The scenario's sinusoid about the foot's home pose ``X_WF``."""
-    r = scenario.reference
-    return Sinusoid(X_WF.translation(), X_WF.rotation().matrix(), axis=r.axis,
-                    amplitude=r.amplitude, frequency=r.frequency)

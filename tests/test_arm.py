@@ -15,8 +15,8 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput
 
 from trajadv_drake import icub_arm
-from trajadv_drake.ft_sensor import ForceTorqueSensor
-from trajadv_drake.human import Human, Push
+from trajadv_drake.ft_sensor import AddForceTorqueSensor
+from trajadv_drake.human import AddHuman, Push
 from trajadv_drake.robot import (add_robot_plant, frame_jacobian, ft_joint,
                                  gravity_compensation, task_frame)
 from trajadv_drake.scenario import SensorConfig, load_scenario
@@ -53,20 +53,12 @@ def _open_loop_estimate(compensation):
     torques = builder.AddSystem(ConstantVectorSource(u))
     builder.Connect(torques.get_output_port(), plant.get_actuation_input_port())
     wrench = np.array([0.2, -0.1, 0.3, 2.0, -3.0, 4.0])  # [torque; force]
-    human = builder.AddSystem(Human(hand.body().index(), [Push(
-        start=0.0, duration=np.inf, wrench=wrench, ramp=0.05)], period=H))
-    builder.Connect(human.GetOutputPort("applied_spatial_force"),
-                    plant.get_applied_spatial_force_input_port())
-    sensor = builder.AddSystem(ForceTorqueSensor(
-        plant, ft_joint(plant, icub_arm.ROBOT), period=H,
-        compensation=compensation, frame=hand))
-    for name in ("reaction_forces", "body_poses", "body_spatial_velocities",
-                 "body_spatial_accelerations"):
-        builder.Connect(plant.GetOutputPort(name), sensor.GetInputPort(name))
-    zero = builder.AddSystem(ConstantVectorSource(np.zeros(6)))
-    builder.Connect(zero.get_output_port(), sensor.GetInputPort("noise"))
-    measured = LogVectorOutput(sensor.GetOutputPort("wrench_measured"), builder,
-                               publish_period=H)
+    human = AddHuman(builder, plant=plant, body=hand.body(), pushes=[Push(
+        start=0.0, duration=np.inf, wrench=wrench, ramp=0.05)], period=H)
+    reading = AddForceTorqueSensor(
+        builder, plant=plant, joint=ft_joint(plant, icub_arm.ROBOT), period=H,
+        compensation=compensation, frame=hand)
+    measured = LogVectorOutput(reading, builder, publish_period=H)
     applied = LogVectorOutput(human.GetOutputPort("wrench"), builder,
                               publish_period=H)
     state = LogVectorOutput(plant.get_state_output_port(), builder,
@@ -83,11 +75,11 @@ def test_the_hand_wrench_is_estimated_with_the_distal_links_compensated():
     measured, read, speed = _open_loop_estimate("full")
     assert speed > 0.5  # rad/s: the distal links really move
     error = np.abs(measured - read).max(axis=0)
-    # Drake order [torque; force]. The residual is the discrete plant's
-    # (measured: 0.5 mN m and 8 mN, growing with the joint speeds); the
-    # bounds are 0.5% of the 4 N and 0.3 N m applied, ~2.5x the residual.
-    assert error[:3].max() < 1.5e-3
-    assert error[3:].max() < 2e-2
+    # Exact to round-off (measured 1e-14): the plant's reaction force and
+    # body accelerations come from the same step, so the distal links'
+    # Newton-Euler sum balances. 1e-9 N (N m) is far above round-off and far
+    # below any modelling error (a 1 g mass, say, is 10 mN).
+    assert error.max() < 1e-9
     # Without the distal links' inertial forces the estimate is off by
     # newtons (measured 2.2 N), without their weight too by 20 N: the
     # compensation is what makes the check above pass.
@@ -110,11 +102,9 @@ def test_the_arm_sensor_reads_the_push_at_the_hand(pick_place):
     applied = log["wrench_applied"]  # paper order [force; torque]
     assert np.abs(applied[:, 1]).max() > 2.9  # the 3 N push to the left
     aligned = log["wrench_measured"] - previous(applied)
-    # In the closed loop the arm moves faster than in the open-loop test
-    # (psi_dot up to 6): measured 25 mN and 0.8 mN m; the bounds are 2% of
-    # the push, 2.4x the residual.
-    assert np.abs(aligned[:, :3]).max() < 0.06
-    assert np.abs(aligned[:, 3:]).max() < 3e-3
+    # Exact to round-off, as in the open-loop test, while the arm moves fast
+    # (psi_dot up to 6.3): one sample late, the sensor reads the push.
+    assert np.abs(aligned).max() < 1e-9
 
 
 def test_a_helpful_push_brings_the_hand_to_the_place_pose_earlier(pick_place):
@@ -124,7 +114,7 @@ def test_a_helpful_push_brings_the_hand_to_the_place_pose_earlier(pick_place):
         before = t < 0.5
         np.testing.assert_allclose(psi[before], t[before], atol=1e-9)
         # The push advances psi by more than a second: the place pose is
-        # reached before t = 2 s (measured 1.53 s), a second early at least.
+        # reached before t = 2 s (measured 1.49 s), a second early at least.
         assert psi[-1] >= 3.0
         assert t[np.argmax(psi >= 3.0)] < 2.0
         assert log.summary()["max_tracking_error_m"] < 0.01
@@ -166,15 +156,16 @@ def test_the_null_space_posture_task_keeps_the_arm_near_home():
     held = _no_push(gains.posture_kp, gains.posture_kd)
     unheld = _no_push(0.0, 0.0)
     # Measured: 0.19 rad at the place pose with the posture task; 1.2 rad
-    # without it, where the arm drifts into a joint limit and the task suffers.
+    # without it, where the arm drifts into a joint limit and the task
+    # suffers (3.2 mm tracking error against 0.10 mm).
     assert self_motion(held).max() < 0.25
     assert self_motion(unheld).max() > 0.75
     assert held.tracking_error().max() < 2e-4
     # Without disturbing the task: with its stiffness off (damping kept, so
     # the self-motion stays bounded), the joints take another path (0.095 rad
-    # apart) while the hand follows the same one to within 7 um, 6% of the
-    # 0.12 mm tracking error (the pseudo-inverse's damping and the 10 ms
-    # hold couple the two a little).
+    # apart) while the hand follows the same one to within 5 um, 5% of the
+    # 0.10 mm tracking error (the pseudo-inverse's damping and the 10 ms
+    # hold couple the two a little; the bound is 4x that).
     soft = _no_push(0.0, gains.posture_kd)
     assert np.abs(held["q"] - soft["q"]).max() > 0.05
     assert np.abs(held["x"] - soft["x"]).max() < 2e-5

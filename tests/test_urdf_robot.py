@@ -61,9 +61,9 @@ def test_a_urdf_f_t_weld_reads_the_push_at_the_task_frame(tool_arm):
     applied = log["wrench_applied"]
     read = np.vstack([np.zeros((1, 6)), applied[:-1]])  # one sample late
     # The tool's weight (2.9 N) and inertial force are compensated: the
-    # measured wrench is the push to within the discrete plant's residual
-    # (measured 0.4 mN; the bound is 5x that; weight only: 0.97 N).
-    assert np.abs(log["wrench_measured"] - read).max() < 2e-3
+    # measured wrench is the push to round-off (weight only: 0.94 N off;
+    # see test_arm.py for the bound).
+    assert np.abs(log["wrench_measured"] - read).max() < 1e-9
 
 
 BAD_MODELS = {

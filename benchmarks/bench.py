@@ -428,12 +428,9 @@ def constant_bodies(held: dict) -> dict:
         discrete_state.set_value(self._psi_dot, z1 + 1.0)
 
     def sensor_wrench(self, context, output):
-        self._poses.Eval(context)
-        if self._inertial:
-            self._accelerations.Eval(context)
-        self._reactions.Eval(context)
-        if self._inertial:
-            self._velocities.Eval(context)
+        for port in (self._reactions, self._poses, self._velocities,
+                     self._accelerations):
+            port.Eval(context)
         output.SetFromVector(z6)
 
     def human_wrench(self, context, output):

@@ -1,12 +1,16 @@
 """``trajadv reproduce``: the paper's RESULTS claims, asserted on the logs it writes."""
 
 import csv
+import warnings
 
+import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
+from trajadv_drake.figures import run_figure
 from trajadv_drake.reproduction import (
-    CONTINUOUS_START, PUSH_START, TABLE_I, paper_scenarios, reproduce)
+    CONTINUOUS_START, PUSH_START, TABLE_I, paper_figures, paper_scenarios,
+    reproduce)
 from trajadv_drake.run_log import RunLog
 from trajadv_drake.scenario import load_scenario
 from trajadv_drake.simulation import simulate
@@ -18,7 +22,10 @@ AGNOSTIC = [n for n, (_, helps) in TABLE_I.items() if not helps]
 @pytest.fixture(scope="module")
 def results(tmp_path_factory):
     out = tmp_path_factory.mktemp("reproduce") / "results"
-    rows = reproduce(out)
+    with warnings.catch_warnings():
+        # No command may warn (matplotlib's "No artists with labels", ...).
+        warnings.simplefilter("error")
+        rows = reproduce(out)
     logs = {name: RunLog.load(out / "runs" / name) for name in paper_scenarios()}
     return out, {r.run: r for r in rows}, logs
 
@@ -43,10 +50,24 @@ def test_a_advances_more_than_b_and_c(results):
 
 def test_agnostic_rows_do_not_advance(results):
     _, rows, logs = results
-    for name in AGNOSTIC + ["none"]:
+    for name in AGNOSTIC + ["none", "none_ideal"]:
         # 1e-3 s is one control period: no step of advancement at all.
         assert abs(advancement(logs[name])) < 1e-3, name
+    for name in AGNOSTIC:
         assert rows[name].classification == "agnostic", name
+    assert rows["none"].classification == rows["none_ideal"].classification \
+        == "no wrench"
+
+
+def test_sensor_noise_sets_the_no_wrench_tracking_floor(results):
+    """Fig. 3's two panels: the ideal sensor's floor is far below the noisy one's."""
+    _, _, logs = results
+    ideal = logs["none_ideal"].tracking_error().max()
+    noisy = logs["none"].tracking_error().max()
+    # The paper's "very small" simulation error: under 0.1 mm with an ideal
+    # sensor (0.04 mm measured), and the 0.2 N noise at least doubles it.
+    assert ideal < 1e-4
+    assert noisy > 2 * ideal
 
 
 def test_psi_equals_t_until_the_first_helpful_wrench(results):
@@ -106,10 +127,11 @@ def test_every_claim_passes_in_the_table(results):
 
 def test_figures_tables_and_scenarios_are_written(results):
     out, _, logs = results
-    for stem in ("fig5_simulation", "fig5_real_robot_scenario",
-                 "fig4_tracking_error"):
+    stems = ("fig3_tracking_error", "fig5_simulation", "fig6_real_robot")
+    for stem in stems:
         for ext in ("png", "svg"):
             assert (out / f"{stem}.{ext}").stat().st_size > 10_000, stem
+    assert sorted(p.stem for p in out.glob("*.png")) == sorted(stems)
     assert (out / "results.md").read_text().count("\n") == len(logs) + 2
     for name in logs:
         # Each row re-runs alone from the scenario written beside it.
@@ -122,7 +144,7 @@ def test_table_numbers_are_those_in_the_logs(results):
     with open(out / "results.csv") as f:
         table = {row["run"]: row for row in csv.DictReader(f)}
     assert sorted(table) == sorted(["a", "b", "c", "d", "e", "f", "none",
-                                    "continuous"])
+                                    "none_ideal", "continuous"])
     for name, log in logs.items():
         row = table[name]
         # The CSV keeps 6 significant digits.
@@ -147,3 +169,59 @@ def test_committed_scenarios_are_the_reproductions(tmp_path):
     for name in paper_scenarios():
         assert (committed / f"{name}.yaml").read_text() == \
             (tmp_path / f"{name}.yaml").read_text(), name
+
+
+def legend_overlaps(fig) -> list[str]:
+    """The plotted points (in display coordinates) that fall in a legend's box.
+
+    Only points inside their axes count: those outside are clipped, not drawn.
+    """
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    legends = list(fig.legends) + [ax.get_legend() for ax in fig.axes
+                                   if ax.get_legend() is not None]
+    boxes = [legend.get_window_extent(renderer) for legend in legends]
+    hits = []
+    for ax in fig.axes:
+        frame = ax.get_window_extent(renderer)
+        for line in ax.get_lines():
+            xy = line.get_transform().transform(line.get_xydata())
+            drawn = xy[(xy[:, 0] >= frame.x0) & (xy[:, 0] <= frame.x1)
+                       & (xy[:, 1] >= frame.y0) & (xy[:, 1] <= frame.y1)]
+            for box in boxes:
+                inside = ((drawn[:, 0] >= box.x0) & (drawn[:, 0] <= box.x1)
+                          & (drawn[:, 1] >= box.y0) & (drawn[:, 1] <= box.y1))
+                if inside.any():
+                    hits.append(f"{ax.get_title()!r}: {inside.sum()} points")
+    return hits
+
+
+def test_the_overlap_check_sees_a_legend_on_the_data():
+    fig, ax = plt.subplots()
+    ax.plot([0, 1, 2], [2, 2, 0], label="a line through the upper left")
+    ax.legend(loc="upper left")
+    assert legend_overlaps(fig)
+    plt.close(fig)
+
+
+def test_no_legend_covers_data_in_any_written_figure(results):
+    _, rows, logs = results
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        figures = dict(paper_figures(logs, list(rows.values())))
+        figures.update({f"run.png of {name}": run_figure(log)
+                        for name, log in logs.items()})
+    for name, fig in figures.items():
+        assert fig.legends, name  # the legend is there, and off the data
+        assert legend_overlaps(fig) == [], name
+        plt.close(fig)
+
+
+def test_run_plot_labels_each_run_as_its_table_row(results):
+    _, rows, logs = results
+    for name, log in logs.items():
+        fig = run_figure(log)
+        (legend,) = fig.legends
+        texts = [t.get_text() for t in legend.get_texts()]
+        assert texts[0] == f"(this run) {rows[name].classification}", name
+        plt.close(fig)

@@ -1,9 +1,11 @@
-"""Figures in the layout of the paper's Fig. 4 (tracking error, no wrench) and Fig. 5.
+"""Figures in the layout of the paper's Fig. 3 (tracking error, no wrench), Fig. 5 and Fig. 6.
 
-Fig. 5 has six panels: (a) the external interaction wrench, (b) the correction
-wrench, (c) psi_dot, (d) psi, (e) the reference trajectory beside the psi = t
-one, (f) the tracking error. Assistive runs are drawn in cool colours and
-agnostic runs in warm ones, so the pushes that helped stand out.
+Fig. 5 and Fig. 6 have six panels, titled as the paper's sub-figures: (a) the
+external interaction wrench, (b) the correction wrench, (c) psi_dot, (d) psi,
+(e) the reference trajectory, (f) the trajectory tracking error. Runs with an
+assistive push are drawn in cool colours, agnostic ones in warm colours and
+runs without a push in grey. Every legend sits in a row above the panels, off
+the data. The builders return a Figure; ``save`` writes it as PNG and SVG.
 """
 
 from __future__ import annotations
@@ -16,34 +18,48 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
 
+from .run_classification import (NO_WRENCH, classify_run, is_assistive,  # noqa: E402
+                                 motion_axis)
 from .run_log import RunLog  # noqa: E402
 
-ASSISTIVE = ("#1f4e9c", "#2a9d8f", "#6a4c93", "#3a86ff")
-AGNOSTIC = ("#d62828", "#f77f00", "#b5651d", "#e76f51")
-FORCE_STYLES = ("-", "--", ":")
+ASSISTIVE_COLORS = ("#1f4e9c", "#2a9d8f", "#6a4c93", "#3a86ff")
+AGNOSTIC_COLORS = ("#d62828", "#f77f00", "#b5651d", "#e76f51")
+NO_WRENCH_COLOR = "#555555"
+FORCE_STYLES = ("-", "--", ":")  # f_x, f_y, f_z in panel (a)
+PSI_EQUALS_T = dict(color="k", ls=(0, (1, 1.5)), lw=1.2)  # psi = t in (d), (e)
+# A row above the panels; it carries the figure's title, which constrained
+# layout would otherwise place over it.
+LEGEND = dict(loc="outside upper center", fontsize=8, frameon=False,
+              title_fontsize=12)
+
+# The paper's sub-figures of Fig. 5 and Fig. 6, and the y label of each.
+TITLES = {
+    "wrench": "(a) External interaction wrench",
+    "correction": r"(b) Correction wrench $\alpha\,\dot{x}_d/\|\dot{x}_d\|$",
+    "psi_dot": r"(c) $\dot{\psi}$",
+    "psi": r"(d) $\psi$",
+    "reference": "(e) Reference trajectory",
+    "error": "(f) Trajectory tracking error",
+}
 
 
-def _save(fig, out_dir: Path, stem: str) -> list[Path]:
-    paths = [out_dir / f"{stem}.png", out_dir / f"{stem}.svg"]
+def save(fig: Figure, out_dir: Path, stem: str) -> list[Path]:
+    """Writes ``stem.png`` and ``stem.svg`` into ``out_dir`` and closes ``fig``."""
+    paths = [Path(out_dir) / f"{stem}.png", Path(out_dir) / f"{stem}.svg"]
     fig.savefig(paths[0], dpi=130)
     fig.savefig(paths[1])
     plt.close(fig)
     return paths
 
 
-def _colors(runs: Mapping[str, RunLog], assistive: Mapping[str, bool]):
-    cool, warm = iter(ASSISTIVE * 3), iter(AGNOSTIC * 3)
-    return {name: next(cool) if assistive.get(name) else next(warm)
-            for name in runs}
-
-
-def _axis(log: RunLog) -> int:
-    """The world axis shown: the sinusoid's, or the one the path moves most along."""
-    r = log.scenario.reference
-    if r.kind == "sinusoid":
-        return "xyz".index(r.axis)
-    return int(np.ptp(log["x_d"], axis=0).argmax())
+def _colors(kinds: Mapping[str, str]) -> dict[str, str]:
+    cool, warm = iter(ASSISTIVE_COLORS * 3), iter(AGNOSTIC_COLORS * 3)
+    return {name: NO_WRENCH_COLOR if kind == NO_WRENCH
+            else next(cool) if is_assistive(kind) else next(warm)
+            for name, kind in kinds.items()}
 
 
 def _time_reference(log: RunLog, axis: int) -> np.ndarray:
@@ -55,79 +71,97 @@ def _time_reference(log: RunLog, axis: int) -> np.ndarray:
     return np.interp(log["t"], log["psi"], log["x_d"][:, axis])
 
 
-def fig5(runs: Mapping[str, RunLog], assistive: Mapping[str, bool],
-         out_dir: Path, stem: str, title: str,
-         zoom: tuple[float, float] | None = None) -> list[Path]:
-    """The six panels of Fig. 5 for a set of runs; returns the PNG and SVG paths.
+def _forces_drawn(log: RunLog, axis: int) -> list[int]:
+    """The force components a run pushed along; the path's axis if none."""
+    pushed = [k for k in range(3) if np.any(log["wrench_applied"][:, k])]
+    return pushed or [axis]
 
+
+def advancement_figure(runs: Mapping[str, RunLog], kinds: Mapping[str, str],
+                       title: str, zoom: tuple[float, float] | None = None
+                       ) -> Figure:
+    """The six panels of Fig. 5 / Fig. 6 for a set of runs along one world axis.
+
+    ``kinds`` labels each run (``run_classification.classify_run``);
     ``zoom`` (s) narrows panels (a) to (c) to the pushes.
     """
-    colors = _colors(runs, assistive)
-    fig, axes = plt.subplots(3, 2, figsize=(13, 10))
+    colors = _colors(kinds)
+    fig, axes = plt.subplots(3, 2, figsize=(13, 10.5), layout="constrained")
     (ax_f, ax_c), (ax_pd, ax_p), (ax_x, ax_e) = axes
+    first = next(iter(runs.values()))
+    axis = motion_axis(first)
+    axis_name = "xyz"[axis]
+    handles, styles = [], set()
     for name, log in runs.items():
         t, color = log["t"], colors[name]
-        label = f"({name}) {'assistive' if assistive.get(name) else 'agnostic'}"
-        applied = log["wrench_applied"][:, :3]
-        for k, style in enumerate(FORCE_STYLES):
-            if np.any(applied[:, k]):
-                ax_f.plot(t, log["wrench_measured"][:, k], style, color=color,
-                          lw=1, label=f"{label}: f{'xyz'[k]}")
-        axis = _axis(log)
-        ax_c.plot(t, log["correction"][:, axis], color=color, label=label)
-        ax_pd.plot(t, log["psi_dot"], color=color, label=label)
-        ax_p.plot(t, log["psi"], color=color, label=label)
-        ax_x.plot(t, log["x_d"][:, axis], color=color, label=label)
-        ax_e.plot(t, 1e3 * log.tracking_error(), color=color, label=label)
-    first = next(iter(runs.values()))
-    ax_p.plot(first["t"], first["t"], "k:", lw=1, label="psi = t")
-    ax_x.plot(first["t"], _time_reference(first, _axis(first)), "k:", lw=1,
-              label="reference with psi = t")
-    axis_name = "xyz"[_axis(first)]
-    ax_f.set_ylabel("measured force (N)")
-    ax_f.set_title("(a) external interaction wrench, as the F/T sensor reads it")
-    ax_c.set_ylabel(f"correction, {axis_name} (m/s$^2$)")
-    ax_c.set_title("(b) correction wrench alpha xdot_d / |xdot_d|")
-    ax_pd.set_ylabel("psi_dot (-)")
-    ax_pd.set_title("(c) psi_dot")
-    ax_p.set_ylabel("psi (s)")
-    ax_p.set_title("(d) psi")
-    ax_x.set_ylabel(f"x_d, {axis_name} (m)")
-    ax_x.set_title("(e) reference trajectory")
-    ax_e.set_ylabel("|x - x_d| (mm)")
-    ax_e.set_title("(f) tracking error")
-    for ax in axes.flat:
-        ax.grid(alpha=0.3)
+        for k in _forces_drawn(log, axis):
+            styles.add(k)
+            ax_f.plot(t, log["wrench_measured"][:, k], FORCE_STYLES[k],
+                      color=color, lw=1)
+        ax_c.plot(t, log["correction"][:, axis], color=color)
+        ax_pd.plot(t, log["psi_dot"], color=color)
+        ax_p.plot(t, log["psi"], color=color)
+        ax_x.plot(t, log["x_d"][:, axis], color=color)
+        ax_e.plot(t, 1e3 * log.tracking_error(), color=color)
+        handles.append(Line2D([], [], color=color, label=f"({name}) {kinds[name]}"))
+    ax_p.plot(first["t"], first["t"], **PSI_EQUALS_T)
+    ax_x.plot(first["t"], _time_reference(first, axis), **PSI_EQUALS_T)
+    handles += [Line2D([], [], color="0.35", ls=FORCE_STYLES[k], lw=1,
+                       label=f"(a) $f_{'xyz'[k]}$") for k in sorted(styles)]
+    handles.append(Line2D([], [], **PSI_EQUALS_T,
+                          label=r"(d), (e) with $\psi = t$"))
+    labels = {
+        ax_f: "measured force (N)",
+        ax_c: f"correction along {axis_name} (m/s$^2$)",
+        ax_pd: r"$\dot{\psi}$ (-)",
+        ax_p: r"$\psi$ (s)",
+        ax_x: f"$x_d$ along {axis_name} (m)",
+        ax_e: r"$\|x - x_d\|$ (mm)",
+    }
+    for ax, key in zip(axes.flat, TITLES):
+        ax.set_title(TITLES[key])
+        ax.set_ylabel(labels[ax])
         ax.set_xlabel("time (s)")
+        ax.grid(alpha=0.3)
     if zoom is not None:
         for ax in (ax_f, ax_c, ax_pd):
             ax.set_xlim(*zoom)
-    ax_f.legend(fontsize=7, ncol=2, loc="upper left")
-    ax_p.legend(fontsize=7, loc="upper left")
-    ax_x.legend(fontsize=7, ncol=2, loc="lower left")
-    fig.suptitle(title)
-    fig.tight_layout()
-    return _save(fig, out_dir, stem)
+    fig.legend(handles=handles, ncol=min(len(handles), 5), title=title, **LEGEND)
+    return fig
 
 
-def fig4(log: RunLog, out_dir: Path, stem: str = "fig4_tracking_error") -> list[Path]:
-    """Tracking error under no external wrench, per axis and in norm (Fig. 4)."""
-    fig, ax = plt.subplots(figsize=(8, 3.5))
-    error = 1e3 * (log["x"] - log["x_d"])
-    for k in range(3):
-        ax.plot(log["t"], error[:, k], lw=1, label=f"{'xyz'[k]}")
-    ax.plot(log["t"], 1e3 * log.tracking_error(), "k", lw=1.5, label="norm")
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("x - x_d (mm)")
-    ax.set_title("Trajectory tracking error under no external wrench")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, ncol=4)
-    fig.tight_layout()
-    return _save(fig, out_dir, stem)
+def tracking_error_figure(panels: Mapping[str, RunLog]) -> Figure:
+    """Fig. 3: the tracking error under no external wrench, one panel per run.
+
+    Each panel has ``x - x_d`` per axis and its norm, in mm, on its own scale
+    (the ideal sensor's floor is ten times below the noisy one's).
+    """
+    fig, axes = plt.subplots(len(panels), 1, figsize=(9, 2.6 + 2.4 * len(panels)),
+                             layout="constrained", squeeze=False)
+    for ax, (title, log) in zip(axes[:, 0], panels.items()):
+        error = 1e3 * (log["x"] - log["x_d"])
+        for k in range(3):
+            ax.plot(log["t"], error[:, k], lw=1, color=f"C{k}")
+        ax.plot(log["t"], 1e3 * log.tracking_error(), "k", lw=1.5)
+        ax.set_title(title)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel(r"$x - x_d$ (mm)")
+        ax.grid(alpha=0.3)
+    handles = [Line2D([], [], color=f"C{k}", lw=1, label=f"${'xyz'[k]}$ component")
+               for k in range(3)]
+    handles.append(Line2D([], [], color="k", lw=1.5, label=r"$\|x - x_d\|$"))
+    fig.legend(handles=handles, ncol=4, **LEGEND,
+               title="Trajectory tracking error under no external wrenches")
+    return fig
+
+
+def run_figure(log: RunLog) -> Figure:
+    """Fig. 5's panels for one run (``trajadv run --plot``), labelled as the table would."""
+    return advancement_figure({"this run": log}, {"this run": classify_run(log)},
+                              "Trajectory advancement along "
+                              f"{'xyz'[motion_axis(log)]}, one run")
 
 
 def plot_run(log: RunLog, out_dir: Path) -> list[Path]:
-    """Fig. 5's panels for one run (``trajadv run --plot``)."""
-    assistive = bool(np.any(log["correction"] != 0))
-    return fig5({"run": log}, {"run": assistive}, Path(out_dir), "run",
-                "trajectory advancement")
+    """Writes ``run.png`` and ``run.svg``."""
+    return save(run_figure(log), out_dir, "run")

@@ -1,11 +1,12 @@
 """``trajadv reproduce``: the paper's RESULTS section from this code.
 
 Table I's six test wrenches each run on their own while the reference moves
-in +x, with ``psi_dot_upper = 10``; a seventh run has no wrench. The
-real-robot scenario pushes in +x continuously from t = 30 s to the end. All
-eight runs are alike until the first push at t = 8 s: that prefix runs once,
-and the runs branch from a copy of it, in parallel over the cores (the logs
-are those of each run alone). Each run's scenario is written beside its log,
+in +x, with ``psi_dot_upper = 10``; a seventh run has no wrench, and an
+eighth has no wrench and an ideal sensor (the paper's Fig. 3 floor). The
+real-robot scenario pushes in +x continuously from t = 30 s to the end. The
+runs with the same sensor are alike until the first push at t = 8 s: that
+prefix runs once, and the runs branch from a copy of it, in parallel over the
+cores (the logs are those of each run alone). Each run's scenario is written beside its log,
 so any row re-runs alone with ``trajadv run``.
 """
 
@@ -25,6 +26,8 @@ from pathlib import Path
 import numpy as np
 
 from .output import staged_dir
+from .run_classification import (AGNOSTIC, ASSISTIVE, NO_WRENCH, both,
+                                 classify_run, push_windows)
 from .run_log import RunLog
 from .scenario import Scenario, SensorConfig, WrenchPulse, dump_scenario
 from .simulation import simulate_branches
@@ -59,11 +62,15 @@ SETTLED_ERROR_M = 1e-3  # tracking error bound 2 s after a push
 SETTLE_S = 2.0
 
 
-def paper_scenarios(base: Scenario | None = None) -> dict[str, Scenario]:
-    """The runs of the reproduction: Table I's a..f, ``none``, ``continuous``.
+NO_PUSH = ("none", "none_ideal")  # no wrench; realistic and ideal sensor
 
-    ``base`` gives every setting but the pushes and the duration; by default
-    the paper's, with the assumed realistic sensor noise.
+
+def paper_scenarios(base: Scenario | None = None) -> dict[str, Scenario]:
+    """The reproduction's runs: Table I's a..f, ``none``, ``none_ideal``, ``continuous``.
+
+    ``base`` gives every setting but the pushes and the duration (and the
+    sensor of ``none_ideal``, which has none of its noise); by default the
+    paper's, with the assumed realistic sensor noise.
     """
     base = base or Scenario(sensor=REALISTIC_SENSOR)
 
@@ -74,6 +81,7 @@ def paper_scenarios(base: Scenario | None = None) -> dict[str, Scenario]:
         start=PUSH_START, duration=0.75, wrench=[float(f) for f in wrench])])
         for name, (wrench, _) in TABLE_I.items()}
     runs["none"] = with_pushes(TABLE_DURATION, [])
+    runs["none_ideal"] = dataclasses.replace(runs["none"], sensor=SensorConfig())
     runs["continuous"] = with_pushes(CONTINUOUS_DURATION, [WrenchPulse(
         start=CONTINUOUS_START, duration=math.inf,
         wrench=[CONTINUOUS_FORCE, 0, 0, 0, 0, 0], ramp=CONTINUOUS_RAMP)])
@@ -94,30 +102,6 @@ class Row:
     tracking_ok: bool
     paper_claim: str
     claim: str  # "pass" or "fail"
-
-
-def push_windows(log: RunLog) -> np.ndarray:
-    """Samples where any human push is on."""
-    return np.any(log["wrench_applied"] != 0.0, axis=1)
-
-
-def classification(log: RunLog) -> str:
-    """The push as the classifier saw it, from its mean alpha.
-
-    The push's samples are split by the reference's direction of motion; in
-    each part the mean alpha (which averages out sensor noise) is compared
-    with the classifier's dead-band.
-    """
-    on = push_windows(log)
-    axis = "xyz".index(log.scenario.reference.axis)
-    forward = log["xdot_d"][:, axis] > 0
-    kinds = set()
-    for part in (on & forward, on & ~forward):
-        if part.any():
-            kinds.add(log["alpha"][part].mean() > log.scenario.alpha_min)
-    if kinds == {True, False}:
-        return "assistive while the reference moves +x, agnostic while -x"
-    return "assistive" if kinds == {True} else "agnostic"
 
 
 def tracking_ok(log: RunLog) -> bool:
@@ -149,23 +133,27 @@ def table_rows(logs: dict[str, RunLog]) -> list[Row]:
     rows = []
     for name, log in logs.items():
         s = log.summary()
-        kind = classification(log)
+        kind = classify_run(log)
         if name in TABLE_I and TABLE_I[name][1]:
             claim = "assistive: psi advances"
-            holds = kind == "assistive" and advancement[name] > ADVANCES_S
+            holds = kind == ASSISTIVE and advancement[name] > ADVANCES_S
             if name == "a":
                 claim += ", more than (b) and (c)"
                 holds &= all(advancement["a"] > advancement[o]
                              for o in ("b", "c") if o in advancement)
         elif name in TABLE_I:
             claim = "agnostic: psi = t"
-            holds = kind == "agnostic" and abs(advancement[name]) < STILL_S
-        elif name == "none":
+            holds = kind == AGNOSTIC and abs(advancement[name]) < STILL_S
+        elif name in NO_PUSH:
             claim = "no wrench: psi = t"
-            holds = bool(np.abs(log["psi"] - log["t"]).max() < PSI_EQUALS_T)
+            if name == "none_ideal":
+                claim = "no wrench, ideal sensor: psi = t"
+            holds = kind == NO_WRENCH and bool(
+                np.abs(log["psi"] - log["t"]).max() < PSI_EQUALS_T)
         else:
             claim = "advances only while the reference moves in +x"
-            holds = (advances_only_in_plus_x(log) and kind.startswith("assistive while")
+            holds = (advances_only_in_plus_x(log)
+                     and kind == both(log.scenario.reference.axis)
                      and advancement[name] > ADVANCES_S)
         rows.append(Row(
             run=name, classification=kind, advancement_s=s["advancement_s"],
@@ -220,33 +208,62 @@ def _process_pool(jobs: int):
 
 def run_all(scenarios: dict[str, Scenario], folder: Path, *,
             jobs: int | None = None, progress=sys.stderr) -> dict[str, RunLog]:
-    """Runs the scenarios into ``folder/NAME`` (shared prefix, parallel branches)."""
+    """Runs the scenarios into ``folder/NAME`` (shared prefix, parallel branches).
+
+    Scenarios that differ only in their pushes and duration share a prefix;
+    each such group runs in turn.
+    """
     jobs = min(jobs or os.cpu_count() or 1, len(scenarios))
     # The longest run first, so the last worker does not start it alone.
     ordered = dict(sorted(scenarios.items(), key=lambda item: -item[1].duration))
+    groups: dict[str, dict[str, Scenario]] = {}
+    for name, scenario in ordered.items():
+        key = dump_scenario(dataclasses.replace(scenario, wrenches=[], duration=0.0))
+        groups.setdefault(key, {})[name] = scenario
     start = time.perf_counter()
     print(f"running {len(ordered)} scenarios on {jobs} processes", file=progress)
     logs = {}
 
     def report(results):
-        for done, (name, log) in enumerate(results, start=1):
+        for name, log in results:
             (folder / name).mkdir(parents=True)
             log.write(folder / name)
             logs[name] = log
-            print(f"  [{done}/{len(ordered)}] {name:<10} (elapsed "
+            print(f"  [{len(logs)}/{len(ordered)}] {name:<10} (elapsed "
                   f"{time.perf_counter() - start:5.1f} s)", file=progress,
                   flush=True)
             yield name, log
 
-    simulate_branches(ordered, map_branches=lambda function, names: report(
-        _process_pool(jobs)(function, names)))
+    for group in groups.values():
+        simulate_branches(group, map_branches=lambda function, names: report(
+            _process_pool(jobs)(function, names)))
     return {name: logs[name] for name in scenarios}
+
+
+def paper_figures(logs: dict[str, RunLog], rows: list[Row]) -> dict:
+    """The paper's Fig. 3, 5 and 6 from the runs, each run labelled as its table row."""
+    from .figures import advancement_figure, tracking_error_figure
+
+    kinds = {r.run: r.classification for r in rows}
+    return {
+        "fig3_tracking_error": tracking_error_figure({
+            "(a) Ideal F/T sensor": logs["none_ideal"],
+            "(b) F/T sensor with the assumed realistic noise": logs["none"]}),
+        "fig5_simulation": advancement_figure(
+            {name: logs[name] for name in TABLE_I}, kinds,
+            "Simulation: 1D trajectory advancement along x, Table I's test "
+            "wrenches (one run each)", zoom=(PUSH_START - 1.0, PUSH_START + 3.0)),
+        "fig6_real_robot": advancement_figure(
+            {"continuous": logs["continuous"]}, kinds,
+            "The real-robot scenario: 1D trajectory advancement along x, a "
+            f"continuous +x wrench from t = {CONTINUOUS_START:g} s"),
+    }
 
 
 def reproduce(out_dir: Path, *, jobs: int | None = None,
               base: Scenario | None = None, progress=sys.stderr) -> list[Row]:
     """Runs the paper's experiments and writes runs, figures and the table."""
-    from .figures import fig4, fig5
+    from .figures import save
 
     scenarios = paper_scenarios(base)
     with staged_dir(out_dir) as tmp:
@@ -254,15 +271,8 @@ def reproduce(out_dir: Path, *, jobs: int | None = None,
         rows = table_rows(logs)
         (tmp / "results.csv").write_text(table_csv(rows))
         (tmp / "results.md").write_text(table_markdown(rows))
-        kinds = {r.run: r.classification == "assistive" for r in rows}
-        table = {name: logs[name] for name in TABLE_I}
-        fig5(table, kinds, tmp, "fig5_simulation",
-             "Table I test wrenches, one run each (reference moving in +x)",
-             zoom=(PUSH_START - 1.0, PUSH_START + 3.0))
-        fig5({"continuous": logs["continuous"]}, {"continuous": True}, tmp,
-             "fig5_real_robot_scenario",
-             "Continuous +x wrench from t = 30 s (the paper's real-robot run)")
-        fig4(logs["none"], tmp)
+        for stem, fig in paper_figures(logs, rows).items():
+            save(fig, tmp, stem)
     print(table_markdown(rows), file=progress)
     return rows
 

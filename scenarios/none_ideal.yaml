@@ -1,0 +1,31 @@
+duration: 20.0
+plant_time_step: 0.001
+control_period: 0.01
+psi_dot_upper: 10.0
+regularization: 0.0001
+advance_only_when_assistive: true
+alpha_min: 0.1
+psi_ddot_cutoff: 0.0
+reference:
+  axis: x
+  amplitude: 0.05
+  frequency: 0.1
+wrenches: []
+sensor:
+  noise_std: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+  bias: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+  cutoff: 0.0
+  compensation: full
+controller:
+  kp_linear: [400.0, 400.0, 400.0]
+  kp_angular: [400.0, 400.0, 400.0]
+  kd_linear: [40.0, 40.0, 40.0]
+  kd_angular: [40.0, 40.0, 40.0]
+  torque_limit: 20.0
+  task: pose
+  pinv_damping: 1.0e-06
+  posture_kp: 50.0
+  posture_kd: 5.0
+model:
+  home: [0.35, 0.1, 0.0, -0.7, -0.35, -0.1]
+seed: 0

@@ -1,13 +1,17 @@
 """The command line: bad input gives exit code 2, one line naming the field, no output."""
 
+import io
 import json
 import subprocess
 import sys
+import tomllib
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from trajadv_drake.cli import main
+from trajadv_drake.progress import Progress
 from trajadv_drake.icub_leg import make_leg_plant
 
 BAD_SCENARIOS = {
@@ -132,10 +136,93 @@ def test_a_bug_is_a_traceback_not_an_input_error(tmp_path, monkeypatch):
     """Only the project's InputError is reported as bad input (exit 2)."""
     import trajadv_drake.simulation as simulation
 
-    def broken(scenario):
+    def broken(scenario, **options):
         raise ValueError("operands could not be broadcast together")
 
     monkeypatch.setattr(simulation, "simulate", broken)
     with pytest.raises(ValueError, match="broadcast"):
         main(["run", "--out", str(tmp_path / "out")])
     assert not (tmp_path / "out").exists()
+
+
+class Terminal(io.StringIO):
+    """A stderr that says it is a terminal."""
+
+    def isatty(self):
+        return True
+
+
+@pytest.mark.filterwarnings("error")  # no matplotlib warning on any plot path
+def test_run_plot_without_a_push_shows_progress_and_says_no_wrench(
+        tmp_path, monkeypatch, capsys):
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text("duration: 0.5\n")
+    terminal = Terminal()
+    monkeypatch.setattr(sys, "stderr", terminal)
+    assert main(["run", str(scenario), "--out", str(tmp_path / "out"), "--plot"]) == 0
+    assert (tmp_path / "out" / "run.png").stat().st_size > 10_000
+    assert ": no wrench, advancement +0.0000 s" in capsys.readouterr().out
+    shown = terminal.getvalue()
+    # Redrawn in place, ending on the run's whole duration and a newline.
+    assert shown.startswith("\rsimulated") and shown.endswith("\n")
+    assert shown.rsplit("\r", 1)[1].startswith("simulated    0.50 / 0.50 s")
+
+
+def test_run_is_quiet_with_quiet_or_without_a_terminal(tmp_path, monkeypatch,
+                                                       capsys):
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text("duration: 0.2\n")
+    assert main(["run", str(scenario), "--out", str(tmp_path / "a")]) == 0
+    assert capsys.readouterr().err == ""  # pytest's stderr is not a terminal
+    terminal = Terminal()
+    monkeypatch.setattr(sys, "stderr", terminal)
+    assert main(["run", str(scenario), "--out", str(tmp_path / "b"),
+                 "--quiet"]) == 0
+    assert terminal.getvalue() == ""
+
+
+def test_progress_redraws_at_most_five_times_a_second():
+    class Clock:
+        now = 0.0
+
+        def __call__(self):
+            return self.now
+
+    class Context:
+        def __init__(self, t):
+            self.t = t
+
+        def get_time(self):
+            return self.t
+
+    clock, stream = Clock(), io.StringIO()
+    progress = Progress(10.0, stream, clock=clock)
+    # 1000 steps of 1 ms over 2 s of wall-clock time.
+    for k in range(1, 1001):
+        clock.now = 2e-3 * k
+        progress(Context(k * 1e-3))
+    progress.close()
+    lines = stream.getvalue().split("\r")[1:]
+    # At most one line per 0.2 s of wall-clock time, and close's; but it
+    # does redraw as the run goes.
+    assert 2.0 / 0.2 - 1 <= len(lines) - 1 <= 2.0 / 0.2
+    assert lines[-1] == "simulated    1.00 / 10.00 s (  2.0 s elapsed)\n"
+
+
+def test_version_is_the_package_version(capsys):
+    from importlib.metadata import version
+
+    import trajadv_drake
+
+    with pytest.raises(SystemExit) as done:
+        main(["--version"])
+    assert done.value.code == 0
+    assert capsys.readouterr().out == f"trajadv {trajadv_drake.__version__}\n"
+    # pyproject.toml reads the version from __version__: one source.
+    assert version("trajadv-drake") == trajadv_drake.__version__
+    root = Path(__file__).resolve().parents[1]
+    project = tomllib.loads((root / "pyproject.toml").read_text())
+    assert "version" not in project["project"]
+    assert project["project"]["dynamic"] == ["version"]
+    assert project["tool"]["setuptools"]["dynamic"]["version"] == {
+        "attr": "trajadv_drake.__version__"}

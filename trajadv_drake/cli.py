@@ -6,14 +6,25 @@ import argparse
 import sys
 from pathlib import Path
 
+from . import __version__
+
 
 def _run(args) -> None:
     from .output import staged_dir
+    from .progress import Progress
+    from .run_classification import classify_run
     from .scenario import load_scenario
     from .simulation import simulate
 
     scenario = load_scenario(args.scenario)
-    log = simulate(scenario)
+    progress = None
+    if not args.quiet and sys.stderr.isatty():
+        progress = Progress(scenario.duration, sys.stderr)
+    try:
+        log = simulate(scenario, monitor=progress)
+    finally:
+        if progress is not None:
+            progress.close()
     with staged_dir(args.out) as tmp:
         log.write(tmp)
         if args.plot:
@@ -26,7 +37,8 @@ def _run(args) -> None:
     if summary["sensor_kind"] == "ideal":
         print(f"{args.out}: ideal sensor (sensor.kind: ideal): the measured "
               "wrench is the applied one")
-    print(f"{args.out}: advancement {summary['advancement_s']:+.4f} s, psi_dot in "
+    print(f"{args.out}: {classify_run(log)}, advancement "
+          f"{summary['advancement_s']:+.4f} s, psi_dot in "
           f"[{summary['min_psi_dot']:.3f}, {summary['max_psi_dot']:.3f}], max "
           f"tracking error {summary['max_tracking_error_m'] * 1e3:.3f} mm, max "
           f"|tau| {summary['max_abs_tau']:.2f} N m")
@@ -75,13 +87,18 @@ def parser() -> argparse.ArgumentParser:
         prog="trajadv",
         description="Trajectory advancement during human-robot collaboration "
                     "(Tirupachuri et al., RO-MAN 2019) on Drake's iCub leg.")
+    top.add_argument("--version", action="version",
+                     version=f"%(prog)s {__version__}")
     sub = top.add_subparsers(dest="command", required=True)
 
     run = sub.add_parser("run", help="run one scenario, write log.npz and summary.json")
     run.add_argument("scenario", nargs="?", default=None,
                      help="scenario YAML (default: the built-in defaults, no push)")
     run.add_argument("--out", required=True, help="output folder")
-    run.add_argument("--plot", action="store_true", help="also write figures")
+    run.add_argument("--plot", action="store_true",
+                     help="also write run.png and run.svg (Fig. 5's panels)")
+    run.add_argument("--quiet", action="store_true",
+                     help="no progress line (shown only when stderr is a terminal)")
     run.set_defaults(func=_run)
 
     rep = sub.add_parser("reproduce", help="the paper's experiments: figures and table")

@@ -119,10 +119,16 @@ def _finish(loop: ClosedLoop, scenario: Scenario, context: Context) -> RunLog:
 
 
 def simulate(scenario: Scenario, *, path: ReferencePath | None = None,
-             meshcat=None) -> RunLog:
-    """Runs ``scenario`` for its duration and returns its logs."""
+             meshcat=None, monitor: Callable | None = None) -> RunLog:
+    """Runs ``scenario`` for its duration and returns its logs.
+
+    ``monitor(context)``, if given, is the Simulator's monitor: called after
+    every step (``trajadv run`` shows its progress with one).
+    """
     loop = build_closed_loop(scenario, path=path, meshcat=meshcat)
     simulator = Simulator(loop.diagram)
+    if monitor is not None:
+        simulator.set_monitor(monitor)
     context = simulator.get_mutable_context()
     loop.set_initial_state(context, scenario.seed)
     simulator.Initialize()

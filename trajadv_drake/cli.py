@@ -73,6 +73,16 @@ def _model(args) -> None:
     print(generate(Path(args.out), robot.limb, args.source))
 
 
+def _scenario_reference(args) -> None:
+    from .scenario_reference import markdown
+
+    if args.out is None:
+        print(markdown(), end="")
+    else:
+        Path(args.out).write_text(markdown())
+        print(args.out)
+
+
 def _info(args) -> None:
     from pydrake.systems.framework import DiagramBuilder
 
@@ -118,6 +128,13 @@ def parser() -> argparse.ArgumentParser:
     mod.add_argument("--source", default="iCubGazeboV2_5",
                      help="the icub-models robot it is taken from")
     mod.set_defaults(func=_model)
+
+    ref = sub.add_parser("scenario-reference",
+                         help="every scenario key, its unit, default and range "
+                              "(the docs/scenario.md table)")
+    ref.add_argument("--out", default=None,
+                     help="file to write (default: print it)")
+    ref.set_defaults(func=_scenario_reference)
 
     info = sub.add_parser("info", help="summarize the plant at its home posture")
     info.add_argument("--robot", default="leg", help="leg or arm (default: leg)")

@@ -12,11 +12,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .settings import setting
+
 TASKS = ("pose", "position")
 
 
-def _three(value: float):
-    return field(default_factory=lambda: [value] * 3)
+def _three(value: float, unit: str, doc: str):
+    return setting(unit=unit, doc=doc, default_factory=lambda: [value] * 3,
+                   size=3, items="diagonal gains [x, y, z]", low=0.0,
+                   low_open=True)
 
 
 @dataclass
@@ -29,15 +33,24 @@ class Gains:
     the null space of Delta, as it also does for a 6D task on 7 joints).
     """
 
-    kp_linear: list[float] = _three(400.0)  # 1/s^2
-    kp_angular: list[float] = _three(400.0)  # 1/s^2
-    kd_linear: list[float] = _three(40.0)  # 1/s
-    kd_angular: list[float] = _three(40.0)  # 1/s
-    torque_limit: float = 20.0  # N m, symmetric; the authors' code used 20
-    task: str = "pose"
-    pinv_damping: float = 1e-6  # damped pseudo-inverse, used only if Delta is not square
-    posture_kp: float = 50.0  # N m / rad, the null-space task tau_0
-    posture_kd: float = 5.0  # N m s / rad
+    kp_linear: list[float] = _three(400.0, "1/s^2", "K_P of the position")
+    kp_angular: list[float] = _three(400.0, "1/s^2", "K_P of the orientation")
+    kd_linear: list[float] = _three(40.0, "1/s", "K_D of the position")
+    kd_angular: list[float] = _three(40.0, "1/s", "K_D of the orientation")
+    torque_limit: float = setting(
+        20.0, unit="N m", doc="symmetric joint torque limit (the authors' code "
+        "used 20)", low=0.0, low_open=True)
+    task: str = setting("pose", doc="the controlled task: 6D pose (the "
+                        "paper's) or 3D position", choices=TASKS)
+    pinv_damping: float = setting(
+        1e-6, unit="-", doc="damped pseudo-inverse, used only if Delta is not "
+        "square", low=0.0)
+    posture_kp: float = setting(50.0, unit="N m/rad",
+                                doc="stiffness of the null-space task tau_0",
+                                low=0.0)
+    posture_kd: float = setting(5.0, unit="N m s/rad",
+                                doc="damping of the null-space task tau_0",
+                                low=0.0)
 
     def kp(self) -> np.ndarray:
         """The diagonal of K_P, ``[angular; linear]``."""

@@ -21,9 +21,10 @@ import yaml
 from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
 from pydrake.math import RollPitchYaw, RotationMatrix
 
-from .config import TASKS, Config, Gains
+from .config import Config, Gains
 from .errors import InputError
 from .path import ReferencePath, Sinusoid, ViaPoints
+from .settings import setting, violation
 from .wrench_estimation import COMPENSATIONS
 
 REFERENCE_KINDS = ("sinusoid", "via_points")
@@ -39,6 +40,10 @@ def _zeros6() -> list[float]:
     return [0.0] * 6
 
 
+SIX = dict(size=6, items="components [fx, fy, fz, tx, ty, tz]")
+ONLY_URDF = "only for model.robot: urdf"
+
+
 @dataclass
 class ReferenceConfig:
     """The task frame's path, from its home pose (see ``path``).
@@ -52,13 +57,27 @@ class ReferenceConfig:
     axes, applied to the home orientation; else it is held.
     """
 
-    kind: str = "sinusoid"  # sinusoid or via_points
-    axis: str = "x"  # world axis: x, y or z
-    amplitude: float = 0.05  # m
-    frequency: float = 0.1  # Hz
-    points: list[list[float]] = field(default_factory=list)  # m, [dx, dy, dz] each
-    times: list[float] = field(default_factory=list)  # s of psi, one per point
-    orientations: list[list[float]] = field(default_factory=list)  # rad, [r, p, y]
+    kind: str = setting("sinusoid", doc="the path: the paper's sinusoid or "
+                        "via points", choices=REFERENCE_KINDS)
+    axis: str = setting("x", doc="world axis of the sinusoid",
+                        choices=("x", "y", "z"))
+    amplitude: float = setting(0.05, unit="m", doc="the sinusoid's amplitude",
+                               low=0.0)
+    frequency: float = setting(0.1, unit="Hz", doc="the sinusoid's frequency",
+                               low=0.0, low_open=True)
+    points: list[list[float]] = setting(
+        unit="m", doc="via points, offsets from the home position",
+        default_factory=list, item_size=3, items="offsets [dx, dy, dz]",
+        rule="at least one for kind: via_points")
+    times: list[float] = setting(
+        unit="s", doc="the psi at each via point; the last is the goal",
+        default_factory=list, low=0.0, low_open=True,
+        rule="one per point, increasing")
+    orientations: list[list[float]] = setting(
+        unit="rad", doc="the frame's orientation at each via point, applied "
+        "to the home orientation; none: held", default_factory=list,
+        item_size=3, items="angles [roll, pitch, yaw]",
+        rule="none, or one per point")
 
 
 @dataclass
@@ -70,10 +89,16 @@ class WrenchPulse:
     ``duration: .inf`` with ``ramp`` > 0 gives a continuous push that ramps in.
     """
 
-    start: float = 1.0  # s
-    duration: float = 0.75  # s
-    wrench: list[float] = field(default_factory=lambda: [10.0, 0, 0, 0, 0, 0])
-    ramp: float = 0.0  # s; > 0 only for a continuous push (duration: .inf)
+    start: float = setting(1.0, unit="s", doc="when the push begins", low=0.0)
+    duration: float = setting(
+        0.75, unit="s", doc="how long it lasts; .inf: to the end of the run",
+        low=0.0, low_open=True, finite=False)
+    wrench: list[float] = setting(
+        unit="N, N m", doc="the wrench at the push's peak",
+        default_factory=lambda: [10.0, 0, 0, 0, 0, 0], **SIX)
+    ramp: float = setting(
+        0.0, unit="s", doc="ramp-in time of a continuous push", low=0.0,
+        rule="> 0 when duration is .inf")
 
 
 @dataclass
@@ -86,11 +111,21 @@ class SensorConfig:
     sensor model, noise, bias or filter.
     """
 
-    kind: str = "ft"  # ft or ideal
-    noise_std: list[float] = field(default_factory=_zeros6)
-    bias: list[float] = field(default_factory=_zeros6)
-    cutoff: float = 0.0  # Hz, first-order low-pass in the sensor; 0 = none
-    compensation: str = "full"  # full, weight or none: see ft_sensor
+    kind: str = setting("ft", doc="the robot's F/T sensor, or the applied "
+                        "wrench itself", choices=SENSOR_KINDS,
+                        rule="ideal: noise_std, bias and cutoff zero")
+    noise_std: list[float] = setting(
+        unit="N, N m", doc="white noise standard deviation per axis",
+        default_factory=_zeros6, low=0.0, **SIX)
+    bias: list[float] = setting(unit="N, N m", doc="constant offset per axis",
+                                default_factory=_zeros6, **SIX)
+    cutoff: float = setting(0.0, unit="Hz",
+                            doc="first-order low-pass in the sensor; 0: none",
+                            low=0.0)
+    compensation: str = setting(
+        "full", doc="what the estimate subtracts from the weld's reaction: the "
+        "distal links' inertial wrench (full), their weight only, or nothing; "
+        "see wrench_estimation", choices=COMPENSATIONS)
 
 
 @dataclass
@@ -106,32 +141,54 @@ class ModelConfig:
     null-space posture; empty: the robot's own (zero for a URDF).
     """
 
-    robot: str = "leg"
-    urdf: str = ""
-    base: str = ""
-    frame: str = ""
-    ft_joint: str = ""
-    home: list[float] = field(default_factory=list)
+    robot: str = setting("leg", doc="iCub's right leg (the paper's), its "
+                         "right arm, or any URDF", choices=ROBOTS)
+    urdf: str = setting("", doc="the URDF file",
+                        rule=f"an existing file; {ONLY_URDF}")
+    base: str = setting("", doc="the link welded to the world, at its origin",
+                        rule=f"required and {ONLY_URDF}")
+    frame: str = setting("", doc="the task frame's body or frame",
+                         rule=f"required and {ONLY_URDF}")
+    ft_joint: str = setting("", doc="the weld the F/T sensor reads; empty: "
+                            "none", rule=f"{ONLY_URDF}; empty needs sensor.kind: ideal")
+    home: list[float] = setting(
+        unit="rad", doc="initial and null-space posture, the plant's position "
+        "order; empty: the robot's own", default_factory=list,
+        rule="one angle per joint, within the joints' limits")
 
 
 @dataclass
 class Scenario:
     """One closed-loop run of the iCub experiment. See ``docs/design.md``."""
 
-    duration: float = 20.0  # s of simulated time
-    plant_time_step: float = 0.001  # s, the physics step of the discrete plant
-    control_period: float = 0.01  # s, every block of the method; a whole multiple of plant_time_step
-    psi_dot_upper: float = 10.0
-    regularization: float = 1e-4  # m^2, see advancement.advancement_rate
-    advance_only_when_assistive: bool = True  # see advancement.Advancement
-    alpha_min: float = 0.1  # m/s^2, the classifier's dead-band
-    psi_ddot_cutoff: float = 0.0  # Hz; 0 disables the psi_ddot low-pass
+    duration: float = setting(20.0, unit="s", doc="simulated time",
+                              low=0.0, low_open=True,
+                              rule=">= control_period")
+    plant_time_step: float = setting(
+        0.001, unit="s", doc="the physics step of the discrete plant",
+        low=0.0, high=0.002, low_open=True)
+    control_period: float = setting(
+        0.01, unit="s", doc="the period of every block of the method",
+        low=0.0, high=0.02, low_open=True,
+        rule="a whole multiple of plant_time_step")
+    psi_dot_upper: float = setting(10.0, unit="-",
+                                   doc="the upper limit of psi_dot", low=1.0)
+    regularization: float = setting(
+        1e-4, unit="m^2", doc="the advancement law's regularization, see "
+        "advancement.advancement_rate", low=0.0)
+    advance_only_when_assistive: bool = setting(
+        True, doc="apply the law only while the correction is active (false: "
+        "the paper's literal law); see advancement.Advancement")
+    alpha_min: float = setting(0.1, unit="m/s^2",
+                               doc="the classifier's dead-band on alpha", low=0.0)
+    psi_ddot_cutoff: float = setting(
+        0.0, unit="Hz", doc="low-pass on psi_ddot; 0: none", low=0.0)
     reference: ReferenceConfig = field(default_factory=ReferenceConfig)
     wrenches: list[WrenchPulse] = field(default_factory=list)
     sensor: SensorConfig = field(default_factory=SensorConfig)
     controller: Gains = field(default_factory=Gains)
     model: ModelConfig = field(default_factory=ModelConfig)
-    seed: int = 0
+    seed: int = setting(0, doc="seed of the sensor noise", low=0)
 
 
 def method_config(scenario: Scenario) -> Config:
@@ -244,66 +301,22 @@ def _require(ok: bool, where: str, message: str, value) -> None:
         raise ScenarioError(f"{where} {message}, got {value!r}")
 
 
-def _finite(values, where: str) -> None:
-    for i, v in enumerate(values):
-        _require(math.isfinite(v), f"{where}[{i}]", "must be finite", v)
-
-
-def _six(values, where: str) -> None:
-    _require(len(values) == 6, where,
-             "must have 6 components [fx, fy, fz, tx, ty, tz]", list(values))
-    _finite(values, where)
-
-
 def validate(s: Scenario) -> None:
-    """Range checks that the types alone do not express."""
-    for name in ("duration", "plant_time_step", "control_period",
-                 "psi_dot_upper"):
-        v = getattr(s, name)
-        _require(math.isfinite(v), name, "must be finite", v)
-    _require(s.duration > 0, "duration", "must be > 0 s", s.duration)
-    _require(0 < s.plant_time_step <= 0.002, "plant_time_step",
-             "must be in (0, 0.002] s", s.plant_time_step)
-    _require(0 < s.control_period <= 0.02, "control_period",
-             "must be in (0, 0.02] s", s.control_period)
+    """Each field within its ``Range`` (see ``settings``), then the rules across fields."""
+    message = violation(s)
+    if message:
+        raise ScenarioError(message)
     steps = s.control_period / s.plant_time_step
     _require(steps >= 1 - 1e-9 and abs(steps - round(steps)) < 1e-9,
              "control_period", "must be a whole multiple of plant_time_step "
              f"({s.plant_time_step} s)", s.control_period)
     _require(s.duration >= s.control_period, "duration",
              "must be at least one control_period", s.duration)
-    _require(s.psi_dot_upper >= 1, "psi_dot_upper", "must be >= 1",
-             s.psi_dot_upper)
-    _require(math.isfinite(s.regularization) and s.regularization >= 0,
-             "regularization", "must be finite and >= 0", s.regularization)
-    _require(math.isfinite(s.alpha_min) and s.alpha_min >= 0, "alpha_min",
-             "must be finite and >= 0 m/s^2", s.alpha_min)
-    _require(math.isfinite(s.psi_ddot_cutoff) and s.psi_ddot_cutoff >= 0,
-             "psi_ddot_cutoff", "must be finite and >= 0 Hz", s.psi_ddot_cutoff)
-    r = s.reference
-    _require(r.kind in REFERENCE_KINDS, "reference.kind",
-             "must be sinusoid or via_points", r.kind)
-    if r.kind == "via_points":
-        _validate_via_points(r)
-    _require(r.axis in ("x", "y", "z"), "reference.axis", "must be x, y or z",
-             r.axis)
-    _require(math.isfinite(r.amplitude) and r.amplitude >= 0,
-             "reference.amplitude", "must be finite and >= 0 m", r.amplitude)
-    _require(math.isfinite(r.frequency) and r.frequency > 0,
-             "reference.frequency", "must be finite and > 0 Hz", r.frequency)
+    if s.reference.kind == "via_points":
+        _validate_via_points(s.reference)
     for i, w in enumerate(s.wrenches):
-        where = f"wrenches[{i}]"
-        _six(w.wrench, f"{where}.wrench")
-        _require(math.isfinite(w.start) and w.start >= 0, f"{where}.start",
-                 "must be finite and >= 0 s", w.start)
-        _require(w.duration > 0, f"{where}.duration", "must be > 0 s",
-                 w.duration)
-        _require(math.isfinite(w.ramp) and w.ramp >= 0, f"{where}.ramp",
-                 "must be finite and >= 0 s", w.ramp)
-        _require(math.isfinite(w.duration) or w.ramp > 0, f"{where}.ramp",
+        _require(math.isfinite(w.duration) or w.ramp > 0, f"wrenches[{i}].ramp",
                  "must be > 0 s for a continuous push (duration: .inf)", w.ramp)
-    _require(s.sensor.kind in SENSOR_KINDS, "sensor.kind",
-             "must be ft or ideal", s.sensor.kind)
     if s.sensor.kind == "ideal":
         for name in ("noise_std", "bias"):
             _require(not any(getattr(s.sensor, name)), f"sensor.{name}",
@@ -311,66 +324,28 @@ def validate(s: Scenario) -> None:
                      getattr(s.sensor, name))
         _require(s.sensor.cutoff == 0, "sensor.cutoff",
                  "must be 0 for sensor.kind: ideal", s.sensor.cutoff)
-    _six(s.sensor.noise_std, "sensor.noise_std")
-    _require(min(s.sensor.noise_std) >= 0, "sensor.noise_std",
-             "must be >= 0", s.sensor.noise_std)
-    _six(s.sensor.bias, "sensor.bias")
-    _require(s.sensor.compensation in COMPENSATIONS,
-             "sensor.compensation", "must be full, weight or none",
-             s.sensor.compensation)
-    _require(math.isfinite(s.sensor.cutoff) and s.sensor.cutoff >= 0,
-             "sensor.cutoff", "must be finite and >= 0 Hz", s.sensor.cutoff)
-    c = s.controller
-    for name in ("kp_linear", "kp_angular", "kd_linear", "kd_angular"):
-        gains = getattr(c, name)
-        _require(len(gains) == 3, f"controller.{name}",
-                 "must have 3 diagonal gains [x, y, z]", gains)
-        _finite(gains, f"controller.{name}")
-        for i, g in enumerate(gains):
-            _require(g > 0, f"controller.{name}[{i}]", "must be > 0", g)
-    _require(c.task in TASKS, "controller.task", "must be pose or position",
-             c.task)
-    for name in ("torque_limit", "pinv_damping", "posture_kp", "posture_kd"):
-        v = getattr(c, name)
-        _require(math.isfinite(v) and v >= 0, f"controller.{name}",
-                 "must be finite and >= 0", v)
-    _require(c.torque_limit > 0, "controller.torque_limit", "must be > 0 N m",
-             c.torque_limit)
     _validate_model(s.model, s.sensor)
-    _finite(s.model.home, "model.home")
-    _require(s.seed >= 0, "seed", "must be >= 0", s.seed)
 
 
 def _validate_via_points(r: ReferenceConfig) -> None:
     _require(len(r.points) >= 1, "reference.points",
              "must list at least one point for kind: via_points", r.points)
-    for i, point in enumerate(r.points):
-        _require(len(point) == 3, f"reference.points[{i}]",
-                 "must be [dx, dy, dz] (m)", point)
-        _finite(point, f"reference.points[{i}]")
     _require(len(r.times) == len(r.points), "reference.times",
              f"must give one psi per point ({len(r.points)})", r.times)
-    _finite(r.times, "reference.times")
-    for i, t in enumerate(r.times):
-        _require(t > (r.times[i - 1] if i else 0.0), f"reference.times[{i}]",
-                 "must be > 0 and increasing", t)
+    for i, t in enumerate(r.times[1:], start=1):
+        _require(t > r.times[i - 1], f"reference.times[{i}]",
+                 "must be increasing", t)
     if r.orientations:
         _require(len(r.orientations) == len(r.points), "reference.orientations",
                  f"must give one [roll, pitch, yaw] per point ({len(r.points)})"
                  " or none", r.orientations)
-        for i, rpy in enumerate(r.orientations):
-            _require(len(rpy) == 3, f"reference.orientations[{i}]",
-                     "must be [roll, pitch, yaw] (rad)", rpy)
-            _finite(rpy, f"reference.orientations[{i}]")
 
 
 def _validate_model(m: ModelConfig, sensor: SensorConfig) -> None:
-    _require(m.robot in ROBOTS, "model.robot", "must be leg, arm or urdf",
-             m.robot)
     if m.robot != "urdf":
         for name in ("urdf", "base", "frame", "ft_joint"):
-            _require(not getattr(m, name), f"model.{name}",
-                     "is only for model.robot: urdf", getattr(m, name))
+            _require(not getattr(m, name), f"model.{name}", f"is {ONLY_URDF}",
+                     getattr(m, name))
         return
     _require(bool(m.urdf) and Path(m.urdf).is_file(), "model.urdf",
              "must be an existing URDF file", m.urdf)

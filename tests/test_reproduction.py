@@ -225,3 +225,19 @@ def test_run_plot_labels_each_run_as_its_table_row(results):
         texts = [t.get_text() for t in legend.get_texts()]
         assert texts[0] == f"(this run) {rows[name].classification}", name
         plt.close(fig)
+
+
+def test_readme_shows_this_table_and_these_figures(results):
+    from pathlib import Path
+
+    out, _, _ = results
+    root = Path(__file__).resolve().parents[1]
+    readme = (root / "README.md").read_text()
+    begin, end = "<!-- results:begin -->\n", "<!-- results:end -->"
+    shown = readme[readme.index(begin) + len(begin):readme.index(end)]
+    assert shown == (out / "results.md").read_text(), (
+        "README's table is stale: paste results.md of `trajadv reproduce`")
+    for png in out.glob("*.png"):
+        # Each figure the reproduction writes, committed and embedded.
+        assert f"](diagrams/{png.name})" in readme, png.name
+        assert (root / "diagrams" / png.name).is_file(), png.name

@@ -26,7 +26,7 @@ from .simulation import build_closed_loop
 
 STEM = "closed_loop"
 GRAPHVIZ_OPTIONS = {"plant/split": "I/O"}
-INSTALL_DOT = ("install Graphviz to render SVG and PNG: `apt-get install graphviz` "
+INSTALL_DOT = ("install Graphviz to render SVG and PNG: `sudo apt-get install graphviz` "
                "(macOS: `brew install graphviz`)")
 
 # Drake's DOT, one level deep: a node block per subsystem, ``s<id>`` (or

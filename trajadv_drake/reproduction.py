@@ -30,7 +30,7 @@ from .run_classification import (AGNOSTIC, ASSISTIVE, NO_WRENCH, both,
                                  classify_run, push_windows)
 from .run_log import RunLog
 from .scenario import Scenario, SensorConfig, WrenchPulse, dump_scenario
-from .simulation import simulate_branches
+from .simulation import simulate, simulate_branches
 
 # Table I (forces in N); "assistive" is the paper's classification.
 TABLE_I = {
@@ -211,7 +211,9 @@ def run_all(scenarios: dict[str, Scenario], folder: Path, *,
     """Runs the scenarios into ``folder/NAME`` (shared prefix, parallel branches).
 
     Scenarios that differ only in their pushes and duration share a prefix;
-    each such group runs in turn.
+    each such group runs in turn. With ``jobs`` > 1, a scenario that shares
+    its prefix with no other runs alone in a side process meanwhile, on the
+    core that a prefix leaves idle.
     """
     jobs = min(jobs or os.cpu_count() or 1, len(scenarios))
     # The longest run first, so the last worker does not start it alone.
@@ -234,10 +236,42 @@ def run_all(scenarios: dict[str, Scenario], folder: Path, *,
                   flush=True)
             yield name, log
 
+    side = [_start_alone(*next(iter(group.items())))
+            for group in groups.values() if len(group) == 1 and jobs > 1]
     for group in groups.values():
-        simulate_branches(group, map_branches=lambda function, names: report(
-            _process_pool(jobs)(function, names)))
+        if len(group) > 1 or jobs == 1:
+            simulate_branches(group, map_branches=lambda function, names: report(
+                _process_pool(jobs)(function, names)))
+    for _ in report(_finish_alone(*process) for process in side):
+        pass
     return {name: logs[name] for name in scenarios}
+
+
+def _start_alone(name: str, scenario: Scenario):
+    """A forked process running ``simulate(scenario)``; see ``_finish_alone``."""
+    context = multiprocessing.get_context("fork")
+    receiver, sender = context.Pipe(duplex=False)
+    process = context.Process(target=_run_alone, args=(sender, scenario))
+    process.start()
+    sender.close()
+    return name, process, receiver
+
+
+def _run_alone(sender, scenario: Scenario) -> None:
+    try:
+        result = simulate(scenario)
+    except Exception as error:  # re-raised in the parent by _finish_alone
+        result = error
+    sender.send(result)
+    sender.close()
+
+
+def _finish_alone(name: str, process, receiver) -> tuple[str, RunLog]:
+    result = receiver.recv()
+    process.join()
+    if isinstance(result, Exception):
+        raise result
+    return name, result
 
 
 def paper_figures(logs: dict[str, RunLog], rows: list[Row]) -> dict:

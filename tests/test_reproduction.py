@@ -241,3 +241,18 @@ def test_readme_shows_this_table_and_these_figures(results):
         # Each figure the reproduction writes, committed and embedded.
         assert f"](diagrams/{png.name})" in readme, png.name
         assert (root / "diagrams" / png.name).is_file(), png.name
+
+
+def test_a_side_run_that_fails_raises_in_the_caller(monkeypatch):
+    from trajadv_drake import reproduction
+    from trajadv_drake.scenario import Scenario
+    from trajadv_drake.simulation import DivergedError
+
+    def diverges(scenario):
+        raise DivergedError("the closed loop diverged: tau is not finite")
+
+    monkeypatch.setattr(reproduction, "simulate", diverges)
+    side = reproduction._start_alone("x", Scenario(duration=0.01))
+    with pytest.raises(DivergedError, match="tau is not finite"):
+        reproduction._finish_alone(*side)
+    assert side[1].exitcode == 0  # the error came back; the process ended

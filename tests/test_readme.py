@@ -98,4 +98,4 @@ def test_design_references_name_the_design_document():
                 for m in re.findall(r"[\w./-]*design\.md", text, flags=re.I)]
     assert len(mentions) >= 8
     assert {m for _, m in mentions} == {"docs/design.md"}, mentions
-    assert (ROOT / "docs" / "design.md").is_file()
+    assert (ROOT / "docs/design.md").is_file()

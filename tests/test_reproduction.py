@@ -65,7 +65,7 @@ def test_sensor_noise_sets_the_no_wrench_tracking_floor(results):
     ideal = logs["none_ideal"].tracking_error().max()
     noisy = logs["none"].tracking_error().max()
     # The paper's "very small" simulation error: under 0.1 mm with an ideal
-    # sensor (0.04 mm measured), and the 0.2 N noise at least doubles it.
+    # sensor (0.012 mm measured), and the 0.2 N noise at least doubles it.
     assert ideal < 1e-4
     assert noisy > 2 * ideal
 

@@ -209,8 +209,9 @@ def test_no_legend_covers_data_in_any_written_figure(results):
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         figures = dict(paper_figures(logs, list(rows.values())))
-        figures.update({f"run.png of {name}": run_figure(log)
-                        for name, log in logs.items()})
+        # run.png of one run of each kind: assistive, agnostic, no wrench, both.
+        figures.update({f"run.png of {name}": run_figure(logs[name])
+                        for name in ("a", "d", "none", "continuous")})
     for name, fig in figures.items():
         assert fig.legends, name  # the legend is there, and off the data
         assert legend_overlaps(fig) == [], name

@@ -7,11 +7,16 @@ advance_only_when_assistive: true
 alpha_min: 0.1
 psi_ddot_cutoff: 0.0
 reference:
+  kind: sinusoid
   axis: x
   amplitude: 0.05
   frequency: 0.1
+  points: []
+  times: []
+  orientations: []
 wrenches: []
 sensor:
+  kind: ft
   noise_std: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
   bias: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
   cutoff: 0.0
@@ -27,5 +32,10 @@ controller:
   posture_kp: 50.0
   posture_kd: 5.0
 model:
-  home: [0.35, 0.1, 0.0, -0.7, -0.35, -0.1]
+  robot: leg
+  urdf: ''
+  base: ''
+  frame: ''
+  ft_joint: ''
+  home: []
 seed: 0

@@ -27,6 +27,9 @@ def _run(args) -> None:
             progress.close()
     with staged_dir(args.out) as tmp:
         log.write(tmp)
+        if args.html:
+            from .recording import write_recording
+            write_recording(log, tmp)
         if args.plot:
             from .figures import plot_run
             plot_run(log, tmp)
@@ -47,7 +50,43 @@ def _run(args) -> None:
 def _reproduce(args) -> None:
     from .reproduction import reproduce
 
-    reproduce(Path(args.out), jobs=args.jobs)
+    reproduce(Path(args.out), jobs=args.jobs, html=args.html)
+
+
+def _live(args) -> int:
+    import signal
+    import threading
+
+    from .scenario import load_scenario
+
+    stop = threading.Event()
+    previous = signal.signal(signal.SIGINT, lambda *_: stop.set())
+    try:
+        scenario = load_scenario(args.scenario)
+        session = _live_session(scenario, args.port)
+        print(f"trajadv live: open {session.meshcat.web_url()} in a browser "
+              f"(Ctrl-C stops)", flush=True)
+        session.run(stop=stop)
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    t, psi = session.latest
+    print(f"trajadv live: stopped at t = {t:.2f} s, psi - t = {psi - t:+.3f} s",
+          file=sys.stderr)
+    return 130  # the shell's code for a stop by Ctrl-C (SIGINT)
+
+
+def _live_session(scenario, port):
+    from .errors import InputError
+    from .live import LiveSession
+    from .visualization import new_meshcat
+
+    if port is not None and not (port == 0 or 1024 <= port <= 65535):
+        raise InputError(f"--port {port}: must be 0 (any free port) or 1024 to 65535")
+    try:
+        meshcat = new_meshcat(port)
+    except RuntimeError as e:
+        raise InputError(f"--port {port}: {str(e).splitlines()[0]}") from None
+    return LiveSession(scenario, meshcat)
 
 
 def _diagram(args) -> None:
@@ -109,13 +148,26 @@ def parser() -> argparse.ArgumentParser:
                      help="also write run.png and run.svg (Fig. 5's panels)")
     run.add_argument("--quiet", action="store_true",
                      help="no progress line (shown only when stderr is a terminal)")
+    run.add_argument("--html", action="store_true",
+                     help="also write recording.html (Meshcat, opens offline)")
     run.set_defaults(func=_run)
 
     rep = sub.add_parser("reproduce", help="the paper's experiments: figures and table")
     rep.add_argument("--out", required=True, help="output folder")
     rep.add_argument("--jobs", type=int, default=None,
                      help="parallel runs (default: the number of cores)")
+    rep.add_argument("--html", action="store_true",
+                     help="also write each run's recording.html")
     rep.set_defaults(func=_reproduce)
+
+    live = sub.add_parser(
+        "live", help="run one scenario in real time in Meshcat; push it from the page")
+    live.add_argument("scenario", nargs="?", default=None,
+                      help="scenario YAML (default: the built-in defaults); it "
+                           "runs until Ctrl-C, its duration is not used")
+    live.add_argument("--port", type=int, default=None,
+                      help="Meshcat's port (default: the first free from 7000)")
+    live.set_defaults(func=_live)
 
     dia = sub.add_parser("diagram", help="render the closed-loop diagram (DOT, SVG, PNG)")
     dia.add_argument("--out", default="diagrams", help="output folder")
@@ -147,11 +199,10 @@ def main(argv: list[str] | None = None) -> int:
 
     args = parser().parse_args(argv)
     try:
-        args.func(args)
+        return args.func(args) or 0
     except (InputError, OSError) as e:
         print(f"trajadv {args.command}: error: {e}", file=sys.stderr)
         return 2
-    return 0
 
 
 if __name__ == "__main__":

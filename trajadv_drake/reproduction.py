@@ -294,14 +294,31 @@ def paper_figures(logs: dict[str, RunLog], rows: list[Row]) -> dict:
     }
 
 
+def write_recordings(logs: dict[str, RunLog], folder: Path, *,
+                     jobs: int | None = None) -> None:
+    """Writes ``folder/NAME/recording.html`` for each run, over a process pool."""
+    from .recording import write_recording
+
+    jobs = min(jobs or os.cpu_count() or 1, len(logs))
+    with multiprocessing.get_context("fork").Pool(jobs) as pool:
+        pool.starmap(write_recording,
+                     [(log, folder / name) for name, log in logs.items()])
+
+
 def reproduce(out_dir: Path, *, jobs: int | None = None,
-              base: Scenario | None = None, progress=sys.stderr) -> list[Row]:
-    """Runs the paper's experiments and writes runs, figures and the table."""
+              base: Scenario | None = None, html: bool = False,
+              progress=sys.stderr) -> list[Row]:
+    """Runs the paper's experiments and writes runs, figures and the table.
+
+    ``html``: also each run's Meshcat recording (``recording``).
+    """
     from .figures import save
 
     scenarios = paper_scenarios(base)
     with staged_dir(out_dir) as tmp:
         logs = run_all(scenarios, tmp / "runs", jobs=jobs, progress=progress)
+        if html:
+            write_recordings(logs, tmp / "runs", jobs=jobs)
         rows = table_rows(logs)
         (tmp / "results.csv").write_text(table_csv(rows))
         (tmp / "results.md").write_text(table_markdown(rows))

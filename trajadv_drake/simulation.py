@@ -82,8 +82,12 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
         plant, method, station.wrench_measured_output),
         period=scenario.control_period)
     if meshcat is not None:
-        from pydrake.visualization import AddDefaultVisualization
-        AddDefaultVisualization(builder, meshcat=meshcat)
+        from .visualization import AddInteractionVisualization
+        AddInteractionVisualization(
+            builder, meshcat, plant=plant, foot_index=foot.body().index(),
+            path=path, span=1.0 / scenario.reference.frequency,
+            psi=method.psi_output, wrench=station.human.GetOutputPort("wrench"),
+            correction=method.classifier.GetOutputPort("correction"))
     diagram = builder.Build()
     diagram.set_name("trajectory_advancement")
     J = method.task_space.calculator.calc(home).J

@@ -1,0 +1,280 @@
+"""``trajadv live`` and the recordings, in a real headless Chromium.
+
+Skipped only where Debian's ``chromium`` and ``chromedriver`` are not
+installed (``.ci/run`` installs them). Screenshots go to the test's
+temporary folder.
+"""
+
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+CHROMEDRIVER = shutil.which("chromedriver")
+pytestmark = pytest.mark.skipif(
+    not (CHROMIUM and CHROMEDRIVER),
+    reason="chromium and chromedriver not found (apt-get install chromium chromium-driver)")
+
+from trajadv_drake.cli import main  # noqa: E402
+from trajadv_drake.icub_leg import make_leg_plant  # noqa: E402
+from trajadv_drake.live import (LEAD_DISPLAY, PUSH_BUTTON,  # noqa: E402
+                                PUSH_DURATION, LiveSession)
+from trajadv_drake.reproduction import ADVANCES_S, PSI_EQUALS_T  # noqa: E402
+from trajadv_drake.run_log import RunLog  # noqa: E402
+from trajadv_drake.scenario import ReferenceConfig, Scenario  # noqa: E402
+from trajadv_drake.visualization import new_meshcat  # noqa: E402
+
+WAIT_S = 60.0  # wall-clock limit of any wait on the page (a loaded machine)
+SETTLE_S = 0.3  # s of simulated time after a push ends before psi is read
+INTERACTION = ("force", "correction", "x_d_psi", "x_d_t")
+
+
+def leg_links() -> set[str]:
+    """The leg's bodies that carry illustration geometry (all meshes in models/)."""
+    plant = make_leg_plant()
+    return {plant.get_body(i).name() for i in plant.GetBodyIndices(
+        plant.GetModelInstanceByName("icub_right_leg"))
+        if plant.GetVisualGeometriesForBody(plant.get_body(i))}
+
+
+@pytest.fixture(scope="module")
+def browser():
+    from selenium import webdriver
+    from selenium.webdriver.chrome.options import Options
+    from selenium.webdriver.chrome.service import Service
+
+    options = Options()
+    options.binary_location = CHROMIUM
+    for argument in ("--headless=new", "--no-sandbox", "--window-size=640,480",
+                     "--enable-unsafe-swiftshader", "--disable-dev-shm-usage"):
+        options.add_argument(argument)
+    driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
+    driver.set_script_timeout(WAIT_S)
+    yield driver
+    driver.quit()
+
+
+def wait_for(condition, what: str, timeout: float = WAIT_S):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        value = condition()
+        if value:
+            return value
+        time.sleep(0.1)
+    raise AssertionError(f"timed out waiting for {what}")
+
+
+def scene_children(driver, *path) -> set[str]:
+    """The names under ``path`` in the page's Meshcat scene tree (empty if none)."""
+    return set(driver.execute_script(
+        "let node = viewer.scene_tree;"
+        "for (const name of arguments) {"
+        "  node = node.children[name]; if (node === undefined) return [];"
+        "}"
+        "return Object.keys(node.children);", *path))
+
+
+def assert_shows_the_leg(driver, png_path):
+    """The scene holds every link and the interaction; a screenshot shows red."""
+    links = leg_links()
+    wait_for(lambda: scene_children(driver, "drake", "illustration",
+                                    "icub_right_leg") >= links, "the leg's links")
+    wait_for(lambda: scene_children(driver, "trajadv") >= set(INTERACTION),
+             "the arrows and markers")
+    driver.save_screenshot(str(png_path))
+    from matplotlib.image import imread
+
+    image = imread(png_path)[..., :3]
+    # Not blank: the background's gradient alone has a small spread of
+    # colours; iCub's red shells (r > 0.4, g and b < 0.25) cover part of it.
+    red = (image[..., 0] > 0.4) & (image[..., 1] < 0.25) & (image[..., 2] < 0.25)
+    assert red.mean() > 0.005, f"{png_path}: {red.mean():.4f} of it is red"
+    assert image.std() > 0.05
+
+
+def start_cli_live():
+    live = subprocess.Popen(
+        [sys.executable, "-m", "trajadv_drake.cli", "live", "--port", "0"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    line = live.stdout.readline()
+    match = re.search(r"open (http://localhost:\d+) ", line)
+    assert match, (line, live.stderr.read() if live.poll() is not None else "")
+    return live, match.group(1)
+
+
+def test_live_serves_the_leg_and_stops_on_ctrl_c(browser, tmp_path):
+    live, url = start_cli_live()
+    try:
+        browser.get(url)
+        assert_shows_the_leg(browser, tmp_path / "live.png")
+    finally:
+        live.send_signal(signal.SIGINT)
+        out, err = live.communicate(timeout=60)
+    assert live.returncode == 130
+    (line,) = err.strip().splitlines()
+    assert re.fullmatch(r"trajadv live: stopped at t = \d+\.\d\d s, "
+                        r"psi - t = [+-]0\.000 s", line), line
+
+
+class LiveThread:
+    """A ``LiveSession`` built and run in its own thread (Meshcat's rule).
+
+    It waits for ``go`` before it runs, so that the page has loaded when the
+    simulated time starts.
+    """
+
+    def __init__(self, scenario: Scenario, until: float):
+        self.ready, self.go, self.stop = (threading.Event() for _ in range(3))
+        self.session = self.error = None
+        self._thread = threading.Thread(target=self._main, args=(scenario, until))
+        self._thread.start()
+        assert self.ready.wait(WAIT_S) and self.error is None, self.error
+
+    def _main(self, scenario, until):
+        try:
+            meshcat = new_meshcat(0)
+            self.url = meshcat.web_url()
+            self.session = LiveSession(scenario, meshcat)
+            self.ready.set()
+            self.go.wait()
+            self.session.run(until=until, stop=self.stop)
+        except Exception as e:  # reported to the test's thread
+            self.error = e
+            self.ready.set()
+
+    def close(self):
+        self.stop.set()
+        self.go.set()
+        self._thread.join(WAIT_S)
+        assert self.error is None, self.error
+
+
+def page_control(driver, label: str, kind: str):
+    from selenium.webdriver.common.by import By
+
+    return driver.find_element(By.XPATH, (
+        f"//li[contains(@class, '{kind}')]"
+        f"[.//span[@class='property-name' and text()='{label}']]"))
+
+
+def set_page_slider(driver, label: str, value: float):
+    """Sets the page's slider as dragging it does (its change callback runs)."""
+    driver.execute_script(
+        "viewer.gui_controllers[arguments[0]].setValue(arguments[1])",
+        label, value)
+
+
+def click_push(driver, live: LiveThread):
+    """Clicks Push in the page; returns the push's start time and force."""
+    count = len(live.session.page_pushes)
+    page_control(driver, PUSH_BUTTON, "function").click()
+    wait_for(lambda: len(live.session.page_pushes) > count, "the push to land")
+    return live.session.page_pushes[-1]
+
+
+def lead_after(live: LiveThread, time: float) -> float:
+    wait_for(lambda: live.session.latest[0] >= time, f"simulated t = {time}")
+    t, psi = live.session.latest
+    return psi - t
+
+
+def test_push_from_the_page_advances_psi_only_when_helpful(browser, tmp_path):
+    from selenium.webdriver.common.by import By
+
+    # x_d = c + A sin(2 pi f psi) moves in +x while psi < 1 / (4 f) = 10 s
+    # at f = 0.025 Hz: the pushes land there, within seconds of the start.
+    live = LiveThread(Scenario(reference=ReferenceConfig(frequency=0.025)),
+                      until=60.0)
+    try:
+        browser.get(live.url)
+        wait_for(lambda: scene_children(browser, "drake", "illustration"),
+                 "the leg")
+        # The leg's 170k triangles, drawn by a software renderer 30 times a
+        # second on a busy machine, delay every command to the page by
+        # seconds; this test is about the controls, so the leg is hidden.
+        browser.execute_script(
+            "viewer.scene_tree.find(['drake']).set_property('visible', false)")
+        browser.find_element(By.CSS_SELECTOR, ".dg.main .close-button").click()
+        set_page_slider(browser, "fx (N)", -10.0)
+        live.go.set()
+
+        start, force = click_push(browser, live)
+        assert force == [-10.0, 0.0, 0.0]  # the page's slider reached the loop
+        set_page_slider(browser, "fx (N)", +10.0)  # for the next click
+        # Against the motion: agnostic, rejected, psi = t (a float sum of h's).
+        assert abs(lead_after(live, start + PUSH_DURATION + SETTLE_S)) < PSI_EQUALS_T
+
+        start, force = click_push(browser, live)
+        assert force == [10.0, 0.0, 0.0]
+        browser.save_screenshot(str(tmp_path / "live_push.png"))
+        lead = lead_after(live, start + PUSH_DURATION + SETTLE_S)
+        # The push came while the reference moved in +x, fast enough for an
+        # advancement above the bound below: the same scripted push starting
+        # at t = 7 s advances psi by 0.18 s, at 3 s by 0.69 s. If the page
+        # was too slow for that, this fails rather than test the wrong claim.
+        assert start < 7.0, f"the page was slow: the push came at t = {start} s"
+        # Along the motion: assistive; the reproduction's bound for "advances".
+        assert lead > ADVANCES_S
+        # The page shows the lead (psi_dot = 1 after the push: it stays).
+        wait_for(lambda: abs(float(browser.execute_script(
+            "return viewer.gui_controllers[arguments[0]].getValue()",
+            LEAD_DISPLAY)) - lead) < 1.5e-3, "the page's psi - t")
+    finally:
+        live.close()
+
+
+def test_recording_opens_from_a_file_with_the_leg_and_the_push(browser, tmp_path):
+    scenario = tmp_path / "push.yaml"
+    scenario.write_text("duration: 2.0\nwrenches: [{start: 0.5, duration: 0.75, "
+                        "wrench: [10, 0, 0, 0, 0, 0]}]\n")
+    out = tmp_path / "out"
+    assert main(["run", str(scenario), "--out", str(out), "--html"]) == 0
+    page = out / "recording.html"
+    text = page.read_text()
+    # Self-contained: no script or stylesheet comes from elsewhere.
+    assert not re.search(r"<(script|link)[^>]+(src|href)=", text)
+    browser.get(page.as_uri())
+    assert_shows_the_leg(browser, tmp_path / "recording.png")
+    # One frame per 3 control periods, up to the last sample at 2.0 s.
+    duration = browser.execute_script("return viewer.animator.duration")
+    assert duration == pytest.approx(2.0, abs=0.04)
+
+    def force_arrow_at(t):
+        return browser.execute_script(
+            "viewer.animator.pause(); viewer.animator.seek(arguments[0]);"
+            "return viewer.scene_tree.children['trajadv'].children['force']"
+            ".object.visible;", t)
+
+    assert not force_arrow_at(0.3)  # before the push
+    assert force_arrow_at(0.9)  # at its peak
+    browser.save_screenshot(str(tmp_path / "recording_push.png"))
+
+    # After the push the two markers are where the path is at psi and at t:
+    # x_d(psi) from the log, x_d(t) = c + A sin(2 pi f t) e_x about the
+    # path's centre (x_d(0)).
+    log = RunLog.load(out)
+    k = int(np.flatnonzero(np.isclose(log["t"], 1.89))[0])
+    assert not force_arrow_at(1.89)
+    shown = {name: browser.execute_script(
+        "const o = viewer.scene_tree.children['trajadv'].children[arguments[0]]"
+        ".object; o.updateMatrixWorld(true);"
+        "const p = viewer.scene_tree.object.worldToLocal("
+        "  o.getWorldPosition(o.position.clone()));"  # in Meshcat's z-up world
+        "return [p.x, p.y, p.z];",
+        name) for name in ("x_d_psi", "x_d_t")}
+    r = log.scenario.reference
+    x_d_t = log["x_d"][0] + [r.amplitude * np.sin(2 * np.pi * r.frequency * 1.89), 0, 0]
+    # Meshcat's animation stores single-precision floats: 1e-6 m.
+    np.testing.assert_allclose(shown["x_d_psi"], log["x_d"][k], atol=1e-6)
+    np.testing.assert_allclose(shown["x_d_t"], x_d_t, atol=1e-6)
+    # psi leads t by over a second there; the two markers are 2.8 mm apart
+    # (x_d(psi) is past the path's +x end, 2.5 s, and on its way back).
+    assert log["psi"][k] - log["t"][k] > 1.0
+    assert np.linalg.norm(np.subtract(shown["x_d_psi"], shown["x_d_t"])) > 2e-3

@@ -52,8 +52,11 @@ def browser():
 
     options = Options()
     options.binary_location = CHROMIUM
+    # No name resolves but localhost: a page that fetched anything from the
+    # network would fail here.
     for argument in ("--headless=new", "--no-sandbox", "--window-size=640,480",
-                     "--enable-unsafe-swiftshader", "--disable-dev-shm-usage"):
+                     "--enable-unsafe-swiftshader", "--disable-dev-shm-usage",
+                     "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE localhost"):
         options.add_argument(argument)
     driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
     driver.set_script_timeout(WAIT_S)

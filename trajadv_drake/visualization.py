@@ -56,7 +56,7 @@ SHORTEST_ARROW = 1e-3  # m: shorter arrows are hidden
 POLE_X, POLE_RADIUS, POLE_TOP, ARM_END = -0.3, 0.02, 0.15, -0.05  # m
 FLOOR_BELOW_FOOT = 0.1  # m: the floor (Meshcat's grid) under the foot's home
 # The camera looks at the leg from its right (-y), a little ahead and above.
-CAMERA = (np.array([0.3, -0.8, -0.2]), np.array([0.0, -0.1, -0.38]))
+CAMERA = (np.array([0.25, -0.62, -0.2]), np.array([0.0, -0.1, -0.33]))
 
 
 def new_meshcat(port: int | None = None) -> Meshcat:
@@ -94,6 +94,14 @@ class InteractionScene:
             meshcat.SetProperty(arrow, "visible", False)
         for name, rgba in (("x_d_psi", X_D_PSI_RGBA), ("x_d_t", X_D_T_RGBA)):
             meshcat.SetObject(f"{PREFIX}/{name}", Sphere(MARKER_RADIUS), rgba)
+        # Drawn over the leg (they are at the foot origin, inside its mesh):
+        # after the leg's see-through pass, without the depth test.
+        for part in ("force/length/shaft", "force/head", "correction/length/shaft",
+                     "correction/head", "x_d_psi", "x_d_t", "path"):
+            shape = f"{PREFIX}/{part}/<object>"
+            meshcat.SetProperty(shape, "material.transparent", True)
+            meshcat.SetProperty(shape, "material.depthTest", False)
+            meshcat.SetProperty(shape, "renderOrder", 1.0)
         line = np.array([path.evaluate(s).position
                          for s in np.linspace(0.0, span, 101)]).T
         meshcat.SetLine(f"{PREFIX}/path", line, 2.0, PATH_RGBA)

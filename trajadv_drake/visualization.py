@@ -12,7 +12,7 @@ own axes at the pelvis):
 - the reference ``x_d(psi)`` as a blue sphere and ``x_d(t)``, where it
   would be with ``psi = t``, as an orange sphere: their distance along the
   path is the lead that the human gave;
-- the path as a grey line and the pole that holds the pelvis.
+- the path as a dark line and the pole that holds the pelvis.
 
 ``InteractionScene`` draws one frame (live, or into a recording at a given
 time); ``InteractionVisualizer`` is the LeafSystem that draws from the
@@ -43,7 +43,7 @@ FORCE_RGBA = Rgba(0.85, 0.0, 0.85, 1.0)  # magenta (the leg is red and white)
 CORRECTION_RGBA = Rgba(0.1, 0.75, 0.2, 1.0)  # green
 X_D_PSI_RGBA = Rgba(0.15, 0.35, 1.0, 1.0)  # blue
 X_D_T_RGBA = Rgba(1.0, 0.55, 0.0, 0.8)  # orange
-PATH_RGBA = Rgba(0.3, 0.3, 0.3, 1.0)
+PATH_RGBA = Rgba(0.1, 0.1, 0.1, 1.0)
 POLE_RGBA = Rgba(0.55, 0.55, 0.6, 1.0)
 PREFIX = "/trajadv"
 LEG_ALPHA = 0.5  # the leg's opacity, so that what is at the foot origin shows
@@ -94,6 +94,9 @@ class InteractionScene:
             meshcat.SetProperty(arrow, "visible", False)
         for name, rgba in (("x_d_psi", X_D_PSI_RGBA), ("x_d_t", X_D_T_RGBA)):
             meshcat.SetObject(f"{PREFIX}/{name}", Sphere(MARKER_RADIUS), rgba)
+        line = np.array([path.evaluate(s).position
+                         for s in np.linspace(0.0, span, 101)]).T
+        meshcat.SetLine(f"{PREFIX}/path", line, 2.0, PATH_RGBA)
         # Drawn over the leg (they are at the foot origin, inside its mesh):
         # after the leg's see-through pass, without the depth test.
         for part in ("force/length/shaft", "force/head", "correction/length/shaft",
@@ -102,9 +105,6 @@ class InteractionScene:
             meshcat.SetProperty(shape, "material.transparent", True)
             meshcat.SetProperty(shape, "material.depthTest", False)
             meshcat.SetProperty(shape, "renderOrder", 1.0)
-        line = np.array([path.evaluate(s).position
-                         for s in np.linspace(0.0, span, 101)]).T
-        meshcat.SetLine(f"{PREFIX}/path", line, 2.0, PATH_RGBA)
         floor = foot_home[2] - FLOOR_BELOW_FOOT
         meshcat.SetObject(f"{PREFIX}/pole/post", Cylinder(
             POLE_RADIUS, POLE_TOP - floor), POLE_RGBA)

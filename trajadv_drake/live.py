@@ -6,7 +6,7 @@ Simulator at real-time rate 1 until it is stopped (the scenario's
 ``duration`` is not used; its scripted pushes still happen):
 
 - sliders ``fx (N)``, ``fy (N)``, ``fz (N)`` and a ``Push`` button: each
-  click adds a ``PUSH_DURATION`` s ``sin^2`` push of that force at the foot
+  click adds a ``PUSH_DURATION`` s ``sin^2`` push of that force at the task frame
   to the human's pushes (``Human.set_pushes``, the block that applies the
   scenario's scripted pushes), starting at the next look at the page;
 - ``psi - t (s)``: a slider used as a read-only display of the lead;

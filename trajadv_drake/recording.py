@@ -3,7 +3,7 @@
 The recording is made from the run's log after the run, so the run itself
 draws nothing and a pool of processes can record its runs: a Meshcat of its
 own (on an ephemeral localhost port, which nothing connects to) records the
-leg at the logged ``q`` and the interaction (``visualization``) at the
+robot at the logged ``q`` and the interaction (``visualization``) at the
 logged force, correction and reference, every ``PUBLISH_PERIOD`` or so.
 ``StaticHtml`` saves the scene, the meshes, the animation and Meshcat's
 script in one file that opens from disk with no network.
@@ -15,11 +15,12 @@ from pathlib import Path
 
 from pydrake.systems.framework import DiagramBuilder
 
-from .icub_leg import FOOT, add_leg_plant
+from .robot import add_robot_plant, task_frame
 from .run_log import RunLog
-from .station import paper_path
-from .visualization import (PUBLISH_PERIOD, AddLegVisualizer,
-                            InteractionScene, new_meshcat)
+from .scenario import reference_path
+from .station import scenario_robot
+from .visualization import (PUBLISH_PERIOD, AddRobotVisualizer,
+                            InteractionScene, new_meshcat, path_span)
 
 FILE = "recording.html"
 
@@ -29,17 +30,18 @@ def recording_html(log: RunLog) -> str:
     scenario = log.scenario
     meshcat = new_meshcat(0)
     builder = DiagramBuilder()
-    plant = add_leg_plant(builder, time_step=scenario.plant_time_step,
-                          home=tuple(scenario.model.home))
-    AddLegVisualizer(builder, meshcat)
+    robot = scenario_robot(scenario.model)
+    plant = add_robot_plant(builder, robot, time_step=scenario.plant_time_step,
+                            home=tuple(scenario.model.home) or None)
+    AddRobotVisualizer(builder, meshcat)
     diagram = builder.Build()
     context = diagram.CreateDefaultContext()
     plant_context = plant.GetMyMutableContextFromRoot(context)
-    X_WF = plant.GetFrameByName(FOOT).CalcPoseInWorld(plant_context)
-    path = paper_path(X_WF, scenario)
-    scene = InteractionScene(meshcat, path,
-                             span=1.0 / scenario.reference.frequency,
-                             foot_home=X_WF.translation())
+    X_WF = task_frame(plant, robot).CalcPoseInWorld(plant_context)
+    path = reference_path(scenario.reference, X_WF)
+    scene = InteractionScene(meshcat, path, span=path_span(scenario.reference),
+                             frame_home=X_WF.translation(),
+                             pole=scenario.model.robot == "leg")
     t = log["t"]
     stride = max(1, round(PUBLISH_PERIOD / scenario.control_period))
     meshcat.StartRecording(frames_per_second=1.0 / (stride * scenario.control_period),
@@ -48,7 +50,7 @@ def recording_html(log: RunLog) -> str:
         context.SetTime(t[k])
         plant.SetPositions(plant_context, log["q"][k])
         diagram.ForcedPublish(context)
-        scene.draw(foot=log["x"][k], force=log["wrench_applied"][k, :3],
+        scene.draw(origin=log["x"][k], force=log["wrench_applied"][k, :3],
                    correction=log["correction"][k, :3], x_d_psi=log["x_d"][k],
                    x_d_t=path.evaluate(t[k]).position, time_in_recording=t[k])
     meshcat.StopRecording()

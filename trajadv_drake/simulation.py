@@ -82,11 +82,12 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
         plant, method, station.wrench_measured_output),
         period=scenario.control_period)
     if meshcat is not None:
-        from .visualization import AddInteractionVisualization
+        from .visualization import AddInteractionVisualization, path_span
         AddInteractionVisualization(
-            builder, meshcat, plant=plant, foot_index=foot.body().index(),
-            path=path, span=1.0 / scenario.reference.frequency,
-            psi=method.psi_output, wrench=station.human.GetOutputPort("wrench"),
+            builder, meshcat, plant=plant, frame=frame, path=path,
+            span=path_span(scenario.reference),
+            pole=scenario.model.robot == "leg", psi=method.psi_output,
+            wrench=station.human.GetOutputPort("wrench"),
             correction=method.classifier.GetOutputPort("correction"))
     diagram = builder.Build()
     diagram.set_name("trajectory_advancement")

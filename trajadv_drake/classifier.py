@@ -48,7 +48,8 @@ class Classifier(LeafSystem):
     ``wrench_measured`` (6) is ``[torque; force]`` at the task frame's origin,
     world orientation; ``xdot_d`` and ``correction`` (6) are
     ``[angular; linear]``; ``alpha`` (1) is in m/s^2 (or rad/s^2).
-    ``task_terms`` is ``task_space``'s output.
+    ``omega_f`` (6, ``[angular; linear]``) is ``Omega f`` itself, for the
+    authors' advancement law. ``task_terms`` is ``task_space``'s output.
 
     .. pydrake_system::
 
@@ -60,6 +61,7 @@ class Classifier(LeafSystem):
         output_ports:
         - alpha
         - correction
+        - omega_f
     """
 
     def __init__(self, *, alpha_min: float = 0.0):
@@ -71,14 +73,23 @@ class Classifier(LeafSystem):
         self._xdot_d = self.DeclareVectorInputPort("xdot_d", 6)
         self.DeclareVectorOutputPort("alpha", 1, self._calc_alpha)
         self.DeclareVectorOutputPort("correction", 6, self._calc_correction)
+        self.DeclareVectorOutputPort(
+            "omega_f", 6, self._calc_omega_f,
+            prerequisites_of_calc={self._terms.ticket(), self._wrench.ticket()})
+
+    def _omega_f(self, context) -> np.ndarray:
+        terms: TaskTerms = self._terms.Eval(context)
+        return terms.Omega @ self._wrench.Eval(context)
 
     def _classify(self, context) -> tuple[float, np.ndarray]:
-        terms: TaskTerms = self._terms.Eval(context)
-        return classify(terms.Omega @ self._wrench.Eval(context),
-                        self._xdot_d.Eval(context), self._alpha_min)
+        return classify(self._omega_f(context), self._xdot_d.Eval(context),
+                        self._alpha_min)
 
     def _calc_alpha(self, context, output):
         output.SetAtIndex(0, self._classify(context)[0])
 
     def _calc_correction(self, context, output):
         output.SetFromVector(self._classify(context)[1])
+
+    def _calc_omega_f(self, context, output):
+        output.SetFromVector(self._omega_f(context))

@@ -89,6 +89,12 @@ def _live_session(scenario, port):
     return LiveSession(scenario, meshcat)
 
 
+def _compare(args) -> None:
+    from .comparison import compare
+
+    compare(Path(args.out), jobs=args.jobs)
+
+
 def _diagram(args) -> None:
     from .render import render_diagram
 
@@ -131,6 +137,12 @@ def _info(args) -> None:
     print(summary(add_robot_plant(DiagramBuilder(), robot), robot))
 
 
+def _jobs(text: str) -> int:
+    if not text.isdigit() or int(text) < 1:
+        raise argparse.ArgumentTypeError(f"must be a whole number >= 1, got {text!r}")
+    return int(text)
+
+
 def parser() -> argparse.ArgumentParser:
     top = argparse.ArgumentParser(
         prog="trajadv",
@@ -154,7 +166,7 @@ def parser() -> argparse.ArgumentParser:
 
     rep = sub.add_parser("reproduce", help="the paper's experiments: figures and table")
     rep.add_argument("--out", required=True, help="output folder")
-    rep.add_argument("--jobs", type=int, default=None,
+    rep.add_argument("--jobs", type=_jobs, default=None,
                      help="parallel runs (default: the number of cores)")
     rep.add_argument("--html", action="store_true",
                      help="also write each run's recording.html")
@@ -168,6 +180,13 @@ def parser() -> argparse.ArgumentParser:
     live.add_argument("--port", type=int, default=None,
                       help="Meshcat's port (default: the first free from 7000)")
     live.set_defaults(func=_live)
+
+    com = sub.add_parser("compare", help="the advancement laws against the "
+                                         "baselines, on push (a) and a spring human")
+    com.add_argument("--out", required=True, help="output folder")
+    com.add_argument("--jobs", type=_jobs, default=None,
+                     help="parallel runs (default: the number of cores)")
+    com.set_defaults(func=_compare)
 
     dia = sub.add_parser("diagram", help="render the closed-loop diagram (DOT, SVG, PNG)")
     dia.add_argument("--out", default="diagrams", help="output folder")

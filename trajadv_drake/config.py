@@ -4,7 +4,8 @@
 scenario's ``controller:`` section is loaded into it. Its 6D gains are given
 as linear and angular halves, so no 6-vector order is involved; ``kp()`` and
 ``kd()`` assemble the diagonals in the task vector's order, Drake's
-``[angular; linear]``.
+``[angular; linear]``. ``Gains.mode`` picks the controller (the paper's
+or a baseline), ``Config.law`` the advancement law (``laws``).
 """
 
 
@@ -15,12 +16,45 @@ import numpy as np
 from .settings import setting
 
 TASKS = ("pose", "position")
+MODES = ("advancement", "time", "impedance")
+LAWS = ("paper", "authors", "psi_ddot")
 
 
-def _three(value: float, unit: str, doc: str):
+def _three(value: float, unit: str, doc: str, low_open: bool = True):
     return setting(unit=unit, doc=doc, default_factory=lambda: [value] * 3,
                    size=3, items="diagonal gains [x, y, z]", low=0.0,
-                   low_open=True)
+                   low_open=low_open)
+
+
+@dataclass
+class ImpedanceGains:
+    """The task-space stiffness and damping of ``mode: impedance`` (``impedance``).
+
+    Physical units, as the wrench ``K (x_d - x) + D (xdot_d - xdot)`` at the
+    task frame needs them (no inertia shaping). The defaults put the foot's
+    ~2.5 kg effective mass along x at ~20 rad/s, critically damped, close to
+    the feedback linearization's ``K_P = 400 / s^2``.
+    """
+
+    stiffness_linear: list[float] = _three(1000.0, "N/m", "impedance "
+                                           "stiffness of the position", False)
+    stiffness_angular: list[float] = _three(20.0, "N m/rad", "impedance "
+                                            "stiffness of the orientation",
+                                            False)
+    damping_linear: list[float] = _three(100.0, "N s/m", "impedance damping "
+                                         "of the position", False)
+    damping_angular: list[float] = _three(1.0, "N m s/rad", "impedance "
+                                          "damping of the orientation", False)
+
+    def stiffness(self) -> np.ndarray:
+        """The diagonal of K, ``[angular; linear]``."""
+        return np.array([*self.stiffness_angular, *self.stiffness_linear],
+                        dtype=float)
+
+    def damping(self) -> np.ndarray:
+        """The diagonal of D, ``[angular; linear]``."""
+        return np.array([*self.damping_angular, *self.damping_linear],
+                        dtype=float)
 
 
 @dataclass
@@ -31,8 +65,19 @@ class Gains:
     paper's) or ``position`` (3D; the rest of the joint space is redundant and
     the postural task ``tau_0`` of eq. normal-control-torques-compact acts in
     the null space of Delta, as it also does for a 6D task on 7 joints).
+
+    ``mode`` is the controller: ``advancement`` (the paper's: the feedback
+    linearization with the classifier's correction, psi advancing),
+    ``time`` (the same feedback linearization with no correction and
+    ``psi = t``: the classical controller that rejects every push) or
+    ``impedance`` (``impedance``: a task-space impedance on the
+    time-parametrized reference, which yields to a push and returns).
     """
 
+    mode: str = setting("advancement", doc="the controller: the paper's, or "
+                        "a baseline with psi = t (feedback linearization "
+                        "without the correction, or an impedance)",
+                        choices=MODES)
     kp_linear: list[float] = _three(400.0, "1/s^2", "K_P of the position")
     kp_angular: list[float] = _three(400.0, "1/s^2", "K_P of the orientation")
     kd_linear: list[float] = _three(40.0, "1/s", "K_D of the position")
@@ -51,6 +96,7 @@ class Gains:
     posture_kd: float = setting(5.0, unit="N m s/rad",
                                 doc="damping of the null-space task tau_0",
                                 low=0.0)
+    impedance: ImpedanceGains = field(default_factory=ImpedanceGains)
 
     def kp(self) -> np.ndarray:
         """The diagonal of K_P, ``[angular; linear]``."""
@@ -71,7 +117,10 @@ class Config:
 
     control_period: float = 0.01  # s, every block of the method (the authors' Ts)
     psi_dot_upper: float = 10.0
-    regularization: float = 1e-4  # m^2, see advancement.advancement_rate
+    law: str = "paper"  # paper, authors or psi_ddot: see laws
+    regularization: float = 1e-4  # m^2, see laws.advancement_rate
+    authors_regularization: float = 1e-4  # (m^2/s^3)^2, see laws.authors_rate
+    psi_ddot_time_constant: float = 0.05  # s, see laws.psi_ddot_rate
     alpha_min: float = 0.1  # m/s^2, the classifier's dead-band
     advance_only_when_assistive: bool = True  # see advancement.Advancement
     psi_ddot_cutoff: float = 0.0  # Hz; 0: the plain one-step-delayed difference

@@ -115,7 +115,9 @@ class Controller(LeafSystem):
     ``gains.torque_limit`` (a joint at its limit is saturated);
     ``AddTrajectoryAdvancement`` samples it once per control period with a
     ZeroOrderHold (``tau_hold``), which drives the plant until the next
-    sample. ``lyapunov`` (1) is V at the current inputs. ``task_terms`` is
+    sample. With ``gains.mode: time`` the correction is not read: the
+    classical controller of eq. cartesian-control-objective, which rejects
+    every push. ``lyapunov`` (1) is V at the current inputs. ``task_terms`` is
     ``task_space``'s output; ``x_d`` (7) ``[qw, qx, qy, qz, x, y, z]``;
     ``xdot_d``, ``xddot_d``, ``correction`` (6) ``[angular; linear]``;
     ``wrench_measured`` (6) ``[torque; force]`` at the task frame's origin,
@@ -144,6 +146,8 @@ class Controller(LeafSystem):
         num_actuators = actuation.shape[1]
         self._gains = gains
         self._kp, self._kd = gains.kp(), gains.kd()
+        self._corrects = gains.mode == "advancement"
+        self._no_correction = np.zeros(6)
         self._minus_limit = -gains.torque_limit
         self._limit = gains.torque_limit
         self._posture = np.asarray(posture, dtype=float)
@@ -165,7 +169,8 @@ class Controller(LeafSystem):
         xddot_star = desired_acceleration(
             terms, self._kp, self._kd, self._x_d.Eval(context),
             self._xdot_d.Eval(context), self._xddot_d.Eval(context),
-            self._correction.Eval(context))
+            self._correction.Eval(context) if self._corrects
+            else self._no_correction)
         tau = control_torques(terms, self._gains, xddot_star,
                               self._wrench.Eval(context), self._posture,
                               self._B_pinv)

@@ -102,6 +102,14 @@ class Human(LeafSystem):
         context.get_mutable_abstract_parameter(self._pushes).set_value(
             tuple(pushes))
 
+    def applied_wrench(self, context, t: float, plant_state) -> np.ndarray:
+        """``wrench`` at time ``t`` with the pushes of ``context``.
+
+        ``plant_state`` is not read: scripted pushes ignore the robot (the
+        spring human's wrench depends on it).
+        """
+        return wrench_at(self.pushes(context), t)
+
     def _calc_wrench(self, context, output):
         output.SetFromVector(wrench_at(self.pushes(context), context.get_time()))
 
@@ -126,6 +134,13 @@ def AddHuman(builder: DiagramBuilder, *, plant: MultibodyPlant, body: RigidBody,
     """
     human = builder.AddNamedSystem("human", Human(body.index(), pushes,
                                                   p_BoBq_B=p_BoBq_B))
+    AddHumanHold(builder, human=human, plant=plant, body=body, period=period)
+    return human
+
+
+def AddHumanHold(builder: DiagramBuilder, *, human: LeafSystem,
+                 plant: MultibodyPlant, body: RigidBody, period: float) -> None:
+    """``human_hold``: samples ``human``'s force every ``period``, drives ``plant``."""
     no_push = ExternallyAppliedSpatialForce()  # the hold's value before t = 0
     no_push.body_index = body.index()
     hold = builder.AddNamedSystem("human_hold", ZeroOrderHold(
@@ -134,4 +149,3 @@ def AddHuman(builder: DiagramBuilder, *, plant: MultibodyPlant, body: RigidBody,
                     hold.get_input_port())
     builder.Connect(hold.get_output_port(),
                     plant.get_applied_spatial_force_input_port())
-    return human

@@ -27,6 +27,7 @@ import time
 from pydrake.geometry import Meshcat
 from pydrake.systems.analysis import Simulator
 
+from .errors import InputError
 from .scenario import Scenario, WrenchPulse
 from .simulation import build_closed_loop
 from .station import pushes
@@ -61,6 +62,9 @@ class LiveSession:
     """
 
     def __init__(self, scenario: Scenario, meshcat: Meshcat):
+        if scenario.human.model != "scripted":
+            raise InputError("human.model must be scripted for trajadv live "
+                             f"(the page pushes), got {scenario.human.model!r}")
         self.meshcat = meshcat
         self.loop = build_closed_loop(scenario, meshcat=meshcat)
         for name in FORCE_SLIDERS:

@@ -16,6 +16,14 @@ ZeroOrderHold) samples the controller once per period and holds its torque
 over the plant's steps in between; the other blocks are functions of their
 inputs, computed (and cached by Drake) when those samples ask for them.
 The caller connects a measured wrench to ``wrench_measured_input``.
+
+``config.law`` picks the advancement law (``laws``); ``config.gains.mode``
+the controller: the paper's (``advancement``), or a baseline on the
+time-parametrized reference, where ``advancement`` runs with
+``psi_dot_upper = 1`` (so ``psi = t``): ``time``, the same feedback
+linearization without the correction, and ``impedance``
+(``impedance.ImpedanceController`` in the ``controller`` block's place, same
+ports). The diagram is the same in every case.
 """
 
 from __future__ import annotations
@@ -33,9 +41,10 @@ from pydrake.systems.primitives import (DiscreteDerivative, LinearSystem,
 
 from .advancement import Advancement
 from .classifier import Classifier
-from .config import TASKS, Config
+from .config import LAWS, MODES, TASKS, Config
 from .controller import Controller
 from .errors import InputError
+from .impedance import ImpedanceController
 from .path import ReferencePath
 from .reference import Reference
 from .task_space import TaskSpace
@@ -57,7 +66,7 @@ class TrajectoryAdvancement:
     psi_ddot_delay: DiscreteDerivative
     reference: Reference
     classifier: Classifier
-    controller: Controller
+    controller: Controller | ImpedanceController
     tau_hold: ZeroOrderHold
     wrench_measured_input: InputPort
     psi_output: OutputPort
@@ -101,6 +110,15 @@ def check_config(config: Config, plant: MultibodyPlant) -> None:
         (config.regularization >= 0, "regularization", "must be >= 0"),
         (config.alpha_min >= 0, "alpha_min", "must be >= 0"),
         (config.psi_ddot_cutoff >= 0, "psi_ddot_cutoff", "must be >= 0 Hz"),
+        (config.law in LAWS, "law", f"must be one of {LAWS}"),
+        (config.authors_regularization >= 0, "authors_regularization",
+         "must be >= 0"),
+        (config.psi_ddot_time_constant > 0, "psi_ddot_time_constant",
+         "must be > 0 s"),
+        (gains.mode in MODES, "gains.mode", f"must be one of {MODES}"),
+        (min(gains.impedance.stiffness()) >= 0
+         and min(gains.impedance.damping()) >= 0, "gains.impedance",
+         "must be >= 0"),
         (gains.task in TASKS, "gains.task", f"must be one of {TASKS}"),
         (gains.torque_limit > 0, "gains.torque_limit", "must be > 0"),
         (min(gains.kp()) > 0 and min(gains.kd()) > 0, "gains.kp/kd",
@@ -137,17 +155,23 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
 
     add = builder.AddNamedSystem
     task_space = add("task_space", TaskSpace(plant, frame))
+    advances = config.gains.mode == "advancement"
     advancement = add("advancement", Advancement(
-        period=period, psi_dot_upper=config.psi_dot_upper,
+        period=period,
+        psi_dot_upper=config.psi_dot_upper if advances else 1.0,
         regularization=config.regularization,
-        gate=config.advance_only_when_assistive))
+        gate=config.advance_only_when_assistive, law=config.law,
+        authors_regularization=config.authors_regularization,
+        time_constant=config.psi_ddot_time_constant))
     # The Remark's one-step-delayed difference of psi_dot. The default
     # suppress_initial_transient holds it at 0 for the first two steps, as a
     # history of psi_dot = 1 (the initial state) would.
     delay = add("psi_ddot_delay", DiscreteDerivative(1, period))
-    reference = add("reference", Reference(path))
+    reference = add("reference", Reference(
+        path, psi_ddot_feedforward=config.law != "psi_ddot"))
     classifier = add("classifier", Classifier(alpha_min=config.alpha_min))
-    controller = add("controller", Controller(
+    kind = ImpedanceController if config.gains.mode == "impedance" else Controller
+    controller = add("controller", kind(
         config.gains, actuation=plant.MakeActuationMatrix(), posture=posture))
     tau_hold = add("tau_hold", ZeroOrderHold(period,
                                              plant.num_actuated_dofs()))
@@ -174,6 +198,8 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     for consumer in (controller, advancement):
         connect(classifier.GetOutputPort("correction"),
                 consumer.GetInputPort("correction"))
+    connect(classifier.GetOutputPort("omega_f"),
+            advancement.GetInputPort("omega_f"))
     connect(controller.GetOutputPort("tau"), tau_hold.get_input_port())
     connect(tau_hold.get_output_port(), plant.get_actuation_input_port())
     # One input for the measured wrench, fanned out to its two readers

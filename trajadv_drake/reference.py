@@ -39,6 +39,9 @@ class Reference(LeafSystem):
     entry. The outputs feed through from the inputs, which come from state
     outputs (``advancement``, ``psi_ddot_delay``; the optional
     ``psi_ddot_filter`` feeds through from the delay's state), so no loop.
+    With ``psi_ddot_feedforward=False`` (the Remark's psi_ddot law) the
+    reference acceleration is not compensated: ``xddot_d`` leaves out the
+    ``d_psi x_d psi_ddot`` term and ``psi_ddot`` is not read.
 
     .. pydrake_system::
 
@@ -54,9 +57,11 @@ class Reference(LeafSystem):
         - d_psi_x_d
     """
 
-    def __init__(self, path: ReferencePath):
+    def __init__(self, path: ReferencePath, *,
+                 psi_ddot_feedforward: bool = True):
         super().__init__()
         self._path = path
+        self._feedforward = psi_ddot_feedforward
         self._psi = self.DeclareVectorInputPort("psi", 1)
         self._psi_dot = self.DeclareVectorInputPort("psi_dot", 1)
         self._psi_ddot = self.DeclareVectorInputPort("psi_ddot", 1)
@@ -86,9 +91,9 @@ class Reference(LeafSystem):
                                       self._psi_dot.Eval(context)[0]))
 
     def _calc_acceleration(self, context, output):
+        psi_ddot = self._psi_ddot.Eval(context)[0] if self._feedforward else 0.0
         output.SetFromVector(acceleration(
-            self._point.Eval(context), self._psi_dot.Eval(context)[0],
-            self._psi_ddot.Eval(context)[0]))
+            self._point.Eval(context), self._psi_dot.Eval(context)[0], psi_ddot))
 
     def _calc_tangent(self, context, output):
         output.SetFromVector(self._point.Eval(context).d_psi)

@@ -213,7 +213,8 @@ def run_all(scenarios: dict[str, Scenario], folder: Path, *,
     Scenarios that differ only in their pushes and duration share a prefix;
     each such group runs in turn. With ``jobs`` > 1, a scenario that shares
     its prefix with no other runs alone in a side process meanwhile, on the
-    core that a prefix leaves idle.
+    core that a prefix leaves idle; if none shares a prefix, a pool of
+    ``jobs`` processes runs them all.
     """
     jobs = min(jobs or os.cpu_count() or 1, len(scenarios))
     # The longest run first, so the last worker does not start it alone.
@@ -236,15 +237,29 @@ def run_all(scenarios: dict[str, Scenario], folder: Path, *,
                   flush=True)
             yield name, log
 
-    side = [_start_alone(*next(iter(group.items())))
-            for group in groups.values() if len(group) == 1 and jobs > 1]
-    for group in groups.values():
-        if len(group) > 1 or jobs == 1:
-            simulate_branches(group, map_branches=lambda function, names: report(
-                _process_pool(jobs)(function, names)))
+    shared = [group for group in groups.values() if len(group) > 1]
+    alone = [next(iter(group.items())) for group in groups.values()
+             if len(group) == 1]
+    if not shared and jobs > 1:
+        # No prefix to share (``trajadv compare``): a pool of jobs runs them.
+        for _ in report(_process_pool(jobs)(_simulate_named, alone)):
+            pass
+        return {name: logs[name] for name in scenarios}
+    side = [_start_alone(*item) for item in alone] if jobs > 1 else []
+    for group in shared:
+        simulate_branches(group, map_branches=lambda function, names: report(
+            _process_pool(jobs)(function, names)))
     for _ in report(_finish_alone(*process) for process in side):
         pass
+    if jobs == 1:
+        for _ in report(_simulate_named(item) for item in alone):
+            pass
     return {name: logs[name] for name in scenarios}
+
+
+def _simulate_named(item: tuple[str, Scenario]) -> tuple[str, RunLog]:
+    name, scenario = item
+    return name, simulate(scenario)
 
 
 def _start_alone(name: str, scenario: Scenario):

@@ -7,7 +7,8 @@ VectorLogSink, sampled every control period at the values that period's
 updates see. What follows from those, or from the scenario, is computed
 again after the run, sample by sample, with the same functions the systems
 use: the task frame's pose and twist, the reference, alpha, the correction,
-V, the saturation flags (a torque at its limit) and the human's wrench. So
+V, the saturation flags (a torque at its limit) and the human's wrench
+(``applied_wrench``: from time, and the plant state for a spring human). So
 the logs hold exactly what the systems saw, without a Python call for the
 logger.
 
@@ -30,7 +31,8 @@ from pydrake.systems.primitives import LogVectorOutput, Multiplexer
 from .classifier import classify
 from .controller import lyapunov
 from .conventions import drake_to_paper
-from .human import Human, wrench_at
+from .human import Human
+from .spring_human import SpringHuman
 from .method import TrajectoryAdvancement
 from .path import ReferencePath
 from .reference import pose_vector, velocity
@@ -81,7 +83,7 @@ def recorded_ports(plant: MultibodyPlant, method: TrajectoryAdvancement,
 
 def collect_logs(run_logger: RunLogger, root_context, *, plant: MultibodyPlant,
                  method: TrajectoryAdvancement, path: ReferencePath,
-                 human: Human) -> dict[str, np.ndarray]:
+                 human: Human | SpringHuman) -> dict[str, np.ndarray]:
     """The ``log.npz`` arrays: the recorded signals and those computed from them."""
     log = run_logger.logger.FindLog(root_context)
     data = log.data()
@@ -92,10 +94,12 @@ def collect_logs(run_logger: RunLogger, root_context, *, plant: MultibodyPlant,
     arrays.update(_computed(arrays, plant=plant, method=method, path=path))
     arrays["tau_saturated"] = (np.abs(arrays["tau"])
                                >= method.config.gains.torque_limit)
-    # The held wrench of each sample is the human's at the sample time.
-    pushes = human.pushes(human.GetMyContextFromRoot(root_context))
-    arrays["wrench_applied"] = np.array([wrench_at(pushes, t)
-                                         for t in arrays["t"]])
+    # The held wrench of each sample is the human's at the sample's time
+    # and plant state.
+    human_context = human.GetMyContextFromRoot(root_context)
+    arrays["wrench_applied"] = np.array([
+        human.applied_wrench(human_context, t, state)
+        for t, state in zip(arrays["t"], arrays["state"])])
     nq = plant.num_positions()
     state = arrays.pop("state")
     arrays["q"], arrays["v"] = state[:, :nq], state[:, nq:]

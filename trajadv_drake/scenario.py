@@ -21,7 +21,7 @@ import yaml
 from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
 from pydrake.math import RollPitchYaw, RotationMatrix
 
-from .config import Config, Gains
+from .config import LAWS, Config, Gains
 from .errors import InputError
 from .path import ReferencePath, Sinusoid, ViaPoints
 from .settings import setting, violation
@@ -30,6 +30,7 @@ from .wrench_estimation import COMPENSATIONS
 REFERENCE_KINDS = ("sinusoid", "via_points")
 ROBOTS = ("leg", "arm", "urdf")
 SENSOR_KINDS = ("ft", "ideal")
+HUMAN_MODELS = ("scripted", "spring")
 
 
 class ScenarioError(InputError):
@@ -99,6 +100,33 @@ class WrenchPulse:
     ramp: float = setting(
         0.0, unit="s", doc="ramp-in time of a continuous push", low=0.0,
         rule="> 0 when duration is .inf")
+
+
+@dataclass
+class HumanConfig:
+    """Who pushes the task frame (``human``, ``spring_human``).
+
+    ``model: scripted`` applies the scenario's ``wrenches``. ``model: spring``
+    holds the frame through a spring-damper (``stiffness``, ``damping``) from
+    ``start`` for ``duration`` s, pulling it towards where the person wants
+    it: the reference path run ``speed`` times faster from ``start``.
+    """
+
+    model: str = setting("scripted", doc="the scenario's wrenches, or a "
+                         "spring-damper towards the path run faster",
+                         choices=HUMAN_MODELS,
+                         rule="spring: no wrenches")
+    stiffness: float = setting(500.0, unit="N/m", doc="the spring's "
+                               "stiffness", low=0.0)
+    damping: float = setting(20.0, unit="N s/m", doc="the spring's damping",
+                             low=0.0)
+    speed: float = setting(1.5, unit="-", doc="how many times faster than "
+                           "the reference the person wants the path run",
+                           low=0.0, low_open=True)
+    start: float = setting(8.0, unit="s", doc="when the person takes hold",
+                           low=0.0)
+    duration: float = setting(2.0, unit="s", doc="how long they hold on",
+                              low=0.0, low_open=True)
 
 
 @dataclass
@@ -173,9 +201,18 @@ class Scenario:
         rule="a whole multiple of plant_time_step")
     psi_dot_upper: float = setting(10.0, unit="-",
                                    doc="the upper limit of psi_dot", low=1.0)
+    law: str = setting("paper", doc="the advancement law: eq. update-rule, "
+                       "the authors' (Omega f projection) or the Remark's "
+                       "psi_ddot law; see laws", choices=LAWS)
     regularization: float = setting(
-        1e-4, unit="m^2", doc="the advancement law's regularization, see "
-        "advancement.advancement_rate", low=0.0)
+        1e-4, unit="m^2", doc="the paper's law's regularization, see "
+        "laws.advancement_rate", low=0.0)
+    authors_regularization: float = setting(
+        1e-4, unit="(m^2/s^3)^2", doc="the authors' law's regularization, "
+        "see laws.authors_rate", low=0.0)
+    psi_ddot_time_constant: float = setting(
+        0.05, unit="s", doc="the psi_ddot law's time constant, see "
+        "laws.psi_ddot_rate", low=0.0, low_open=True)
     advance_only_when_assistive: bool = setting(
         True, doc="apply the law only while the correction is active (false: "
         "the paper's literal law); see advancement.Advancement")
@@ -185,6 +222,7 @@ class Scenario:
         0.0, unit="Hz", doc="low-pass on psi_ddot; 0: none", low=0.0)
     reference: ReferenceConfig = field(default_factory=ReferenceConfig)
     wrenches: list[WrenchPulse] = field(default_factory=list)
+    human: HumanConfig = field(default_factory=HumanConfig)
     sensor: SensorConfig = field(default_factory=SensorConfig)
     controller: Gains = field(default_factory=Gains)
     model: ModelConfig = field(default_factory=ModelConfig)
@@ -195,8 +233,11 @@ def method_config(scenario: Scenario) -> Config:
     """The settings of ``AddTrajectoryAdvancement`` that ``scenario`` gives."""
     return Config(
         control_period=scenario.control_period,
-        psi_dot_upper=scenario.psi_dot_upper,
-        regularization=scenario.regularization, alpha_min=scenario.alpha_min,
+        psi_dot_upper=scenario.psi_dot_upper, law=scenario.law,
+        regularization=scenario.regularization,
+        authors_regularization=scenario.authors_regularization,
+        psi_ddot_time_constant=scenario.psi_ddot_time_constant,
+        alpha_min=scenario.alpha_min,
         advance_only_when_assistive=scenario.advance_only_when_assistive,
         psi_ddot_cutoff=scenario.psi_ddot_cutoff, gains=scenario.controller,
         posture=list(scenario.model.home) or None)
@@ -317,6 +358,9 @@ def validate(s: Scenario) -> None:
     for i, w in enumerate(s.wrenches):
         _require(math.isfinite(w.duration) or w.ramp > 0, f"wrenches[{i}].ramp",
                  "must be > 0 s for a continuous push (duration: .inf)", w.ramp)
+    _require(s.human.model == "scripted" or not s.wrenches, "wrenches",
+             "must be empty for human.model: spring (the spring is the push)",
+             len(s.wrenches))
     if s.sensor.kind == "ideal":
         for name in ("noise_std", "bias"):
             _require(not any(getattr(s.sensor, name)), f"sensor.{name}",

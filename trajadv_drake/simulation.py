@@ -23,7 +23,7 @@ from .method import AddTrajectoryAdvancement, TrajectoryAdvancement
 from .path import ReferencePath
 from .run_log import (AddRunLogger, RunLog, RunLogger, collect_logs,
                       recorded_ports)
-from .scenario import Scenario, method_config, reference_path
+from .scenario import Scenario, method_config
 from .station import AddStation, Station, pushes
 
 
@@ -69,12 +69,11 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
     plant's first step already runs on it.
     """
     builder = DiagramBuilder()
-    station = AddStation(builder, scenario)
+    station = AddStation(builder, scenario, path)
     plant = station.plant
     frame = station.frame
     home = plant.CreateDefaultContext()
-    path = path or reference_path(scenario.reference,
-                                  frame.CalcPoseInWorld(home))
+    path = station.path
     method = AddTrajectoryAdvancement(builder, plant=plant, frame=frame,
                                       path=path, config=method_config(scenario))
     builder.Connect(station.wrench_measured_output, method.wrench_measured_input)
@@ -144,11 +143,13 @@ def simulate(scenario: Scenario, *, path: ReferencePath | None = None,
 def shared_prefix(scenarios: Mapping[str, Scenario]) -> float:
     """The time up to which ``scenarios`` run alike: the earliest push start.
 
-    They must differ only in ``wrenches`` and ``duration``; a push starting
-    at ``t`` is zero at ``t``, so the runs agree through the updates before
-    ``t``. The prefix ends on a control step.
+    They must differ only in ``wrenches`` and ``duration``, with scripted
+    humans; a push starting at ``t`` is zero at ``t``, so the runs agree
+    through the updates before ``t``. The prefix ends on a control step.
     """
     first, *others = scenarios.values()
+    if first.human.model != "scripted":
+        raise ValueError("branches need human.model: scripted")
 
     def strip(scenario: Scenario) -> Scenario:
         return dataclasses.replace(scenario, wrenches=[], duration=0.0)

@@ -4,8 +4,9 @@
 (manipulation's ``MakeHardwareStation`` plays the same part): the scenario's
 robot (``model.robot``: iCub's right leg on its pole, its right arm, or any
 URDF; a ``robot.Robot``) as a discrete MultibodyPlant stepping every
-``plant_time_step``, its base welded; the scripted human pushing the task
-frame, its force held over each control period; the F/T sensor at the
+``plant_time_step``, its base welded; the human pushing the task frame
+(``human.model``: scripted pushes, or a spring-damper towards the path run
+faster, ``spring_human``), its force held over each control period; the F/T sensor at the
 robot's sensor weld with its noise, read every control period, or an ideal
 sensor (``sensor.kind: ideal``: the human's wrench as applied). The
 scenario's user-facing 6-vectors (paper order) become Drake's order here,
@@ -25,8 +26,10 @@ from . import icub_arm, icub_leg
 from .conventions import paper_to_drake
 from .ft_sensor import AddForceTorqueSensor, ForceTorqueSensor
 from .human import AddHuman, Human, Push
+from .path import ReferencePath
 from .robot import Robot, add_robot_plant, ft_joint, task_frame
-from .scenario import ModelConfig, Scenario, WrenchPulse
+from .scenario import ModelConfig, Scenario, WrenchPulse, reference_path
+from .spring_human import AddSpringHuman, Spring, SpringHuman
 
 ICUB = {"leg": icub_leg.ROBOT, "arm": icub_arm.ROBOT}  # model.robot's names
 
@@ -38,7 +41,8 @@ class Station:
     plant: MultibodyPlant
     robot: Robot
     frame: Frame  # the task frame
-    human: Human
+    path: ReferencePath  # the task frame's reference
+    human: Human | SpringHuman
     ft_sensor: ForceTorqueSensor | None  # None for an ideal sensor
     wrench_measured_output: OutputPort  # [torque; force] at the frame origin, world
 
@@ -58,26 +62,40 @@ def scenario_robot(model: ModelConfig) -> Robot:
                  ft_joint=model.ft_joint or None)
 
 
-def AddStation(builder: DiagramBuilder, scenario: Scenario) -> Station:
-    """Adds the robot, the human, the sensor and its noise for ``scenario``."""
+def AddStation(builder: DiagramBuilder, scenario: Scenario,
+               path: ReferencePath | None = None) -> Station:
+    """Adds the robot, the human, the sensor and its noise for ``scenario``.
+
+    ``path`` (default: the scenario's, about the task frame's home pose) is
+    the reference, which a spring human runs faster.
+    """
     period = scenario.control_period
     robot = scenario_robot(scenario.model)
     plant = add_robot_plant(builder, robot, time_step=scenario.plant_time_step,
                             home=tuple(scenario.model.home) or None)
     plant.set_name("plant")
     frame = task_frame(plant, robot)
-    human = AddHuman(builder, plant=plant, body=frame.body(),
-                     pushes=pushes(scenario.wrenches), period=period,
-                     p_BoBq_B=frame.GetFixedPoseInBodyFrame().translation())
+    path = path or reference_path(
+        scenario.reference, frame.CalcPoseInWorld(plant.CreateDefaultContext()))
+    h = scenario.human
+    if h.model == "spring":
+        human = AddSpringHuman(builder, plant=plant, frame=frame, path=path,
+                               spring=Spring(h.stiffness, h.damping, h.speed,
+                                             h.start, h.duration),
+                               period=period)
+    else:
+        human = AddHuman(builder, plant=plant, body=frame.body(),
+                         pushes=pushes(scenario.wrenches), period=period,
+                         p_BoBq_B=frame.GetFixedPoseInBodyFrame().translation())
     s = scenario.sensor
     if s.kind == "ideal":
-        return Station(plant=plant, robot=robot, frame=frame, human=human,
-                       ft_sensor=None,
+        return Station(plant=plant, robot=robot, frame=frame, path=path,
+                       human=human, ft_sensor=None,
                        wrench_measured_output=human.GetOutputPort("wrench"))
     wrench_measured = AddForceTorqueSensor(
         builder, plant=plant, joint=ft_joint(plant, robot), period=period,
         noise_std=paper_to_drake(s.noise_std), bias=paper_to_drake(s.bias),
         cutoff=s.cutoff, compensation=s.compensation, frame=frame)
-    return Station(plant=plant, robot=robot, frame=frame, human=human,
-                   ft_sensor=builder.GetSubsystemByName("ft_sensor"),
+    return Station(plant=plant, robot=robot, frame=frame, path=path,
+                   human=human, ft_sensor=builder.GetSubsystemByName("ft_sensor"),
                    wrench_measured_output=wrench_measured)

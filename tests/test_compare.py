@@ -1,0 +1,145 @@
+"""``trajadv compare``, shortened to 11 s runs: the table, the figures, and what they claim.
+
+Push (a) is at t = 8 s for 0.75 s and the spring human holds the foot from
+t = 8 s for 2 s, as in the full command; the runs stop 1 s after the spring
+lets go instead of at 20 s.
+"""
+
+import csv
+import math
+
+import numpy as np
+import pytest
+
+from trajadv_drake.comparison import COLUMNS, SPRING, VARIANTS, compare, run_name
+from trajadv_drake.reproduction import PUSH_START, REALISTIC_SENSOR
+from trajadv_drake.run_log import RunLog
+from trajadv_drake.scenario import Scenario
+from trajadv_drake.simulation import simulate
+
+DURATION = 11.0
+LAWS = ("paper", "authors", "psi_ddot")
+BASELINES = ("time", "impedance")
+
+
+@pytest.fixture(scope="module")
+def compared(tmp_path_factory):
+    out = tmp_path_factory.mktemp("compare") / "out"
+    rows = compare(out, duration=DURATION)
+    logs = {row.run: RunLog.load(out / "runs" / row.run) for row in rows}
+    return out, {row.run: row for row in rows}, logs
+
+
+def test_the_table_and_the_figures(compared):
+    out, rows, _ = compared
+    with open(out / "compare.csv") as f:
+        table = list(csv.DictReader(f))
+    assert tuple(table[0].keys()) == COLUMNS
+    expected = [run_name(v, h) for h in ("a", "spring") for v in VARIANTS]
+    assert [r["run"] for r in table] == expected
+    for r in table:
+        law, mode = VARIANTS[r["run"].rsplit("_", 1)[0]]
+        assert r["mode"] == mode
+        assert r["law"] == (law if mode == "advancement" else "-")
+        assert float(r["advancement_s"]) == pytest.approx(
+            rows[r["run"]].advancement_s, rel=1e-5)
+    lines = (out / "compare.md").read_text().splitlines()
+    assert len(lines) == 2 + len(expected)
+    for stem in ("compare_a", "compare_spring", "lyapunov_a", "psi_ddot_drift"):
+        for suffix in (".png", ".svg"):
+            assert (out / f"{stem}{suffix}").stat().st_size > 10_000, stem
+
+
+def test_the_laws_advance_and_the_baselines_keep_psi_t(compared):
+    _, rows, logs = compared
+    for human in ("a", "spring"):
+        for law in LAWS:
+            # 0.1 s is 10 control periods of lead: far above any rounding.
+            assert rows[run_name(law, human)].advancement_s > 0.1
+        for mode in BASELINES:
+            log = logs[run_name(mode, human)]
+            # A float sum of 10 ms steps: rounding stays below 1e-9.
+            assert np.abs(log["psi"] - log["t"]).max() < 1e-9
+            assert np.all(log["psi_dot"] == 1.0)
+
+
+def test_time_rejects_the_push_and_impedance_yields_and_returns(compared):
+    _, rows, logs = compared
+    # The feedback linearization cancels the push: a few mm at most (the
+    # sensor's reading is a period old; test_closed_loop's bound).
+    assert rows[run_name("time", "a")].max_tracking_error_m < 3e-3
+    log = logs[run_name("impedance", "a")]
+    t, error = log["t"], log.tracking_error()
+    # The impedance yields about f / K = 10 N / (1000 N/m) = 1 cm (the push
+    # is slow against its 20 rad/s mode; the leg's coupling takes a little).
+    during = (t >= PUSH_START) & (t <= PUSH_START + 0.75)
+    assert 0.5e-2 < error[during].max() < 1.2e-2
+    # And springs back: under 1 mm (the sensor-noise-free floor is ~0.1 mm)
+    # from 0.5 s after the push.
+    assert error[t >= PUSH_START + 1.25].max() < 1e-3
+
+
+def test_the_spring_humans_force_follows_the_robot(compared):
+    _, rows, logs = compared
+    peak = {v: rows[run_name(v, "spring")].peak_force_n for v in VARIANTS}
+    mean = {v: rows[run_name(v, "spring")].mean_abs_force_n for v in VARIANTS}
+    # The stiffer the robot is to the person's plan, the harder they pull:
+    # rejected (time) > yielded to (impedance) > advanced (paper's law).
+    assert peak["time"] > peak["impedance"] > peak["paper"]
+    assert mean["time"] > 1.5 * mean["paper"]
+    # The logged wrench is the spring's at each sample, rebuilt here from the
+    # logged foot position and velocity and the path run 1.5 times faster.
+    for variant in VARIANTS:
+        log = logs[run_name(variant, "spring")]
+        t = log["t"]
+        holding = (t >= SPRING.start) & (t < SPRING.start + SPRING.duration)
+        psi_h = SPRING.start + SPRING.speed * (t - SPRING.start)
+        w = 2 * math.pi * log.scenario.reference.frequency
+        a = log.scenario.reference.amplitude
+        center = log["x"][0]  # the foot starts on the reference at psi = 0
+        x_h = center + np.outer(a * np.sin(w * psi_h), [1, 0, 0])
+        v_h = np.outer(SPRING.speed * a * w * np.cos(w * psi_h), [1, 0, 0])
+        force = (SPRING.stiffness * (x_h - log["x"])
+                 + SPRING.damping * (v_h - log["xdot"][:, :3]))
+        applied = log["wrench_applied"]
+        # Same kinematics, other arithmetic: round-off (forces of ~10 N).
+        np.testing.assert_allclose(applied[holding, :3], force[holding],
+                                   atol=1e-9, err_msg=variant)
+        assert np.all(applied[~holding] == 0.0) and np.all(applied[:, 3:] == 0.0)
+
+
+def test_human_work_is_the_integral_of_f_dot_v(compared):
+    _, rows, logs = compared
+    for name, log in logs.items():
+        f, v, t = log["wrench_applied"][:, :3], log["xdot"][:, :3], log["t"]
+        # The trapezoid of f_k . v over each period (f is held): it differs
+        # from f_k . (x_{k+1} - x_k) only by the curvature of x over 10 ms.
+        power = np.einsum("ij,ij->i", f[:-1], v[:-1] + v[1:]) / 2
+        trapezoid = float(np.sum(power * np.diff(t)))
+        work = rows[name].human_work_j
+        scale = float(np.sum(np.abs(power) * np.diff(t)))
+        assert abs(work - trapezoid) <= 0.02 * scale + 1e-6, name
+    # Pushing the foot along its motion does positive work on it.
+    assert rows[run_name("paper", "a")].human_work_j > 0.1
+
+
+def test_the_psi_ddot_law_does_not_drift(compared):
+    """The Remark warns that psi from double integration of psi_ddot may drift.
+
+    This law's psi_ddot drives psi_dot towards an absolute rate, so a
+    rounding error in psi_dot is corrected, not integrated: once the push is
+    over, psi_dot is back at 1 and psi - t stops moving.
+    """
+    _, _, logs = compared
+    log = logs[run_name("psi_ddot", "a")]
+    t, lead = log["t"], log["psi"] - log["t"]
+    settled = t >= PUSH_START + 0.75 + 20 * log.scenario.psi_ddot_time_constant
+    # 20 time constants: exp(-20) of the gap; noise-opened gates add steps
+    # of < 0.1 ms (the 20 s command's psi_ddot_drift figure has one).
+    assert np.abs(log["psi_dot"][settled] - 1.0).max() < 1e-6
+    assert np.ptp(lead[settled]) < 1e-4
+    assert lead[settled][0] > 1.0  # the lead it gained stays
+    # With no push at all (and the sensor noise), psi = t as for the paper's law.
+    quiet = simulate(Scenario(duration=4.0, law="psi_ddot",
+                              sensor=REALISTIC_SENSOR))
+    assert np.abs(quiet["psi"] - quiet["t"]).max() < 1e-9

@@ -1,0 +1,104 @@
+"""The advancement laws: how psi_dot follows from the task frame's motion.
+
+Each law is a small pure function of the quantities at one control step;
+``advancement.Advancement`` applies the one its ``law`` names (``config.LAWS``)
+while its gate is open, and ``psi_dot = 1`` otherwise.
+
+- ``paper``, ``advancement_rate``: eq. update-rule, the twist projected on
+  ``d_psi x_d``.
+- ``authors``, ``authors_rate``: the law of the authors' Simulink model as we
+  read it, the twist projected on the wrench's task acceleration ``Omega f``.
+- ``psi_ddot``, ``psi_ddot_rate``: the paper's Remark, an update rule for
+  psi_ddot (psi_dot driven towards eq. update-rule's value), psi from double
+  integration.
+"""
+
+from __future__ import annotations
+
+import math
+
+
+def advancement_rate(xdot, d_psi_xd, *, psi_dot_upper: float,
+                     regularization: float) -> float:
+    """Eq. update-rule with the regularization ``reg`` in the denominator.
+
+    ``psi_dot = min{psi_dot_upper, max{1, xdot^T d_psi x_d / (||d_psi x_d||^2 + reg)}}``
+
+    The paper's law has ``reg = 0``. It is 0/0 at the path's turning points,
+    where ``d_psi x_d -> 0``, so any tracking error or sensor noise there
+    drives psi_dot to its upper bound. The paper's real-robot runs mention "a
+    regularization parameter"; here it is ``reg`` (m^2 for a position path,
+    since ``d_psi x_d`` is in m per unit psi). With the frame on the
+    reference, ``xdot = d_psi x_d psi_dot`` and the ratio is
+    ``psi_dot * r / (r + reg)`` with ``r = ||d_psi x_d||^2``: the
+    regularization makes advancement decay back to ``psi = t`` once the push
+    is gone, at a rate set by ``reg / r``.
+
+    Returns 1 where the denominator vanishes (``reg = 0`` at a turning point).
+    """
+    denominator = float(d_psi_xd @ d_psi_xd) + regularization
+    if denominator <= 0.0:
+        return 1.0
+    ratio = float(xdot @ d_psi_xd) / denominator
+    return min(psi_dot_upper, max(1.0, ratio))
+
+
+def authors_rate(xdot, d_psi_xd, omega_f, *, psi_dot_upper: float,
+                 regularization: float) -> float:
+    """The authors' law: the twist and the reference matched along ``Omega f``.
+
+    ``psi_dot = min{psi_dot_upper, max{1, (xdot^T a)(xdot_d^T a) / ((xdot_d^T a)^2 + eps)}}``
+
+    with ``a = Omega f`` (6, ``task_terms.Omega`` times the measured wrench:
+    the task acceleration the wrench causes, as the classifier computes it),
+    ``eps`` the ``regularization`` and ``xdot_d = d_psi x_d(psi)``, the
+    reference velocity at ``psi_dot = 1`` (the time-parametrized reference at
+    the current psi). All 6-vectors ``[angular; linear]``, world.
+
+    Derivation. Eq. update-rule is the least-squares rate,
+    ``argmin ||xdot - d_psi x_d psi_dot||^2``: the reference velocity
+    ``d_psi x_d psi_dot`` matches the twist along ``d_psi x_d``. The authors'
+    model matches them along ``a`` instead: ``a^T (xdot - d_psi x_d psi_dot) = 0``
+    gives ``psi_dot = xdot^T a / (d_psi x_d^T a)``, the rate at which the
+    reference moves as fast as the frame in the direction the human
+    accelerates it. The formula above is that ratio with a Tikhonov-regularized
+    division, ``n d / (d^2 + eps)``: equal to ``n / d`` for ``d^2 >> eps`` and
+    going to 0 (so ``psi_dot = 1``) when the wrench accelerates the frame
+    across the path, ``d = xdot_d^T a -> 0``, instead of dividing by zero.
+    ``eps`` is in ``(m/s * m/s^2)^2`` for a position path.
+
+    Why ``xdot_d`` at ``psi_dot = 1``: then the ratio is psi_dot itself, an
+    absolute rate that the bounds ``[1, psi_dot_upper]`` apply to, as in eq.
+    update-rule. The reference's own ``xdot_d = d_psi x_d psi_dot`` (the
+    previous step's psi_dot) would make it the ratio of the new rate to the
+    previous one, so the clamp at 1 would stop any lead from being held, and
+    the law would feed back on its own last output.
+
+    Returns 1 where the denominator vanishes (``eps = 0`` and ``a`` across
+    the path).
+    """
+    along = float(d_psi_xd @ omega_f)
+    denominator = along * along + regularization
+    if denominator <= 0.0:
+        return 1.0
+    ratio = float(xdot @ omega_f) * along / denominator
+    return min(psi_dot_upper, max(1.0, ratio))
+
+
+def psi_ddot_rate(psi_dot: float, target: float, *, time_constant: float,
+                  period: float) -> float:
+    """The Remark's law: psi_ddot driving psi_dot towards ``target``.
+
+    ``psi_ddot = (target - psi_dot) / T`` (``T`` the ``time_constant``, s),
+    with ``target`` eq. update-rule's value (``advancement_rate``, or 1 while
+    the gate is closed). Over one control period ``h`` it is integrated
+    exactly with the target held, ``psi_dot_{k+1} = target + (psi_dot_k -
+    target) exp(-h / T)``, so the psi_ddot applied over the period is
+
+    ``psi_ddot = (target - psi_dot) (1 - exp(-h / T)) / h``,
+
+    which tends to ``(target - psi_dot) / T`` for ``h << T`` and is stable
+    for any ``T > 0``. ``psi_dot_{k+1}`` is a convex combination of values in
+    ``[1, psi_dot_upper]``, so it stays there with no clamp.
+    """
+    return (target - psi_dot) * -math.expm1(-period / time_constant) / period

@@ -2,7 +2,10 @@ duration: 20.0
 plant_time_step: 0.001
 control_period: 0.01
 psi_dot_upper: 10.0
+law: paper
 regularization: 0.0001
+authors_regularization: 0.0001
+psi_ddot_time_constant: 0.05
 advance_only_when_assistive: true
 alpha_min: 0.1
 psi_ddot_cutoff: 0.0
@@ -15,6 +18,13 @@ reference:
   times: []
   orientations: []
 wrenches: []
+human:
+  model: scripted
+  stiffness: 500.0
+  damping: 20.0
+  speed: 1.5
+  start: 8.0
+  duration: 2.0
 sensor:
   kind: ft
   noise_std: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -22,6 +32,7 @@ sensor:
   cutoff: 0.0
   compensation: full
 controller:
+  mode: advancement
   kp_linear: [400.0, 400.0, 400.0]
   kp_angular: [400.0, 400.0, 400.0]
   kd_linear: [40.0, 40.0, 40.0]
@@ -31,6 +42,11 @@ controller:
   pinv_damping: 1.0e-06
   posture_kp: 50.0
   posture_kd: 5.0
+  impedance:
+    stiffness_linear: [1000.0, 1000.0, 1000.0]
+    stiffness_angular: [20.0, 20.0, 20.0]
+    damping_linear: [100.0, 100.0, 100.0]
+    damping_angular: [1.0, 1.0, 1.0]
 model:
   robot: leg
   urdf: ''

@@ -28,7 +28,7 @@ from trajadv_drake.impedance import ImpedanceController
 from trajadv_drake.laws import authors_rate, psi_ddot_rate
 from trajadv_drake.path import Sinusoid
 from trajadv_drake.reference import Reference
-from trajadv_drake.scenario import ScenarioError, dump_scenario, load_scenario
+from trajadv_drake.scenario import dump_scenario, load_scenario
 from trajadv_drake.simulation import build_closed_loop
 from trajadv_drake.spring_human import Spring, SpringHuman
 from trajadv_drake.task_space import TaskTermsCalculator
@@ -379,26 +379,8 @@ def test_spring_human_wrench(plant, state):
 # The scenario keys
 # --------------------------------------------------------------------------
 
-@pytest.mark.parametrize("text, field", [
-    ("law: fastest\n", "law"),
-    ("psi_ddot_time_constant: 0\n", "psi_ddot_time_constant"),
-    ("authors_regularization: -1\n", "authors_regularization"),
-    ("controller: {mode: reactive}\n", "controller.mode"),
-    ("controller: {impedance: {stiffness_linear: [1, -2, 3]}}\n",
-     "controller.impedance.stiffness_linear[1]"),
-    ("controller: {impedance: {damping_angular: [1, 2]}}\n",
-     "controller.impedance.damping_angular"),
-    ("human: {model: robot}\n", "human.model"),
-    ("human: {speed: 0}\n", "human.speed"),
-    ("human: {stiffness: .nan}\n", "human.stiffness"),
-    ("human: {model: spring}\nwrenches: [{}]\n", "wrenches"),
-    ("human: {springiness: 3}\n", "human.springiness"),
-])
-def test_bad_new_keys_name_the_field(text, field):
-    with pytest.raises(ScenarioError) as error:
-        load_scenario(data=text)
-    message = str(error.value)
-    assert field in message and "\n" not in message
+# The new keys' ranges and the spring's rule (no wrenches) are checked with
+# every other key's in test_scenario_reference.
 
 
 def test_new_keys_round_trip_and_build_one_diagram_shape():

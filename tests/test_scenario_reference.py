@@ -118,6 +118,7 @@ RULES = {
     "duration": ("duration: 0.005\n", "duration"),
     "control_period": ("control_period: 0.0015\n", "control_period"),
     "wrenches[].ramp": ("wrenches: [{duration: .inf}]\n", "wrenches[0].ramp"),
+    "human.model": ("human: {model: spring}\nwrenches: [{}]\n", "wrenches"),
     "reference.points": ("reference: {kind: via_points}\n", "reference.points"),
     "reference.times": (VIA + "times: [2, 1]}\n", "reference.times[1]"),
     "reference.orientations": (VIA + "times: [1, 2], orientations: [[0, 0, 0]]}\n",

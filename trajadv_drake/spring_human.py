@@ -88,10 +88,6 @@ class SpringHuman(LeafSystem):
             lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
             self._calc_spatial_force, prerequisites_of_calc=inputs)
 
-    @property
-    def spring(self) -> Spring:
-        return self._spring
-
     def target(self, t: float) -> tuple[np.ndarray, np.ndarray]:
         """Where the person wants the frame at ``t``, and how fast (m, m/s)."""
         s = self._spring

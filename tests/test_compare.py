@@ -11,7 +11,10 @@ import math
 import numpy as np
 import pytest
 
-from trajadv_drake.comparison import COLUMNS, SPRING, VARIANTS, compare, run_name
+from test_reproduction import legend_overlaps
+from trajadv_drake.comparison import (COLUMNS, SPRING, VARIANTS, compare,
+                                      comparison_figures, run_name)
+from trajadv_drake.figures import plt
 from trajadv_drake.reproduction import PUSH_START, REALISTIC_SENSOR
 from trajadv_drake.run_log import RunLog
 from trajadv_drake.scenario import Scenario
@@ -48,6 +51,14 @@ def test_the_table_and_the_figures(compared):
     for stem in ("compare_a", "compare_spring", "lyapunov_a", "psi_ddot_drift"):
         for suffix in (".png", ".svg"):
             assert (out / f"{stem}{suffix}").stat().st_size > 10_000, stem
+
+
+def test_no_legend_covers_data(compared):
+    _, _, logs = compared
+    for stem, fig in comparison_figures(logs).items():
+        assert fig.legends, stem  # the legend is there, and off the data
+        assert legend_overlaps(fig) == [], stem
+        plt.close(fig)
 
 
 def test_the_laws_advance_and_the_baselines_keep_psi_t(compared):

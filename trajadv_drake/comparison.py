@@ -150,12 +150,28 @@ def table_markdown(rows: list[Row]) -> str:
     return "\n".join(lines) + "\n"
 
 
+def comparison_figures(logs: dict[str, RunLog]) -> dict:
+    """The figures of ``compare``, by file stem."""
+    from .comparison_figures import (compare_figure, lyapunov_figure,
+                                     psi_ddot_drift_figure)
+
+    titles = {"a": "Table I's push (a)",
+              "spring": f"the spring human, who wants it {SPRING.speed:g} times "
+                        "faster"}
+    figures = {f"compare_{human}": compare_figure(
+        {v: logs[run_name(v, human)] for v in VARIANTS}, title)
+        for human, title in titles.items()}
+    figures["lyapunov_a"] = lyapunov_figure(logs[run_name("paper", "a")])
+    figures["psi_ddot_drift"] = psi_ddot_drift_figure(
+        {v: logs[run_name(v, "a")] for v in ("paper", "psi_ddot")})
+    return figures
+
+
 def compare(out_dir: Path, *, jobs: int | None = None,
             base: Scenario | None = None, duration: float = TABLE_DURATION,
             progress=sys.stderr) -> list[Row]:
     """Runs the comparison and writes its runs, table and figures into ``out_dir``."""
-    from .comparison_figures import (compare_figure, lyapunov_figure,
-                                     psi_ddot_drift_figure)
+    from .figures import save
 
     scenarios = compare_scenarios(base, duration)
     with staged_dir(out_dir) as tmp:
@@ -163,15 +179,7 @@ def compare(out_dir: Path, *, jobs: int | None = None,
         rows = [comparison_row(name, log) for name, log in logs.items()]
         (tmp / "compare.csv").write_text(table_csv(rows))
         (tmp / "compare.md").write_text(table_markdown(rows))
-        for human, title in (("a", "Table I's push (a)"),
-                             ("spring", "the spring human, who wants it "
-                                        f"{SPRING.speed:g} times faster")):
-            compare_figure({v: logs[run_name(v, human)] for v in VARIANTS},
-                           tmp, f"compare_{human}", title)
-        lyapunov_figure(logs[run_name("paper", "a")], tmp, "lyapunov_a")
-        psi_ddot_drift_figure({v: logs[run_name(v, "a")]
-                               for v in ("paper", "psi_ddot")},
-                              tmp, "psi_ddot_drift")
+        for stem, fig in comparison_figures(logs).items():
+            save(fig, tmp, stem)
     print(table_markdown(rows), file=progress)
     return rows
-

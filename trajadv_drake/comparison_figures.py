@@ -11,13 +11,12 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from pathlib import Path
 
 import numpy as np
+from matplotlib.figure import Figure
 
-from .figures import save  # first: it selects matplotlib's Agg backend
-import matplotlib.pyplot as plt  # noqa: E402, I001
-from .run_log import RunLog  # noqa: E402
+from .figures import plt  # figures selects matplotlib's Agg backend
+from .run_log import RunLog
 
 # One colour per controller; the baselines are dashed.
 STYLES = {
@@ -49,8 +48,7 @@ def _interaction_start(log: RunLog) -> float:
     return float(log["t"][np.argmax(acting)]) if acting.any() else 0.0
 
 
-def compare_figure(runs: Mapping[str, RunLog], out_dir: Path, stem: str,
-                   title: str) -> list[Path]:
+def compare_figure(runs: Mapping[str, RunLog], title: str) -> Figure:
     """psi - t, ||f|| and ||x - x_d|| of each run (keys of ``STYLES``)."""
     fig, axes = plt.subplots(3, 1, figsize=(11, 8), sharex=True)
     for name, log in runs.items():
@@ -75,7 +73,7 @@ def compare_figure(runs: Mapping[str, RunLog], out_dir: Path, stem: str,
         ax.grid(alpha=0.3)
     fig.suptitle(f"Laws and baselines: {title}")
     _outside_legend(fig, axes[0])
-    return save(fig, out_dir, stem)
+    return fig
 
 
 def premises(log: RunLog) -> np.ndarray:
@@ -98,7 +96,7 @@ def _shade(ax, t: np.ndarray, mask: np.ndarray, label: str) -> None:
                    alpha=0.18, lw=0, label=label if i == 0 else None)
 
 
-def lyapunov_figure(log: RunLog, out_dir: Path, stem: str) -> list[Path]:
+def lyapunov_figure(log: RunLog) -> Figure:
     """V and ``(V_{k+1} - V_k) / h`` around the push, premises shaded."""
     t, V = log["t"], log["lyapunov"]
     dV = np.diff(V) / np.diff(t)
@@ -125,11 +123,10 @@ def lyapunov_figure(log: RunLog, out_dir: Path, stem: str) -> list[Path]:
         ax.grid(alpha=0.3)
     fig.suptitle("Lyapunov function under Table I's push (a), the paper's law")
     _outside_legend(fig, axes[1], rows=1)
-    return save(fig, out_dir, stem)
+    return fig
 
 
-def psi_ddot_drift_figure(runs: Mapping[str, RunLog], out_dir: Path,
-                          stem: str) -> list[Path]:
+def psi_ddot_drift_figure(runs: Mapping[str, RunLog]) -> Figure:
     """psi_dot, psi - t, and psi - t's change after the push, per law."""
     fig, axes = plt.subplots(3, 1, figsize=(11, 8))
     for name, log in runs.items():
@@ -155,4 +152,4 @@ def psi_ddot_drift_figure(runs: Mapping[str, RunLog], out_dir: Path,
     fig.suptitle("The Remark's $\\ddot\\psi$ law, $\\psi$ by double "
                  "integration, with sensor noise")
     _outside_legend(fig, axes[1], rows=1)
-    return save(fig, out_dir, stem)
+    return fig

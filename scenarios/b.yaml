@@ -43,3 +43,4 @@ model:
   ft_joint: ''
   home: []
 seed: 0
+tracking_error_warning: 0.05

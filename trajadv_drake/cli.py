@@ -40,6 +40,8 @@ def _run(args) -> None:
     if summary["sensor_kind"] == "ideal":
         print(f"{args.out}: ideal sensor (sensor.kind: ideal): the measured "
               "wrench is the applied one")
+    for warning in summary["warnings"]:
+        print(f"trajadv run: warning: {warning}", file=sys.stderr)
     print(f"{args.out}: {classify_run(log)}, advancement "
           f"{summary['advancement_s']:+.4f} s, psi_dot in "
           f"[{summary['min_psi_dot']:.3f}, {summary['max_psi_dot']:.3f}], max "
@@ -194,15 +196,34 @@ def parser() -> argparse.ArgumentParser:
     return top
 
 
+def _check_options(args) -> None:
+    """What the command line alone can show wrong, before any work."""
+    from .errors import InputError
+    from .output import check_output_dir
+
+    jobs = getattr(args, "jobs", None)
+    if jobs is not None and jobs < 1:
+        raise InputError(f"--jobs must be >= 1, got {jobs}")
+    if getattr(args, "out", None) is not None:
+        check_output_dir(args.out, "--out")
+
+
 def main(argv: list[str] | None = None) -> int:
     from .errors import InputError
+    from .interrupts import Interrupted, interrupts_raise
 
-    args = parser().parse_args(argv)
-    try:
-        return args.func(args) or 0
-    except (InputError, OSError) as e:
-        print(f"trajadv {args.command}: error: {e}", file=sys.stderr)
-        return 2
+    with interrupts_raise():
+        args = parser().parse_args(argv)
+        try:
+            _check_options(args)
+            return args.func(args) or 0
+        except (InputError, OSError) as e:
+            print(f"trajadv {args.command}: error: {e}", file=sys.stderr)
+            return 2
+        except Interrupted as e:
+            print(f"trajadv {args.command}: interrupted by {e}; nothing left "
+                  "half-written", file=sys.stderr)
+            return e.exit_code
 
 
 if __name__ == "__main__":

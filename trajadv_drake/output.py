@@ -1,4 +1,4 @@
-"""Output folders that appear whole or not at all."""
+"""Output folders that appear whole or not at all, checked before any work."""
 
 from __future__ import annotations
 
@@ -9,25 +9,59 @@ import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
+from .errors import InputError
+from .interrupts import deferred_interrupts
+
+
+def check_output_dir(out_dir: str | Path, option: str = "--out") -> None:
+    """Raises InputError, one line naming ``option``, if ``out_dir`` cannot be written.
+
+    ``out_dir`` may exist (a folder) or not; the nearest existing folder above
+    it must take new entries (a probe folder is made there and removed), as
+    must ``out_dir`` itself if it exists. Call it before a long computation.
+    """
+    out = Path(out_dir).absolute()
+    if out.exists() and not out.is_dir():
+        raise InputError(f"{option} {out_dir}: is an existing file, not a folder")
+    ancestor = out.parent
+    while not ancestor.exists():
+        ancestor = ancestor.parent
+    if not ancestor.is_dir():
+        raise InputError(f"{option} {out_dir}: {ancestor} is a file, not a folder")
+    for folder in (ancestor, out) if out.is_dir() else (ancestor,):
+        try:
+            os.rmdir(tempfile.mkdtemp(prefix=".trajadv-probe.", dir=folder))
+        except OSError as e:
+            raise InputError(f"{option} {out_dir}: cannot write in {folder} "
+                             f"({e.strerror})") from None
+
 
 @contextlib.contextmanager
 def staged_dir(out_dir: str | Path) -> Iterator[Path]:
     """Yields a temporary folder beside ``out_dir``; on success its entries move in.
 
     Each top-level entry replaces the one of the same name in ``out_dir``;
-    other entries of ``out_dir`` stay. On an exception nothing is moved and the
-    temporary folder is removed.
+    other entries of ``out_dir`` stay. On an exception (an interrupt
+    included) nothing is moved and the temporary folder is removed. The moves
+    and the removal are not cut short by SIGINT or SIGTERM (see
+    ``interrupts``).
     """
     out_dir = Path(out_dir)
     out_dir.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", dir=out_dir.parent))
+    tmp = None
     try:
+        with deferred_interrupts():
+            tmp = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.",
+                                        dir=out_dir.parent))
         yield tmp
-        out_dir.mkdir(exist_ok=True)
-        for item in sorted(tmp.iterdir()):
-            target = out_dir / item.name
-            if target.is_dir() and not target.is_symlink():
-                shutil.rmtree(target)
-            os.replace(item, target)
+        with deferred_interrupts():
+            out_dir.mkdir(exist_ok=True)
+            for item in sorted(tmp.iterdir()):
+                target = out_dir / item.name
+                if target.is_dir() and not target.is_symlink():
+                    shutil.rmtree(target)
+                os.replace(item, target)
     finally:
-        shutil.rmtree(tmp, ignore_errors=True)
+        if tmp is not None:
+            with deferred_interrupts():
+                shutil.rmtree(tmp, ignore_errors=True)

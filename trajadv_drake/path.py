@@ -47,6 +47,11 @@ class ReferencePath(abc.ABC):
     def evaluate(self, psi: float) -> PathPoint:
         """The pose and its first two psi-derivatives at ``psi``."""
 
+    @property
+    def period(self) -> float | None:
+        """The psi after which the path repeats itself, or None."""
+        return None
+
 
 class Sinusoid(ReferencePath):
     """The paper's reference: a 1D sinusoid along a world axis, orientation held.
@@ -65,12 +70,17 @@ class Sinusoid(ReferencePath):
         self._center = np.array(center, dtype=float)
         self._quaternion = _rotation(rotation).ToQuaternion().wxyz()
         self._omega = 2.0 * np.pi * frequency
+        self._period = 1.0 / frequency
         # The constant factors of x_d, d_psi x_d and d_psi^2 x_d (the last
         # two [angular; linear], with no angular part).
         self._a = np.zeros(3)
         self._a[AXES[axis]] = amplitude
         self._a_omega = np.concatenate([np.zeros(3), self._a * self._omega])
         self._minus_a_omega2 = -self._a_omega * self._omega
+
+    @property
+    def period(self) -> float:
+        return self._period
 
     def evaluate(self, psi: float) -> PathPoint:
         phase = self._omega * psi

@@ -25,6 +25,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .errors import InputError
+from .interrupts import worker_handlers
 from .output import staged_dir
 from .run_classification import (AGNOSTIC, ASSISTIVE, NO_WRENCH, both,
                                  classify_run, push_windows)
@@ -201,7 +203,8 @@ def table_markdown(rows: list[Row]) -> str:
 def _process_pool(jobs: int):
     """``map_branches`` for ``simulate_branches``: a pool forked after the prefix."""
     def run(function, names):
-        with multiprocessing.get_context("fork").Pool(jobs) as pool:
+        with multiprocessing.get_context("fork").Pool(
+                jobs, initializer=worker_handlers) as pool:
             yield from pool.imap_unordered(function, names)
     return run
 
@@ -215,6 +218,8 @@ def run_all(scenarios: dict[str, Scenario], folder: Path, *,
     its prefix with no other runs alone in a side process meanwhile, on the
     core that a prefix leaves idle.
     """
+    if jobs is not None and jobs < 1:
+        raise InputError(f"jobs must be >= 1, got {jobs}")
     jobs = min(jobs or os.cpu_count() or 1, len(scenarios))
     # The longest run first, so the last worker does not start it alone.
     ordered = dict(sorted(scenarios.items(), key=lambda item: -item[1].duration))

@@ -30,6 +30,7 @@ from pydrake.systems.primitives import LogVectorOutput, Multiplexer
 from .classifier import classify
 from .controller import lyapunov
 from .conventions import drake_to_paper
+from .diagnostics import run_warnings
 from .human import Human, wrench_at
 from .method import TrajectoryAdvancement
 from .path import ReferencePath
@@ -170,6 +171,7 @@ class RunLog:
             "saturated_steps": int(self["tau_saturated"].any(axis=1).sum()),
             "time_to_goal_s": self.time_to_goal(),
             "sensor_kind": self.scenario.sensor.kind,
+            "warnings": run_warnings(self),
             "scenario": dump_scenario(self.scenario),
             "versions": _versions(),
         }

@@ -89,7 +89,8 @@ class WrenchPulse:
     ``duration: .inf`` with ``ramp`` > 0 gives a continuous push that ramps in.
     """
 
-    start: float = setting(1.0, unit="s", doc="when the push begins", low=0.0)
+    start: float = setting(1.0, unit="s", doc="when the push begins", low=0.0,
+                           rule="< duration")
     duration: float = setting(
         0.75, unit="s", doc="how long it lasts; .inf: to the end of the run",
         low=0.0, low_open=True, finite=False)
@@ -157,12 +158,17 @@ class ModelConfig:
         rule="one angle per joint, within the joints' limits")
 
 
+# s: an hour of simulated time is minutes of wall time; longer runs go
+# through benchmarks/soak.py, which advances the simulator in chunks.
+MAX_DURATION = 3600.0
+
+
 @dataclass
 class Scenario:
     """One closed-loop run of the iCub experiment. See ``docs/design.md``."""
 
     duration: float = setting(20.0, unit="s", doc="simulated time",
-                              low=0.0, low_open=True,
+                              low=0.0, low_open=True, high=MAX_DURATION,
                               rule=">= control_period")
     plant_time_step: float = setting(
         0.001, unit="s", doc="the physics step of the discrete plant",
@@ -189,6 +195,9 @@ class Scenario:
     controller: Gains = field(default_factory=Gains)
     model: ModelConfig = field(default_factory=ModelConfig)
     seed: int = setting(0, doc="seed of the sensor noise", low=0)
+    tracking_error_warning: float = setting(
+        0.05, unit="m", doc="a larger tracking error ||x - x_d|| is a warning "
+        "(summary.json's warnings)", low=0.0, low_open=True)
 
 
 def method_config(scenario: Scenario) -> Config:
@@ -315,6 +324,9 @@ def validate(s: Scenario) -> None:
     if s.reference.kind == "via_points":
         _validate_via_points(s.reference)
     for i, w in enumerate(s.wrenches):
+        _require(w.start < s.duration, f"wrenches[{i}].start",
+                 f"must be before the end of the run (duration {s.duration:g} s)",
+                 w.start)
         _require(math.isfinite(w.duration) or w.ramp > 0, f"wrenches[{i}].ramp",
                  "must be > 0 s for a continuous push (duration: .inf)", w.ramp)
     if s.sensor.kind == "ideal":

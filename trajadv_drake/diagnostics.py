@@ -1,0 +1,89 @@
+"""What went wrong in a run, said in one line each: ``summary.json``'s ``warnings``.
+
+The rules read only a run's logs (the ``RunLog`` arrays and its scenario),
+never the systems:
+
+- torque saturation: any joint torque at ``controller.torque_limit``;
+- tracking: ``||x - x_d||`` above the scenario's ``tracking_error_warning``;
+- sensor dropouts: control steps where the F/T sensor gave no reading
+  (``sensor_valid`` false), which the method treated as no push;
+- unexplained advancement: ``psi_dot > 1`` with no measured push above the
+  sensor's noise within ``PUSH_WINDOW_S`` of the step. The noise band of an
+  axis is ``3 noise_std + |bias|`` plus ``COMPENSATION_FLOOR``, about the
+  sensor's inertial-compensation error when the leg moves hard (measured with
+  an ideal sensor after a 500 N push: psi advanced at readings of 0.29 to
+  0.44 N, 0.016 N m; a push that helps starts advancing psi at ~0.15 N,
+  and with a 10 N push the reading passes 0.5 N within 0.06 s). The window
+  covers the one-step delay of psi_dot and those first, weak samples of a
+  push's ``sin^2`` ramp. A push whose reading never exceeds the band but
+  that advances psi is reported too: the method cannot tell it from noise.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+# [fx, fy, fz, tx, ty, tz] (N, N m), added to the sensor's noise band.
+COMPENSATION_FLOOR = np.array([0.5, 0.5, 0.5, 0.02, 0.02, 0.02])
+PUSH_WINDOW_S = 0.1
+
+
+def run_warnings(log) -> list[str]:
+    """The one-line warnings of a ``RunLog``, in the order of the rules above."""
+    t = log["t"]
+    found = []
+    saturated = np.asarray(log["tau_saturated"]).reshape(len(t), -1).any(axis=1)
+    if saturated.any():
+        found.append(
+            f"torque at its limit ({log.scenario.controller.torque_limit:g} N m) "
+            f"on {saturated.sum()} of {len(t)} control steps, first at "
+            f"t = {t[saturated.argmax()]:.2f} s")
+    error = log.tracking_error()
+    limit = log.scenario.tracking_error_warning
+    if np.nanmax(error) > limit:
+        worst = int(np.nanargmax(error))
+        found.append(
+            f"tracking error reached {error[worst] * 1e3:.1f} mm at "
+            f"t = {t[worst]:.2f} s, above tracking_error_warning "
+            f"({limit * 1e3:g} mm)")
+    valid = sensor_valid(log)
+    if not valid.all():
+        missing = np.flatnonzero(~valid)
+        found.append(
+            f"the F/T sensor gave no reading on {missing.size} control steps "
+            f"(t = {t[missing[0]]:.2f} to {t[missing[-1]]:.2f} s), treated as "
+            "no push")
+    unexplained = advancing_without_push(log)
+    if unexplained.any():
+        found.append(
+            f"psi advanced on {unexplained.sum()} control steps with no "
+            "measured push above the sensor's noise, first at "
+            f"t = {t[unexplained.argmax()]:.2f} s (psi_dot up to "
+            f"{log['psi_dot'][unexplained].max():.2f})")
+    return found
+
+
+def sensor_valid(log) -> np.ndarray:
+    """Per control step: the F/T sensor's reading is a number (all six axes)."""
+    if "sensor_valid" in log.arrays:
+        return np.asarray(log["sensor_valid"], dtype=bool)
+    return np.isfinite(log["wrench_measured"]).all(axis=1)
+
+
+def noise_band(sensor) -> np.ndarray:
+    """Per axis (paper order), the largest reading noise and bias explain."""
+    return (3.0 * np.asarray(sensor.noise_std) + np.abs(sensor.bias)
+            + COMPENSATION_FLOOR)
+
+
+def advancing_without_push(log) -> np.ndarray:
+    """Per control step: psi_dot > 1 and no push seen within the window."""
+    wrench = np.nan_to_num(log["wrench_measured"], nan=0.0)
+    seen = (np.abs(wrench) > noise_band(log.scenario.sensor)).any(axis=1)
+    t = log["t"]
+    half = int(round(PUSH_WINDOW_S / log.scenario.control_period))
+    # Any push seen in [k - half, k + half]: a running count over the window.
+    counts = np.concatenate([[0], np.cumsum(seen)])
+    k = np.arange(len(t))
+    near = counts[np.minimum(k + half + 1, len(t))] - counts[np.maximum(k - half, 0)]
+    return (log["psi_dot"] > 1.0) & (near == 0)

@@ -7,8 +7,9 @@ output folder, the process pool) undo what was half done, and the CLI prints
 one line and exits with ``128 + signal`` (130, 143). Inside
 ``deferred_interrupts()`` a signal waits until the block ends, for work
 that must not stop halfway (moving a finished output folder into place).
-Forked workers call ``worker_handlers``: they ignore SIGINT (a Ctrl-C
-reaches the whole process group; the parent ends them) and die on SIGTERM.
+A process pool is made inside ``signals_blocked()`` and its workers call
+``worker_handlers``: they ignore SIGINT (a Ctrl-C reaches the whole process
+group; the parent ends them) and die on SIGTERM.
 """
 
 from __future__ import annotations
@@ -59,9 +60,26 @@ def interrupts_raise() -> Iterator[None]:
 
 
 def worker_handlers() -> None:
-    """For a pool worker: SIGINT ignored, SIGTERM ends it at once."""
+    """For a pool worker forked in ``signals_blocked``: SIGINT ignored, SIGTERM
+    ends it at once; then the signals are unblocked."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, SIGNALS)
+
+
+@contextlib.contextmanager
+def signals_blocked() -> Iterator[None]:
+    """SIGINT and SIGTERM wait (blocked) until the block ends.
+
+    For starting a process pool: a signal halfway through would leave it
+    half made, and workers forked here start with the signals blocked, so
+    none is handled before ``worker_handlers`` sets the workers' own.
+    """
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, SIGNALS)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
 
 @contextlib.contextmanager

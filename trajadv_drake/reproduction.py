@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import InputError
-from .interrupts import worker_handlers
+from .interrupts import deferred_interrupts, signals_blocked, worker_handlers
 from .output import staged_dir
 from .run_classification import (AGNOSTIC, ASSISTIVE, NO_WRENCH, both,
                                  classify_run, push_windows)
@@ -203,9 +203,16 @@ def table_markdown(rows: list[Row]) -> str:
 def _process_pool(jobs: int):
     """``map_branches`` for ``simulate_branches``: a pool forked after the prefix."""
     def run(function, names):
-        with multiprocessing.get_context("fork").Pool(
-                jobs, initializer=worker_handlers) as pool:
+        pool = None
+        try:
+            with signals_blocked():
+                pool = multiprocessing.get_context("fork").Pool(
+                    jobs, initializer=worker_handlers)
             yield from pool.imap_unordered(function, names)
+        finally:
+            if pool is not None:
+                with deferred_interrupts():
+                    pool.terminate()
     return run
 
 

@@ -1,0 +1,383 @@
+"""Bad input, faults and interrupts: one line, the right exit code, nothing half-written."""
+
+import os
+import re
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from trajadv_drake.cli import main
+from trajadv_drake.diagnostics import advancing_without_push, run_warnings
+from trajadv_drake.run_log import RunLog
+from trajadv_drake.scenario import Scenario, ScenarioError, load_scenario
+from trajadv_drake.simulation import simulate
+
+WRITERS = {  # every command that writes, with arguments that would run it
+    "run": ["run"],
+    "reproduce": ["reproduce"],
+    "diagram": ["diagram"],
+    "model": ["model"],
+}
+
+
+def test_scientific_notation_is_a_number():
+    s = load_scenario(data="regularization: 1e-4\nduration: 2.5E+1\n"
+                           "alpha_min: 1.0e-1\n")
+    assert (s.regularization, s.duration, s.alpha_min) == (1e-4, 25.0, 0.1)
+
+
+@pytest.mark.parametrize("text, field, words", [
+    ("duration: 1e9\n", "duration", "(0, 3600] s"),
+    ("duration: 1.0e+9\n", "duration", "(0, 3600] s"),
+    ("duration: 2\nwrenches: [{start: 2.0}]\n", "wrenches[0].start",
+     "before the end of the run"),
+    ("duration: 2\nwrenches: [{start: 0.5}, {start: 3.0}]\n",
+     "wrenches[1].start", "before the end of the run"),
+    ("tracking_error_warning: 0\n", "tracking_error_warning", "> 0 m"),
+])
+def test_scenario_values_that_cannot_make_sense(text, field, words, tmp_path,
+                                                capsys):
+    with pytest.raises(ScenarioError, match=r"^" + field.replace("[", r"\[")
+                       .replace("]", r"\]")) as e:
+        load_scenario(data=text)
+    assert words in str(e.value)
+    (tmp_path / "s.yaml").write_text(text)
+    assert main(["run", str(tmp_path / "s.yaml"), "--out",
+                 str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and field in err[0]
+    assert not (tmp_path / "out").exists()
+
+
+def _only(path: Path, names: list[str]) -> None:
+    assert sorted(p.name for p in path.iterdir()) == sorted(names)
+
+
+@pytest.mark.parametrize("command", WRITERS)
+def test_out_is_checked_before_any_work(command, tmp_path, capsys,
+                                        monkeypatch):
+    """An existing file, or a path under one: exit 2, one line naming --out."""
+    import trajadv_drake.simulation as simulation
+
+    def no_simulation(*args, **kwargs):
+        raise AssertionError("simulated before checking --out")
+
+    monkeypatch.setattr(simulation, "simulate", no_simulation)
+    monkeypatch.setattr(simulation, "simulate_branches", no_simulation)
+    (tmp_path / "taken").write_text("x")
+    for out in (tmp_path / "taken", tmp_path / "taken" / "sub" / "dir"):
+        assert main(WRITERS[command] + ["--out", str(out)]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and "--out" in err[0] and "taken" in err[0], err
+    assert (tmp_path / "taken").read_text() == "x"
+    _only(tmp_path, ["taken"])
+
+
+def _unwritable_folder(tmp_path: Path) -> Path:
+    """A folder this process cannot create entries in (root ignores modes)."""
+    folder = tmp_path / "locked"
+    folder.mkdir()
+    folder.chmod(0o500)
+    for candidate in (folder, Path("/sys")):
+        try:
+            os.rmdir(tempfile.mkdtemp(dir=candidate))
+        except OSError:
+            return candidate
+    pytest.skip("no unwritable folder to test with")
+
+
+def test_out_under_an_unwritable_folder(tmp_path, capsys):
+    folder = _unwritable_folder(tmp_path)
+    assert main(["run", "--out", str(folder / "out")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--out" in err[0] and "cannot write" in err[0]
+    assert not (folder / "out").exists()
+    (tmp_path / "locked").chmod(0o700)
+
+
+@pytest.mark.parametrize("jobs", ["0", "-3"])
+def test_jobs_below_one(jobs, tmp_path, capsys):
+    assert main(["reproduce", "--jobs", jobs, "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--jobs" in err[0] and jobs in err[0]
+    _only(tmp_path, [])
+
+
+# --- interrupts ---------------------------------------------------------
+
+# `trajadv` as installed, with the reproduction's first push moved to 0.5 s:
+# its shared prefix is short, so the process pool starts within seconds and
+# the eight 20 s branches keep it busy while the signal arrives.
+REPRODUCE_SOON = ("import sys; import trajadv_drake.reproduction as r; "
+                  "r.PUSH_START = 0.5; from trajadv_drake.cli import main; "
+                  "sys.exit(main(sys.argv[1:]))")
+
+
+def _children(pid: int) -> list[int]:
+    found = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                stat = Path(f"/proc/{entry}/stat").read_text()
+            except OSError:
+                continue
+            if int(stat.rsplit(")", 1)[1].split()[1]) == pid:
+                found.append(int(entry))
+    return found
+
+
+def _alive(pid: int) -> bool:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+def _interrupt(argv, cwd: Path, signum: int, *, ready, to_group: bool,
+               timeout: float = 60.0):
+    """Starts ``argv``, waits until ``ready(process)``, sends ``signum``.
+
+    Returns (exit code, stderr, the process's children at the signal).
+    """
+    process = subprocess.Popen(argv, cwd=cwd, stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, text=True,
+                               start_new_session=True)
+    deadline = time.monotonic() + timeout
+    children = []
+    while not ready(process, children):
+        assert process.poll() is None, process.communicate()
+        assert time.monotonic() < deadline, "never got ready"
+        time.sleep(0.05)
+        children = _children(process.pid)
+    (os.killpg if to_group else os.kill)(process.pid, signum)
+    _, err = process.communicate(timeout=timeout)
+    return process.returncode, err, children
+
+
+@pytest.mark.parametrize("signum, to_group", [
+    (signal.SIGTERM, False),  # `kill PID`
+    (signal.SIGINT, True),  # Ctrl-C: the whole process group
+], ids=["SIGTERM", "SIGINT"])
+def test_interrupted_reproduce_leaves_nothing(signum, to_group, tmp_path):
+    code, err, workers = _interrupt(
+        [sys.executable, "-c", REPRODUCE_SOON, "reproduce", "--jobs", "2",
+         "--out", "results"], tmp_path, signum, to_group=to_group,
+        ready=lambda process, children: len(children) == 2)
+    assert code == 128 + signum, err
+    lines = err.strip().splitlines()
+    # The progress line, perhaps a finished run's, and one line saying so.
+    assert lines[-1] == (f"trajadv reproduce: interrupted by "
+                         f"{signal.Signals(signum).name}; nothing left "
+                         "half-written"), err
+    assert not [line for line in lines if "Traceback" in line], err
+    assert len(lines) <= 3, err
+    time.sleep(0.2)  # the workers' exit is reaped by the pool's parent
+    assert workers and not [pid for pid in workers if _alive(pid)]
+    _only(tmp_path, [])  # neither results/ nor a hidden .results.* folder
+
+
+def test_interrupted_run_leaves_nothing(tmp_path):
+    (tmp_path / "s.yaml").write_text("duration: 600\n")
+    started = time.monotonic()
+    code, err, _ = _interrupt(
+        [sys.executable, "-m", "trajadv_drake.cli", "run", "s.yaml", "--out",
+         "out"], tmp_path, signal.SIGTERM, to_group=False,
+        ready=lambda process, children: time.monotonic() - started > 3.0)
+    assert code == 143
+    assert err.strip().splitlines() == [
+        "trajadv run: interrupted by SIGTERM; nothing left half-written"]
+    _only(tmp_path, ["s.yaml"])
+
+
+def test_a_signal_during_the_final_moves_waits_for_them(tmp_path, monkeypatch):
+    """SIGTERM while staged_dir moves the finished entries: all of them land."""
+    from trajadv_drake.interrupts import Interrupted, interrupts_raise
+    from trajadv_drake.output import staged_dir
+
+    real_replace = os.replace
+    moved = []
+
+    def replace_and_signal(source, target):
+        if not moved:
+            os.kill(os.getpid(), signal.SIGTERM)
+        real_replace(source, target)
+        moved.append(Path(target).name)
+
+    monkeypatch.setattr(os, "replace", replace_and_signal)
+    with interrupts_raise(), pytest.raises(Interrupted) as e:
+        with staged_dir(tmp_path / "out") as tmp:
+            for name in "abc":
+                (tmp / name).write_text(name)
+    assert e.value.exit_code == 143
+    assert moved == list("abc")
+    _only(tmp_path, ["out"])
+    _only(tmp_path / "out", list("abc"))
+    assert signal.getsignal(signal.SIGTERM) is signal.SIG_DFL
+
+
+# --- warnings -----------------------------------------------------------
+
+def test_a_500_N_push_says_what_happened(tmp_path, capsys):
+    """The issue's example: saturation, a large error, psi_dot after the push."""
+    (tmp_path / "s.yaml").write_text(
+        "duration: 3.0\nwrenches: [{start: 1.0, duration: 0.75, "
+        "wrench: [500, 0, 0, 0, 0, 0]}]\n")
+    assert main(["run", str(tmp_path / "s.yaml"), "--out",
+                 str(tmp_path / "out")]) == 0
+    err = capsys.readouterr().err.strip().splitlines()
+    log = RunLog.load(tmp_path / "out")
+    summary = log.summary()
+    assert err == [f"trajadv run: warning: {w}" for w in summary["warnings"]]
+    # Independently of the controller's flags: a torque at the 20 N m limit.
+    at_limit = np.isclose(np.abs(log["tau"]), 20.0, rtol=0, atol=1e-12).any(axis=1)
+    assert summary["saturated_steps"] == at_limit.sum() > 0
+    error = np.linalg.norm(log["x"] - log["x_d"], axis=1)
+    saturation, tracking, advancing = summary["warnings"]
+    assert f"on {at_limit.sum()} of {len(log['t'])} control steps" in saturation
+    assert f"reached {error.max() * 1e3:.1f} mm" in tracking
+    assert "above tracking_error_warning (50 mm)" in tracking
+    # psi_dot > 1 after the push has ended and its reading has decayed.
+    t, applied = log["t"], np.abs(log["wrench_applied"]).max(axis=1)
+    assert (log["psi_dot"][(t > 1.75 + 0.15) & (applied == 0)] > 1).any()
+    assert advancing.startswith("psi advanced on ")
+
+
+def test_a_table_push_gives_no_warning():
+    from trajadv_drake.reproduction import REALISTIC_SENSOR
+    from trajadv_drake.scenario import WrenchPulse
+
+    log = simulate(Scenario(duration=3.0, sensor=REALISTIC_SENSOR, wrenches=[
+        WrenchPulse(start=1.0, duration=0.75, wrench=[10, 0, 0, 0, 0, 0])]))
+    assert log.summary()["advancement_s"] > 0.5
+    assert log.summary()["warnings"] == []
+
+
+def _synthetic_log(**arrays) -> RunLog:
+    n = len(arrays["psi_dot"])
+    base = {"t": np.arange(n) * 0.01, "wrench_measured": np.zeros((n, 6)),
+            "tau_saturated": np.zeros((n, 6)), "x": np.zeros((n, 3)),
+            "x_d": np.zeros((n, 3))}
+    return RunLog(arrays.pop("scenario", Scenario()), base | arrays)
+
+
+def test_advancing_without_push_looks_around_each_step():
+    psi_dot = np.ones(101)
+    psi_dot[[45, 58, 80]] = 2.0
+    wrench = np.zeros((101, 6))
+    wrench[50, 0] = 0.51  # above the ideal sensor's 0.5 N band
+    wrench[70:75, 4] = 0.019  # a torque inside its 0.02 N m band
+    log = _synthetic_log(psi_dot=psi_dot, wrench_measured=wrench)
+    # 45 and 58 are within 0.1 s (10 steps) of the push seen at 50; 80 is not.
+    assert np.flatnonzero(advancing_without_push(log)).tolist() == [80]
+    assert run_warnings(log) == [
+        "psi advanced on 1 control steps with no measured push above the "
+        "sensor's noise, first at t = 0.80 s (psi_dot up to 2.00)"]
+    # With 0.2 N noise on fx the band is 3 * 0.2 + 0.5 N: 0.51 N is noise.
+    noisy = Scenario()
+    noisy.sensor.noise_std[0] = 0.2
+    assert advancing_without_push(_synthetic_log(
+        psi_dot=psi_dot, wrench_measured=wrench, scenario=noisy)).sum() == 3
+
+
+def test_tracking_warning_threshold_is_the_scenario_key():
+    x_d = np.zeros((5, 3))
+    x = x_d.copy()
+    x[3] = [0.0, 0.03, 0.04]  # 50 mm
+    at = Scenario(tracking_error_warning=0.05)
+    assert run_warnings(_synthetic_log(psi_dot=np.ones(5), x=x, x_d=x_d,
+                                       scenario=at)) == []
+    below = Scenario(tracking_error_warning=0.049)
+    assert run_warnings(_synthetic_log(psi_dot=np.ones(5), x=x, x_d=x_d,
+                                       scenario=below)) == [
+        "tracking error reached 50.0 mm at t = 0.03 s, above "
+        "tracking_error_warning (49 mm)"]
+
+
+# --- the reference, checked before running ------------------------------
+
+def test_a_reference_out_of_reach_is_refused_before_running(tmp_path, capsys):
+    (tmp_path / "s.yaml").write_text("reference: {amplitude: 0.5}\n")
+    assert main(["run", str(tmp_path / "s.yaml"), "--out",
+                 str(tmp_path / "out")]) == 2
+    (err,) = capsys.readouterr().err.strip().splitlines()
+    assert err.startswith("trajadv run: error: reference.amplitude: ")
+    # 0.5 sin(2 pi 0.1 psi) passes 0.14 m (the reach, below) before psi = 0.5.
+    assert "psi = 0.50 s" in err and "out of reach" in err
+    _only(tmp_path, ["s.yaml"])
+
+
+def _closed_loop_without_check(text: str) -> RunLog:
+    from pydrake.systems.analysis import Simulator
+
+    from trajadv_drake.simulation import build_closed_loop
+
+    scenario = load_scenario(data=text)
+    loop = build_closed_loop(scenario)
+    simulator = Simulator(loop.diagram)
+    loop.set_initial_state(simulator.get_mutable_context(), scenario.seed)
+    simulator.AdvanceTo(scenario.duration)
+    return RunLog(scenario, loop.logs(simulator.get_context()))
+
+
+def test_the_check_predicts_where_the_closed_loop_fails():
+    """x amplitude 0.15 m: refused at psi ~ 1.9, where the loop saturates."""
+    from trajadv_drake.reachability import UnreachableError
+
+    text = "duration: 2.5\nreference: {amplitude: 0.15}\n"
+    with pytest.raises(UnreachableError, match=r"psi = (\d\.\d\d)") as e:
+        simulate(load_scenario(data=text))
+    psi = float(re.search(r"psi = (\d\.\d\d)", str(e.value)).group(1))
+    assert 1.5 <= psi <= 2.0
+    log = _closed_loop_without_check(text)
+    t, error = log["t"], log.tracking_error()
+    saturated = log["tau_saturated"].any(axis=1)
+    # psi = t here (no push): tracked to 1 mm until just before that psi,
+    # and the torque saturates within 0.2 s of it.
+    assert error[t < psi - 0.1].max() < 1e-3
+    assert not saturated[t < psi - 0.1].any()
+    assert saturated[(t >= psi - 0.1) & (t < psi + 0.2)].any()
+
+
+def test_a_reference_within_reach_runs_as_before():
+    text = "duration: 2.5\nreference: {amplitude: 0.13}\n"
+    log = simulate(load_scenario(data=text))
+    assert log.tracking_error().max() < 1e-3
+    assert log.summary()["saturated_steps"] == 0
+
+
+@pytest.mark.parametrize("text, key, psi", [
+    # The issue's 3 cm z reference: the knee straightens at the trough
+    # (psi = 7.5 s), out of reach just before it.
+    ("reference: {axis: z, amplitude: 0.03}", "reference.amplitude", (6.5, 7.5)),
+    ("{reference: {amplitude: 0.5}, controller: {task: position}}",
+     "reference.amplitude", (0.3, 0.5)),
+    # A straight knee at home: singular before anything moves.
+    ("model: {home: [0.35, 0.1, 0.0, 0.0, -0.35, -0.1]}", "model.home", (0, 0)),
+])
+def test_unreachable_references_name_the_key_and_psi(text, key, psi):
+    from trajadv_drake.reachability import UnreachableError
+
+    with pytest.raises(UnreachableError, match=r"psi = (\d+\.\d\d)") as e:
+        simulate(load_scenario(data=text))
+    assert str(e.value).startswith(f"{key}: ")
+    found = float(re.search(r"psi = (\d+\.\d\d)", str(e.value)).group(1))
+    assert psi[0] <= found <= psi[1]
+
+
+def test_reachable_references_pass():
+    from trajadv_drake.reachability import scenario_psi_end
+    from trajadv_drake.simulation import _check_reference, build_closed_loop
+
+    for text in ("{}", "reference: {axis: z, amplitude: 0.025}",
+                 "controller: {task: position}", "reference: {axis: y}"):
+        scenario = load_scenario(data=text)
+        _check_reference(build_closed_loop(scenario), [scenario])
+    s = load_scenario(data="duration: 10\npsi_dot_upper: 4\nwrenches: "
+                           "[{start: 2, duration: 1}, {start: 9, duration: 5}]")
+    assert scenario_psi_end(s) == 10 + 4 * (1 + 1)

@@ -371,13 +371,15 @@ def test_unreachable_references_name_the_key_and_psi(text, key, psi):
 
 
 def test_reachable_references_pass():
-    from trajadv_drake.reachability import scenario_psi_end
-    from trajadv_drake.simulation import _check_reference, build_closed_loop
+    from trajadv_drake.reachability import (check_scenario_reference,
+                                            scenario_psi_end)
+    from trajadv_drake.simulation import build_closed_loop
 
     for text in ("{}", "reference: {axis: z, amplitude: 0.025}",
                  "controller: {task: position}", "reference: {axis: y}"):
         scenario = load_scenario(data=text)
-        _check_reference(build_closed_loop(scenario), [scenario])
+        loop = build_closed_loop(scenario)
+        check_scenario_reference(loop.plant, loop.path, [scenario])
     s = load_scenario(data="duration: 10\npsi_dot_upper: 4\nwrenches: "
                            "[{start: 2, duration: 1}, {start: 9, duration: 5}]")
     assert scenario_psi_end(s) == 10 + 4 * (1 + 1)

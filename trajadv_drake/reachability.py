@@ -31,6 +31,7 @@ from pydrake.solvers import Solve
 
 from .config import Gains
 from .errors import InputError
+from .icub_leg import FOOT
 from .path import ReferencePath
 
 MAX_STEP = 0.1  # psi between samples
@@ -131,3 +132,17 @@ def check_reference(plant: MultibodyPlant, frame: Frame, path: ReferencePath,
         raise UnreachableError(
             f"{'model.home' if psi == 0.0 else key}: the reference at "
             f"psi = {psi:.2f} s cannot be tracked: {reason}")
+
+
+def check_scenario_reference(plant: MultibodyPlant, path: ReferencePath,
+                             scenarios, *, key: str = "reference.amplitude"
+                             ) -> None:
+    """The iCub experiment's check: the foot over the psi the scenarios reach.
+
+    ``scenarios`` share every setting but pushes and duration (one closed loop).
+    """
+    scenarios = list(scenarios)
+    first = scenarios[0]
+    check_reference(plant, plant.GetFrameByName(FOOT), path,
+                    max(scenario_psi_end(s) for s in scenarios),
+                    task=first.controller.task, posture=first.model.home, key=key)

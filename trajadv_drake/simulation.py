@@ -21,7 +21,7 @@ from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 from .errors import InputError
 from .method import AddTrajectoryAdvancement, TrajectoryAdvancement
 from .path import ReferencePath
-from .reachability import check_reference, scenario_psi_end
+from .reachability import check_scenario_reference
 from .run_log import (AddRunLogger, RunLog, RunLogger, collect_logs,
                       recorded_ports)
 from .scenario import Scenario, method_config, reference_path
@@ -124,15 +124,6 @@ def _finish(loop: ClosedLoop, scenario: Scenario, context: Context) -> RunLog:
     return RunLog(scenario, arrays)
 
 
-def _check_reference(loop: ClosedLoop, scenarios, *, custom_path=False) -> None:
-    """The path within reach over the psi the runs can reach, or UnreachableError."""
-    first = next(iter(scenarios))
-    check_reference(loop.plant, loop.plant.GetFrameByName(FOOT), loop.path,
-                    max(scenario_psi_end(s) for s in scenarios),
-                    task=first.controller.task, posture=first.model.home,
-                    key="path" if custom_path else "reference.amplitude")
-
-
 def simulate(scenario: Scenario, *, path: ReferencePath | None = None,
              meshcat=None, monitor: Callable | None = None) -> RunLog:
     """Runs ``scenario`` for its duration and returns its logs.
@@ -143,7 +134,8 @@ def simulate(scenario: Scenario, *, path: ReferencePath | None = None,
     The reference is checked first (``reachability``): UnreachableError.
     """
     loop = build_closed_loop(scenario, path=path, meshcat=meshcat)
-    _check_reference(loop, [scenario], custom_path=path is not None)
+    check_scenario_reference(loop.plant, loop.path, [scenario],
+                             key="path" if path else "reference.amplitude")
     simulator = Simulator(loop.diagram)
     if monitor is not None:
         simulator.set_monitor(monitor)
@@ -190,7 +182,7 @@ def simulate_branches(scenarios: Mapping[str, Scenario], *,
     first = next(iter(scenarios.values()))
     prefix = shared_prefix(scenarios)
     loop = build_closed_loop(first)
-    _check_reference(loop, scenarios.values())
+    check_scenario_reference(loop.plant, loop.path, scenarios.values())
     simulator = Simulator(loop.diagram)
     context = simulator.get_mutable_context()
     loop.station.human.set_pushes(

@@ -19,7 +19,8 @@ import time
 
 import numpy as np
 
-from trajadv_drake.icub_leg import foot_jacobian, make_leg_plant
+from trajadv_drake.icub_leg import FOOT, make_leg_plant
+from trajadv_drake.robot import frame_jacobian
 from trajadv_drake.scenario import Scenario, WrenchPulse
 from trajadv_drake.simulation import DivergedError, simulate
 
@@ -49,7 +50,7 @@ def _omega_at_home() -> np.ndarray:
     """
     plant = make_leg_plant()
     context = plant.CreateDefaultContext()
-    J = foot_jacobian(plant, context)
+    J = frame_jacobian(plant, context, plant.GetFrameByName(FOOT))
     omega = J @ np.linalg.solve(plant.CalcMassMatrix(context), J.T)
     return np.hstack([omega[3:, 3:], omega[3:, :3]])  # Drake rows [w; v]
 

@@ -1,10 +1,10 @@
 """How long the reference check (``trajadv_drake.reachability``) adds to a run.
 
 Times ``check_scenario_reference`` on an already built closed loop, as
-``simulate`` calls it, for the default 20 s run, the reproduction's eight runs (one
-check over all of them, as ``simulate_branches`` does), the position task,
-an aperiodic path (the sinusoid with its period hidden: every 0.1 of psi
-over the whole run is solved) and a refused reference. Median of
+``simulate`` calls it, for the default 20 s run, the reproduction's eight
+runs (one check over all of them, as ``simulate_branches`` does), the
+position task, an aperiodic path (the sinusoid with its period hidden:
+every 0.1 of psi over the whole run is solved) and a refused reference. Median of
 ``--repeats``, JSON to ``--out``. The goal is < 0.5 s for the default run.
 
     .venv/bin/python benchmarks/reachability.py --out reach.json
@@ -31,7 +31,7 @@ class Aperiodic:
 
     def __init__(self, path):
         self._path = path
-        self.period = None
+        self.period = self.end = None
 
     def evaluate(self, psi):
         return self._path.evaluate(psi)
@@ -62,16 +62,17 @@ def main(argv=None) -> int:
         scenario = load_scenario(data=text)
         loop = build_closed_loop(scenario)
         report[name] = timed(lambda: check_scenario_reference(
-            loop.plant, loop.path, [scenario]), args.repeats)
+            loop.plant, loop.station.frame, loop.path, [scenario]), args.repeats)
     runs = paper_scenarios()
     loop = build_closed_loop(runs["none"])
     report["reproduction, 8 runs"] = timed(
-        lambda: check_scenario_reference(loop.plant, loop.path, runs.values()),
+        lambda: check_scenario_reference(loop.plant, loop.station.frame,
+                                         loop.path, runs.values()),
         args.repeats)
     scenario = load_scenario(data="{}")
     loop = build_closed_loop(scenario)
     report["aperiodic path, psi to 20"] = timed(lambda: check_reference(
-        loop.plant, loop.plant.GetFrameByName("r_foot"), Aperiodic(loop.path),
+        loop.plant, loop.station.frame, Aperiodic(loop.path),
         scenario_psi_end(scenario)), args.repeats)
     with open(args.out, "w") as f:
         json.dump(report, f, indent=2)

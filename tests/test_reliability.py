@@ -224,7 +224,7 @@ def test_a_signal_during_the_final_moves_waits_for_them(tmp_path, monkeypatch):
 # --- warnings -----------------------------------------------------------
 
 def test_a_500_N_push_says_what_happened(tmp_path, capsys):
-    """The issue's example: saturation, a large error, psi_dot after the push."""
+    """The issue's example: the torque saturates and the error is large."""
     (tmp_path / "s.yaml").write_text(
         "duration: 3.0\nwrenches: [{start: 1.0, duration: 0.75, "
         "wrench: [500, 0, 0, 0, 0, 0]}]\n")
@@ -234,18 +234,38 @@ def test_a_500_N_push_says_what_happened(tmp_path, capsys):
     log = RunLog.load(tmp_path / "out")
     summary = log.summary()
     assert err == [f"trajadv run: warning: {w}" for w in summary["warnings"]]
-    # Independently of the controller's flags: a torque at the 20 N m limit.
+    # Independently of the logged flags: a torque at the 20 N m limit.
     at_limit = np.isclose(np.abs(log["tau"]), 20.0, rtol=0, atol=1e-12).any(axis=1)
     assert summary["saturated_steps"] == at_limit.sum() > 0
     error = np.linalg.norm(log["x"] - log["x_d"], axis=1)
-    saturation, tracking, advancing = summary["warnings"]
-    assert f"on {at_limit.sum()} of {len(log['t'])} control steps" in saturation
+    saturation, tracking = summary["warnings"]
+    assert saturation == (f"torque at its limit (20 N m) on {at_limit.sum()} "
+                          f"of {len(log['t'])} control steps, first at "
+                          f"t = {log['t'][at_limit.argmax()]:.2f} s")
     assert f"reached {error.max() * 1e3:.1f} mm" in tracking
     assert "above tracking_error_warning (50 mm)" in tracking
-    # psi_dot > 1 after the push has ended and its reading has decayed.
-    t, applied = log["t"], np.abs(log["wrench_applied"]).max(axis=1)
-    assert (log["psi_dot"][(t > 1.75 + 0.15) & (applied == 0)] > 1).any()
-    assert advancing.startswith("psi advanced on ")
+    # psi did not advance once the push was over, so no third warning.
+    assert (log["psi_dot"][log["t"] > 1.75 + 0.02] == 1.0).all()
+
+
+def test_psi_advancing_on_a_push_within_the_noise_is_a_warning():
+    """A 1 N push under 0.2 N sensor noise advances psi; its reading stays
+    inside the noise band, so the method cannot tell it from noise."""
+    from trajadv_drake.reproduction import REALISTIC_SENSOR
+    from trajadv_drake.scenario import WrenchPulse
+
+    log = simulate(Scenario(duration=2.0, sensor=REALISTIC_SENSOR, wrenches=[
+        WrenchPulse(start=1.0, duration=0.2, wrench=[1, 0, 0, 0, 0, 0])]))
+    band = 3 * np.array(REALISTIC_SENSOR.noise_std) + np.abs(
+        REALISTIC_SENSOR.bias) + [0.5, 0.5, 0.5, 0.02, 0.02, 0.02]
+    assert (np.abs(log["wrench_measured"]) <= band).all()
+    assert log.summary()["advancement_s"] > 0.01
+    (warning,) = log.summary()["warnings"]
+    advanced = np.flatnonzero(log["psi_dot"] > 1.0)
+    assert warning == (
+        f"psi advanced on {advanced.size} control steps with no measured push "
+        f"above the sensor's noise, first at t = {log['t'][advanced[0]]:.2f} s "
+        f"(psi_dot up to {log['psi_dot'].max():.2f})")
 
 
 def test_a_table_push_gives_no_warning():
@@ -357,8 +377,12 @@ def test_a_reference_within_reach_runs_as_before():
     ("reference: {axis: z, amplitude: 0.03}", "reference.amplitude", (6.5, 7.5)),
     ("{reference: {amplitude: 0.5}, controller: {task: position}}",
      "reference.amplitude", (0.3, 0.5)),
-    # A straight knee at home: singular before anything moves.
-    ("model: {home: [0.35, 0.1, 0.0, 0.0, -0.35, -0.1]}", "model.home", (0, 0)),
+    # 0.2 m along x: the leg nears a singularity at psi = 1.2 (the closed
+    # loop saturates from t = 1.24 s).
+    ("reference: {amplitude: 0.2}", "reference.amplitude", (1.0, 1.3)),
+    # Via points: the key at fault is reference.points.
+    ("reference: {kind: via_points, points: [[0.3, 0, 0]], times: [4.0]}",
+     "reference.points", (0.1, 4.0)),
 ])
 def test_unreachable_references_name_the_key_and_psi(text, key, psi):
     from trajadv_drake.reachability import UnreachableError
@@ -379,7 +403,8 @@ def test_reachable_references_pass():
                  "controller: {task: position}", "reference: {axis: y}"):
         scenario = load_scenario(data=text)
         loop = build_closed_loop(scenario)
-        check_scenario_reference(loop.plant, loop.path, [scenario])
+        check_scenario_reference(loop.plant, loop.station.frame, loop.path,
+                                 [scenario])
     s = load_scenario(data="duration: 10\npsi_dot_upper: 4\nwrenches: "
                            "[{start: 2, duration: 1}, {start: 9, duration: 5}]")
     assert scenario_psi_end(s) == 10 + 4 * (1 + 1)

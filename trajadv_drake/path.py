@@ -52,6 +52,11 @@ class ReferencePath(abc.ABC):
         """The psi after which the path repeats itself, or None."""
         return None
 
+    @property
+    def end(self) -> float | None:
+        """The psi after which the path holds still, or None."""
+        return None
+
 
 class Sinusoid(ReferencePath):
     """The paper's reference: a 1D sinusoid along a world axis, orientation held.

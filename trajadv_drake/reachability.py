@@ -6,11 +6,13 @@ pose: the task frame's position within ``POSITION_TOLERANCE`` and, for the
 ``pose`` task, its orientation within ``ORIENTATION_TOLERANCE``, inside the
 joint limits; the ``position`` task also minimizes the distance to the
 posture (its null-space task). Each solve starts from the previous solution,
-so the check follows one branch of the leg's kinematics, as the controller
+so the check follows one branch of the robot's kinematics, as the controller
 does. A pose is also refused near a singularity: the smallest singular value
 of the task Jacobian (the controlled rows) at the solution must be at least
-``MIN_SINGULAR_VALUE``. A periodic path (``ReferencePath.period``) is
-checked over one period at most.
+``MIN_SINGULAR_RATIO`` of its value at the posture (home), where the run
+starts (``build_closed_loop`` refuses a singular home). A periodic path
+(``ReferencePath.period``) is checked over one period at most, one that
+comes to rest (``ReferencePath.end``) up to its end.
 
 ``psi_end`` for a scenario (``scenario_psi_end``) is the run's duration
 plus ``psi_dot_upper`` times the pushes' time within the run: psi_dot is 1
@@ -31,17 +33,17 @@ from pydrake.solvers import Solve
 
 from .config import Gains
 from .errors import InputError
-from .icub_leg import FOOT
 from .path import ReferencePath
 
 MAX_STEP = 0.1  # psi between samples
 POSITION_TOLERANCE = 1e-5  # m
 ORIENTATION_TOLERANCE = 1e-4  # rad
-# m per rad for the linear rows (the angular rows are unitless). iCub's leg:
-# 0.060 at home, 0.012 at the bottom of a 2.5 cm z sinusoid (which runs
-# without saturating), 0 with the knee straight (a 2.8 cm z sinusoid's bottom
-# is out of reach).
-MIN_SINGULAR_VALUE = 0.01
+# Of the smallest singular value at the posture (units differ by robot: m
+# per rad for the linear rows). iCub's leg: 0.060 at home; 0.0122 (0.20 of
+# it) at the bottom of a 2.5 cm z sinusoid, which runs without saturating;
+# 0.0078 (0.13) at psi = 1.2 of a 0.2 m x sinusoid, where the closed loop
+# saturates from t = 1.24 s; 0 with the knee straight.
+MIN_SINGULAR_RATIO = 0.15
 
 
 class UnreachableError(InputError):
@@ -85,7 +87,7 @@ class _Problem:
 def first_unreachable(plant: MultibodyPlant, frame: Frame, path: ReferencePath,
                       psi_end: float, *, task: str = "pose",
                       posture: np.ndarray | None = None, step: float = MAX_STEP,
-                      min_singular_value: float = MIN_SINGULAR_VALUE
+                      min_singular_ratio: float = MIN_SINGULAR_RATIO
                       ) -> tuple[float, str] | None:
     """The first sampled psi whose pose fails, and why; None if all pass."""
     posture = plant.GetDefaultPositions() if posture is None else np.asarray(
@@ -93,8 +95,18 @@ def first_unreachable(plant: MultibodyPlant, frame: Frame, path: ReferencePath,
     rows = Gains(task=task).rows()
     context = plant.CreateDefaultContext()
     world = plant.world_frame()
-    if path.period is not None:
-        psi_end = min(psi_end, path.period)
+
+    def smallest_singular_value(q):
+        plant.SetPositions(context, q)
+        J = plant.CalcJacobianSpatialVelocity(
+            context, JacobianWrtVariable.kV, frame, np.zeros(3), world,
+            world)[rows]
+        return np.linalg.svd(J, compute_uv=False)[-1]
+
+    threshold = min_singular_ratio * smallest_singular_value(posture)
+    for last in (path.period, path.end):  # nothing new after these
+        if last is not None:
+            psi_end = min(psi_end, last)
     problem, guess = None, posture
     for psi in np.append(np.arange(0.0, psi_end, step), psi_end):
         point = path.evaluate(float(psi))
@@ -107,15 +119,12 @@ def first_unreachable(plant: MultibodyPlant, frame: Frame, path: ReferencePath,
             return float(psi), (
                 f"x_d = {np.round(point.position, 4).tolist()} m is out of "
                 "reach within the joint limits")
-        plant.SetPositions(context, q)
-        J = plant.CalcJacobianSpatialVelocity(
-            context, JacobianWrtVariable.kV, frame, np.zeros(3), world,
-            world)[rows]
-        sigma = np.linalg.svd(J, compute_uv=False)[-1]
-        if sigma < min_singular_value:
+        sigma = smallest_singular_value(q)
+        if sigma < threshold:
             return float(psi), (
                 f"the robot is near a singularity there (smallest singular "
-                f"value of J {sigma:.3g} < {min_singular_value:g})")
+                f"value of J {sigma:.3g}, under {min_singular_ratio:g} of "
+                f"its {threshold / min_singular_ratio:.3g} at home)")
         guess = q
     return None
 
@@ -124,25 +133,30 @@ def check_reference(plant: MultibodyPlant, frame: Frame, path: ReferencePath,
                     psi_end: float, *, task: str = "pose",
                     posture: np.ndarray | None = None,
                     key: str = "reference.amplitude") -> None:
-    """Raises UnreachableError naming ``key`` (``model.home`` at psi = 0)."""
+    """Raises UnreachableError naming ``key`` and the psi of the first failure."""
     failure = first_unreachable(plant, frame, path, psi_end, task=task,
                                 posture=posture)
     if failure is not None:
         psi, reason = failure
-        raise UnreachableError(
-            f"{'model.home' if psi == 0.0 else key}: the reference at "
-            f"psi = {psi:.2f} s cannot be tracked: {reason}")
+        raise UnreachableError(f"{key}: the reference at psi = {psi:.2f} s "
+                               f"cannot be tracked: {reason}")
 
 
-def check_scenario_reference(plant: MultibodyPlant, path: ReferencePath,
-                             scenarios, *, key: str = "reference.amplitude"
-                             ) -> None:
-    """The iCub experiment's check: the foot over the psi the scenarios reach.
+def check_scenario_reference(plant: MultibodyPlant, frame: Frame,
+                             path: ReferencePath, scenarios, *,
+                             key: str | None = None) -> None:
+    """A scenario's check: its task frame over the psi its runs can reach.
 
-    ``scenarios`` share every setting but pushes and duration (one closed loop).
+    ``scenarios`` share every setting but pushes and duration (one closed
+    loop). ``key`` names the path in the error; by default the scenario's
+    ``reference.amplitude`` (a sinusoid) or ``reference.points``.
     """
     scenarios = list(scenarios)
     first = scenarios[0]
-    check_reference(plant, plant.GetFrameByName(FOOT), path,
+    if key is None:
+        key = ("reference.amplitude" if first.reference.kind == "sinusoid"
+               else "reference.points")
+    check_reference(plant, frame, path,
                     max(scenario_psi_end(s) for s in scenarios),
-                    task=first.controller.task, posture=first.model.home, key=key)
+                    task=first.controller.task, posture=plant.GetDefaultPositions(),
+                    key=key)

@@ -134,8 +134,8 @@ def simulate(scenario: Scenario, *, path: ReferencePath | None = None,
     The reference is checked first (``reachability``): UnreachableError.
     """
     loop = build_closed_loop(scenario, path=path, meshcat=meshcat)
-    check_scenario_reference(loop.plant, loop.path, [scenario],
-                             key="path" if path else "reference.amplitude")
+    check_scenario_reference(loop.plant, loop.station.frame, loop.path,
+                             [scenario], key="path" if path else None)
     simulator = Simulator(loop.diagram)
     if monitor is not None:
         simulator.set_monitor(monitor)
@@ -182,7 +182,8 @@ def simulate_branches(scenarios: Mapping[str, Scenario], *,
     first = next(iter(scenarios.values()))
     prefix = shared_prefix(scenarios)
     loop = build_closed_loop(first)
-    check_scenario_reference(loop.plant, loop.path, scenarios.values())
+    check_scenario_reference(loop.plant, loop.station.frame, loop.path,
+                             scenarios.values())
     simulator = Simulator(loop.diagram)
     context = simulator.get_mutable_context()
     loop.station.human.set_pushes(

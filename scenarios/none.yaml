@@ -21,6 +21,7 @@ sensor:
   bias: [0.1, -0.1, 0.1, 0.002, -0.002, 0.002]
   cutoff: 20.0
   compensation: full
+  dropouts: []
 controller:
   kp_linear: [400.0, 400.0, 400.0]
   kp_angular: [400.0, 400.0, 400.0]

@@ -408,3 +408,94 @@ def test_reachable_references_pass():
     s = load_scenario(data="duration: 10\npsi_dot_upper: 4\nwrenches: "
                            "[{start: 2, duration: 1}, {start: 9, duration: 5}]")
     assert scenario_psi_end(s) == 10 + 4 * (1 + 1)
+
+
+# --- sensor dropouts ----------------------------------------------------
+
+DROPOUT_RUN = """duration: 2.5
+wrenches: [{start: 1.0, duration: 0.75, wrench: [10, 0, 0, 0, 0, 0]}]
+sensor: {noise_std: [0.2, 0.2, 0.2, 0.005, 0.005, 0.005], cutoff: 20.0,
+         dropouts: [{start: 1.2, duration: 0.3}, {start: 2.2, duration: .inf}]}
+"""
+
+
+@pytest.fixture(scope="module")
+def dropout_runs():
+    """The same assistive push with and without the sensor's dropouts."""
+    with_dropouts = load_scenario(data=DROPOUT_RUN)
+    import dataclasses
+    sensor = dataclasses.replace(with_dropouts.sensor, dropouts=[])
+    return (simulate(with_dropouts),
+            simulate(dataclasses.replace(with_dropouts, sensor=sensor)))
+
+
+def test_a_dropout_is_no_reading_and_no_push(dropout_runs):
+    log, _ = dropout_runs
+    t = log["t"]
+    # The control steps in [1.2, 1.5) and from 2.2 on (t is a sum of 10 ms).
+    lost = ((t > 1.2 - 1e-9) & (t < 1.5 - 1e-9)) | (t > 2.2 - 1e-9)
+    assert lost.sum() == 30 + 31
+    assert (log["sensor_valid"] == ~lost).all()
+    assert np.isnan(log["wrench_measured"][lost]).all()
+    assert np.isfinite(log["wrench_measured"][~lost]).all()  # the filter recovers
+    summary = log.summary()
+    assert summary["dropout_steps"] == 61
+    assert summary["warnings"] == [
+        "the F/T sensor gave no reading on 61 control steps in 2 dropouts, the "
+        "first at t = 1.20 s; treated as no push"]
+    # No push seen: no alpha, no correction, and psi_dot = 1 on the next step
+    # (psi_dot logged at k was computed at k - 1).
+    assert (log["alpha"][lost] == 0).all() and (log["correction"][lost] == 0).all()
+    after = np.flatnonzero(lost)[:-1] + 1
+    assert (log["psi_dot"][after] == 1.0).all()
+    for name in ("psi", "psi_dot", "tau", "q", "v", "x", "lyapunov"):
+        assert np.isfinite(log[name]).all(), name
+
+
+def test_a_dropout_removes_the_wrench_feed_forward(dropout_runs):
+    """At the first lost step the torque lacks exactly Delta^-1 (c - Omega f)."""
+    from trajadv_drake.conventions import paper_to_drake
+    from trajadv_drake.icub_leg import FOOT, make_leg_plant
+    from trajadv_drake.robot import frame_jacobian
+
+    lost_run, kept_run = dropout_runs
+    t = lost_run["t"]
+    k = int(np.flatnonzero(~lost_run["sensor_valid"])[0])
+    # Alike until then; the held torque logged at k + 1 is the one computed at k.
+    assert np.array_equal(lost_run["q"][: k + 1], kept_run["q"][: k + 1])
+    assert np.array_equal(lost_run["tau"][: k + 1], kept_run["tau"][: k + 1])
+    assert kept_run["psi_dot"][k + 1] > 1.0  # the push was helping there
+    plant = make_leg_plant()
+    context = plant.CreateDefaultContext()
+    plant.SetPositions(context, kept_run["q"][k])
+    plant.SetVelocities(context, kept_run["v"][k])
+    J = frame_jacobian(plant, context, plant.GetFrameByName(FOOT))
+    M_inv = np.linalg.inv(plant.CalcMassMatrix(context))
+    Delta = J @ M_inv @ plant.MakeActuationMatrix()
+    Omega = J @ M_inv @ J.T
+    f = paper_to_drake(kept_run["wrench_measured"][k])
+    c = paper_to_drake(kept_run["correction"][k])
+    expected = np.linalg.solve(Delta, c - Omega @ f)
+    difference = kept_run["tau"][k + 1] - lost_run["tau"][k + 1]
+    assert np.abs(difference).max() > 0.1  # N m: the push's share is not small
+    np.testing.assert_allclose(difference, expected, rtol=1e-6, atol=1e-9)
+    assert t[k] == pytest.approx(1.2)
+
+
+def test_dropouts_in_the_cli(tmp_path, capsys):
+    (tmp_path / "s.yaml").write_text(
+        "duration: 1.0\nsensor: {dropouts: [{start: 0.5, duration: 0.1}]}\n")
+    assert main(["run", str(tmp_path / "s.yaml"), "--out",
+                 str(tmp_path / "out"), "--plot"]) == 0
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["trajadv run: warning: the F/T sensor gave no reading on 10 "
+                   "control steps in 1 dropout, the first at t = 0.50 s; "
+                   "treated as no push"]
+    with np.load(tmp_path / "out" / "log.npz") as data:
+        assert (~data["sensor_valid"]).sum() == 10
+    (tmp_path / "bad.yaml").write_text(
+        "duration: 1.0\nsensor: {dropouts: [{start: 1.0}]}\n")
+    assert main(["run", str(tmp_path / "bad.yaml"), "--out",
+                 str(tmp_path / "out2")]) == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert "sensor.dropouts[0].start" in line

@@ -30,10 +30,11 @@ def classify(omega_f: np.ndarray, xdot_d: np.ndarray, alpha_min: float = 0.0
              ) -> tuple[float, np.ndarray]:
     """``(alpha, correction)`` from ``Omega f`` and ``xdot_d``.
 
-    Both are zero when ``||xdot_d|| = 0``: there is no desired direction.
+    Both are zero when ``||xdot_d|| = 0``: there is no desired direction;
+    and when ``Omega f`` is not finite: a sensor dropout, no push.
     """
     speed = math.sqrt(xdot_d @ xdot_d)
-    if speed == 0.0:
+    if speed == 0.0 or not np.isfinite(omega_f).all():
         return 0.0, np.zeros(omega_f.shape)
     direction = xdot_d / speed
     alpha = float(direction @ omega_f)
@@ -46,7 +47,8 @@ class Classifier(LeafSystem):
     """Splits the measured wrench's acceleration ``Omega f`` into helpful and not.
 
     ``wrench_measured`` (6) is ``[torque; force]`` at the task frame's origin,
-    world orientation; ``xdot_d`` and ``correction`` (6) are
+    world orientation (NaN, a sensor dropout: no push); ``xdot_d`` and
+    ``correction`` (6) are
     ``[angular; linear]``; ``alpha`` (1) is in m/s^2 (or rad/s^2).
     ``task_terms`` is ``task_space``'s output.
 

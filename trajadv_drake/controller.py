@@ -119,7 +119,7 @@ class Controller(LeafSystem):
     ``task_space``'s output; ``x_d`` (7) ``[qw, qx, qy, qz, x, y, z]``;
     ``xdot_d``, ``xddot_d``, ``correction`` (6) ``[angular; linear]``;
     ``wrench_measured`` (6) ``[torque; force]`` at the task frame's origin,
-    world orientation.
+    world orientation; NaN (a sensor dropout) counts as no wrench.
 
     .. pydrake_system::
 
@@ -166,9 +166,11 @@ class Controller(LeafSystem):
             terms, self._kp, self._kd, self._x_d.Eval(context),
             self._xdot_d.Eval(context), self._xddot_d.Eval(context),
             self._correction.Eval(context))
-        tau = control_torques(terms, self._gains, xddot_star,
-                              self._wrench.Eval(context), self._posture,
-                              self._B_pinv)
+        wrench = self._wrench.Eval(context)
+        if not np.isfinite(wrench).all():  # a sensor dropout: no push
+            wrench = np.zeros(6)
+        tau = control_torques(terms, self._gains, xddot_star, wrench,
+                              self._posture, self._B_pinv)
         output.SetFromVector(
             np.minimum(np.maximum(tau, self._minus_limit), self._limit))
 

@@ -46,13 +46,13 @@ def run_warnings(log) -> list[str]:
             f"tracking error reached {error[worst] * 1e3:.1f} mm at "
             f"t = {t[worst]:.2f} s, above tracking_error_warning "
             f"({limit * 1e3:g} mm)")
-    valid = sensor_valid(log)
-    if not valid.all():
-        missing = np.flatnonzero(~valid)
+    missing = ~sensor_valid(log)
+    if missing.any():
+        starts = np.flatnonzero(missing & ~np.concatenate([[False], missing[:-1]]))
         found.append(
-            f"the F/T sensor gave no reading on {missing.size} control steps "
-            f"(t = {t[missing[0]]:.2f} to {t[missing[-1]]:.2f} s), treated as "
-            "no push")
+            f"the F/T sensor gave no reading on {missing.sum()} control steps "
+            f"in {starts.size} dropout{'s' if starts.size > 1 else ''}, the "
+            f"first at t = {t[starts[0]]:.2f} s; treated as no push")
     unexplained = advancing_without_push(log)
     if unexplained.any():
         found.append(

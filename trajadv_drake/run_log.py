@@ -30,7 +30,7 @@ from pydrake.systems.primitives import LogVectorOutput, Multiplexer
 from .classifier import classify
 from .controller import lyapunov
 from .conventions import drake_to_paper
-from .diagnostics import run_warnings
+from .diagnostics import run_warnings, sensor_valid
 from .human import Human, wrench_at
 from .method import TrajectoryAdvancement
 from .path import ReferencePath
@@ -93,6 +93,9 @@ def collect_logs(run_logger: RunLogger, root_context, *, plant: MultibodyPlant,
     arrays.update(_computed(arrays, plant=plant, method=method, path=path))
     arrays["tau_saturated"] = (np.abs(arrays["tau"])
                                >= method.config.gains.torque_limit)
+    # NaN readings are sensor dropouts (sensor_dropouts), which the method
+    # took as no push.
+    arrays["sensor_valid"] = np.isfinite(arrays["wrench_measured"]).all(axis=1)
     # The held wrench of each sample is the human's at the sample time.
     pushes = human.pushes(human.GetMyContextFromRoot(root_context))
     arrays["wrench_applied"] = np.array([wrench_at(pushes, t)
@@ -169,6 +172,7 @@ class RunLog:
             "max_tracking_error_m": float(self.tracking_error().max()),
             "max_abs_tau": float(np.abs(self["tau"]).max()),
             "saturated_steps": int(self["tau_saturated"].any(axis=1).sum()),
+            "dropout_steps": int((~sensor_valid(self)).sum()),
             "time_to_goal_s": self.time_to_goal(),
             "sensor_kind": self.scenario.sensor.kind,
             "warnings": run_warnings(self),

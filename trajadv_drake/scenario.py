@@ -103,6 +103,17 @@ class WrenchPulse:
 
 
 @dataclass
+class SensorDropout:
+    """An interval with no sensor reading (NaN), as a driver losing packets."""
+
+    start: float = setting(1.0, unit="s", doc="when the reading is lost",
+                           low=0.0, rule="< duration")
+    duration: float = setting(
+        0.1, unit="s", doc="for how long; .inf: to the end of the run",
+        low=0.0, low_open=True, finite=False)
+
+
+@dataclass
 class SensorConfig:
     """The force/torque sensor: which, and its noise model (paper order, N and N m).
 
@@ -127,6 +138,7 @@ class SensorConfig:
         "full", doc="what the estimate subtracts from the weld's reaction: the "
         "distal links' inertial wrench (full), their weight only, or nothing; "
         "see wrench_estimation", choices=COMPENSATIONS)
+    dropouts: list[SensorDropout] = field(default_factory=list)  # see sensor_dropouts
 
 
 @dataclass
@@ -336,6 +348,10 @@ def validate(s: Scenario) -> None:
                      getattr(s.sensor, name))
         _require(s.sensor.cutoff == 0, "sensor.cutoff",
                  "must be 0 for sensor.kind: ideal", s.sensor.cutoff)
+    for i, d in enumerate(s.sensor.dropouts):
+        _require(d.start < s.duration, f"sensor.dropouts[{i}].start",
+                 f"must be before the end of the run (duration {s.duration:g} s)",
+                 d.start)
     _validate_model(s.model, s.sensor)
 
 

@@ -108,8 +108,9 @@ class DivergedError(InputError):
 
 
 def _require_finite(arrays: dict[str, np.ndarray]) -> None:
+    # A NaN reading is a sensor dropout (sensor_valid), not a divergence.
     bad = {name: np.flatnonzero(~np.isfinite(a).reshape(len(a), -1).all(axis=1))
-           for name, a in arrays.items()}
+           for name, a in arrays.items() if name != "wrench_measured"}
     bad = {name: rows[0] for name, rows in bad.items() if rows.size}
     if bad:
         name = min(bad, key=bad.get)

@@ -7,7 +7,8 @@ URDF; a ``robot.Robot``) as a discrete MultibodyPlant stepping every
 ``plant_time_step``, its base welded; the scripted human pushing the task
 frame, its force held over each control period; the F/T sensor at the
 robot's sensor weld with its noise, read every control period, or an ideal
-sensor (``sensor.kind: ideal``: the human's wrench as applied). The
+sensor (``sensor.kind: ideal``: the human's wrench as applied); either
+loses its reading during ``sensor.dropouts`` (``sensor_dropouts``). The
 scenario's user-facing 6-vectors (paper order) become Drake's order here,
 where the scenario enters the diagram.
 """
@@ -27,6 +28,7 @@ from .ft_sensor import AddForceTorqueSensor, ForceTorqueSensor
 from .human import AddHuman, Human, Push
 from .robot import Robot, add_robot_plant, ft_joint, task_frame
 from .scenario import ModelConfig, Scenario, WrenchPulse
+from .sensor_dropouts import AddSensorDropouts
 
 ICUB = {"leg": icub_leg.ROBOT, "arm": icub_arm.ROBOT}  # model.robot's names
 
@@ -71,13 +73,15 @@ def AddStation(builder: DiagramBuilder, scenario: Scenario) -> Station:
                      p_BoBq_B=frame.GetFixedPoseInBodyFrame().translation())
     s = scenario.sensor
     if s.kind == "ideal":
-        return Station(plant=plant, robot=robot, frame=frame, human=human,
-                       ft_sensor=None,
-                       wrench_measured_output=human.GetOutputPort("wrench"))
-    wrench_measured = AddForceTorqueSensor(
-        builder, plant=plant, joint=ft_joint(plant, robot), period=period,
-        noise_std=paper_to_drake(s.noise_std), bias=paper_to_drake(s.bias),
-        cutoff=s.cutoff, compensation=s.compensation, frame=frame)
+        ft_sensor, wrench_measured = None, human.GetOutputPort("wrench")
+    else:
+        wrench_measured = AddForceTorqueSensor(
+            builder, plant=plant, joint=ft_joint(plant, robot), period=period,
+            noise_std=paper_to_drake(s.noise_std), bias=paper_to_drake(s.bias),
+            cutoff=s.cutoff, compensation=s.compensation, frame=frame)
+        ft_sensor = builder.GetSubsystemByName("ft_sensor")
+    if s.dropouts:
+        wrench_measured = AddSensorDropouts(builder, wrench_measured,
+                                            s.dropouts, period)
     return Station(plant=plant, robot=robot, frame=frame, human=human,
-                   ft_sensor=builder.GetSubsystemByName("ft_sensor"),
-                   wrench_measured_output=wrench_measured)
+                   ft_sensor=ft_sensor, wrench_measured_output=wrench_measured)

@@ -21,6 +21,7 @@ sensor:
   bias: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
   cutoff: 0.0
   compensation: full
+  dropouts: []
 controller:
   kp_linear: [400.0, 400.0, 400.0]
   kp_angular: [400.0, 400.0, 400.0]
@@ -39,3 +40,4 @@ model:
   ft_joint: ''
   home: []
 seed: 0
+tracking_error_warning: 0.05

@@ -101,6 +101,19 @@ def test_out_under_an_unwritable_folder(tmp_path, capsys):
     (tmp_path / "locked").chmod(0o700)
 
 
+def test_scenario_reference_out_is_a_file(tmp_path, capsys):
+    (tmp_path / "folder").mkdir()
+    (tmp_path / "taken").write_text("x")
+    for out in (tmp_path / "folder", tmp_path / "taken" / "ref.md",
+                tmp_path / "missing" / "ref.md"):
+        assert main(["scenario-reference", "--out", str(out)]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and "--out" in err[0], err
+    assert main(["scenario-reference", "--out", str(tmp_path / "ref.md")]) == 0
+    assert (tmp_path / "ref.md").read_text().startswith("#")
+    _only(tmp_path, ["folder", "taken", "ref.md"])
+
+
 @pytest.mark.parametrize("jobs", ["0", "-3"])
 def test_jobs_below_one(jobs, tmp_path, capsys):
     assert main(["reproduce", "--jobs", jobs, "--out", str(tmp_path / "o")]) == 2
@@ -113,7 +126,8 @@ def test_jobs_below_one(jobs, tmp_path, capsys):
 
 # `trajadv` as installed, with the reproduction's first push moved to 0.5 s:
 # its shared prefix is short, so the process pool starts within seconds and
-# the eight 20 s branches keep it busy while the signal arrives.
+# the 20 s branches keep it busy while the signal arrives (the run with an
+# ideal sensor, which shares no prefix, runs alone in a side process).
 REPRODUCE_SOON = ("import sys; import trajadv_drake.reproduction as r; "
                   "r.PUSH_START = 0.5; from trajadv_drake.cli import main; "
                   "sys.exit(main(sys.argv[1:]))")
@@ -168,7 +182,7 @@ def test_interrupted_reproduce_leaves_nothing(signum, to_group, tmp_path):
     code, err, workers = _interrupt(
         [sys.executable, "-c", REPRODUCE_SOON, "reproduce", "--jobs", "2",
          "--out", "results"], tmp_path, signum, to_group=to_group,
-        ready=lambda process, children: len(children) == 2)
+        ready=lambda process, children: len(children) >= 2)
     assert code == 128 + signum, err
     lines = err.strip().splitlines()
     # The progress line, perhaps a finished run's, and one line saying so.

@@ -120,7 +120,8 @@ def _scenario_reference(args) -> None:
     if args.out is None:
         print(markdown(), end="")
     else:
-        Path(args.out).write_text(markdown())
+        from .output import write_text_whole
+        write_text_whole(args.out, markdown())
         print(args.out)
 
 
@@ -188,7 +189,7 @@ def parser() -> argparse.ArgumentParser:
                               "(the docs/scenario.md table)")
     ref.add_argument("--out", default=None,
                      help="file to write (default: print it)")
-    ref.set_defaults(func=_scenario_reference)
+    ref.set_defaults(func=_scenario_reference, out_is_file=True)
 
     info = sub.add_parser("info", help="summarize the plant at its home posture")
     info.add_argument("--robot", default="leg", help="leg or arm (default: leg)")
@@ -199,13 +200,15 @@ def parser() -> argparse.ArgumentParser:
 def _check_options(args) -> None:
     """What the command line alone can show wrong, before any work."""
     from .errors import InputError
-    from .output import check_output_dir
+    from .output import check_output_dir, check_output_file
 
     jobs = getattr(args, "jobs", None)
     if jobs is not None and jobs < 1:
         raise InputError(f"--jobs must be >= 1, got {jobs}")
     if getattr(args, "out", None) is not None:
-        check_output_dir(args.out, "--out")
+        check = check_output_file if getattr(args, "out_is_file", False) \
+            else check_output_dir
+        check(args.out, "--out")
 
 
 def main(argv: list[str] | None = None) -> int:

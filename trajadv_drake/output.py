@@ -36,6 +36,30 @@ def check_output_dir(out_dir: str | Path, option: str = "--out") -> None:
                              f"({e.strerror})") from None
 
 
+def check_output_file(path: str | Path, option: str = "--out") -> None:
+    """As ``check_output_dir`` for a file: not a folder, in a writable folder."""
+    out = Path(path).absolute()
+    if out.is_dir():
+        raise InputError(f"{option} {path}: is a folder, not a file")
+    if not out.parent.is_dir():
+        raise InputError(f"{option} {path}: {out.parent} is not a folder")
+    check_output_dir(out.parent, option)
+
+
+def write_text_whole(path: str | Path, text: str) -> None:
+    """Writes ``path`` through a temporary file beside it: whole or not at all."""
+    path = Path(path)
+    with deferred_interrupts():
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+        try:
+            with os.fdopen(fd, "w") as f:
+                f.write(text)
+            os.replace(tmp, path)
+        except BaseException:
+            os.unlink(tmp)
+            raise
+
+
 @contextlib.contextmanager
 def staged_dir(out_dir: str | Path) -> Iterator[Path]:
     """Yields a temporary folder beside ``out_dir``; on success its entries move in.

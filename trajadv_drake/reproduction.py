@@ -248,19 +248,31 @@ def run_all(scenarios: dict[str, Scenario], folder: Path, *,
                   flush=True)
             yield name, log
 
-    side = [_start_alone(*next(iter(group.items())))
-            for group in groups.values() if len(group) == 1 and jobs > 1]
-    for group in groups.values():
-        if len(group) > 1 or jobs == 1:
-            simulate_branches(group, map_branches=lambda function, names: report(
-                _process_pool(jobs)(function, names)))
-    for _ in report(_finish_alone(*process) for process in side):
-        pass
+    side = []
+    try:
+        for group in groups.values():
+            if len(group) == 1 and jobs > 1:
+                with signals_blocked():  # no process unaccounted for
+                    side.append(_start_alone(*next(iter(group.items()))))
+        for group in groups.values():
+            if len(group) > 1 or jobs == 1:
+                simulate_branches(group, map_branches=lambda function, names:
+                                  report(_process_pool(jobs)(function, names)))
+        for _ in report(_finish_alone(*process) for process in side):
+            pass
+    finally:  # after an interrupt or an error, the side runs end too
+        with deferred_interrupts():
+            for _, process, _ in side:
+                if process.is_alive():
+                    process.terminate()
+                process.join()
     return {name: logs[name] for name in scenarios}
 
 
 def _start_alone(name: str, scenario: Scenario):
-    """A forked process running ``simulate(scenario)``; see ``_finish_alone``."""
+    """A forked process running ``simulate(scenario)``; see ``_finish_alone``.
+
+    Start it inside ``signals_blocked`` (see ``interrupts``)."""
     context = multiprocessing.get_context("fork")
     receiver, sender = context.Pipe(duplex=False)
     process = context.Process(target=_run_alone, args=(sender, scenario))
@@ -270,6 +282,7 @@ def _start_alone(name: str, scenario: Scenario):
 
 
 def _run_alone(sender, scenario: Scenario) -> None:
+    worker_handlers()
     try:
         result = simulate(scenario)
     except Exception as error:  # re-raised in the parent by _finish_alone

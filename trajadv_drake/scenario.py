@@ -208,8 +208,8 @@ class Scenario:
     model: ModelConfig = field(default_factory=ModelConfig)
     seed: int = setting(0, doc="seed of the sensor noise", low=0)
     tracking_error_warning: float = setting(
-        0.05, unit="m", doc="a larger tracking error ||x - x_d|| is a warning "
-        "(summary.json's warnings)", low=0.0, low_open=True)
+        0.05, unit="m", doc="a tracking error (the norm of x - x_d) above it is a "
+        "warning in summary.json", low=0.0, low_open=True)
 
 
 def method_config(scenario: Scenario) -> Config:

@@ -276,10 +276,12 @@ def test_psi_advancing_on_a_push_within_the_noise_is_a_warning():
     assert log.summary()["advancement_s"] > 0.01
     (warning,) = log.summary()["warnings"]
     advanced = np.flatnonzero(log["psi_dot"] > 1.0)
+    gain = (log["psi_dot"][advanced] - 1).sum() * 0.01
     assert warning == (
-        f"psi advanced on {advanced.size} control steps with no measured push "
-        f"above the sensor's noise, first at t = {log['t'][advanced[0]]:.2f} s "
-        f"(psi_dot up to {log['psi_dot'].max():.2f})")
+        f"psi gained {gain * 1e3:.1f} ms on {advanced.size} control steps with "
+        f"no measured push above the sensor's noise, the first at "
+        f"t = {log['t'][advanced[0]]:.2f} s (psi_dot up to "
+        f"{log['psi_dot'].max():.2f})")
 
 
 def test_a_table_push_gives_no_warning():
@@ -310,8 +312,13 @@ def test_advancing_without_push_looks_around_each_step():
     # 45 and 58 are within 0.1 s (10 steps) of the push seen at 50; 80 is not.
     assert np.flatnonzero(advancing_without_push(log)).tolist() == [80]
     assert run_warnings(log) == [
-        "psi advanced on 1 control steps with no measured push above the "
-        "sensor's noise, first at t = 0.80 s (psi_dot up to 2.00)"]
+        "psi gained 10.0 ms on 1 control steps with no measured push above "
+        "the sensor's noise, the first at t = 0.80 s (psi_dot up to 2.00)"]
+    # Less than 5 ms of such advancement is not reported.
+    psi_dot[80] = 1.4
+    assert run_warnings(_synthetic_log(psi_dot=psi_dot,
+                                       wrench_measured=wrench)) == []
+    psi_dot[80] = 2.0
     # With 0.2 N noise on fx the band is 3 * 0.2 + 0.5 N: 0.51 N is noise.
     noisy = Scenario()
     noisy.sensor.noise_std[0] = 0.2

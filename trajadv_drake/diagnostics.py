@@ -7,8 +7,9 @@ never the systems:
 - tracking: ``||x - x_d||`` above the scenario's ``tracking_error_warning``;
 - sensor dropouts: control steps where the F/T sensor gave no reading
   (``sensor_valid`` false), which the method treated as no push;
-- unexplained advancement: ``psi_dot > 1`` with no measured push above the
-  sensor's noise within ``PUSH_WINDOW_S`` of the step. The noise band of an
+- unexplained advancement: psi gaining more than ``MIN_UNEXPLAINED_S`` on
+  the steps with ``psi_dot > 1`` and no measured push above the sensor's
+  noise within ``PUSH_WINDOW_S`` of the step. The noise band of an
   axis is ``3 noise_std + |bias|`` plus ``COMPENSATION_FLOOR``, a margin
   for the compensation's error when the robot moves hard (an earlier sensor
   model read 0.3 to 0.4 N, and advanced psi, after a 500 N push on iCub's
@@ -26,6 +27,10 @@ import numpy as np
 # [fx, fy, fz, tx, ty, tz] (N, N m), added to the sensor's noise band.
 COMPENSATION_FLOOR = np.array([0.5, 0.5, 0.5, 0.02, 0.02, 0.02])
 PUSH_WINDOW_S = 0.1
+# s: less unexplained advancement is not reported. With the reproduction's
+# realistic noise, a push every 20 s for an hour gave 1 or 2 such steps a
+# minute, at psi_dot <= 1.05: under 1 ms each.
+MIN_UNEXPLAINED_S = 0.005
 
 
 def run_warnings(log) -> list[str]:
@@ -54,11 +59,13 @@ def run_warnings(log) -> list[str]:
             f"in {starts.size} dropout{'s' if starts.size > 1 else ''}, the "
             f"first at t = {t[starts[0]]:.2f} s; treated as no push")
     unexplained = advancing_without_push(log)
-    if unexplained.any():
+    gain = float((log["psi_dot"][unexplained] - 1.0).sum()
+                 * log.scenario.control_period)
+    if gain > MIN_UNEXPLAINED_S:
         found.append(
-            f"psi advanced on {unexplained.sum()} control steps with no "
-            "measured push above the sensor's noise, first at "
-            f"t = {t[unexplained.argmax()]:.2f} s (psi_dot up to "
+            f"psi gained {gain * 1e3:.1f} ms on {unexplained.sum()} control "
+            "steps with no measured push above the sensor's noise, the first "
+            f"at t = {t[unexplained.argmax()]:.2f} s (psi_dot up to "
             f"{log['psi_dot'][unexplained].max():.2f})")
     return found
 

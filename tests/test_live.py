@@ -24,3 +24,10 @@ def test_port_in_use_is_one_line_naming_it(capsys):
     assert main(["live", "--port", str(taken.port())]) == 2
     (line,) = capsys.readouterr().err.strip().splitlines()
     assert line.startswith(f"trajadv live: error: --port {taken.port()}: "), line
+
+
+def test_a_reference_out_of_reach_is_refused_before_going_live(tmp_path, capsys):
+    (tmp_path / "s.yaml").write_text("reference: {amplitude: 0.5}\n")
+    assert main(["live", str(tmp_path / "s.yaml"), "--port", "0"]) == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert line.startswith("trajadv live: error: reference.amplitude: ")

@@ -27,6 +27,7 @@ import time
 from pydrake.geometry import Meshcat
 from pydrake.systems.analysis import Simulator
 
+from .reachability import check_scenario_reference
 from .scenario import Scenario, WrenchPulse
 from .simulation import build_closed_loop
 from .station import pushes
@@ -63,6 +64,8 @@ class LiveSession:
     def __init__(self, scenario: Scenario, meshcat: Meshcat):
         self.meshcat = meshcat
         self.loop = build_closed_loop(scenario, meshcat=meshcat)
+        check_scenario_reference(self.loop.plant, self.loop.station.frame,
+                                 self.loop.path, [scenario])
         for name in FORCE_SLIDERS:
             meshcat.AddSlider(name, -FORCE_LIMIT, FORCE_LIMIT, FORCE_STEP, 0.0)
         meshcat.AddButton(PUSH_BUTTON)

@@ -284,6 +284,24 @@ def test_psi_advancing_on_a_push_within_the_noise_is_a_warning():
         f"{log['psi_dot'].max():.2f})")
 
 
+def test_reproduce_prints_each_run_s_warnings(tmp_path):
+    import io
+
+    from trajadv_drake.reproduction import run_all
+    from trajadv_drake.scenario import WrenchPulse
+
+    progress = io.StringIO()
+    push = WrenchPulse(start=0.5, duration=0.2, wrench=[60, 0, 0, 0, 0, 0])
+    logs = run_all({"hard": Scenario(duration=1.0, wrenches=[push]),
+                    "calm": Scenario(duration=1.0)}, tmp_path, jobs=1,
+                   progress=progress)
+    warnings = logs["hard"].summary()["warnings"]
+    assert warnings and logs["calm"].summary()["warnings"] == []
+    printed = [line.strip() for line in progress.getvalue().splitlines()
+               if "warning:" in line]
+    assert printed == [f"hard: warning: {w}" for w in warnings]
+
+
 def test_a_table_push_gives_no_warning():
     from trajadv_drake.reproduction import REALISTIC_SENSOR
     from trajadv_drake.scenario import WrenchPulse

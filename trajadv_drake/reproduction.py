@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .diagnostics import run_warnings
 from .errors import InputError
 from .interrupts import deferred_interrupts, signals_blocked, worker_handlers
 from .output import staged_dir
@@ -246,6 +247,8 @@ def run_all(scenarios: dict[str, Scenario], folder: Path, *,
             print(f"  [{len(logs)}/{len(ordered)}] {name:<10} (elapsed "
                   f"{time.perf_counter() - start:5.1f} s)", file=progress,
                   flush=True)
+            for warning in run_warnings(log):
+                print(f"  {name}: warning: {warning}", file=progress)
             yield name, log
 
     side = []

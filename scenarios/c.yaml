@@ -35,6 +35,7 @@ sensor:
   bias: [0.1, -0.1, 0.1, 0.002, -0.002, 0.002]
   cutoff: 20.0
   compensation: full
+  dropouts: []
 controller:
   mode: advancement
   kp_linear: [400.0, 400.0, 400.0]
@@ -59,3 +60,4 @@ model:
   ft_joint: ''
   home: []
 seed: 0
+tracking_error_warning: 0.05

@@ -31,6 +31,7 @@ sensor:
   bias: [0.1, -0.1, 0.1, 0.002, -0.002, 0.002]
   cutoff: 20.0
   compensation: full
+  dropouts: []
 controller:
   mode: advancement
   kp_linear: [400.0, 400.0, 400.0]
@@ -55,3 +56,4 @@ model:
   ft_joint: ''
   home: []
 seed: 0
+tracking_error_warning: 0.05

@@ -40,6 +40,8 @@ def _run(args) -> None:
     if summary["sensor_kind"] == "ideal":
         print(f"{args.out}: ideal sensor (sensor.kind: ideal): the measured "
               "wrench is the applied one")
+    for warning in summary["warnings"]:
+        print(f"trajadv run: warning: {warning}", file=sys.stderr)
     print(f"{args.out}: {classify_run(log)}, advancement "
           f"{summary['advancement_s']:+.4f} s, psi_dot in "
           f"[{summary['min_psi_dot']:.3f}, {summary['max_psi_dot']:.3f}], max "
@@ -124,7 +126,8 @@ def _scenario_reference(args) -> None:
     if args.out is None:
         print(markdown(), end="")
     else:
-        Path(args.out).write_text(markdown())
+        from .output import write_text_whole
+        write_text_whole(args.out, markdown())
         print(args.out)
 
 
@@ -135,12 +138,6 @@ def _info(args) -> None:
 
     robot = _icub_robot(args.robot)
     print(summary(add_robot_plant(DiagramBuilder(), robot), robot))
-
-
-def _jobs(text: str) -> int:
-    if not text.isdigit() or int(text) < 1:
-        raise argparse.ArgumentTypeError(f"must be a whole number >= 1, got {text!r}")
-    return int(text)
 
 
 def parser() -> argparse.ArgumentParser:
@@ -166,7 +163,7 @@ def parser() -> argparse.ArgumentParser:
 
     rep = sub.add_parser("reproduce", help="the paper's experiments: figures and table")
     rep.add_argument("--out", required=True, help="output folder")
-    rep.add_argument("--jobs", type=_jobs, default=None,
+    rep.add_argument("--jobs", type=int, default=None,
                      help="parallel runs (default: the number of cores)")
     rep.add_argument("--html", action="store_true",
                      help="also write each run's recording.html")
@@ -184,7 +181,7 @@ def parser() -> argparse.ArgumentParser:
     com = sub.add_parser("compare", help="the advancement laws against the "
                                          "baselines, on push (a) and a spring human")
     com.add_argument("--out", required=True, help="output folder")
-    com.add_argument("--jobs", type=_jobs, default=None,
+    com.add_argument("--jobs", type=int, default=None,
                      help="parallel runs (default: the number of cores)")
     com.set_defaults(func=_compare)
 
@@ -205,7 +202,7 @@ def parser() -> argparse.ArgumentParser:
                               "(the docs/scenario.md table)")
     ref.add_argument("--out", default=None,
                      help="file to write (default: print it)")
-    ref.set_defaults(func=_scenario_reference)
+    ref.set_defaults(func=_scenario_reference, out_is_file=True)
 
     info = sub.add_parser("info", help="summarize the plant at its home posture")
     info.add_argument("--robot", default="leg", help="leg or arm (default: leg)")
@@ -213,15 +210,36 @@ def parser() -> argparse.ArgumentParser:
     return top
 
 
+def _check_options(args) -> None:
+    """What the command line alone can show wrong, before any work."""
+    from .errors import InputError
+    from .output import check_output_dir, check_output_file
+
+    jobs = getattr(args, "jobs", None)
+    if jobs is not None and jobs < 1:
+        raise InputError(f"--jobs must be >= 1, got {jobs}")
+    if getattr(args, "out", None) is not None:
+        check = check_output_file if getattr(args, "out_is_file", False) \
+            else check_output_dir
+        check(args.out, "--out")
+
+
 def main(argv: list[str] | None = None) -> int:
     from .errors import InputError
+    from .interrupts import Interrupted, interrupts_raise
 
-    args = parser().parse_args(argv)
-    try:
-        return args.func(args) or 0
-    except (InputError, OSError) as e:
-        print(f"trajadv {args.command}: error: {e}", file=sys.stderr)
-        return 2
+    with interrupts_raise():
+        args = parser().parse_args(argv)
+        try:
+            _check_options(args)
+            return args.func(args) or 0
+        except (InputError, OSError) as e:
+            print(f"trajadv {args.command}: error: {e}", file=sys.stderr)
+            return 2
+        except Interrupted as e:
+            print(f"trajadv {args.command}: interrupted by {e}; nothing left "
+                  "half-written", file=sys.stderr)
+            return e.exit_code
 
 
 if __name__ == "__main__":

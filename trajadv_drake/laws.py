@@ -75,9 +75,11 @@ def authors_rate(xdot, d_psi_xd, omega_f, *, psi_dot_upper: float,
     the law would feed back on its own last output.
 
     Returns 1 where the denominator vanishes (``eps = 0`` and ``a`` across
-    the path).
+    the path) and where ``a`` is not finite (a sensor dropout: no push).
     """
     along = float(d_psi_xd @ omega_f)
+    if not math.isfinite(along):
+        return 1.0
     denominator = along * along + regularization
     if denominator <= 0.0:
         return 1.0

@@ -28,6 +28,7 @@ from pydrake.geometry import Meshcat
 from pydrake.systems.analysis import Simulator
 
 from .errors import InputError
+from .reachability import check_scenario_reference
 from .scenario import Scenario, WrenchPulse
 from .simulation import build_closed_loop
 from .station import pushes
@@ -67,6 +68,8 @@ class LiveSession:
                              f"(the page pushes), got {scenario.human.model!r}")
         self.meshcat = meshcat
         self.loop = build_closed_loop(scenario, meshcat=meshcat)
+        check_scenario_reference(self.loop.plant, self.loop.station.frame,
+                                 self.loop.path, [scenario])
         for name in FORCE_SLIDERS:
             meshcat.AddSlider(name, -FORCE_LIMIT, FORCE_LIMIT, FORCE_STEP, 0.0)
         meshcat.AddButton(PUSH_BUTTON)

@@ -25,6 +25,9 @@ from pathlib import Path
 
 import numpy as np
 
+from .diagnostics import run_warnings
+from .errors import InputError
+from .interrupts import deferred_interrupts, signals_blocked, worker_handlers
 from .output import staged_dir
 from .run_classification import (AGNOSTIC, ASSISTIVE, NO_WRENCH, both,
                                  classify_run, push_windows)
@@ -201,8 +204,16 @@ def table_markdown(rows: list[Row]) -> str:
 def _process_pool(jobs: int):
     """``map_branches`` for ``simulate_branches``: a pool forked after the prefix."""
     def run(function, names):
-        with multiprocessing.get_context("fork").Pool(jobs) as pool:
+        pool = None
+        try:
+            with signals_blocked():
+                pool = multiprocessing.get_context("fork").Pool(
+                    jobs, initializer=worker_handlers)
             yield from pool.imap_unordered(function, names)
+        finally:
+            if pool is not None:
+                with deferred_interrupts():
+                    pool.terminate()
     return run
 
 
@@ -216,6 +227,8 @@ def run_all(scenarios: dict[str, Scenario], folder: Path, *,
     core that a prefix leaves idle; if none shares a prefix, a pool of
     ``jobs`` processes runs them all.
     """
+    if jobs is not None and jobs < 1:
+        raise InputError(f"jobs must be >= 1, got {jobs}")
     jobs = min(jobs or os.cpu_count() or 1, len(scenarios))
     # The longest run first, so the last worker does not start it alone.
     ordered = dict(sorted(scenarios.items(), key=lambda item: -item[1].duration))
@@ -235,6 +248,8 @@ def run_all(scenarios: dict[str, Scenario], folder: Path, *,
             print(f"  [{len(logs)}/{len(ordered)}] {name:<10} (elapsed "
                   f"{time.perf_counter() - start:5.1f} s)", file=progress,
                   flush=True)
+            for warning in run_warnings(log):
+                print(f"  {name}: warning: {warning}", file=progress)
             yield name, log
 
     shared = [group for group in groups.values() if len(group) > 1]
@@ -245,12 +260,23 @@ def run_all(scenarios: dict[str, Scenario], folder: Path, *,
         for _ in report(_process_pool(jobs)(_simulate_named, alone)):
             pass
         return {name: logs[name] for name in scenarios}
-    side = [_start_alone(*item) for item in alone] if jobs > 1 else []
-    for group in shared:
-        simulate_branches(group, map_branches=lambda function, names: report(
-            _process_pool(jobs)(function, names)))
-    for _ in report(_finish_alone(*process) for process in side):
-        pass
+    side = []
+    try:
+        if jobs > 1:
+            for item in alone:
+                with signals_blocked():  # no process unaccounted for
+                    side.append(_start_alone(*item))
+        for group in shared:
+            simulate_branches(group, map_branches=lambda function, names:
+                              report(_process_pool(jobs)(function, names)))
+        for _ in report(_finish_alone(*process) for process in side):
+            pass
+    finally:  # after an interrupt or an error, the side runs end too
+        with deferred_interrupts():
+            for _, process, _ in side:
+                if process.is_alive():
+                    process.terminate()
+                process.join()
     if jobs == 1:
         for _ in report(_simulate_named(item) for item in alone):
             pass
@@ -263,7 +289,9 @@ def _simulate_named(item: tuple[str, Scenario]) -> tuple[str, RunLog]:
 
 
 def _start_alone(name: str, scenario: Scenario):
-    """A forked process running ``simulate(scenario)``; see ``_finish_alone``."""
+    """A forked process running ``simulate(scenario)``; see ``_finish_alone``.
+
+    Start it inside ``signals_blocked`` (see ``interrupts``)."""
     context = multiprocessing.get_context("fork")
     receiver, sender = context.Pipe(duplex=False)
     process = context.Process(target=_run_alone, args=(sender, scenario))
@@ -273,6 +301,7 @@ def _start_alone(name: str, scenario: Scenario):
 
 
 def _run_alone(sender, scenario: Scenario) -> None:
+    worker_handlers()
     try:
         result = simulate(scenario)
     except Exception as error:  # re-raised in the parent by _finish_alone

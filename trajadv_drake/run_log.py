@@ -31,6 +31,7 @@ from pydrake.systems.primitives import LogVectorOutput, Multiplexer
 from .classifier import classify
 from .controller import lyapunov
 from .conventions import drake_to_paper
+from .diagnostics import run_warnings, sensor_valid
 from .human import Human
 from .spring_human import SpringHuman
 from .method import TrajectoryAdvancement
@@ -94,6 +95,9 @@ def collect_logs(run_logger: RunLogger, root_context, *, plant: MultibodyPlant,
     arrays.update(_computed(arrays, plant=plant, method=method, path=path))
     arrays["tau_saturated"] = (np.abs(arrays["tau"])
                                >= method.config.gains.torque_limit)
+    # NaN readings are sensor dropouts (sensor_dropouts), which the method
+    # took as no push.
+    arrays["sensor_valid"] = np.isfinite(arrays["wrench_measured"]).all(axis=1)
     # The held wrench of each sample is the human's at the sample's time
     # and plant state.
     human_context = human.GetMyContextFromRoot(root_context)
@@ -172,8 +176,10 @@ class RunLog:
             "max_tracking_error_m": float(self.tracking_error().max()),
             "max_abs_tau": float(np.abs(self["tau"]).max()),
             "saturated_steps": int(self["tau_saturated"].any(axis=1).sum()),
+            "dropout_steps": int((~sensor_valid(self)).sum()),
             "time_to_goal_s": self.time_to_goal(),
             "sensor_kind": self.scenario.sensor.kind,
+            "warnings": run_warnings(self),
             "scenario": dump_scenario(self.scenario),
             "versions": _versions(),
         }

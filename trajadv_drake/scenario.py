@@ -90,7 +90,8 @@ class WrenchPulse:
     ``duration: .inf`` with ``ramp`` > 0 gives a continuous push that ramps in.
     """
 
-    start: float = setting(1.0, unit="s", doc="when the push begins", low=0.0)
+    start: float = setting(1.0, unit="s", doc="when the push begins", low=0.0,
+                           rule="< duration")
     duration: float = setting(
         0.75, unit="s", doc="how long it lasts; .inf: to the end of the run",
         low=0.0, low_open=True, finite=False)
@@ -130,6 +131,17 @@ class HumanConfig:
 
 
 @dataclass
+class SensorDropout:
+    """An interval with no sensor reading (NaN), as a driver losing packets."""
+
+    start: float = setting(1.0, unit="s", doc="when the reading is lost",
+                           low=0.0, rule="< duration")
+    duration: float = setting(
+        0.1, unit="s", doc="for how long; .inf: to the end of the run",
+        low=0.0, low_open=True, finite=False)
+
+
+@dataclass
 class SensorConfig:
     """The force/torque sensor: which, and its noise model (paper order, N and N m).
 
@@ -154,6 +166,7 @@ class SensorConfig:
         "full", doc="what the estimate subtracts from the weld's reaction: the "
         "distal links' inertial wrench (full), their weight only, or nothing; "
         "see wrench_estimation", choices=COMPENSATIONS)
+    dropouts: list[SensorDropout] = field(default_factory=list)  # see sensor_dropouts
 
 
 @dataclass
@@ -185,12 +198,17 @@ class ModelConfig:
         rule="one angle per joint, within the joints' limits")
 
 
+# s: an hour of simulated time is minutes of wall time; longer runs go
+# through benchmarks/soak.py, which advances the simulator in chunks.
+MAX_DURATION = 3600.0
+
+
 @dataclass
 class Scenario:
     """One closed-loop run of the iCub experiment. See ``docs/design.md``."""
 
     duration: float = setting(20.0, unit="s", doc="simulated time",
-                              low=0.0, low_open=True,
+                              low=0.0, low_open=True, high=MAX_DURATION,
                               rule=">= control_period")
     plant_time_step: float = setting(
         0.001, unit="s", doc="the physics step of the discrete plant",
@@ -227,6 +245,9 @@ class Scenario:
     controller: Gains = field(default_factory=Gains)
     model: ModelConfig = field(default_factory=ModelConfig)
     seed: int = setting(0, doc="seed of the sensor noise", low=0)
+    tracking_error_warning: float = setting(
+        0.05, unit="m", doc="a tracking error (the norm of x - x_d) above it is a "
+        "warning in summary.json", low=0.0, low_open=True)
 
 
 def method_config(scenario: Scenario) -> Config:
@@ -356,6 +377,9 @@ def validate(s: Scenario) -> None:
     if s.reference.kind == "via_points":
         _validate_via_points(s.reference)
     for i, w in enumerate(s.wrenches):
+        _require(w.start < s.duration, f"wrenches[{i}].start",
+                 f"must be before the end of the run (duration {s.duration:g} s)",
+                 w.start)
         _require(math.isfinite(w.duration) or w.ramp > 0, f"wrenches[{i}].ramp",
                  "must be > 0 s for a continuous push (duration: .inf)", w.ramp)
     _require(s.human.model == "scripted" or not s.wrenches, "wrenches",
@@ -368,6 +392,10 @@ def validate(s: Scenario) -> None:
                      getattr(s.sensor, name))
         _require(s.sensor.cutoff == 0, "sensor.cutoff",
                  "must be 0 for sensor.kind: ideal", s.sensor.cutoff)
+    for i, d in enumerate(s.sensor.dropouts):
+        _require(d.start < s.duration, f"sensor.dropouts[{i}].start",
+                 f"must be before the end of the run (duration {s.duration:g} s)",
+                 d.start)
     _validate_model(s.model, s.sensor)
 
 

@@ -21,6 +21,7 @@ from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 from .errors import InputError
 from .method import AddTrajectoryAdvancement, TrajectoryAdvancement
 from .path import ReferencePath
+from .reachability import check_scenario_reference
 from .run_log import (AddRunLogger, RunLog, RunLogger, collect_logs,
                       recorded_ports)
 from .scenario import Scenario, method_config
@@ -106,8 +107,9 @@ class DivergedError(InputError):
 
 
 def _require_finite(arrays: dict[str, np.ndarray]) -> None:
+    # A NaN reading is a sensor dropout (sensor_valid), not a divergence.
     bad = {name: np.flatnonzero(~np.isfinite(a).reshape(len(a), -1).all(axis=1))
-           for name, a in arrays.items()}
+           for name, a in arrays.items() if name != "wrench_measured"}
     bad = {name: rows[0] for name, rows in bad.items() if rows.size}
     if bad:
         name = min(bad, key=bad.get)
@@ -128,8 +130,12 @@ def simulate(scenario: Scenario, *, path: ReferencePath | None = None,
 
     ``monitor(context)``, if given, is the Simulator's monitor: called after
     every step (``trajadv run`` shows its progress with one).
+
+    The reference is checked first (``reachability``): UnreachableError.
     """
     loop = build_closed_loop(scenario, path=path, meshcat=meshcat)
+    check_scenario_reference(loop.plant, loop.station.frame, loop.path,
+                             [scenario], key="path" if path else None)
     simulator = Simulator(loop.diagram)
     if monitor is not None:
         simulator.set_monitor(monitor)
@@ -178,6 +184,8 @@ def simulate_branches(scenarios: Mapping[str, Scenario], *,
     first = next(iter(scenarios.values()))
     prefix = shared_prefix(scenarios)
     loop = build_closed_loop(first)
+    check_scenario_reference(loop.plant, loop.station.frame, loop.path,
+                             scenarios.values())
     simulator = Simulator(loop.diagram)
     context = simulator.get_mutable_context()
     loop.station.human.set_pushes(

@@ -8,7 +8,8 @@ URDF; a ``robot.Robot``) as a discrete MultibodyPlant stepping every
 (``human.model``: scripted pushes, or a spring-damper towards the path run
 faster, ``spring_human``), its force held over each control period; the F/T sensor at the
 robot's sensor weld with its noise, read every control period, or an ideal
-sensor (``sensor.kind: ideal``: the human's wrench as applied). The
+sensor (``sensor.kind: ideal``: the human's wrench as applied); either
+loses its reading during ``sensor.dropouts`` (``sensor_dropouts``). The
 scenario's user-facing 6-vectors (paper order) become Drake's order here,
 where the scenario enters the diagram.
 """
@@ -29,6 +30,7 @@ from .human import AddHuman, Human, Push
 from .path import ReferencePath
 from .robot import Robot, add_robot_plant, ft_joint, task_frame
 from .scenario import ModelConfig, Scenario, WrenchPulse, reference_path
+from .sensor_dropouts import AddSensorDropouts
 from .spring_human import AddSpringHuman, Spring, SpringHuman
 
 ICUB = {"leg": icub_leg.ROBOT, "arm": icub_arm.ROBOT}  # model.robot's names
@@ -89,13 +91,16 @@ def AddStation(builder: DiagramBuilder, scenario: Scenario,
                          p_BoBq_B=frame.GetFixedPoseInBodyFrame().translation())
     s = scenario.sensor
     if s.kind == "ideal":
-        return Station(plant=plant, robot=robot, frame=frame, path=path,
-                       human=human, ft_sensor=None,
-                       wrench_measured_output=human.GetOutputPort("wrench"))
-    wrench_measured = AddForceTorqueSensor(
-        builder, plant=plant, joint=ft_joint(plant, robot), period=period,
-        noise_std=paper_to_drake(s.noise_std), bias=paper_to_drake(s.bias),
-        cutoff=s.cutoff, compensation=s.compensation, frame=frame)
+        ft_sensor, wrench_measured = None, human.GetOutputPort("wrench")
+    else:
+        wrench_measured = AddForceTorqueSensor(
+            builder, plant=plant, joint=ft_joint(plant, robot), period=period,
+            noise_std=paper_to_drake(s.noise_std), bias=paper_to_drake(s.bias),
+            cutoff=s.cutoff, compensation=s.compensation, frame=frame)
+        ft_sensor = builder.GetSubsystemByName("ft_sensor")
+    if s.dropouts:
+        wrench_measured = AddSensorDropouts(builder, wrench_measured,
+                                            s.dropouts, period)
     return Station(plant=plant, robot=robot, frame=frame, path=path,
-                   human=human, ft_sensor=builder.GetSubsystemByName("ft_sensor"),
+                   human=human, ft_sensor=ft_sensor,
                    wrench_measured_output=wrench_measured)

@@ -42,8 +42,9 @@ def _run(args) -> None:
               "wrench is the applied one")
     for warning in summary["warnings"]:
         print(f"trajadv run: warning: {warning}", file=sys.stderr)
+    advancement = round(summary["advancement_s"], 4) + 0.0  # no "-0.0000"
     print(f"{args.out}: {classify_run(log)}, advancement "
-          f"{summary['advancement_s']:+.4f} s, psi_dot in "
+          f"{advancement:+.4f} s, psi_dot in "
           f"[{summary['min_psi_dot']:.3f}, {summary['max_psi_dot']:.3f}], max "
           f"tracking error {summary['max_tracking_error_m'] * 1e3:.3f} mm, max "
           f"|tau| {summary['max_abs_tau']:.2f} N m")

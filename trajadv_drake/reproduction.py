@@ -20,8 +20,10 @@ import multiprocessing
 import os
 import sys
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -34,6 +36,9 @@ from .run_classification import (AGNOSTIC, ASSISTIVE, NO_WRENCH, both,
 from .run_log import RunLog
 from .scenario import Scenario, SensorConfig, WrenchPulse, dump_scenario
 from .simulation import simulate, simulate_branches
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 # Table I (forces in N); "assistive" is the paper's classification.
 TABLE_I = {
@@ -318,24 +323,66 @@ def _finish_alone(name: str, process, receiver) -> tuple[str, RunLog]:
     return name, result
 
 
-def paper_figures(logs: dict[str, RunLog], rows: list[Row]) -> dict:
-    """The paper's Fig. 3, 5 and 6 from the runs, each run labelled as its table row."""
+def paper_figure_makers(logs: dict[str, RunLog], rows: list[Row]
+                        ) -> dict[str, Callable[[], Figure]]:
+    """How to draw the paper's Fig. 3, 5 and 6 from the runs, by file stem.
+
+    Each run is labelled as its table row.
+    """
     from .figures import advancement_figure, tracking_error_figure
 
     kinds = {r.run: r.classification for r in rows}
     return {
-        "fig3_tracking_error": tracking_error_figure({
+        "fig3_tracking_error": lambda: tracking_error_figure({
             "(a) Ideal F/T sensor": logs["none_ideal"],
             "(b) F/T sensor with the assumed realistic noise": logs["none"]}),
-        "fig5_simulation": advancement_figure(
+        "fig5_simulation": lambda: advancement_figure(
             {name: logs[name] for name in TABLE_I}, kinds,
             "Simulation: 1D trajectory advancement along x, Table I's test "
             "wrenches (one run each)", zoom=(PUSH_START - 1.0, PUSH_START + 3.0)),
-        "fig6_real_robot": advancement_figure(
+        "fig6_real_robot": lambda: advancement_figure(
             {"continuous": logs["continuous"]}, kinds,
             "The real-robot scenario: 1D trajectory advancement along x, a "
             f"continuous +x wrench from t = {CONTINUOUS_START:g} s"),
     }
+
+
+def paper_figures(logs: dict[str, RunLog], rows: list[Row]
+                  ) -> dict[str, Figure]:
+    """The paper's Fig. 3, 5 and 6 from the runs, by file stem."""
+    return {stem: make() for stem, make
+            in paper_figure_makers(logs, rows).items()}
+
+
+_DRAWING = None  # (figure makers, folder) while a pool draws them
+
+
+def _draw(stem: str) -> str:
+    from .figures import save
+
+    makers, folder = _DRAWING
+    save(makers[stem](), folder, stem)
+    return stem
+
+
+def save_figures(makers: dict[str, Callable[[], Figure]], folder: Path, *,
+                 jobs: int) -> None:
+    """Draws and writes each figure (PNG and SVG), ``jobs`` at a time.
+
+    Drawing is most of ``reproduce``'s time after the runs; a process pool
+    forked with the runs in memory draws the figures side by side.
+    """
+    global _DRAWING
+    _DRAWING = (makers, folder)
+    try:
+        if jobs > 1:
+            for _ in _process_pool(min(jobs, len(makers)))(_draw, list(makers)):
+                pass
+        else:
+            for stem in makers:
+                _draw(stem)
+    finally:
+        _DRAWING = None
 
 
 def write_recordings(logs: dict[str, RunLog], folder: Path, *,
@@ -356,9 +403,8 @@ def reproduce(out_dir: Path, *, jobs: int | None = None,
 
     ``html``: also each run's Meshcat recording (``recording``).
     """
-    from .figures import save
-
     scenarios = paper_scenarios(base)
+    jobs = jobs or os.cpu_count() or 1
     with staged_dir(out_dir) as tmp:
         logs = run_all(scenarios, tmp / "runs", jobs=jobs, progress=progress)
         if html:
@@ -366,8 +412,7 @@ def reproduce(out_dir: Path, *, jobs: int | None = None,
         rows = table_rows(logs)
         (tmp / "results.csv").write_text(table_csv(rows))
         (tmp / "results.md").write_text(table_markdown(rows))
-        for stem, fig in paper_figures(logs, rows).items():
-            save(fig, tmp, stem)
+        save_figures(paper_figure_makers(logs, rows), tmp, jobs=jobs)
     print(table_markdown(rows), file=progress)
     return rows
 

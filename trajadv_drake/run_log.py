@@ -18,6 +18,7 @@ time; 6-vectors in the paper's order ``[linear; angular]``.
 
 from __future__ import annotations
 
+import copy
 import json
 from dataclasses import dataclass
 from importlib.metadata import PackageNotFoundError, version
@@ -167,7 +168,15 @@ class RunLog:
         return float(self["t"][reached[0]]) if reached.size else None
 
     def summary(self) -> dict:
-        """The ``summary.json`` contents of docs/design.md."""
+        """The ``summary.json`` contents of docs/design.md (a new dict each call).
+
+        Computed once (the YAML dump of the scenario alone takes ~15 ms).
+        """
+        if "_summary" not in self.__dict__:
+            self.__dict__["_summary"] = self._summary()
+        return copy.deepcopy(self.__dict__["_summary"])
+
+    def _summary(self) -> dict:
         t, psi = self["t"], self["psi"]
         return {
             "advancement_s": float(psi[-1] - t[-1]),
@@ -197,7 +206,7 @@ class RunLog:
         np.savez_compressed(folder / "log.npz", **self.arrays)
         (folder / "summary.json").write_text(
             json.dumps(self.summary(), indent=2) + "\n")
-        (folder / "scenario.yaml").write_text(dump_scenario(self.scenario))
+        (folder / "scenario.yaml").write_text(self.summary()["scenario"])
 
 
 def _versions() -> dict[str, str]:

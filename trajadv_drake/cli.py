@@ -98,6 +98,22 @@ def _compare(args) -> None:
     compare(Path(args.out), jobs=args.jobs)
 
 
+def _sweep(args) -> int:
+    from .sweep import run_sweep
+    from .sweep_file import load_sweep
+
+    from .interrupts import Interrupted
+
+    try:
+        run_sweep(load_sweep(args.sweep), args.out, jobs=args.jobs,
+                  scheduler=args.scheduler, keep_logs=args.keep_logs)
+    except Interrupted as e:
+        print(f"\ntrajadv sweep: interrupted by {e}; the finished cases are kept, "
+              "run the same command again to resume", file=sys.stderr)
+        return e.exit_code
+    return 0
+
+
 def _diagram(args) -> None:
     from .render import render_diagram
 
@@ -185,6 +201,18 @@ def parser() -> argparse.ArgumentParser:
     com.add_argument("--jobs", type=int, default=None,
                      help="parallel runs (default: the number of cores)")
     com.set_defaults(func=_compare)
+
+    swp = sub.add_parser("sweep", help="run every case of a sweep file (resumable)")
+    swp.add_argument("sweep", help="sweep YAML: a base scenario and the keys to vary")
+    swp.add_argument("--out", required=True, help="output folder (re-run to resume)")
+    where = swp.add_mutually_exclusive_group()
+    where.add_argument("--jobs", type=int, default=None,
+                       help="local processes (default: the number of cores)")
+    where.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                       help="a Dask scheduler, tcp://HOST:PORT (needs .[cluster])")
+    swp.add_argument("--keep-logs", action="store_true",
+                     help="also write each case's log.npz")
+    swp.set_defaults(func=_sweep)
 
     dia = sub.add_parser("diagram", help="render the closed-loop diagram (DOT, SVG, PNG)")
     dia.add_argument("--out", default="diagrams", help="output folder")

@@ -189,6 +189,7 @@ class RunLog:
             "time_to_goal_s": self.time_to_goal(),
             "sensor_kind": self.scenario.sensor.kind,
             "warnings": run_warnings(self),
+            "max_lyapunov": float(self["lyapunov"].max()),
             "scenario": dump_scenario(self.scenario),
             "versions": _versions(),
         }

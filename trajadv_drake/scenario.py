@@ -33,6 +33,9 @@ SENSOR_KINDS = ("ft", "ideal")
 HUMAN_MODELS = ("scripted", "spring")
 
 
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # LibYAML's, when built in
+
+
 class ScenarioError(InputError):
     """A scenario that cannot be run; the message is one line naming the field."""
 
@@ -300,7 +303,7 @@ def load_scenario(path: "str | Path | None" = None, *, data: "str | None" = None
             raise ScenarioError(f"cannot read scenario {path}: {e.strerror}")
     data = data if data is not None else "{}"
     try:
-        tree = yaml.safe_load(data)
+        tree = yaml.load(data, Loader=_LOADER)
     except yaml.YAMLError as e:
         raise ScenarioError(f"scenario is not valid YAML: {str(e).splitlines()[0]}")
     tree = {} if tree is None else tree

@@ -6,7 +6,8 @@
   ``log.npz`` with ``keep_logs``), each folder whole or not at all
   (``sweep_case.write_case``);
 - ``sweep.csv``: one row per case, in case order: ``case``, the varied values,
-  every one-value field of ``summary.json`` (empty where it is null),
+  every one-value field of ``summary.json`` (empty where it is null; its
+  ``warnings`` joined by "; "),
   ``diverged`` (the message, or empty) and ``stable`` (``sweep_case.stable``); floats are written with
   ``repr``, so equal results give equal files;
 - ``heatmaps/A__B.png`` and ``.svg`` for each pair of grid axes

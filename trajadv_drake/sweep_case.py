@@ -86,9 +86,17 @@ def remove_partial(cases_dir: Path) -> int:
 
 
 def scalars(summary: dict) -> dict:
-    """The summary's one-value fields, nulls too (not the scenario's YAML, not versions)."""
-    return {k: v for k, v in summary.items() if k != "scenario"
-            and (v is None or isinstance(v, (bool, int, float, str)))}
+    """The summary's table cells: its one-value fields (nulls too) and its lists
+    of text (``warnings``) joined by "; "; not the scenario's YAML, not versions."""
+    cells = {}
+    for key, value in summary.items():
+        if key == "scenario":
+            continue
+        if value is None or isinstance(value, (bool, int, float, str)):
+            cells[key] = value
+        elif isinstance(value, list) and all(isinstance(v, str) for v in value):
+            cells[key] = "; ".join(value)
+    return cells
 
 
 def stable(summary: dict, thresholds: Stability) -> bool:

@@ -54,8 +54,9 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, *, jobs: int | None = None,
               f"in {out_dir}", file=progress)
     todo = [case for case in sweep.cases if case.id not in summaries]
     if todo:
+        processes = min(jobs or 1, len(todo))
         where = (f"the Dask cluster at {scheduler}" if scheduler else
-                 f"{min(jobs, len(todo))} processes")
+                 f"{processes} process{'es' if processes > 1 else ''}")
         tasks = [(case.id, case.scenario, keep_logs) for case in todo]
         results = map_unordered(run_case, tasks, jobs=jobs, scheduler=scheduler)
         cases_dir.mkdir(parents=True, exist_ok=True)

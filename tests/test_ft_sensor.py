@@ -69,7 +69,8 @@ def test_free_motion_reads_about_zero(table_runs):
                                                       axis=1)
         assert free.sum() > 100, name  # 1 s before and 0.7 s after the push
         force = np.linalg.norm(log["wrench_measured"][free, :3], axis=1)
-        # The bound; the compensated weld reads ~0.2 mN here, while
+        # A 0.5 N bound (a twentieth of Table I's 10 N pushes); the
+        # compensated weld reads ~0.2 mN here, while
         # the foot's uncompensated weight alone is 3.76 N.
         assert force.max() < 0.5, name
         assert force.max() < RESIDUAL_N, name
@@ -86,7 +87,7 @@ def test_measured_matches_applied_during_the_papers_pushes(table_runs):
         # Unaligned, the error is the one-sample lag: at most the push's
         # change over one period, |F| pi h / T (|F| = 10 N: 0.419 N; Table I
         # b and c, |F| = 11.2 N: 0.468 N), plus the residual. It is within
-        # the 0.5 N for every Table I push.
+        # 0.5 N (a twentieth of the push) for every Table I push.
         lag_bound = np.linalg.norm(wrench[:3]) * math.pi * H / PUSH_DURATION
         assert lag_bound + RESIDUAL_N < 0.5, name
         assert np.linalg.norm(error[:, :3], axis=1).max() < 0.5, name

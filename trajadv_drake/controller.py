@@ -108,6 +108,23 @@ def control_torques(terms: TaskTerms, gains: Gains, xddot_star: np.ndarray,
     return Delta_pinv @ rhs + N @ tau_0
 
 
+CONTROLLER_INPUTS = ("task_terms", "x_d", "xdot_d", "xddot_d", "correction",
+                     "wrench_measured")
+
+
+def declare_controller_inputs(system: LeafSystem) -> list:
+    """Declares ``CONTROLLER_INPUTS`` on ``system`` and returns the ports.
+
+    Every ``controller.mode`` takes the place of ``controller`` in the same
+    diagram, so each declares these, in this order, with these sizes.
+    """
+    return [system.DeclareAbstractInputPort("task_terms",
+                                            AbstractValue.Make(None)),
+            system.DeclareVectorInputPort("x_d", 7)] + [
+        system.DeclareVectorInputPort(name, 6)
+        for name in CONTROLLER_INPUTS[2:]]
+
+
 class Controller(LeafSystem):
     """The joint torques of eq. normal-control-torques-compact, saturated.
 
@@ -151,13 +168,8 @@ class Controller(LeafSystem):
         self._minus_limit = -gains.torque_limit
         self._limit = gains.torque_limit
         self._posture = np.asarray(posture, dtype=float)
-        self._terms = self.DeclareAbstractInputPort(
-            "task_terms", AbstractValue.Make(None))
-        self._x_d = self.DeclareVectorInputPort("x_d", 7)
-        self._xdot_d = self.DeclareVectorInputPort("xdot_d", 6)
-        self._xddot_d = self.DeclareVectorInputPort("xddot_d", 6)
-        self._correction = self.DeclareVectorInputPort("correction", 6)
-        self._wrench = self.DeclareVectorInputPort("wrench_measured", 6)
+        (self._terms, self._x_d, self._xdot_d, self._xddot_d, self._correction,
+         self._wrench) = declare_controller_inputs(self)
         inputs = {self.all_input_ports_ticket()}
         self.DeclareVectorOutputPort("tau", num_actuators, self._calc_tau,
                                      prerequisites_of_calc=inputs)

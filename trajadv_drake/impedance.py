@@ -20,12 +20,11 @@ With fewer task rows than joints (``task: position``) the postural task of
 from __future__ import annotations
 
 import numpy as np
-from pydrake.common.value import AbstractValue
 from pydrake.math import inv
 from pydrake.systems.framework import LeafSystem
 
 from .config import Gains
-from .controller import lyapunov, pose_error
+from .controller import declare_controller_inputs, lyapunov, pose_error
 from .task_space import TaskTerms
 
 
@@ -82,12 +81,8 @@ class ImpedanceController(LeafSystem):
         self._gains = gains
         self._limit = gains.torque_limit
         self._posture = np.asarray(posture, dtype=float)
-        self._terms = self.DeclareAbstractInputPort(
-            "task_terms", AbstractValue.Make(None))
-        self._x_d = self.DeclareVectorInputPort("x_d", 7)
-        self._xdot_d = self.DeclareVectorInputPort("xdot_d", 6)
-        for name in ("xddot_d", "correction", "wrench_measured"):
-            self.DeclareVectorInputPort(name, 6)
+        self._terms, self._x_d, self._xdot_d, *_ = declare_controller_inputs(
+            self)
         read = {self._terms.ticket(), self._x_d.ticket(), self._xdot_d.ticket()}
         self.DeclareVectorOutputPort("tau", actuation.shape[1], self._calc_tau,
                                      prerequisites_of_calc=read)

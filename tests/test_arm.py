@@ -59,8 +59,10 @@ def _open_loop_estimate(compensation):
         builder, plant=plant, joint=ft_joint(plant, icub_arm.ROBOT), period=H,
         compensation=compensation, frame=hand)
     measured = LogVectorOutput(reading, builder, publish_period=H)
-    applied = LogVectorOutput(human.GetOutputPort("wrench"), builder,
-                              publish_period=H)
+    # What acts on the plant: the human's wrench as human_hold holds it.
+    applied = LogVectorOutput(
+        builder.GetSubsystemByName("human_hold").get_output_port(), builder,
+        publish_period=H)
     state = LogVectorOutput(plant.get_state_output_port(), builder,
                             publish_period=H)
     simulator = Simulator(builder.Build())

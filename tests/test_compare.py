@@ -98,8 +98,9 @@ def test_the_spring_humans_force_follows_the_robot(compared):
     # rejected (time) > yielded to (impedance) > advanced (paper's law).
     assert peak["time"] > peak["impedance"] > peak["paper"]
     assert mean["time"] > 1.5 * mean["paper"]
-    # The logged wrench is the spring's at each sample, rebuilt here from the
-    # logged foot position and velocity and the path run 1.5 times faster.
+    # The logged wrench is the spring's held from the sample before (human_hold),
+    # rebuilt here from that sample's logged foot position and velocity and
+    # the path run 1.5 times faster.
     for variant in VARIANTS:
         log = logs[run_name(variant, "spring")]
         t = log["t"]
@@ -112,20 +113,23 @@ def test_the_spring_humans_force_follows_the_robot(compared):
         v_h = np.outer(SPRING.speed * a * w * np.cos(w * psi_h), [1, 0, 0])
         force = (SPRING.stiffness * (x_h - log["x"])
                  + SPRING.damping * (v_h - log["xdot"][:, :3]))
+        force[~holding] = 0.0
+        held = np.vstack([np.zeros((1, 3)), force[:-1]])
         applied = log["wrench_applied"]
         # Same kinematics, other arithmetic: round-off (forces of ~10 N).
-        np.testing.assert_allclose(applied[holding, :3], force[holding],
-                                   atol=1e-9, err_msg=variant)
-        assert np.all(applied[~holding] == 0.0) and np.all(applied[:, 3:] == 0.0)
+        np.testing.assert_allclose(applied[:, :3], held, atol=1e-9,
+                                   err_msg=variant)
+        assert np.abs(held).max() > 1.0 and np.all(applied[:, 3:] == 0.0)
 
 
 def test_human_work_is_the_integral_of_f_dot_v(compared):
     _, rows, logs = compared
     for name, log in logs.items():
         f, v, t = log["wrench_applied"][:, :3], log["xdot"][:, :3], log["t"]
-        # The trapezoid of f_k . v over each period (f is held): it differs
-        # from f_k . (x_{k+1} - x_k) only by the curvature of x over 10 ms.
-        power = np.einsum("ij,ij->i", f[:-1], v[:-1] + v[1:]) / 2
+        # The trapezoid of f . v over each period, f held from the period's
+        # start (sample k + 1 holds what human_hold took at t_k): it differs
+        # from f . (x_{k+1} - x_k) only by the curvature of x over 10 ms.
+        power = np.einsum("ij,ij->i", f[1:], v[:-1] + v[1:]) / 2
         trapezoid = float(np.sum(power * np.diff(t)))
         work = rows[name].human_work_j
         scale = float(np.sum(np.abs(power) * np.diff(t)))

@@ -366,13 +366,10 @@ def test_spring_human_wrench(plant, state):
         np.testing.assert_allclose(wrench, expected, atol=1e-9, err_msg=t)
         np.testing.assert_array_equal(
             system.applied_wrench(context, t, state), wrench)
-        (applied,) = system.GetOutputPort("applied_spatial_force").Eval(context)
-        assert applied.body_index == foot.body().index()
-        np.testing.assert_array_equal(applied.F_Bq_W.get_coeffs(), wrench)
     # It depends on the robot: the state feeds through.
     assert system.HasDirectFeedthrough(
         system.GetInputPort("plant_state").get_index(),
-        system.GetOutputPort("applied_spatial_force").get_index())
+        system.GetOutputPort("wrench").get_index())
 
 
 # --------------------------------------------------------------------------

@@ -11,14 +11,15 @@ from trajadv_drake.scenario import Scenario
 from trajadv_drake.simulation import build_closed_loop
 
 COMMITTED = Path(__file__).resolve().parents[1] / "diagrams" / f"{STEM}.dot"
-SYSTEMS = ("plant", "human", "human_hold", "ft_sensor", "ft_noise",
+SYSTEMS = ("plant", "human", "human_hold", "human_force", "ft_sensor", "ft_noise",
            "ft_inputs", "ft_reading", "task_space", "advancement",
            "psi_ddot_delay", "reference", "classifier", "controller",
            "tau_hold", "wrench_measured")
 # docs/design.md's closed loop, (source, output port, target, input port).
 EDGES = {
-    ("human", "applied_spatial_force", "human_hold", "u"),
-    ("human_hold", "y", "plant", "applied_spatial_force"),
+    ("human", "wrench", "human_hold", "u"),
+    ("human_hold", "y", "human_force", "wrench"),
+    ("human_force", "applied_spatial_force", "plant", "applied_spatial_force"),
     ("plant", "reaction_forces", "ft_sensor", "reaction_forces"),
     ("ft_sensor", "wrench", "ft_inputs", "u0"),
     ("ft_noise", "output", "ft_inputs", "u1"),

@@ -38,6 +38,7 @@ from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import DiscreteDerivative
 
+from trajadv_drake.applied_force import AppliedForce
 from trajadv_drake.advancement import Advancement, advancement_rate
 from trajadv_drake.classifier import Classifier
 from trajadv_drake.config import Gains
@@ -887,12 +888,16 @@ def test_gains_from_scenario_yaml_in_drake_order():
 # --------------------------------------------------------------------------
 
 def _human_outputs(plant, pushes, t):
-    system = Human(plant.GetBodyByName(FOOT).index(), pushes)
+    """The human's wrench at ``t``, and ``human_force``'s plant input of it."""
+    system = Human(pushes)
     assert system.num_input_ports() == 0  # a function of time and the pushes
     context = system.CreateDefaultContext()
     context.SetTime(t)
-    forces = system.GetOutputPort("applied_spatial_force").Eval(context)
     wrench = system.GetOutputPort("wrench").Eval(context).copy()
+    applied = AppliedForce(plant.GetBodyByName(FOOT).index())
+    applied_context = applied.CreateDefaultContext()
+    applied.get_input_port().FixValue(applied_context, wrench)
+    forces = applied.get_output_port().Eval(applied_context)
     return forces, wrench
 
 
@@ -981,7 +986,7 @@ def test_the_plant_feels_the_human_held_one_period():
 
 
 def test_human_set_pushes_changes_the_schedule(plant):
-    system = Human(plant.GetBodyByName(FOOT).index(), [])
+    system = Human([])
     context = system.CreateDefaultContext()
     assert system.pushes(context) == ()
     full = paper_to_drake_by_hand(PAPER_WRENCH)

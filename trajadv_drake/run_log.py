@@ -7,8 +7,9 @@ VectorLogSink, sampled every control period at the values that period's
 updates see. What follows from those, or from the scenario, is computed
 again after the run, sample by sample, with the same functions the systems
 use: the task frame's pose and twist, the reference, alpha, the correction,
-V, the saturation flags (a torque at its limit) and the human's wrench
-(``applied_wrench``: from time, and the plant state for a spring human). So
+V, the saturation flags (a torque at its limit) and the human's held wrench
+(``applied_wrench`` at the previous sample: from time, and the plant state
+for a spring human). So
 the logs hold exactly what the systems saw, without a Python call for the
 logger.
 
@@ -99,12 +100,12 @@ def collect_logs(run_logger: RunLogger, root_context, *, plant: MultibodyPlant,
     # NaN readings are sensor dropouts (sensor_dropouts), which the method
     # took as no push.
     arrays["sensor_valid"] = np.isfinite(arrays["wrench_measured"]).all(axis=1)
-    # The held wrench of each sample is the human's at the sample's time
-    # and plant state.
+    # The wrench acting at sample k is the one human_hold took at the sample
+    # before (at its time and plant state); zero before the first.
     human_context = human.GetMyContextFromRoot(root_context)
-    arrays["wrench_applied"] = np.array([
+    arrays["wrench_applied"] = np.array([np.zeros(6)] + [
         human.applied_wrench(human_context, t, state)
-        for t, state in zip(arrays["t"], arrays["state"])])
+        for t, state in zip(arrays["t"][:-1], arrays["state"][:-1])])
     nq = plant.num_positions()
     state = arrays.pop("state")
     arrays["q"], arrays["v"] = state[:, :nq], state[:, nq:]

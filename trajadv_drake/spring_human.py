@@ -13,7 +13,7 @@ take hold at ``start`` and let go. ``p_WF``, ``v_WF`` are the frame origin's
 position and velocity in world. Their wrench so depends on how the robot
 responds, which makes the effort of different controllers comparable. Like
 the scripted ``human.Human``, it is sampled and held every control period
-by ``human_hold``.
+by ``human_hold`` and applied by ``human_force``.
 """
 
 from __future__ import annotations
@@ -22,9 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from pydrake.common.value import AbstractValue
-from pydrake.multibody.math import SpatialForce
-from pydrake.multibody.plant import (ExternallyAppliedSpatialForce,
-                                     MultibodyPlant)
+from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Frame
 from pydrake.systems.framework import DiagramBuilder, LeafSystem, ValueProducer
 
@@ -48,8 +46,7 @@ class SpringHuman(LeafSystem):
 
     ``plant_state`` is the plant's ``[q; v]``. ``wrench`` (6) is
     ``[torque; force]`` (Drake order) at the frame's origin with world
-    orientation (its torque is zero); ``applied_spatial_force`` is the same
-    wrench for the plant's ``applied_spatial_force`` input.
+    orientation (its torque is zero).
     ``applied_wrench(context, t, plant_state)`` is that wrench at any time
     and state, which the run's log uses.
 
@@ -59,7 +56,6 @@ class SpringHuman(LeafSystem):
         input_ports:
         - plant_state
         output_ports:
-        - applied_spatial_force
         - wrench
     """
 
@@ -68,9 +64,6 @@ class SpringHuman(LeafSystem):
         super().__init__()
         self._plant, self._frame, self._path = plant, frame, path
         self._spring = spring
-        self._force = ExternallyAppliedSpatialForce()
-        self._force.body_index = frame.body().index()
-        self._force.p_BoBq_B = frame.GetFixedPoseInBodyFrame().translation()
         self._scratch = plant.CreateDefaultContext()  # for applied_wrench
         self._state = self.DeclareVectorInputPort(
             "plant_state", plant.num_multibody_states())
@@ -80,13 +73,9 @@ class SpringHuman(LeafSystem):
                 allocate=AbstractValue.Make(plant.CreateDefaultContext()).Clone,
                 calc=self._set_plant_state),
             prerequisites_of_calc={self._state.ticket()})
-        inputs = {self.time_ticket(), self._state.ticket()}
-        self.DeclareVectorOutputPort("wrench", 6, self._calc_wrench,
-                                     prerequisites_of_calc=inputs)
-        self.DeclareAbstractOutputPort(
-            "applied_spatial_force",
-            lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
-            self._calc_spatial_force, prerequisites_of_calc=inputs)
+        self.DeclareVectorOutputPort(
+            "wrench", 6, self._calc_wrench,
+            prerequisites_of_calc={self.time_ticket(), self._state.ticket()})
 
     def target(self, t: float) -> tuple[np.ndarray, np.ndarray]:
         """Where the person wants the frame at ``t``, and how fast (m, m/s)."""
@@ -121,12 +110,6 @@ class SpringHuman(LeafSystem):
         output.SetFromVector(self._wrench_at(self._plant_context.Eval(context),
                                              context.get_time()))
 
-    def _calc_spatial_force(self, context, output):
-        wrench = self._wrench_at(self._plant_context.Eval(context),
-                                 context.get_time())
-        self._force.F_Bq_W = SpatialForce(tau=wrench[:3], f=wrench[3:])
-        output.set_value([self._force])
-
 
 def AddSpringHuman(builder: DiagramBuilder, *, plant: MultibodyPlant,
                    frame: Frame, path: ReferencePath, spring: Spring,
@@ -134,12 +117,15 @@ def AddSpringHuman(builder: DiagramBuilder, *, plant: MultibodyPlant,
     """Adds ``human`` holding ``frame`` of ``plant``, its force held each ``period``.
 
     Its ``plant_state`` input is the plant's state output; ``human_hold``
-    (``human.AddHumanHold``) samples it as it does the scripted human.
+    samples it and ``human_force`` applies it as for the scripted human
+    (``human.AddHumanHold``).
     """
     human = builder.AddNamedSystem("human", SpringHuman(plant, frame, path,
                                                         spring))
     builder.Connect(plant.get_state_output_port(),
                     human.GetInputPort("plant_state"))
-    AddHumanHold(builder, human=human, plant=plant, body=frame.body(),
+    AddHumanHold(builder, wrench=human.GetOutputPort("wrench"), plant=plant,
+                 body=frame.body(),
+                 p_BoBq_B=frame.GetFixedPoseInBodyFrame().translation(),
                  period=period)
     return human

@@ -8,7 +8,7 @@ URDF; a ``robot.Robot``) as a discrete MultibodyPlant stepping every
 (``human.model``: scripted pushes, or a spring-damper towards the path run
 faster, ``spring_human``), its force held over each control period; the F/T sensor at the
 robot's sensor weld with its noise, read every control period, or an ideal
-sensor (``sensor.kind: ideal``: the human's wrench as applied); either
+sensor (``sensor.kind: ideal``: the human's held wrench, as it acts); either
 loses its reading during ``sensor.dropouts`` (``sensor_dropouts``). The
 scenario's user-facing 6-vectors (paper order) become Drake's order here,
 where the scenario enters the diagram.
@@ -90,8 +90,10 @@ def AddStation(builder: DiagramBuilder, scenario: Scenario,
                          pushes=pushes(scenario.wrenches), period=period,
                          p_BoBq_B=frame.GetFixedPoseInBodyFrame().translation())
     s = scenario.sensor
-    if s.kind == "ideal":
-        ft_sensor, wrench_measured = None, human.GetOutputPort("wrench")
+    if s.kind == "ideal":  # the held wrench, as it acts on the plant
+        ft_sensor = None
+        wrench_measured = builder.GetSubsystemByName(
+            "human_hold").get_output_port()
     else:
         wrench_measured = AddForceTorqueSensor(
             builder, plant=plant, joint=ft_joint(plant, robot), period=period,

@@ -36,10 +36,11 @@ from .errors import InputError
 COMPENSATIONS = ("full", "weight", "none")
 
 
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """``a x b`` for 3-vectors (``np.cross`` costs ~15 us a call, this ~0.6 us)."""
-    (a0, a1, a2), (b0, b1, b2) = a.tolist(), b.tolist()  # floats: faster math
-    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+def _cross(a, b) -> list:
+    """``a x b`` for 3-sequences of floats (``np.cross`` costs ~15 us a call)."""
+    a0, a1, a2 = a
+    b0, b1, b2 = b
+    return [a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0]
 
 
 def distal_bodies(plant: MultibodyPlant, joint: Joint) -> list:
@@ -65,9 +66,15 @@ class _Link:
         inertia = body.default_spatial_inertia()
         self.index = int(body.index())
         self.mass = inertia.get_mass()
-        self.p_BoBcm_B = inertia.get_com()
+        self.p_BoBcm_B = inertia.get_com().tolist()
         self.I_Bo_B = inertia.CalcRotationalInertia().CopyToFullMatrix3()
         self.M_Bo_B = inertia.CopyToFullMatrix6()
+
+    def gyroscopic(self, w_B: np.ndarray) -> np.ndarray:
+        """``[w x (I_Bo w); m w x (w x p_BoBcm)]``, in B, for ``w`` in B."""
+        w = w_B.tolist()
+        return np.array(_cross(w, (self.I_Bo_B @ w_B).tolist()) + [
+            self.mass * e for e in _cross(w, _cross(w, self.p_BoBcm_B))])
 
 
 class ExternalWrenchEstimate:
@@ -90,51 +97,46 @@ class ExternalWrenchEstimate:
         self._joint = int(joint.index())
         child = joint.child_body()
         self._child = int(child.index())
+        # The weld's force on the child, [torque; force] in Jc about Jc's
+        # origin (the reaction's coefficients), to the child's origin, in C:
+        # [R, [p]x R; 0, R] with R = R_CJc, p = p_CoJc_C.
         X_CJc = joint.frame_on_child().GetFixedPoseInBodyFrame()
-        self._R_CJc = X_CJc.rotation().matrix()
-        self._p_CoJc_C = X_CJc.translation()
+        R, (p0, p1, p2) = X_CJc.rotation().matrix(), X_CJc.translation()
+        skew = np.array([[0.0, -p2, p1], [p2, 0.0, -p0], [-p1, p0, 0.0]])
+        self._weld_to_C = np.block([[R, skew @ R], [np.zeros((3, 3)), R]])
         self._contact_body = int(frame.body().index())
         self._p_BQ_B = frame.GetFixedPoseInBodyFrame().translation()
         # Massless links (frames such as the leg's r_sole) add nothing.
         self._links = [_Link(b) for b in bodies
                        if b.default_mass() > 0 or b.index() == child.index()]
-        # [0; g], a spatial acceleration in world, if the weight is compensated.
-        self._G_W = np.zeros(6)
+        # -[0; g], minus gravity's spatial acceleration in world, if the weight is compensated.
+        self._minus_G_W = np.zeros(6)
         if compensation in ("full", "weight"):
-            self._G_W[3:] = plant.gravity_field().gravity_vector()
+            self._minus_G_W[3:] = -plant.gravity_field().gravity_vector()
         self._inertial = compensation == "full"
 
     def __call__(self, reactions, poses, velocities, accelerations
                  ) -> np.ndarray:
-        X_WQ = poses[self._contact_body]
-        p_WQ = X_WQ.translation() + X_WQ.rotation().matrix() @ self._p_BQ_B
+        X_WQ = poses[self._contact_body].GetAsMatrix34()
+        p_WQ = X_WQ[:, 3] + X_WQ[:, :3] @ self._p_BQ_B
         total = np.zeros(6)
         for link in self._links:
-            X_WB = poses[link.index]
-            R_WB = X_WB.rotation().matrix()
+            X_WB = poses[link.index].GetAsMatrix34()
+            R_WB = X_WB[:, :3]
             # The body's acceleration less gravity's, world; both halves to B
             # at once: rows [t; f] of a (2 x 3) times R_WB are (R_BW t)^T, (R_BW f)^T.
-            acceleration = -self._G_W
+            acceleration = self._minus_G_W
             if self._inertial:
                 acceleration = acceleration + accelerations[
                     link.index].get_coeffs()
-            a_B = (acceleration.reshape(2, 3) @ R_WB).ravel()
-            wrench_B = link.M_Bo_B @ a_B  # [torque; force] in B, about Bo
+            wrench_B = link.M_Bo_B @ (acceleration.reshape(2, 3) @ R_WB).ravel()
             if link.index == self._child:
-                wrench_B -= self._weld_force_C(reactions[self._joint])
+                wrench_B -= self._weld_to_C @ reactions[self._joint].get_coeffs()
             if self._inertial:
-                w_W = velocities[link.index].rotational()
-                w = w_W @ R_WB  # (R_BW w_W)^T
-                wrench_B[:3] += _cross(w, link.I_Bo_B @ w)
-                wrench_B[3:] += link.mass * _cross(w, _cross(w, link.p_BoBcm_B))
+                wrench_B += link.gyroscopic(velocities[link.index].rotational()
+                                            @ R_WB)
             wrench_W = (wrench_B.reshape(2, 3) @ R_WB.T).ravel()
-            wrench_W[:3] += _cross(X_WB.translation() - p_WQ, wrench_W[3:])
+            wrench_W[:3] += _cross((X_WB[:, 3] - p_WQ).tolist(),
+                                   wrench_W[3:].tolist())
             total += wrench_W
         return total
-
-    def _weld_force_C(self, reaction) -> np.ndarray:
-        """The weld's force on the child, at the child's origin, in the child."""
-        # get_coeffs() is [torque; force], in Jc, about Jc's origin.
-        F = (reaction.get_coeffs().reshape(2, 3) @ self._R_CJc.T).ravel()
-        F[:3] += _cross(self._p_CoJc_C, F[3:])
-        return F

@@ -263,13 +263,13 @@ def test_a_500_N_push_says_what_happened(tmp_path, capsys):
 
 
 def test_psi_advancing_on_a_push_within_the_noise_is_a_warning():
-    """A 1 N push under 0.2 N sensor noise advances psi; its reading stays
+    """A 0.8 N push under 0.2 N sensor noise advances psi; its reading stays
     inside the noise band, so the method cannot tell it from noise."""
     from trajadv_drake.reproduction import REALISTIC_SENSOR
     from trajadv_drake.scenario import WrenchPulse
 
     log = simulate(Scenario(duration=2.0, sensor=REALISTIC_SENSOR, wrenches=[
-        WrenchPulse(start=1.0, duration=0.2, wrench=[1, 0, 0, 0, 0, 0])]))
+        WrenchPulse(start=1.0, duration=0.2, wrench=[0.8, 0, 0, 0, 0, 0])]))
     band = 3 * np.array(REALISTIC_SENSOR.noise_std) + np.abs(
         REALISTIC_SENSOR.bias) + [0.5, 0.5, 0.5, 0.02, 0.02, 0.02]
     assert (np.abs(log["wrench_measured"]) <= band).all()

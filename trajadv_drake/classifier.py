@@ -34,13 +34,13 @@ def classify(omega_f: np.ndarray, xdot_d: np.ndarray, alpha_min: float = 0.0
     and when ``Omega f`` is not finite: a sensor dropout, no push.
     """
     speed = math.sqrt(xdot_d @ xdot_d)
-    if speed == 0.0 or not np.isfinite(omega_f).all():
+    if speed == 0.0:
         return 0.0, np.zeros(omega_f.shape)
     direction = xdot_d / speed
-    alpha = float(direction @ omega_f)
+    alpha = float(direction @ omega_f)  # NaN if Omega f is not finite
     if alpha > alpha_min:
         return alpha, (alpha - alpha_min) * direction
-    return alpha, np.zeros(omega_f.shape)
+    return (alpha if math.isfinite(alpha) else 0.0), np.zeros(omega_f.shape)
 
 
 class Classifier(LeafSystem):

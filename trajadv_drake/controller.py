@@ -22,6 +22,7 @@ posture in the null space (gravity and bias compensated).
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -62,9 +63,18 @@ def rotation_log(R: np.ndarray) -> np.ndarray:
 
 def pose_error(terms: TaskTerms, x_d: np.ndarray) -> np.ndarray:
     """``[log(R_WF R_WD^T); p_WF - p_WD]``, the integral of the velocity error."""
-    R_WD = rotation_from_wxyz(x_d[:4].tolist())
+    R_WD = _rotation_of(tuple(x_d[:4].tolist()))
     return np.concatenate([rotation_log(terms.rotation @ R_WD.T),
                            terms.position - x_d[4:]])
+
+
+@functools.lru_cache(maxsize=4)
+def _rotation_of(wxyz: tuple) -> np.ndarray:
+    """``rotation_from_wxyz``, kept for the last few quaternions: a path that
+    holds its orientation (the paper's) asks for the same one every step."""
+    R = rotation_from_wxyz(wxyz)
+    R.setflags(write=False)
+    return R
 
 
 def desired_acceleration(terms: TaskTerms, kp: np.ndarray, kd: np.ndarray,
@@ -164,7 +174,7 @@ class Controller(LeafSystem):
         self._gains = gains
         self._kp, self._kd = gains.kp(), gains.kd()
         self._corrects = gains.mode == "advancement"
-        self._no_correction = np.zeros(6)
+        self._zero = np.zeros(6)
         self._minus_limit = -gains.torque_limit
         self._limit = gains.torque_limit
         self._posture = np.asarray(posture, dtype=float)
@@ -182,10 +192,10 @@ class Controller(LeafSystem):
             terms, self._kp, self._kd, self._x_d.Eval(context),
             self._xdot_d.Eval(context), self._xddot_d.Eval(context),
             self._correction.Eval(context) if self._corrects
-            else self._no_correction)
+            else self._zero)
         wrench = self._wrench.Eval(context)
-        if not np.isfinite(wrench).all():  # a sensor dropout: no push
-            wrench = np.zeros(6)
+        if not math.isfinite(wrench @ wrench):  # a sensor dropout: no push
+            wrench = self._zero
         tau = control_torques(terms, self._gains, xddot_star, wrench,
                               self._posture, self._B_pinv)
         output.SetFromVector(

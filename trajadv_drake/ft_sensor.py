@@ -12,9 +12,9 @@ the foot's 3.76 N weight and its inertial force as a push.
 ``compensation`` is ``full``, ``weight`` (gravity only, no inertial force) or
 ``none`` (the bare weld force), to study the sensor.
 
-The noise model (``AddForceTorqueSensor``, all Drake C++ systems) adds white
-Gaussian noise (``noise_std`` times a unit sample from Drake's
-``RandomSource``) and a constant ``bias``, then an optional first-order
+The noise model (``AddForceTorqueSensor``) adds white Gaussian noise
+(``noise_std`` times a unit sample of ``sensor_noise.GaussianNoise``) and a
+constant ``bias``, then an optional first-order
 low-pass with cutoff ``cutoff`` (Hz): ``y_k = (1 - a) y_{k-1} + a u_k``,
 ``a = 1 - exp(-2 pi f_c h)``, sampled every period ``h``.
 """
@@ -24,12 +24,12 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from pydrake.common import RandomDistribution
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Frame, Joint
 from pydrake.systems.framework import DiagramBuilder, LeafSystem, OutputPort
-from pydrake.systems.primitives import AffineSystem, Multiplexer, RandomSource
+from pydrake.systems.primitives import AffineSystem, Multiplexer
 
+from .sensor_noise import GaussianNoise
 from .wrench_estimation import ExternalWrenchEstimate
 
 
@@ -102,8 +102,9 @@ def AddForceTorqueSensor(builder: DiagramBuilder, *, plant: MultibodyPlant,
     body), on a link beyond the weld.
 
     Returns the reading, ``wrench_measured`` (6): ``ft_sensor``'s wrench
-    plus ``noise_std`` times a unit Gaussian sample (Drake's RandomSource
-    ``ft_noise``, a fresh sample each period) plus ``bias``, through the
+    plus ``noise_std`` times a unit Gaussian sample (``ft_noise``, a
+    ``GaussianNoise``: a fresh sample each period, seeded by its
+    ``set_seed``) plus ``bias``, through the
     first-order low-pass above, sampled every period by ``ft_reading``, a
     discrete AffineSystem whose state is the reading: ``y_k = (1 - a)
     y_{k-1} + a (F_ext + noise + bias)`` (``a = 1`` without a filter: a
@@ -119,8 +120,7 @@ def AddForceTorqueSensor(builder: DiagramBuilder, *, plant: MultibodyPlant,
             ("body_spatial_accelerations",
              plant.get_body_spatial_accelerations_output_port())):
         builder.Connect(port, sensor.GetInputPort(name))
-    noise = builder.AddNamedSystem("ft_noise", RandomSource(
-        RandomDistribution.kGaussian, 6, period))
+    noise = builder.AddNamedSystem("ft_noise", GaussianNoise(6, period))
     inputs = builder.AddNamedSystem("ft_inputs", Multiplexer([6, 6]))
     builder.Connect(sensor.get_output_port(), inputs.get_input_port(0))
     builder.Connect(noise.get_output_port(), inputs.get_input_port(1))

@@ -35,13 +35,13 @@ class Reference(LeafSystem):
     ``x_d`` is the pose as ``[qw, qx, qy, qz, x, y, z]`` (Drake's free-body
     order: R_WD and p_WD, 7); ``xdot_d``, ``xddot_d`` and ``d_psi_x_d``
     (``d_psi x_d(psi)``, for the advancement law) are ``[angular; linear]``
-    in world (6). The path is evaluated once per value of psi, in a cache
-    entry. The outputs feed through from the inputs, which come from state
-    outputs (``advancement``, ``psi_ddot_delay``; the optional
-    ``psi_ddot_filter`` feeds through from the delay's state), so no loop.
-    With ``psi_ddot_feedforward=False`` (the Remark's psi_ddot law) the
-    reference acceleration is not compensated: ``xddot_d`` leaves out the
-    ``d_psi x_d psi_ddot`` term and ``psi_ddot`` is not read.
+    in world (6). All four are computed at once per value of the inputs, in
+    a cache entry. The inputs come from state outputs (``advancement``,
+    ``psi_ddot_delay``; the optional ``psi_ddot_filter`` feeds through from
+    the delay's state), so no loop. With ``psi_ddot_feedforward=False`` (the
+    Remark's psi_ddot law) the reference acceleration is not compensated:
+    ``xddot_d`` leaves out the ``d_psi x_d psi_ddot`` term and ``psi_ddot``
+    is not read.
 
     .. pydrake_system::
 
@@ -65,35 +65,21 @@ class Reference(LeafSystem):
         self._psi = self.DeclareVectorInputPort("psi", 1)
         self._psi_dot = self.DeclareVectorInputPort("psi_dot", 1)
         self._psi_ddot = self.DeclareVectorInputPort("psi_ddot", 1)
-        self._point = self.DeclareCacheEntry(
-            "path_point", ValueProducer(
-                allocate=AbstractValue.Make(path.evaluate(0.0)).Clone,
-                calc=self._calc_point),
-            prerequisites_of_calc={self._psi.ticket()})
-        self.DeclareVectorOutputPort(
-            "x_d", 7, self._calc_pose, prerequisites_of_calc={self._psi.ticket()})
-        self.DeclareVectorOutputPort(
-            "xdot_d", 6, self._calc_velocity,
-            prerequisites_of_calc={self._psi.ticket(), self._psi_dot.ticket()})
-        self.DeclareVectorOutputPort("xddot_d", 6, self._calc_acceleration)
-        self.DeclareVectorOutputPort(
-            "d_psi_x_d", 6, self._calc_tangent,
-            prerequisites_of_calc={self._psi.ticket()})
+        self._signals = self.DeclareCacheEntry(
+            "signals", ValueProducer(allocate=AbstractValue.Make(None).Clone,
+                                     calc=self._calc_signals),
+            prerequisites_of_calc={self.all_input_ports_ticket()})
+        signals = {self._signals.ticket()}
+        for index, (name, size) in enumerate(
+                (("x_d", 7), ("xdot_d", 6), ("xddot_d", 6), ("d_psi_x_d", 6))):
+            self.DeclareVectorOutputPort(
+                name, size, lambda context, output, i=index: output.SetFromVector(
+                    self._signals.Eval(context)[i]),
+                prerequisites_of_calc=signals)
 
-    def _calc_point(self, context, value):
-        value.set_value(self._path.evaluate(self._psi.Eval(context)[0]))
-
-    def _calc_pose(self, context, output):
-        output.SetFromVector(pose_vector(self._point.Eval(context)))
-
-    def _calc_velocity(self, context, output):
-        output.SetFromVector(velocity(self._point.Eval(context),
-                                      self._psi_dot.Eval(context)[0]))
-
-    def _calc_acceleration(self, context, output):
+    def _calc_signals(self, context, value):
+        point = self._path.evaluate(self._psi.Eval(context)[0])
+        psi_dot = self._psi_dot.Eval(context)[0]
         psi_ddot = self._psi_ddot.Eval(context)[0] if self._feedforward else 0.0
-        output.SetFromVector(acceleration(
-            self._point.Eval(context), self._psi_dot.Eval(context)[0], psi_ddot))
-
-    def _calc_tangent(self, context, output):
-        output.SetFromVector(self._point.Eval(context).d_psi)
+        value.set_value((pose_vector(point), velocity(point, psi_dot),
+                         acceleration(point, psi_dot, psi_ddot), point.d_psi))

@@ -14,7 +14,6 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 import numpy as np
-from pydrake.common import RandomGenerator
 from pydrake.systems.analysis import InitializeParams, Simulator
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
@@ -48,7 +47,7 @@ class ClosedLoop:
 
     def set_initial_state(self, root_context: Context, seed: int) -> None:
         """The task frame on the reference at t = 0, and the noise seeded."""
-        self.diagram.SetRandomContext(root_context, RandomGenerator(seed))
+        self.station.set_seed(root_context, seed)
         self.plant.SetPositionsAndVelocities(
             self.plant.GetMyMutableContextFromRoot(root_context),
             self.initial_state)

@@ -21,7 +21,7 @@ from pathlib import Path
 
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Frame
-from pydrake.systems.framework import DiagramBuilder, OutputPort
+from pydrake.systems.framework import Context, DiagramBuilder, OutputPort
 
 from . import icub_arm, icub_leg
 from .conventions import paper_to_drake
@@ -31,6 +31,7 @@ from .path import ReferencePath
 from .robot import Robot, add_robot_plant, ft_joint, task_frame
 from .scenario import ModelConfig, Scenario, WrenchPulse, reference_path
 from .sensor_dropouts import AddSensorDropouts
+from .sensor_noise import GaussianNoise
 from .spring_human import AddSpringHuman, Spring, SpringHuman
 
 ICUB = {"leg": icub_leg.ROBOT, "arm": icub_arm.ROBOT}  # model.robot's names
@@ -47,6 +48,13 @@ class Station:
     human: Human | SpringHuman
     ft_sensor: ForceTorqueSensor | None  # None for an ideal sensor
     wrench_measured_output: OutputPort  # [torque; force] at the frame origin, world
+    noise: GaussianNoise | None  # the F/T sensor's; None for an ideal sensor
+
+    def set_seed(self, root_context: Context, seed: int) -> None:
+        """Seeds the sensor's noise in ``root_context``."""
+        if self.noise is not None:
+            self.noise.set_seed(self.noise.GetMyMutableContextFromRoot(
+                root_context), seed)
 
 
 def pushes(pulses: list[WrenchPulse]) -> list[Push]:
@@ -91,7 +99,7 @@ def AddStation(builder: DiagramBuilder, scenario: Scenario,
                          p_BoBq_B=frame.GetFixedPoseInBodyFrame().translation())
     s = scenario.sensor
     if s.kind == "ideal":  # the held wrench, as it acts on the plant
-        ft_sensor = None
+        ft_sensor, noise = None, None
         wrench_measured = builder.GetSubsystemByName(
             "human_hold").get_output_port()
     else:
@@ -100,9 +108,10 @@ def AddStation(builder: DiagramBuilder, scenario: Scenario,
             noise_std=paper_to_drake(s.noise_std), bias=paper_to_drake(s.bias),
             cutoff=s.cutoff, compensation=s.compensation, frame=frame)
         ft_sensor = builder.GetSubsystemByName("ft_sensor")
+        noise = builder.GetSubsystemByName("ft_noise")
     if s.dropouts:
         wrench_measured = AddSensorDropouts(builder, wrench_measured,
                                             s.dropouts, period)
     return Station(plant=plant, robot=robot, frame=frame, path=path,
                    human=human, ft_sensor=ft_sensor,
-                   wrench_measured_output=wrench_measured)
+                   wrench_measured_output=wrench_measured, noise=noise)

@@ -67,6 +67,8 @@ class TaskTermsCalculator:
         self._origin = np.zeros(3)
         self._B = plant.MakeActuationMatrix()
         self._B.setflags(write=False)
+        # A joint per actuator, in order (iCub's limbs): Delta = J M^-1.
+        self._B_is_identity = bool(np.array_equal(self._B, np.eye(*self._B.shape)))
 
     def calc(self, plant_context) -> TaskTerms:
         """The terms at the state in ``plant_context``."""
@@ -91,7 +93,8 @@ class TaskTermsCalculator:
         return TaskTerms(
             q=state[:self._nq], v=v, position=pose[:, 3], rotation=pose[:, :3],
             twist=J @ v, J=J, Jdot_v=Jdot_v, M=M, h=h, B=self._B,
-            Delta=J_Minv @ self._B, Omega=J_Minv @ J.T,
+            Delta=J_Minv if self._B_is_identity else J_Minv @ self._B,
+            Omega=J_Minv @ J.T,
             Lambda=J_Minv @ h - Jdot_v)
 
 

@@ -67,6 +67,15 @@ control period. Measures:
     bare plant does). Same diagram, ports, events, logger: what Drake's
     framework and the Python crossings cost for this diagram's shape, the
     ceiling of any Python body.
+``ideal_sensor_rtf``, ``ideal_sensor_khz_rtf`` and their ``*_over_bare``
+    The default and the 1 kHz closed loop with ``sensor.kind: ideal`` (the
+    held wrench, no F/T sensor, no noise): what the F/T sensor costs.
+``drake_calls_floor_khz_rtf``, ``drake_calls_floor_khz_over_bare``
+    The 1 ms plant under one Python callback per 1 ms control step that
+    makes only the Drake calls a control step needs (``DrakeCallsOnly``:
+    the plant outputs the F/T sensor reads and the task-space dynamics
+    calls) and writes zero torque: the floor of any Python design that uses
+    these calls, whatever its structure.
 ``*_us_per_step``
     Wall microseconds per 1 ms physics step, ``1 ms / RTF * 1e6``, of the
     bare plant, the floor, the default and the 1 kHz closed loop.
@@ -122,25 +131,31 @@ import numpy as np
 from pydrake.multibody.math import SpatialForce
 from pydrake.systems.analysis import ResetIntegratorFromFlags, Simulator
 from pydrake.systems.controllers import InverseDynamicsController
-from pydrake.systems.framework import BasicVector, DiagramBuilder, EventStatus
+from pydrake.math import inv
+from pydrake.multibody.tree import JacobianWrtVariable, MultibodyForces
+from pydrake.systems.framework import (BasicVector, DiagramBuilder, EventStatus,
+                                       LeafSystem)
 from pydrake.systems.primitives import (ConstantVectorSource, TrajectorySource,
                                         ZeroOrderHold)
 from pydrake.trajectories import PiecewisePolynomial
 
 import trajadv_drake
 from trajadv_drake.advancement import Advancement
+from trajadv_drake.applied_force import AppliedForce
 from trajadv_drake.classifier import Classifier
 from trajadv_drake.controller import Controller
 from trajadv_drake.ft_sensor import ForceTorqueSensor
 from trajadv_drake.human import Human
-from trajadv_drake.icub_leg import HOME, add_leg_plant
+from trajadv_drake.icub_leg import FOOT, HOME, add_leg_plant
 from trajadv_drake.reference import Reference
-from trajadv_drake.scenario import Scenario, WrenchPulse
+from trajadv_drake.scenario import Scenario, SensorConfig, WrenchPulse
+from trajadv_drake.sensor_noise import GaussianNoise
 from trajadv_drake.simulation import build_closed_loop, simulate
 from trajadv_drake.task_space import TaskSpace
 
 PHYSICS_STEP = 0.001  # s, the plant's step in every measure
 KHZ = 0.001  # s, the 1 kHz control period
+IDEAL = SensorConfig(kind="ideal")
 # Full-mode settings; --quick shortens them (see main).
 SETTINGS = {"repeats": 3, "bare_duration_s": 20.0, "loop_duration_s": 10.0,
             "steps": 2000}
@@ -155,13 +170,15 @@ NO_PUSH_WINDOW = (0.4, 0.9)  # s, before the push
 # The Python callbacks of the LeafSystems in the loop, by class.
 CALLBACKS = {
     TaskSpace: ("_set_plant_state", "_calc_terms", "_calc_twist"),
-    Reference: ("_calc_point", "_calc_pose", "_calc_velocity",
+    Reference: ("_calc_signals", "_calc_pose", "_calc_velocity",
                 "_calc_acceleration", "_calc_tangent"),
     Classifier: ("_calc_alpha", "_calc_correction"),
     Controller: ("_calc_tau", "_calc_lyapunov"),
     Advancement: ("_update",),
     ForceTorqueSensor: ("_calc_wrench",),
-    Human: ("_calc_wrench", "_calc_spatial_force"),
+    Human: ("_calc_wrench",),
+    AppliedForce: ("_calc",),
+    GaussianNoise: ("_calc",),
 }
 GOALS = {  # key: (comparison, threshold, what)
     "closed_loop_over_bare": (">=", 0.5,
@@ -354,8 +371,8 @@ def constant_bodies(held: dict) -> dict:
     """Each callback's math replaced by a constant write, the same Evals kept.
 
     ``held`` is filled after the build (the values need the built loop):
-    ``terms`` (TaskTerms at the initial state), ``point`` (the path at
-    psi = 0) and ``forces`` (the human's force list, zero wrench).
+    ``terms`` (TaskTerms at the initial state) and ``forces`` (the human's
+    force list, zero wrench).
     """
     z1, z6 = np.zeros(1), np.zeros(6)
     pose = np.array([1.0, 0, 0, 0, 0, 0, 0])  # the identity quaternion, origin
@@ -371,28 +388,15 @@ def constant_bodies(held: dict) -> dict:
         self._terms.Eval(context)
         output.SetFromVector(z6)
 
-    def calc_point(self, context, value):
-        self._psi.Eval(context)
-        value.set_value(held["point"])
+    def calc_signals(self, context, value):
+        for port in (self._psi, self._psi_dot, self._psi_ddot):
+            port.Eval(context)
+        value.set_value((pose, z6, z6, z6))
 
-    def calc_pose(self, context, output):
-        self._point.Eval(context)
-        output.SetFromVector(pose)
-
-    def calc_velocity(self, context, output):
-        self._point.Eval(context)
-        self._psi_dot.Eval(context)
-        output.SetFromVector(z6)
-
-    def calc_acceleration(self, context, output):
-        self._point.Eval(context)
-        self._psi_dot.Eval(context)
-        self._psi_ddot.Eval(context)
-        output.SetFromVector(z6)
-
-    def calc_tangent(self, context, output):
-        self._point.Eval(context)
-        output.SetFromVector(z6)
+    def reference_output(index):
+        def calc(self, context, output):
+            output.SetFromVector(self._signals.Eval(context)[index])
+        return calc
 
     def classifier_inputs(self, context):
         self._terms.Eval(context)
@@ -437,19 +441,24 @@ def constant_bodies(held: dict) -> dict:
         self.pushes(context)
         output.SetFromVector(z6)
 
-    def human_force(self, context, output):
-        self.pushes(context)
+    def applied_force(self, context, output):
+        self._wrench.Eval(context)
         output.set_value(held["forces"])
+
+    def noise(self, context, output):
+        context.get_time()
+        context.get_numeric_parameter(0).GetAtIndex(0)
+        output.SetFromVector(z6)
 
     patches = {
         (TaskSpace, "_set_plant_state"): set_plant_state,
         (TaskSpace, "_calc_terms"): calc_terms,
         (TaskSpace, "_calc_twist"): calc_twist,
-        (Reference, "_calc_point"): calc_point,
-        (Reference, "_calc_pose"): calc_pose,
-        (Reference, "_calc_velocity"): calc_velocity,
-        (Reference, "_calc_acceleration"): calc_acceleration,
-        (Reference, "_calc_tangent"): calc_tangent,
+        (Reference, "_calc_signals"): calc_signals,
+        (Reference, "_calc_pose"): reference_output(0),
+        (Reference, "_calc_velocity"): reference_output(1),
+        (Reference, "_calc_acceleration"): reference_output(2),
+        (Reference, "_calc_tangent"): reference_output(3),
         (Classifier, "_calc_alpha"): calc_alpha,
         (Classifier, "_calc_correction"): calc_correction,
         (Controller, "_calc_tau"): controller_tau,
@@ -457,7 +466,8 @@ def constant_bodies(held: dict) -> dict:
         (Advancement, "_update"): advancement_update,
         (ForceTorqueSensor, "_calc_wrench"): sensor_wrench,
         (Human, "_calc_wrench"): human_wrench,
-        (Human, "_calc_spatial_force"): human_force,
+        (AppliedForce, "_calc"): applied_force,
+        (GaussianNoise, "_calc"): noise,
     }
     assert set(patches) == set(callback_names()), "the floor misses a callback"
     return patches
@@ -472,11 +482,73 @@ def framework_floor_rtf(duration: float) -> float:
     plant_context = plant.CreateDefaultContext()
     plant.SetPositionsAndVelocities(plant_context, loop.initial_state)
     held["terms"] = loop.method.task_space.calculator.calc(plant_context)
-    held["point"] = loop.path.evaluate(0.0)
-    human = loop.station.human
-    human._force.F_Bq_W = SpatialForce(tau=np.zeros(3), f=np.zeros(3))
-    held["forces"] = [human._force]
+    applied = loop.system("human_force")
+    applied._force.F_Bq_W = SpatialForce(tau=np.zeros(3), f=np.zeros(3))
+    held["forces"] = [applied._force]
     simulator = loop_simulator(loop)
+    return advance_rtf(simulator, duration)
+
+
+class DrakeCallsOnly(LeafSystem):
+    """The Drake calls of a control step and nothing else, in one callback.
+
+    Its ``tau`` (zero) reads the plant's state and the four outputs the F/T
+    sensor reads (``reaction_forces``, ``body_poses``,
+    ``body_spatial_velocities``, ``body_spatial_accelerations``), sets its own
+    plant context and makes ``TaskTermsCalculator.calc``'s plant calls (pose,
+    J, Jdot v, force elements, inverse dynamics, mass matrix) and its inverse.
+    """
+
+    def __init__(self, plant, frame):
+        super().__init__()
+        self._plant, self._frame = plant, frame
+        self._context = plant.CreateDefaultContext()
+        self._forces = MultibodyForces(plant)
+        self._zero = np.zeros(plant.num_velocities())
+        self._state = self.DeclareVectorInputPort(
+            "plant_state", plant.num_multibody_states())
+        self._sensed = [self.DeclareAbstractInputPort(name, port.Allocate())
+                        for name, port in sensor_ports(plant)]
+        self.DeclareVectorOutputPort(
+            "tau", plant.num_actuators(), self._calc,
+            prerequisites_of_calc={self.all_input_ports_ticket()})
+
+    def _calc(self, context, output):
+        plant, frame, ctx = self._plant, self._frame, self._context
+        world, origin = plant.world_frame(), self._zero[:3]
+        plant.SetPositionsAndVelocities(ctx, self._state.Eval(context))
+        for port in self._sensed:
+            port.Eval(context)
+        frame.CalcPoseInWorld(ctx).GetAsMatrix34()
+        plant.CalcJacobianSpatialVelocity(ctx, JacobianWrtVariable.kV, frame,
+                                          origin, world, world)
+        plant.CalcBiasSpatialAcceleration(ctx, JacobianWrtVariable.kV, frame,
+                                          origin, world, world).get_coeffs()
+        plant.CalcForceElementsContribution(ctx, self._forces)
+        plant.CalcInverseDynamics(ctx, self._zero, self._forces)
+        inv(plant.CalcMassMatrix(ctx))
+        output.SetFromVector(self._zero)
+
+
+def sensor_ports(plant) -> list:
+    return [(name, plant.GetOutputPort(name)) for name in (
+        "reaction_forces", "body_poses", "body_spatial_velocities",
+        "body_spatial_accelerations")]
+
+
+def drake_calls_floor_rtf(duration: float) -> float:
+    """RTF of the 1 ms plant under ``DrakeCallsOnly``, held at 1 kHz."""
+    builder = DiagramBuilder()
+    plant = add_leg_plant(builder, time_step=PHYSICS_STEP)
+    floor = builder.AddSystem(DrakeCallsOnly(plant, plant.GetFrameByName(FOOT)))
+    builder.Connect(plant.get_state_output_port(), floor.get_input_port(0))
+    for name, port in sensor_ports(plant):
+        builder.Connect(port, floor.GetInputPort(name))
+    hold = builder.AddSystem(ZeroOrderHold(KHZ, plant.num_actuators()))
+    builder.Connect(floor.get_output_port(), hold.get_input_port())
+    builder.Connect(hold.get_output_port(), plant.get_actuation_input_port())
+    simulator = Simulator(builder.Build())
+    simulator.Initialize()
     return advance_rtf(simulator, duration)
 
 
@@ -707,6 +779,10 @@ RATIOS = {  # ratio key: (numerator, denominator), computed within each round
     "khz_over_bare": ("khz_closed_loop_rtf", "bare_plant_rtf"),
     "khz_over_cpp": ("khz_closed_loop_rtf", "cpp_controller_rtf"),
     "framework_floor_over_bare": ("framework_floor_rtf", "bare_plant_rtf"),
+    "ideal_sensor_over_bare": ("ideal_sensor_rtf", "bare_plant_rtf"),
+    "ideal_sensor_khz_over_bare": ("ideal_sensor_khz_rtf", "bare_plant_rtf"),
+    "drake_calls_floor_khz_over_bare": ("drake_calls_floor_khz_rtf",
+                                        "bare_plant_rtf"),
 }
 
 
@@ -721,6 +797,11 @@ def one_round(settings: dict) -> tuple[dict, dict]:
     r["khz_closed_loop_rtf"] = closed_loop_rtf(
         Scenario(duration=loop_s, control_period=KHZ))
     r["framework_floor_rtf"] = framework_floor_rtf(loop_s)
+    r["ideal_sensor_rtf"] = closed_loop_rtf(Scenario(duration=loop_s,
+                                                     sensor=IDEAL))
+    r["ideal_sensor_khz_rtf"] = closed_loop_rtf(
+        Scenario(duration=loop_s, control_period=KHZ, sensor=IDEAL))
+    r["drake_calls_floor_khz_rtf"] = drake_calls_floor_rtf(loop_s)
     r["cpp_controller_rtf"] = cpp_controller_rtf(loop_s)
     r["closed_loop_rtf_wrench_a"] = closed_loop_rtf(
         Scenario(duration=loop_s, wrenches=[wrench_a]))
@@ -755,6 +836,9 @@ TABLE = (
     "closed_loop_rtf_wrench_a", "simulate_rtf", "khz_closed_loop_rtf",
     "closed_loop_over_bare", "closed_loop_over_cpp", "khz_over_bare",
     "khz_over_cpp", "framework_floor_rtf", "framework_floor_over_bare",
+    "ideal_sensor_rtf", "ideal_sensor_over_bare", "ideal_sensor_khz_rtf",
+    "ideal_sensor_khz_over_bare", "drake_calls_floor_khz_rtf",
+    "drake_calls_floor_khz_over_bare", "drake_calls_floor_khz_us_per_step",
     "bare_plant_us_per_step", "framework_floor_us_per_step",
     "closed_loop_us_per_step", "khz_closed_loop_us_per_step",
     "python_us_per_control_step_median", "python_us_per_control_step_p99",
@@ -821,7 +905,8 @@ def main(argv: list[str] | None = None) -> int:
     for key, rtf in (("bare_plant", "bare_plant_rtf"),
                      ("framework_floor", "framework_floor_rtf"),
                      ("closed_loop", "closed_loop_rtf"),
-                     ("khz_closed_loop", "khz_closed_loop_rtf")):
+                     ("khz_closed_loop", "khz_closed_loop_rtf"),
+                     ("drake_calls_floor_khz", "drake_calls_floor_khz_rtf")):
         results[f"{key}_us_per_step"] = PHYSICS_STEP / results[rtf] * 1e6
     counts, count_notes = callbacks_per_control_step()
     results.update(counts)

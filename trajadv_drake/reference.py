@@ -70,12 +70,24 @@ class Reference(LeafSystem):
                                      calc=self._calc_signals),
             prerequisites_of_calc={self.all_input_ports_ticket()})
         signals = {self._signals.ticket()}
-        for index, (name, size) in enumerate(
-                (("x_d", 7), ("xdot_d", 6), ("xddot_d", 6), ("d_psi_x_d", 6))):
-            self.DeclareVectorOutputPort(
-                name, size, lambda context, output, i=index: output.SetFromVector(
-                    self._signals.Eval(context)[i]),
-                prerequisites_of_calc=signals)
+        for name, size, calc in (("x_d", 7, self._calc_pose),
+                                 ("xdot_d", 6, self._calc_velocity),
+                                 ("xddot_d", 6, self._calc_acceleration),
+                                 ("d_psi_x_d", 6, self._calc_tangent)):
+            self.DeclareVectorOutputPort(name, size, calc,
+                                         prerequisites_of_calc=signals)
+
+    def _calc_pose(self, context, output):
+        output.SetFromVector(self._signals.Eval(context)[0])
+
+    def _calc_velocity(self, context, output):
+        output.SetFromVector(self._signals.Eval(context)[1])
+
+    def _calc_acceleration(self, context, output):
+        output.SetFromVector(self._signals.Eval(context)[2])
+
+    def _calc_tangent(self, context, output):
+        output.SetFromVector(self._signals.Eval(context)[3])
 
     def _calc_signals(self, context, value):
         point = self._path.evaluate(self._psi.Eval(context)[0])

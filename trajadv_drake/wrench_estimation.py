@@ -106,6 +106,7 @@ class ExternalWrenchEstimate:
         self._weld_to_C = np.block([[R, skew @ R], [np.zeros((3, 3)), R]])
         self._contact_body = int(frame.body().index())
         self._p_BQ_B = frame.GetFixedPoseInBodyFrame().translation()
+        self._Q_offset = bool(self._p_BQ_B.any())  # else Q is the body's origin
         # Massless links (frames such as the leg's r_sole) add nothing.
         self._links = [_Link(b) for b in bodies
                        if b.default_mass() > 0 or b.index() == child.index()]
@@ -117,8 +118,7 @@ class ExternalWrenchEstimate:
 
     def __call__(self, reactions, poses, velocities, accelerations
                  ) -> np.ndarray:
-        X_WQ = poses[self._contact_body].GetAsMatrix34()
-        p_WQ = X_WQ[:, 3] + X_WQ[:, :3] @ self._p_BQ_B
+        p_WQ = None  # computed if a link's origin is not Q
         total = np.zeros(6)
         for link in self._links:
             X_WB = poses[link.index].GetAsMatrix34()
@@ -136,7 +136,11 @@ class ExternalWrenchEstimate:
                 wrench_B += link.gyroscopic(velocities[link.index].rotational()
                                             @ R_WB)
             wrench_W = (wrench_B.reshape(2, 3) @ R_WB.T).ravel()
-            wrench_W[:3] += _cross((X_WB[:, 3] - p_WQ).tolist(),
-                                   wrench_W[3:].tolist())
+            if link.index != self._contact_body or self._Q_offset:
+                if p_WQ is None:
+                    X_WQ = poses[self._contact_body].GetAsMatrix34()
+                    p_WQ = X_WQ[:, 3] + X_WQ[:, :3] @ self._p_BQ_B
+                wrench_W[:3] += _cross((X_WB[:, 3] - p_WQ).tolist(),
+                                       wrench_W[3:].tolist())
             total += wrench_W
         return total

@@ -128,6 +128,28 @@ def test_diagram_has_no_algebraic_loop_and_the_delay_is_what_breaks_it():
         assert not loop.system(name).HasAnyDirectFeedthrough(), name
 
 
+@pytest.mark.parametrize("sensor, human", [("ft", "scripted"),
+                                           ("ideal", "scripted"),
+                                           ("ft", "spring")])
+def test_no_block_holds_abstract_state(sensor, human):
+    """Every update is discrete: no abstract state, so no unrestricted update.
+
+    After an unrestricted update the Simulator re-collects every system's
+    witness functions and every state-dependent cache is invalidated (what
+    Drake's RandomSource and an abstract-valued ZeroOrderHold would bring
+    each period), and nothing but a Python call per physics step would run
+    between control steps.
+    """
+    from trajadv_drake.scenario import HumanConfig, SensorConfig
+
+    loop = build_closed_loop(Scenario(sensor=SensorConfig(kind=sensor),
+                                      human=HumanConfig(model=human)))
+    context = loop.diagram.CreateDefaultContext()
+    assert context.num_abstract_states() == 0
+    assert context.num_continuous_states() == 0
+    assert context.num_discrete_state_groups() > 0
+
+
 def test_no_wrench_keeps_psi_equal_to_t_and_tracks(no_wrench):
     t = no_wrench["t"]
     assert t[-1] == pytest.approx(20.0)

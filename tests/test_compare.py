@@ -10,6 +10,7 @@ import math
 
 import numpy as np
 import pytest
+from pydrake.systems.analysis import Simulator
 
 from test_reproduction import legend_overlaps
 from trajadv_drake.comparison import (COLUMNS, SPRING, VARIANTS, compare,
@@ -18,7 +19,7 @@ from trajadv_drake.figures import plt
 from trajadv_drake.reproduction import PUSH_START, REALISTIC_SENSOR
 from trajadv_drake.run_log import RunLog
 from trajadv_drake.scenario import Scenario
-from trajadv_drake.simulation import simulate
+from trajadv_drake.simulation import build_closed_loop, simulate
 
 DURATION = 11.0
 LAWS = ("paper", "authors", "psi_ddot")
@@ -98,28 +99,54 @@ def test_the_spring_humans_force_follows_the_robot(compared):
     # rejected (time) > yielded to (impedance) > advanced (paper's law).
     assert peak["time"] > peak["impedance"] > peak["paper"]
     assert mean["time"] > 1.5 * mean["paper"]
-    # The logged wrench is the spring's held from the sample before (human_hold),
-    # rebuilt here from that sample's logged foot position and velocity and
-    # the path run 1.5 times faster.
+    # The logged wrench is human_hold's: the spring's at t_k - h (h the plant
+    # step), held from t_k. The run is repeated to 0.3 s into the hold with a
+    # monitor that keeps the plant state of every physics step, and the
+    # spring's force is rebuilt from the foot's position and velocity one
+    # step before each sample and the path run 1.5 times faster.
     for variant in VARIANTS:
         log = logs[run_name(variant, "spring")]
-        t = log["t"]
-        holding = (t >= SPRING.start) & (t < SPRING.start + SPRING.duration)
-        psi_h = SPRING.start + SPRING.speed * (t - SPRING.start)
-        w = 2 * math.pi * log.scenario.reference.frequency
-        a = log.scenario.reference.amplitude
+        scenario = log.scenario
+        t, h = log["t"], scenario.plant_time_step
+        loop = build_closed_loop(scenario)
+        simulator = Simulator(loop.diagram)
+        context = simulator.get_mutable_context()
+        loop.set_initial_state(context, scenario.seed)
+        plant, foot = loop.plant, loop.station.frame
+        plant_context = plant.GetMyContextFromRoot(context)
+        states = {}
+        simulator.set_monitor(lambda c: states.__setitem__(
+            round(c.get_time() / h), plant.GetPositionsAndVelocities(
+                plant_context).copy()))
+        end = SPRING.start + 0.3
+        simulator.AdvanceTo(end)
+        w = 2 * math.pi * scenario.reference.frequency
+        a = scenario.reference.amplitude
         center = log["x"][0]  # the foot starts on the reference at psi = 0
-        x_h = center + np.outer(a * np.sin(w * psi_h), [1, 0, 0])
-        v_h = np.outer(SPRING.speed * a * w * np.cos(w * psi_h), [1, 0, 0])
-        force = (SPRING.stiffness * (x_h - log["x"])
-                 + SPRING.damping * (v_h - log["xdot"][:, :3]))
-        force[~holding] = 0.0
-        held = np.vstack([np.zeros((1, 3)), force[:-1]])
+        scratch = plant.CreateDefaultContext()
+        checked = 0
+        for k in np.flatnonzero((t > SPRING.start + h) & (t <= end)):
+            sampled = t[k] - h
+            plant.SetPositionsAndVelocities(scratch, states[round(sampled / h)])
+            p_WF = foot.CalcPoseInWorld(scratch).translation()
+            v_WF = foot.CalcSpatialVelocityInWorld(scratch).translational()
+            psi_h = SPRING.start + SPRING.speed * (sampled - SPRING.start)
+            x_h = center + [a * math.sin(w * psi_h), 0, 0]
+            v_h = np.array([SPRING.speed * a * w * math.cos(w * psi_h), 0, 0])
+            force = (SPRING.stiffness * (x_h - p_WF)
+                     + SPRING.damping * (v_h - v_WF))
+            # Same kinematics, other arithmetic: round-off (forces of ~1 N).
+            np.testing.assert_allclose(log["wrench_applied"][k, :3], force,
+                                       atol=1e-9, err_msg=(variant, t[k]))
+            checked += 1
+        assert checked >= 29
+        # Not held at t_k - h: exactly nothing.
         applied = log["wrench_applied"]
-        # Same kinematics, other arithmetic: round-off (forces of ~10 N).
-        np.testing.assert_allclose(applied[:, :3], held, atol=1e-9,
-                                   err_msg=variant)
-        assert np.abs(held).max() > 1.0 and np.all(applied[:, 3:] == 0.0)
+        sampled = t - h
+        off = (sampled < SPRING.start) | (sampled >= SPRING.start
+                                          + SPRING.duration)
+        assert np.all(applied[off] == 0.0) and off.sum() > 100
+        assert np.abs(applied).max() > 1.0 and np.all(applied[:, 3:] == 0.0)
 
 
 def test_human_work_is_the_integral_of_f_dot_v(compared):

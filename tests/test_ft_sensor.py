@@ -4,10 +4,11 @@ Timing at ``Scenario()``'s rates (1 ms plant step, 10 ms control period
 ``h``): every block updates at ``t_k = k h``, and the logger records at
 ``t_k`` the state that the updates at ``t_k`` read. So
 
-* ``wrench_applied[k]`` is the human's held wrench, sampled at ``t_{k-1}``;
+* ``wrench_applied[k]`` is the human's held wrench (``human_hold``'s
+  state), sampled one plant step before ``t_k``, which acts from ``t_k``;
 * ``wrench_measured[k]`` is the sensor's sample taken at ``t_{k-1}``, which
-  reads the plant step that ended at ``t_{k-1}``: it was driven by the wrench
-  held since ``t_{k-2}``, i.e. ``wrench_applied[k-1]``.
+  reads the plant step that starts at ``t_{k-1}``: it is driven by the
+  wrench held from ``t_{k-1}``, i.e. ``wrench_applied[k-1]``.
 
 The sensor therefore reads the applied wrench one sample late. Its
 ``sin^2`` pushes change by at most ``|W| sin(pi h / T) <= |W| pi h / T``
@@ -217,3 +218,35 @@ def test_noise_still_lets_an_assistive_push_advance():
     noisy = simulate(Scenario(duration=PUSH_START + 2.0, sensor=sensor,
                               wrenches=[WrenchPulse(start=PUSH_START)]))
     assert noisy.summary()["advancement_s"] > 0.1
+
+
+def test_gaussian_noise_is_a_function_of_the_seed_and_the_sample_index():
+    from trajadv_drake.sensor_noise import BLOCK, GaussianNoise
+
+    h = 0.01
+    noise = GaussianNoise(6, h)
+    context = noise.CreateDefaultContext()
+    noise.set_seed(context, 7)
+    port = noise.get_output_port()
+
+    def at(t, ctx=context):
+        ctx.SetTime(t)
+        return port.Eval(ctx).copy()
+
+    # Held over the period: the same sample from t_k to just before t_{k+1}.
+    k = BLOCK - 1  # the last sample of the first block, then the next block's first
+    np.testing.assert_array_equal(at(k * h), at((k + 0.99) * h))
+    assert not np.array_equal(at(k * h), at((k + 1) * h))
+    # Sample k is row k % BLOCK of numpy's default_rng([seed, k // BLOCK]).
+    first_block = np.random.default_rng([7, 0]).standard_normal((BLOCK, 6))
+    second_block = np.random.default_rng([7, 1]).standard_normal((BLOCK, 6))
+    np.testing.assert_array_equal(at(3 * h), first_block[3])
+    np.testing.assert_array_equal(at(k * h), first_block[k])
+    np.testing.assert_array_equal(at((k + 1) * h), second_block[0])
+    # A copy of the context continues the same sequence; another seed differs.
+    copy = context.Clone()
+    np.testing.assert_array_equal(at(5 * h, copy), first_block[5])
+    noise.set_seed(copy, 8)
+    assert not np.array_equal(at(5 * h, copy), first_block[5])
+    # Read out of order, the samples are the same (no state is updated).
+    np.testing.assert_array_equal(at(3 * h), first_block[3])

@@ -364,8 +364,6 @@ def test_spring_human_wrench(plant, state):
             expected = np.zeros(6)
         # Kinematics on two contexts, same Drake calls: round-off.
         np.testing.assert_allclose(wrench, expected, atol=1e-9, err_msg=t)
-        np.testing.assert_array_equal(
-            system.applied_wrench(context, t, state), wrench)
     # It depends on the robot: the state feeds through.
     assert system.HasDirectFeedthrough(
         system.GetInputPort("plant_state").get_index(),

@@ -974,7 +974,9 @@ def test_the_plant_feels_the_human_held_one_period():
     simulator = Simulator(diagram)
     context = simulator.get_mutable_context()
     leg_context = leg.GetMyContextFromRoot(context)
-    for t, sample in [(1.105, 1.10), (1.109, 1.10), (1.375, 1.37)]:
+    # Sampled one plant step (1 ms) before each control step, held from it.
+    for t, sample in [(1.1, 1.099), (1.105, 1.099), (1.109, 1.099),
+                      (1.375, 1.369)]:
         simulator.AdvanceTo(t)
         (force,) = leg.get_applied_spatial_force_input_port().Eval(leg_context)
         assert force.body_index == foot.index()

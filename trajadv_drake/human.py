@@ -8,8 +8,8 @@ than an impulse". A continuous push (``duration = inf``) rises over ``ramp``
 seconds with the same ``sin^2`` edge and then stays.
 
 The human acts at the control period: ``AddHuman`` samples its wrench at
-each period and holds it (Drake's ZeroOrderHold, ``human_hold``) over the
-plant's steps in between; ``human_force`` (``applied_force.AppliedForce``)
+each period (one plant step before the control step) and holds it (Drake's
+ZeroOrderHold, ``human_hold``) over the plant's steps until the next; ``human_force`` (``applied_force.AppliedForce``)
 hands the held wrench to the plant.
 """
 
@@ -94,14 +94,6 @@ class Human(LeafSystem):
         context.get_mutable_abstract_parameter(self._pushes).set_value(
             tuple(pushes))
 
-    def applied_wrench(self, context, t: float, plant_state) -> np.ndarray:
-        """``wrench`` at time ``t`` with the pushes of ``context``.
-
-        ``plant_state`` is not read: scripted pushes ignore the robot (the
-        spring human's wrench depends on it).
-        """
-        return wrench_at(self.pushes(context), t)
-
     def _calc_wrench(self, context, output):
         output.SetFromVector(wrench_at(self.pushes(context), context.get_time()))
 
@@ -113,11 +105,12 @@ def AddHuman(builder: DiagramBuilder, *, plant: MultibodyPlant, body: RigidBody,
 
     The pushes act at the point ``p_BoBq_B`` of the body (default its origin).
 
-    The wrench is sampled every ``period`` s (from t = 0) by a ZeroOrderHold
-    named ``human_hold`` and drives the plant's ``applied_spatial_force``
-    input until the next sample (``AddHumanHold``). With the 10 ms default,
+    The wrench is sampled every ``period`` s by a ZeroOrderHold named
+    ``human_hold`` and drives the plant's ``applied_spatial_force`` input
+    until the next sample (``AddHumanHold``: each sample is taken one plant
+    step before the control step it acts from). With the 10 ms default,
     the held wrench of a 10 N, 0.75 s push is within
-    ``10 N pi / 0.75 s * 10 ms = 0.42 N`` of the smooth profile.
+    ``10 N pi / 0.75 s * 11 ms = 0.46 N`` of the smooth profile.
     """
     human = builder.AddNamedSystem("human", Human(pushes))
     AddHumanHold(builder, wrench=human.GetOutputPort("wrench"), plant=plant,
@@ -131,11 +124,18 @@ def AddHumanHold(builder: DiagramBuilder, *, wrench: OutputPort,
     """Holds a human's ``wrench`` every ``period`` and applies it to ``plant``.
 
     ``human_hold`` (Drake's ZeroOrderHold, 6; zero before its first sample)
-    samples it; ``human_force`` applies the held wrench at the point
-    ``p_BoBq_B`` of ``body``. Its output reads only the hold's state, so
-    Drake computes it once per period.
+    samples it one plant step ``h`` before each control step, so that the
+    held value acts from the control step on: over ``[t_k, t_k + period)``
+    the plant feels the human's wrench at ``t_k - h``. (A sample at ``t_k``
+    itself would act only from ``t_k + h``, as every discrete update at
+    ``t_k`` reads the values before the updates, and a sensor read at
+    ``t_k`` would see the wrench of the period before.) ``human_force``
+    applies the held wrench at the point ``p_BoBq_B`` of ``body``; it reads
+    only the hold's state, so Drake computes it once per period.
     """
-    hold = builder.AddNamedSystem("human_hold", ZeroOrderHold(period, 6))
+    offset = max(0.0, period - plant.time_step())
+    hold = builder.AddNamedSystem("human_hold", ZeroOrderHold(
+        period, 6, offset_sec=offset))
     force = builder.AddNamedSystem("human_force", AppliedForce(
         body.index(), p_BoBq_B))
     builder.Connect(wrench, hold.get_input_port())

@@ -2,15 +2,12 @@
 
 The logger records only state, which Drake's C++ systems output without a
 Python call: the plant's ``[q; v]``, ``psi``, ``psi_dot``, ``psi_ddot``, the
-held torques and the measured wrench. One Multiplexer stacks them into one
-VectorLogSink, sampled every control period at the values that period's
+held torques, the measured wrench and the human's held wrench. One
+Multiplexer stacks them into one VectorLogSink, sampled every control period at the values that period's
 updates see. What follows from those, or from the scenario, is computed
 again after the run, sample by sample, with the same functions the systems
 use: the task frame's pose and twist, the reference, alpha, the correction,
-V, the saturation flags (a torque at its limit) and the human's held wrench
-(``applied_wrench`` at the previous sample: from time, and the plant state
-for a spring human). So
-the logs hold exactly what the systems saw, without a Python call for the
+V and the saturation flags (a torque at its limit). So the logs hold exactly what the systems saw, without a Python call for the
 logger.
 
 ``log.npz`` (docs/design.md): arrays sampled every control period, first axis
@@ -34,8 +31,6 @@ from .classifier import classify
 from .controller import lyapunov
 from .conventions import drake_to_paper
 from .diagnostics import run_warnings, sensor_valid
-from .human import Human
-from .spring_human import SpringHuman
 from .method import TrajectoryAdvancement
 from .path import ReferencePath
 from .reference import pose_vector, velocity
@@ -72,8 +67,13 @@ def AddRunLogger(builder: DiagramBuilder, recorded: dict[str, OutputPort], *,
 
 
 def recorded_ports(plant: MultibodyPlant, method: TrajectoryAdvancement,
-                   wrench_measured: OutputPort) -> dict[str, OutputPort]:
-    """The state outputs the logger records, by log name."""
+                   wrench_measured: OutputPort, wrench_applied: OutputPort
+                   ) -> dict[str, OutputPort]:
+    """The state outputs the logger records, by log name.
+
+    ``wrench_applied`` is the human's held wrench (``human_hold``), the one
+    acting on the plant.
+    """
     return {
         "state": plant.get_state_output_port(),
         "psi": method.psi_output,
@@ -81,12 +81,13 @@ def recorded_ports(plant: MultibodyPlant, method: TrajectoryAdvancement,
         "psi_ddot": method.psi_ddot_output,
         "tau": method.tau_output,
         "wrench_measured": wrench_measured,
+        "wrench_applied": wrench_applied,
     }
 
 
 def collect_logs(run_logger: RunLogger, root_context, *, plant: MultibodyPlant,
-                 method: TrajectoryAdvancement, path: ReferencePath,
-                 human: Human | SpringHuman) -> dict[str, np.ndarray]:
+                 method: TrajectoryAdvancement, path: ReferencePath
+                 ) -> dict[str, np.ndarray]:
     """The ``log.npz`` arrays: the recorded signals and those computed from them."""
     log = run_logger.logger.FindLog(root_context)
     data = log.data()
@@ -100,12 +101,6 @@ def collect_logs(run_logger: RunLogger, root_context, *, plant: MultibodyPlant,
     # NaN readings are sensor dropouts (sensor_dropouts), which the method
     # took as no push.
     arrays["sensor_valid"] = np.isfinite(arrays["wrench_measured"]).all(axis=1)
-    # The wrench acting at sample k is the one human_hold took at the sample
-    # before (at its time and plant state); zero before the first.
-    human_context = human.GetMyContextFromRoot(root_context)
-    arrays["wrench_applied"] = np.array([np.zeros(6)] + [
-        human.applied_wrench(human_context, t, state)
-        for t, state in zip(arrays["t"][:-1], arrays["state"][:-1])])
     nq = plant.num_positions()
     state = arrays.pop("state")
     arrays["q"], arrays["v"] = state[:, :nq], state[:, nq:]

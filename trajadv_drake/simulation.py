@@ -55,8 +55,7 @@ class ClosedLoop:
 
     def logs(self, root_context: Context) -> dict[str, np.ndarray]:
         return collect_logs(self.run_logger, root_context, plant=self.plant,
-                            method=self.method, path=self.path,
-                            human=self.station.human)
+                            method=self.method, path=self.path)
 
 
 def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
@@ -78,7 +77,8 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
                                       path=path, config=method_config(scenario))
     builder.Connect(station.wrench_measured_output, method.wrench_measured_input)
     run_logger = AddRunLogger(builder, recorded_ports(
-        plant, method, station.wrench_measured_output),
+        plant, method, station.wrench_measured_output,
+        station.wrench_applied_output),
         period=scenario.control_period)
     if meshcat is not None:
         from .visualization import AddInteractionVisualization, path_span

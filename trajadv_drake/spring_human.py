@@ -47,8 +47,6 @@ class SpringHuman(LeafSystem):
     ``plant_state`` is the plant's ``[q; v]``. ``wrench`` (6) is
     ``[torque; force]`` (Drake order) at the frame's origin with world
     orientation (its torque is zero).
-    ``applied_wrench(context, t, plant_state)`` is that wrench at any time
-    and state, which the run's log uses.
 
     .. pydrake_system::
 
@@ -64,7 +62,6 @@ class SpringHuman(LeafSystem):
         super().__init__()
         self._plant, self._frame, self._path = plant, frame, path
         self._spring = spring
-        self._scratch = plant.CreateDefaultContext()  # for applied_wrench
         self._state = self.DeclareVectorInputPort(
             "plant_state", plant.num_multibody_states())
         # The plant context for the kinematics, per Context (as task_space).
@@ -82,14 +79,6 @@ class SpringHuman(LeafSystem):
         s = self._spring
         point = self._path.evaluate(s.start + s.speed * (t - s.start))
         return point.position, s.speed * point.d_psi[3:]
-
-    def applied_wrench(self, context, t: float, plant_state) -> np.ndarray:
-        """The wrench ``[torque; force]`` at time ``t`` and ``plant_state``.
-
-        ``context`` (this system's) is not read: the spring has no state.
-        """
-        self._plant.SetPositionsAndVelocities(self._scratch, plant_state)
-        return self._wrench_at(self._scratch, t)
 
     def _wrench_at(self, plant_context, t: float) -> np.ndarray:
         s = self._spring

@@ -48,6 +48,7 @@ class Station:
     human: Human | SpringHuman
     ft_sensor: ForceTorqueSensor | None  # None for an ideal sensor
     wrench_measured_output: OutputPort  # [torque; force] at the frame origin, world
+    wrench_applied_output: OutputPort  # the human's, held: what acts on the plant
     noise: GaussianNoise | None  # the F/T sensor's; None for an ideal sensor
 
     def set_seed(self, root_context: Context, seed: int) -> None:
@@ -97,11 +98,10 @@ def AddStation(builder: DiagramBuilder, scenario: Scenario,
         human = AddHuman(builder, plant=plant, body=frame.body(),
                          pushes=pushes(scenario.wrenches), period=period,
                          p_BoBq_B=frame.GetFixedPoseInBodyFrame().translation())
+    wrench_applied = builder.GetSubsystemByName("human_hold").get_output_port()
     s = scenario.sensor
     if s.kind == "ideal":  # the held wrench, as it acts on the plant
-        ft_sensor, noise = None, None
-        wrench_measured = builder.GetSubsystemByName(
-            "human_hold").get_output_port()
+        ft_sensor, noise, wrench_measured = None, None, wrench_applied
     else:
         wrench_measured = AddForceTorqueSensor(
             builder, plant=plant, joint=ft_joint(plant, robot), period=period,
@@ -114,4 +114,5 @@ def AddStation(builder: DiagramBuilder, scenario: Scenario,
                                             s.dropouts, period)
     return Station(plant=plant, robot=robot, frame=frame, path=path,
                    human=human, ft_sensor=ft_sensor,
-                   wrench_measured_output=wrench_measured, noise=noise)
+                   wrench_measured_output=wrench_measured,
+                   wrench_applied_output=wrench_applied, noise=noise)

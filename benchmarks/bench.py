@@ -147,7 +147,7 @@ from trajadv_drake.controller import Controller
 from trajadv_drake.ft_sensor import ForceTorqueSensor
 from trajadv_drake.human import Human
 from trajadv_drake.icub_leg import FOOT, HOME, add_leg_plant
-from trajadv_drake.reference import Reference
+from trajadv_drake.reference import ReferenceSignals
 from trajadv_drake.scenario import Scenario, SensorConfig, WrenchPulse
 from trajadv_drake.sensor_noise import GaussianNoise
 from trajadv_drake.simulation import build_closed_loop, simulate
@@ -170,8 +170,7 @@ NO_PUSH_WINDOW = (0.4, 0.9)  # s, before the push
 # The Python callbacks of the LeafSystems in the loop, by class.
 CALLBACKS = {
     TaskSpace: ("_set_plant_state", "_calc_terms", "_calc_twist"),
-    Reference: ("_calc_signals", "_calc_pose", "_calc_velocity",
-                "_calc_acceleration", "_calc_tangent"),
+    ReferenceSignals: ("_calc_signals",),
     Classifier: ("_calc_alpha", "_calc_correction"),
     Controller: ("_calc_tau", "_calc_lyapunov"),
     Advancement: ("_update",),
@@ -388,15 +387,12 @@ def constant_bodies(held: dict) -> dict:
         self._terms.Eval(context)
         output.SetFromVector(z6)
 
-    def calc_signals(self, context, value):
+    signals = np.concatenate([pose, z6, z6, z6])
+
+    def calc_signals(self, context, output):
         for port in (self._psi, self._psi_dot, self._psi_ddot):
             port.Eval(context)
-        value.set_value((pose, z6, z6, z6))
-
-    def reference_output(index):
-        def calc(self, context, output):
-            output.SetFromVector(self._signals.Eval(context)[index])
-        return calc
+        output.SetFromVector(signals)
 
     def classifier_inputs(self, context):
         self._terms.Eval(context)
@@ -454,11 +450,7 @@ def constant_bodies(held: dict) -> dict:
         (TaskSpace, "_set_plant_state"): set_plant_state,
         (TaskSpace, "_calc_terms"): calc_terms,
         (TaskSpace, "_calc_twist"): calc_twist,
-        (Reference, "_calc_signals"): calc_signals,
-        (Reference, "_calc_pose"): reference_output(0),
-        (Reference, "_calc_velocity"): reference_output(1),
-        (Reference, "_calc_acceleration"): reference_output(2),
-        (Reference, "_calc_tangent"): reference_output(3),
+        (ReferenceSignals, "_calc_signals"): calc_signals,
         (Classifier, "_calc_alpha"): calc_alpha,
         (Classifier, "_calc_correction"): calc_correction,
         (Controller, "_calc_tau"): controller_tau,

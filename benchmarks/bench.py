@@ -78,7 +78,8 @@ control period. Measures:
     these calls, whatever its structure.
 ``*_us_per_step``
     Wall microseconds per 1 ms physics step, ``1 ms / RTF * 1e6``, of the
-    bare plant, the floor, the default and the 1 kHz closed loop.
+    bare plant, the framework floor, the default and the 1 kHz closed loop
+    and the Drake-calls floor.
 ``controller_step_us_median``, ``_p99``
     One evaluation of the ``controller``'s ``tau`` output in the default
     loop, its inputs

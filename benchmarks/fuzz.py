@@ -68,11 +68,11 @@ def error_bound(log) -> float:
     a non-negative impulse response, so ``|e| <= max |u| / K_P``), where
     ``u`` is the classifier's correction plus the acceleration of the wrench
     the controller did not cancel: the push held over ``[t_k, t_k+1]``
-    (``wrench_applied[k + 1]``) less the reading it used
+    (``wrench_applied[k]``) less the reading it used
     (``wrench_measured[k]``, one period old).
     """
     correction = np.linalg.norm(log["correction"][:, :3], axis=1).max()
-    missed = log["wrench_applied"][1:] - log["wrench_measured"][:-1]
+    missed = log["wrench_applied"] - log["wrench_measured"]
     lag = np.linalg.norm(missed @ OMEGA_LINEAR.T, axis=1).max()
     kp = min(log.scenario.controller.kp_linear)
     return BOUND_MARGIN * (correction + lag) / kp + BOUND_FLOOR_M

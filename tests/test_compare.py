@@ -10,7 +10,6 @@ import math
 
 import numpy as np
 import pytest
-from pydrake.systems.analysis import Simulator
 
 from test_reproduction import legend_overlaps
 from trajadv_drake.comparison import (COLUMNS, SPRING, VARIANTS, compare,
@@ -19,7 +18,7 @@ from trajadv_drake.figures import plt
 from trajadv_drake.reproduction import PUSH_START, REALISTIC_SENSOR
 from trajadv_drake.run_log import RunLog
 from trajadv_drake.scenario import Scenario
-from trajadv_drake.simulation import build_closed_loop, simulate
+from trajadv_drake.simulation import simulate
 
 DURATION = 11.0
 LAWS = ("paper", "authors", "psi_ddot")
@@ -99,64 +98,39 @@ def test_the_spring_humans_force_follows_the_robot(compared):
     # rejected (time) > yielded to (impedance) > advanced (paper's law).
     assert peak["time"] > peak["impedance"] > peak["paper"]
     assert mean["time"] > 1.5 * mean["paper"]
-    # The logged wrench is human_hold's: the spring's at t_k - h (h the plant
-    # step), held from t_k. The run is repeated to 0.3 s into the hold with a
-    # monitor that keeps the plant state of every physics step, and the
-    # spring's force is rebuilt from the foot's position and velocity one
-    # step before each sample and the path run 1.5 times faster.
+    # The logged wrench is human_hold's, which it took half a plant step
+    # before the sample (at t_k - h/2, from the plant state of t_k, the one
+    # logged): rebuilt here from the logged foot position and velocity and
+    # the path run 1.5 times faster.
     for variant in VARIANTS:
         log = logs[run_name(variant, "spring")]
-        scenario = log.scenario
-        t, h = log["t"], scenario.plant_time_step
-        loop = build_closed_loop(scenario)
-        simulator = Simulator(loop.diagram)
-        context = simulator.get_mutable_context()
-        loop.set_initial_state(context, scenario.seed)
-        plant, foot = loop.plant, loop.station.frame
-        plant_context = plant.GetMyContextFromRoot(context)
-        states = {}
-        simulator.set_monitor(lambda c: states.__setitem__(
-            round(c.get_time() / h), plant.GetPositionsAndVelocities(
-                plant_context).copy()))
-        end = SPRING.start + 0.3
-        simulator.AdvanceTo(end)
-        w = 2 * math.pi * scenario.reference.frequency
-        a = scenario.reference.amplitude
+        sampled = log["t"] - 0.5 * log.scenario.plant_time_step
+        holding = ((sampled >= SPRING.start)
+                   & (sampled < SPRING.start + SPRING.duration))
+        psi_h = SPRING.start + SPRING.speed * (sampled - SPRING.start)
+        w = 2 * math.pi * log.scenario.reference.frequency
+        a = log.scenario.reference.amplitude
         center = log["x"][0]  # the foot starts on the reference at psi = 0
-        scratch = plant.CreateDefaultContext()
-        checked = 0
-        for k in np.flatnonzero((t > SPRING.start + h) & (t <= end)):
-            sampled = t[k] - h
-            plant.SetPositionsAndVelocities(scratch, states[round(sampled / h)])
-            p_WF = foot.CalcPoseInWorld(scratch).translation()
-            v_WF = foot.CalcSpatialVelocityInWorld(scratch).translational()
-            psi_h = SPRING.start + SPRING.speed * (sampled - SPRING.start)
-            x_h = center + [a * math.sin(w * psi_h), 0, 0]
-            v_h = np.array([SPRING.speed * a * w * math.cos(w * psi_h), 0, 0])
-            force = (SPRING.stiffness * (x_h - p_WF)
-                     + SPRING.damping * (v_h - v_WF))
-            # Same kinematics, other arithmetic: round-off (forces of ~1 N).
-            np.testing.assert_allclose(log["wrench_applied"][k, :3], force,
-                                       atol=1e-9, err_msg=(variant, t[k]))
-            checked += 1
-        assert checked >= 29
-        # Not held at t_k - h: exactly nothing.
+        x_h = center + np.outer(a * np.sin(w * psi_h), [1, 0, 0])
+        v_h = np.outer(SPRING.speed * a * w * np.cos(w * psi_h), [1, 0, 0])
+        force = (SPRING.stiffness * (x_h - log["x"])
+                 + SPRING.damping * (v_h - log["xdot"][:, :3]))
+        force[~holding] = 0.0
         applied = log["wrench_applied"]
-        sampled = t - h
-        off = (sampled < SPRING.start) | (sampled >= SPRING.start
-                                          + SPRING.duration)
-        assert np.all(applied[off] == 0.0) and off.sum() > 100
-        assert np.abs(applied).max() > 1.0 and np.all(applied[:, 3:] == 0.0)
+        # Same kinematics, other arithmetic: round-off (forces of ~10 N).
+        np.testing.assert_allclose(applied[:, :3], force, atol=1e-9,
+                                   err_msg=variant)
+        assert np.abs(force).max() > 1.0 and np.all(applied[:, 3:] == 0.0)
 
 
 def test_human_work_is_the_integral_of_f_dot_v(compared):
     _, rows, logs = compared
     for name, log in logs.items():
         f, v, t = log["wrench_applied"][:, :3], log["xdot"][:, :3], log["t"]
-        # The trapezoid of f . v over each period, f held from the period's
-        # start (sample k + 1 holds what human_hold took at t_k): it differs
-        # from f . (x_{k+1} - x_k) only by the curvature of x over 10 ms.
-        power = np.einsum("ij,ij->i", f[1:], v[:-1] + v[1:]) / 2
+        # The trapezoid of f_k . v over each period (f_k is held over
+        # [t_k, t_{k+1})): it differs from f_k . (x_{k+1} - x_k) only by the
+        # curvature of x over 10 ms.
+        power = np.einsum("ij,ij->i", f[:-1], v[:-1] + v[1:]) / 2
         trapezoid = float(np.sum(power * np.diff(t)))
         work = rows[name].human_work_j
         scale = float(np.sum(np.abs(power) * np.diff(t)))
@@ -176,8 +150,8 @@ def test_the_psi_ddot_law_does_not_drift(compared):
     log = logs[run_name("psi_ddot", "a")]
     t, lead = log["t"], log["psi"] - log["t"]
     settled = t >= PUSH_START + 0.75 + 20 * log.scenario.psi_ddot_time_constant
-    # 20 time constants: exp(-20) of the gap; noise-opened gates add steps
-    # of < 0.1 ms (the 20 s command's psi_ddot_drift figure has one).
+    # 20 time constants: exp(-20) of the gap; a gate the sensor noise opens
+    # would add a step of < 0.1 ms.
     assert np.abs(log["psi_dot"][settled] - 1.0).max() < 1e-6
     assert np.ptp(lead[settled]) < 1e-4
     assert lead[settled][0] > 1.0  # the lead it gained stays

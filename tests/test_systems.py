@@ -953,8 +953,10 @@ def test_human_pulses_add(plant):
 
 
 def test_the_plant_feels_the_human_held_one_period():
-    """``AddHuman``'s ZeroOrderHold: the plant's force changes only at samples."""
+    """``AddHuman``'s ZeroOrderHold: every plant step from ``t_k`` to
+    ``t_{k+1}`` is driven by the human's wrench at ``t_k - h/2``."""
     from pydrake.systems.analysis import Simulator
+    from pydrake.systems.framework import EventStatus
     from trajadv_drake.human import AddHuman, wrench_at
     from trajadv_drake.icub_leg import add_leg_plant
     from pydrake.systems.primitives import ConstantVectorSource
@@ -964,6 +966,7 @@ def test_the_plant_feels_the_human_held_one_period():
     push = Push(start=1.0, duration=0.75, wrench=full)
     builder = DiagramBuilder()
     leg = add_leg_plant(builder)
+    h = leg.time_step()
     foot = leg.GetBodyByName(FOOT)
     AddHuman(builder, plant=leg, body=foot, pushes=[push], period=period)
     zero = builder.AddSystem(ConstantVectorSource(np.zeros(6)))
@@ -974,17 +977,35 @@ def test_the_plant_feels_the_human_held_one_period():
     simulator = Simulator(diagram)
     context = simulator.get_mutable_context()
     leg_context = leg.GetMyContextFromRoot(context)
-    # Sampled one plant step (1 ms) before each control step, held from it.
-    for t, sample in [(1.1, 1.099), (1.105, 1.099), (1.109, 1.099),
-                      (1.375, 1.369)]:
-        simulator.AdvanceTo(t)
-        (force,) = leg.get_applied_spatial_force_input_port().Eval(leg_context)
-        assert force.body_index == foot.index()
-        expected = np.sin(np.pi * (sample - 1.0) / 0.75) ** 2 * full
-        # The sample time's wrench, not the current time's (1e-12: one sin).
-        np.testing.assert_allclose(force.F_Bq_W.get_coeffs(), expected,
-                                   atol=1e-12, err_msg=t)
-        assert np.abs(wrench_at([push], t) - expected).max() > 1e-3, t
+    port = leg.get_applied_spatial_force_input_port()
+    felt = {}  # plant step index -> the force its update reads
+
+    def monitor(c):
+        j = c.get_time() / h
+        if abs(j - round(j)) < 1e-6:  # a plant step's time, not the hold's
+            (force,) = port.Eval(leg_context)
+            assert force.body_index == foot.index()
+            felt[round(j)] = force.F_Bq_W.get_coeffs().copy()
+        return EventStatus.DidNothing()
+
+    simulator.set_monitor(monitor)
+    simulator.AdvanceTo(1.4)
+    # One Simulator step per plant step plus one per hold sample.
+    assert simulator.get_num_steps_taken() == round(1.4 / h) + round(1.4 / period)
+    steps = range(round(0.9 / h), round(1.4 / h))
+    changed = 0
+    for j in steps:
+        k = math.floor(j * h / period + 1e-9)
+        sample = k * period - 0.5 * h
+        expected = np.sin(np.pi * (sample - 1.0) / 0.75) ** 2 * full \
+            if sample > 1.0 else np.zeros(6)
+        # The sample time's wrench, not the step's (1e-12: one sin).
+        np.testing.assert_allclose(felt[j], expected, atol=1e-12, err_msg=j)
+        changed += not np.array_equal(felt[j], felt[j - 1])
+    # It changes at the control steps only: once a period during the push,
+    # from t = 1.01 (its sample at 1.0095 s; the one at 0.9995 s is zero).
+    assert changed == round((1.4 - 1.01) / period)
+    assert np.abs(wrench_at([push], 1.105) - felt[round(1.105 / h)]).max() > 1e-3
 
 
 def test_human_set_pushes_changes_the_schedule(plant):

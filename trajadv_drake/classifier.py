@@ -37,10 +37,12 @@ def classify(omega_f: np.ndarray, xdot_d: np.ndarray, alpha_min: float = 0.0
     if speed == 0.0:
         return 0.0, np.zeros(omega_f.shape)
     direction = xdot_d / speed
-    alpha = float(direction @ omega_f)  # NaN if Omega f is not finite
+    alpha = float(direction @ omega_f)  # not finite if Omega f is not
+    if not math.isfinite(alpha):
+        return 0.0, np.zeros(omega_f.shape)
     if alpha > alpha_min:
         return alpha, (alpha - alpha_min) * direction
-    return (alpha if math.isfinite(alpha) else 0.0), np.zeros(omega_f.shape)
+    return alpha, np.zeros(omega_f.shape)
 
 
 class Classifier(LeafSystem):

@@ -15,11 +15,9 @@ alone, in parallel (``reproduction.run_all``).
 
 - ``advancement_s``: psi(T) - T;
 - ``human_work_j``: the work of the human's wrench on the task frame,
-  ``sum_k f_{k+1} . (p_{k+1} - p_k) + tau_{k+1} . omega_k h`` over the logged
-  samples: ``wrench_applied[k+1]`` is the wrench ``human_hold`` took at
-  ``t_k`` and held over that period (from the plant step after ``t_k``, so
-  the force's part is exact for the frame origin's path but for that first
-  1 ms step);
+  ``sum_k f_k . (p_{k+1} - p_k) + tau_k . omega_k h`` over the logged
+  samples (``wrench_applied[k]`` is held over ``[t_k, t_{k+1})``, so the
+  force's part is exact for the frame origin's path);
 - ``mean_abs_force_n``, ``peak_force_n``: the mean and the peak of ``||f||``
   over the samples where the human acts;
 - ``max_tracking_error_m``, ``max_abs_tau``, ``saturated_steps``: the run's
@@ -105,8 +103,8 @@ class Row:
 def human_work(log: RunLog) -> float:
     """The work of the human's wrench on the task frame, J (see the module)."""
     wrench, t = log["wrench_applied"], log["t"]
-    force_work = np.einsum("ij,ij->", wrench[1:, :3], np.diff(log["x"], axis=0))
-    torque_work = np.einsum("ij,ij,i->", wrench[1:, 3:], log["xdot"][:-1, 3:],
+    force_work = np.einsum("ij,ij->", wrench[:-1, :3], np.diff(log["x"], axis=0))
+    torque_work = np.einsum("ij,ij,i->", wrench[:-1, 3:], log["xdot"][:-1, 3:],
                             np.diff(t))
     return float(force_work + torque_work)
 

@@ -8,9 +8,10 @@ than an impulse". A continuous push (``duration = inf``) rises over ``ramp``
 seconds with the same ``sin^2`` edge and then stays.
 
 The human acts at the control period: ``AddHuman`` samples its wrench at
-each period (one plant step before the control step) and holds it (Drake's
-ZeroOrderHold, ``human_hold``) over the plant's steps until the next; ``human_force`` (``applied_force.AppliedForce``)
-hands the held wrench to the plant.
+each period (half a plant step before the control step) and holds it
+(Drake's ZeroOrderHold, ``human_hold``) over the plant's steps until the
+next; ``human_force`` (``applied_force.AppliedForce``) hands the held wrench
+to the plant.
 """
 
 from __future__ import annotations
@@ -107,10 +108,10 @@ def AddHuman(builder: DiagramBuilder, *, plant: MultibodyPlant, body: RigidBody,
 
     The wrench is sampled every ``period`` s by a ZeroOrderHold named
     ``human_hold`` and drives the plant's ``applied_spatial_force`` input
-    until the next sample (``AddHumanHold``: each sample is taken one plant
-    step before the control step it acts from). With the 10 ms default,
-    the held wrench of a 10 N, 0.75 s push is within
-    ``10 N pi / 0.75 s * 11 ms = 0.46 N`` of the smooth profile.
+    until the next sample (``AddHumanHold``: each sample is taken half a
+    plant step before the control step it acts from). With the 10 ms
+    default, the held wrench of a 10 N, 0.75 s push is within
+    ``10 N pi / 0.75 s * 10.5 ms = 0.44 N`` of the smooth profile.
     """
     human = builder.AddNamedSystem("human", Human(pushes))
     AddHumanHold(builder, wrench=human.GetOutputPort("wrench"), plant=plant,
@@ -120,25 +121,29 @@ def AddHuman(builder: DiagramBuilder, *, plant: MultibodyPlant, body: RigidBody,
 
 def AddHumanHold(builder: DiagramBuilder, *, wrench: OutputPort,
                  plant: MultibodyPlant, body: RigidBody, p_BoBq_B,
-                 period: float) -> None:
+                 period: float) -> OutputPort:
     """Holds a human's ``wrench`` every ``period`` and applies it to ``plant``.
 
     ``human_hold`` (Drake's ZeroOrderHold, 6; zero before its first sample)
-    samples it one plant step ``h`` before each control step, so that the
-    held value acts from the control step on: over ``[t_k, t_k + period)``
-    the plant feels the human's wrench at ``t_k - h``. (A sample at ``t_k``
-    itself would act only from ``t_k + h``, as every discrete update at
-    ``t_k`` reads the values before the updates, and a sensor read at
-    ``t_k`` would see the wrench of the period before.) ``human_force``
-    applies the held wrench at the point ``p_BoBq_B`` of ``body``; it reads
-    only the hold's state, so Drake computes it once per period.
+    samples it half a plant step ``h`` before each control step ``t_k``,
+    between two plant steps, so that the held value acts from the control
+    step on: over ``[t_k, t_k + period)`` the plant feels the human's wrench
+    at time ``t_k - h/2`` and the plant state of ``t_k`` (the one the
+    control step reads). (A sample at ``t_k`` itself would act only from
+    ``t_k + h``, as every discrete update at ``t_k`` reads the values before
+    the updates, and a sensor read at ``t_k`` would see the wrench of the
+    period before. Half a step, not a whole one: a sample time that ties
+    with a plant step up to round-off would fall on either side of it.)
+    ``human_force`` applies the held wrench at the point ``p_BoBq_B`` of
+    ``body``; it reads only the hold's state, so Drake computes it once per
+    period. Returns the held wrench (``human_hold``'s output).
     """
-    offset = max(0.0, period - plant.time_step())
     hold = builder.AddNamedSystem("human_hold", ZeroOrderHold(
-        period, 6, offset_sec=offset))
+        period, 6, offset_sec=period - 0.5 * plant.time_step()))
     force = builder.AddNamedSystem("human_force", AppliedForce(
         body.index(), p_BoBq_B))
     builder.Connect(wrench, hold.get_input_port())
     builder.Connect(hold.get_output_port(), force.get_input_port())
     builder.Connect(force.get_output_port(),
                     plant.get_applied_spatial_force_input_port())
+    return hold.get_output_port()

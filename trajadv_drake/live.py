@@ -7,8 +7,9 @@ Simulator at real-time rate 1 until it is stopped (the scenario's
 
 - sliders ``fx (N)``, ``fy (N)``, ``fz (N)`` and a ``Push`` button: each
   click adds a ``PUSH_DURATION`` s ``sin^2`` push of that force at the task frame
-  to the human's pushes (``Human.set_pushes``, the block that applies the
-  scenario's scripted pushes), starting at the next look at the page;
+  to the human's pushes (``Human.set_pushes``, the block whose wrench
+  ``human_hold`` holds and ``human_force`` applies), starting at the next
+  look at the page;
 - ``psi - t (s)``: a slider used as a read-only display of the lead;
 - falling behind real time is reported on stderr; Meshcat's own
   real-time-rate panel (``rtr%``) shows the rate in the page.

@@ -67,7 +67,7 @@ class ReferenceSignals(LeafSystem):
         psi_dot = self._psi_dot.Eval(context)[0]
         psi_ddot = self._psi_ddot.Eval(context)[0] if self._feedforward else 0.0
         output.SetFromVector(np.concatenate([
-            point.quaternion, point.position, velocity(point, psi_dot),
+            pose_vector(point), velocity(point, psi_dot),
             acceleration(point, psi_dot, psi_ddot), point.d_psi]))
 
 

@@ -3,12 +3,13 @@
 The logger records only state, which Drake's C++ systems output without a
 Python call: the plant's ``[q; v]``, ``psi``, ``psi_dot``, ``psi_ddot``, the
 held torques, the measured wrench and the human's held wrench. One
-Multiplexer stacks them into one VectorLogSink, sampled every control period at the values that period's
-updates see. What follows from those, or from the scenario, is computed
-again after the run, sample by sample, with the same functions the systems
-use: the task frame's pose and twist, the reference, alpha, the correction,
-V and the saturation flags (a torque at its limit). So the logs hold exactly what the systems saw, without a Python call for the
-logger.
+Multiplexer stacks them into one VectorLogSink, sampled every control period
+at the values that period's updates see. What follows from those, or from
+the scenario, is computed again after the run, sample by sample, with the
+same functions the systems use: the task frame's pose and twist, the
+reference, alpha, the correction, V and the saturation flags (a torque at its
+limit). So the logs hold exactly what the systems saw, without a Python call
+for the logger.
 
 ``log.npz`` (docs/design.md): arrays sampled every control period, first axis
 time; 6-vectors in the paper's order ``[linear; angular]``.

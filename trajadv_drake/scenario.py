@@ -247,7 +247,7 @@ class Scenario:
     sensor: SensorConfig = field(default_factory=SensorConfig)
     controller: Gains = field(default_factory=Gains)
     model: ModelConfig = field(default_factory=ModelConfig)
-    seed: int = setting(0, doc="seed of the sensor noise", low=0)
+    seed: int = setting(0, doc="seed of the sensor noise", low=0, high=2**53)
     tracking_error_warning: float = setting(
         0.05, unit="m", doc="a tracking error (the norm of x - x_d) above it is a "
         "warning in summary.json", low=0.0, low_open=True)

@@ -173,8 +173,8 @@ def simulate_branches(scenarios: Mapping[str, Scenario], *,
     """Runs ``scenarios`` as one shared prefix and a branch each.
 
     The prefix (every setting alike, no push yet) runs once; each branch
-    continues from a copy of its Context, the noise generator included, with
-    its own pushes. The logs are those of running each scenario alone.
+    continues from a copy of its Context (the noise is a function of the
+    seed, a parameter of the Context, and of time), with its own pushes. The logs are those of running each scenario alone.
     ``map_branches(function, names)`` runs ``function`` on each name and
     yields its ``(name, RunLog)`` results: ``map`` (the default) in this
     process, or a process pool forked after the prefix has run.

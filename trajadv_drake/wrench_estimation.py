@@ -110,7 +110,8 @@ class ExternalWrenchEstimate:
         # Massless links (frames such as the leg's r_sole) add nothing.
         self._links = [_Link(b) for b in bodies
                        if b.default_mass() > 0 or b.index() == child.index()]
-        # -[0; g], minus gravity's spatial acceleration in world, if the weight is compensated.
+        # -[0; g], minus gravity's spatial acceleration in world, if the
+        # weight is compensated.
         self._minus_G_W = np.zeros(6)
         if compensation in ("full", "weight"):
             self._minus_G_W[3:] = -plant.gravity_field().gravity_vector()

@@ -304,21 +304,26 @@ def simulate_rtf(scenario: Scenario) -> float:
 # ---------------------------------------------------------- per-step timing
 
 def step_us(simulator: Simulator, steps: int) -> np.ndarray:
-    """Wall microseconds of each of the simulator's next ``steps`` steps.
+    """Wall microseconds of each of the simulator's next ``steps`` plant steps.
 
     One ``AdvanceTo`` runs them all; a monitor (called by the Simulator
-    after each step) takes a timestamp, and a step's time is the difference
-    of consecutive ones. (One ``AdvanceTo`` per step would add the per-call
-    work, such as collecting every system's witness functions, to each.)
+    after each of its steps) takes a timestamp at each plant step's time, and
+    a plant step's time is the difference of consecutive ones, so the
+    Simulator step that ``human_hold``'s sample between two plant steps
+    takes is counted in the plant step it falls in. (One ``AdvanceTo`` per
+    step would add the per-call work, such as collecting every system's
+    witness functions, to each.)
     """
     clock = time.perf_counter_ns
     stamps = np.empty(steps + 1, dtype=np.int64)
     taken = [0]
 
     def monitor(context):
-        if taken[0] <= steps:
-            stamps[taken[0]] = clock()
-        taken[0] += 1
+        j = context.get_time() / PHYSICS_STEP
+        if abs(j - round(j)) < 1e-6:
+            if taken[0] <= steps:
+                stamps[taken[0]] = clock()
+            taken[0] += 1
         return EventStatus.Succeeded()
 
     simulator.set_monitor(monitor)

@@ -11,7 +11,7 @@ what ``task_space``, ``reference``, ``classifier``, ``advancement``,
 station (plant, human, F/T sensor) is the library's, unchanged. Both loops
 run at 1 kHz control on the 1 ms plant with a continuous 10 N push along the
 reference's motion (+x, from 0.4 s), in interleaved rounds; each step is
-timed by a Simulator monitor on the thread's CPU clock (``time.thread_time_ns``: the machine is
+timed by a Simulator monitor (at each plant step's time) on the thread's CPU clock (``time.thread_time_ns``: the machine is
 shared, so CPU time is steadier than wall time). Reported: the 10th
 percentile and the median of each loop's microseconds per step, the bare
 plant's, and each loop's Python cost per control step (its step less the
@@ -160,7 +160,14 @@ def step_cpu_us(diagram, setup, steps: int, warm_up: float = 0.5):
     simulator.Initialize()
     simulator.AdvanceTo(warm_up)
     stamps = []
-    simulator.set_monitor(lambda c: stamps.append(time.thread_time_ns()))
+
+    def monitor(context):
+        # At plant steps only: human_hold samples between two of them.
+        j = context.get_time() / KHZ
+        if abs(j - round(j)) < 1e-6:
+            stamps.append(time.thread_time_ns())
+
+    simulator.set_monitor(monitor)
     gc.collect()
     simulator.AdvanceTo(warm_up + steps * KHZ)
     return np.diff(np.array(stamps)) / 1e3, simulator.get_context()

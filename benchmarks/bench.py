@@ -70,12 +70,13 @@ control period. Measures:
 ``ideal_sensor_rtf``, ``ideal_sensor_khz_rtf`` and their ``*_over_bare``
     The default and the 1 kHz closed loop with ``sensor.kind: ideal`` (the
     held wrench, no F/T sensor, no noise): what the F/T sensor costs.
-``drake_calls_floor_khz_rtf``, ``drake_calls_floor_khz_over_bare``
-    The 1 ms plant under one Python callback per 1 ms control step that
-    makes only the Drake calls a control step needs (``DrakeCallsOnly``:
-    the plant outputs the F/T sensor reads and the task-space dynamics
-    calls) and writes zero torque: the floor of any Python design that uses
-    these calls, whatever its structure.
+``drake_calls_floor_rtf``, ``drake_calls_floor_khz_rtf`` and their ``*_over_bare``
+    The 1 ms plant under one Python callback per control step (10 ms; 1 ms)
+    that makes only the Drake calls a control step needs
+    (``DrakeCallsOnly``: the plant outputs the F/T sensor reads and the
+    task-space dynamics calls) and writes zero torque, held by a
+    ZeroOrderHold: the floor of any Python design that uses these calls,
+    whatever its structure.
 ``*_us_per_step``
     Wall microseconds per 1 ms physics step, ``1 ms / RTF * 1e6``, of the
     bare plant, the framework floor, the default and the 1 kHz closed loop
@@ -534,15 +535,15 @@ def sensor_ports(plant) -> list:
         "body_spatial_accelerations")]
 
 
-def drake_calls_floor_rtf(duration: float) -> float:
-    """RTF of the 1 ms plant under ``DrakeCallsOnly``, held at 1 kHz."""
+def drake_calls_floor_rtf(duration: float, period: float) -> float:
+    """RTF of the 1 ms plant under ``DrakeCallsOnly``, held every ``period``."""
     builder = DiagramBuilder()
     plant = add_leg_plant(builder, time_step=PHYSICS_STEP)
     floor = builder.AddSystem(DrakeCallsOnly(plant, plant.GetFrameByName(FOOT)))
     builder.Connect(plant.get_state_output_port(), floor.get_input_port(0))
     for name, port in sensor_ports(plant):
         builder.Connect(port, floor.GetInputPort(name))
-    hold = builder.AddSystem(ZeroOrderHold(KHZ, plant.num_actuators()))
+    hold = builder.AddSystem(ZeroOrderHold(period, plant.num_actuators()))
     builder.Connect(floor.get_output_port(), hold.get_input_port())
     builder.Connect(hold.get_output_port(), plant.get_actuation_input_port())
     simulator = Simulator(builder.Build())
@@ -779,6 +780,7 @@ RATIOS = {  # ratio key: (numerator, denominator), computed within each round
     "framework_floor_over_bare": ("framework_floor_rtf", "bare_plant_rtf"),
     "ideal_sensor_over_bare": ("ideal_sensor_rtf", "bare_plant_rtf"),
     "ideal_sensor_khz_over_bare": ("ideal_sensor_khz_rtf", "bare_plant_rtf"),
+    "drake_calls_floor_over_bare": ("drake_calls_floor_rtf", "bare_plant_rtf"),
     "drake_calls_floor_khz_over_bare": ("drake_calls_floor_khz_rtf",
                                         "bare_plant_rtf"),
 }
@@ -799,7 +801,9 @@ def one_round(settings: dict) -> tuple[dict, dict]:
                                                      sensor=IDEAL))
     r["ideal_sensor_khz_rtf"] = closed_loop_rtf(
         Scenario(duration=loop_s, control_period=KHZ, sensor=IDEAL))
-    r["drake_calls_floor_khz_rtf"] = drake_calls_floor_rtf(loop_s)
+    r["drake_calls_floor_rtf"] = drake_calls_floor_rtf(
+        loop_s, Scenario().control_period)
+    r["drake_calls_floor_khz_rtf"] = drake_calls_floor_rtf(loop_s, KHZ)
     r["cpp_controller_rtf"] = cpp_controller_rtf(loop_s)
     r["closed_loop_rtf_wrench_a"] = closed_loop_rtf(
         Scenario(duration=loop_s, wrenches=[wrench_a]))
@@ -835,7 +839,8 @@ TABLE = (
     "closed_loop_over_bare", "closed_loop_over_cpp", "khz_over_bare",
     "khz_over_cpp", "framework_floor_rtf", "framework_floor_over_bare",
     "ideal_sensor_rtf", "ideal_sensor_over_bare", "ideal_sensor_khz_rtf",
-    "ideal_sensor_khz_over_bare", "drake_calls_floor_khz_rtf",
+    "ideal_sensor_khz_over_bare", "drake_calls_floor_rtf",
+    "drake_calls_floor_over_bare", "drake_calls_floor_khz_rtf",
     "drake_calls_floor_khz_over_bare", "drake_calls_floor_khz_us_per_step",
     "bare_plant_us_per_step", "framework_floor_us_per_step",
     "closed_loop_us_per_step", "khz_closed_loop_us_per_step",

@@ -17,7 +17,9 @@ percentile and the median of each loop's microseconds per step, the bare
 plant's, and each loop's Python cost per control step (its step less the
 bare plant's). A fused loop that tracks like the structured one (its psi and
 tracking error are reported next to the structured loop's) gives the floor
-of any design built from these library functions.
+of any design built from these library functions. Both loops also run at
+the default 10 ms control period: ``*_over_bare_10ms`` is the bare plant's
+mean CPU time per plant step over the loop's.
 """
 
 from __future__ import annotations
@@ -180,14 +182,24 @@ def main(argv=None) -> int:
     parser.add_argument("--rounds", type=int, default=3)
     args = parser.parse_args(argv)
     scenario = Scenario(duration=100.0, control_period=KHZ, wrenches=[PUSH])
+    default = Scenario(duration=100.0, wrenches=[PUSH])  # 10 ms control
     times = {"bare": [], "structured": [], "fused": []}
+    default_times = {"structured": [], "fused": []}
     for _ in range(args.rounds):
         times["bare"].append(step_cpu_us(bare_diagram(), None, args.steps)[0])
-        diagram, setup, _ = structured_loop(scenario)
-        times["structured"].append(step_cpu_us(diagram, setup, args.steps)[0])
-        diagram, setup, *_ = fused_loop(scenario)
-        times["fused"].append(step_cpu_us(diagram, setup, args.steps)[0])
+        for loops, rates in ((times, scenario), (default_times, default)):
+            diagram, setup, _ = structured_loop(rates)
+            loops["structured"].append(
+                step_cpu_us(diagram, setup, args.steps)[0])
+            diagram, setup, *_ = fused_loop(rates)
+            loops["fused"].append(step_cpu_us(diagram, setup, args.steps)[0])
     out = {}
+    # At 10 ms control one plant step in ten carries the control step: the
+    # mean over the steps, against the bare plant's.
+    bare_mean = float(np.mean(np.concatenate(times["bare"])))
+    for name, runs in default_times.items():
+        out[f"{name}_over_bare_10ms"] = bare_mean / float(
+            np.mean(np.concatenate(runs)))
     for name, runs in times.items():
         all_steps = np.concatenate(runs)
         out[f"{name}_us_per_step_p10"] = float(np.percentile(all_steps, 10))

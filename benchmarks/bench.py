@@ -146,7 +146,7 @@ from trajadv_drake.advancement import Advancement
 from trajadv_drake.applied_force import AppliedForce
 from trajadv_drake.classifier import Classifier
 from trajadv_drake.controller import Controller
-from trajadv_drake.ft_sensor import ForceTorqueSensor
+from trajadv_drake.ft_sensor import SENSED, ForceTorqueSensor
 from trajadv_drake.human import Human
 from trajadv_drake.icub_leg import FOOT, HOME, add_leg_plant
 from trajadv_drake.reference import ReferenceSignals
@@ -492,8 +492,7 @@ class DrakeCallsOnly(LeafSystem):
     """The Drake calls of a control step and nothing else, in one callback.
 
     Its ``tau`` (zero) reads the plant's state and the four outputs the F/T
-    sensor reads (``reaction_forces``, ``body_poses``,
-    ``body_spatial_velocities``, ``body_spatial_accelerations``), sets its own
+    sensor reads (``ft_sensor.SENSED``), sets its own
     plant context and makes ``TaskTermsCalculator.calc``'s plant calls (pose,
     J, Jdot v, force elements, inverse dynamics, mass matrix) and its inverse.
     """
@@ -506,8 +505,8 @@ class DrakeCallsOnly(LeafSystem):
         self._zero = np.zeros(plant.num_velocities())
         self._state = self.DeclareVectorInputPort(
             "plant_state", plant.num_multibody_states())
-        self._sensed = [self.DeclareAbstractInputPort(name, port.Allocate())
-                        for name, port in sensor_ports(plant)]
+        self._sensed = [self.DeclareAbstractInputPort(
+            name, plant.GetOutputPort(name).Allocate()) for name in SENSED]
         self.DeclareVectorOutputPort(
             "tau", plant.num_actuators(), self._calc,
             prerequisites_of_calc={self.all_input_ports_ticket()})
@@ -529,20 +528,14 @@ class DrakeCallsOnly(LeafSystem):
         output.SetFromVector(self._zero)
 
 
-def sensor_ports(plant) -> list:
-    return [(name, plant.GetOutputPort(name)) for name in (
-        "reaction_forces", "body_poses", "body_spatial_velocities",
-        "body_spatial_accelerations")]
-
-
 def drake_calls_floor_rtf(duration: float, period: float) -> float:
     """RTF of the 1 ms plant under ``DrakeCallsOnly``, held every ``period``."""
     builder = DiagramBuilder()
     plant = add_leg_plant(builder, time_step=PHYSICS_STEP)
     floor = builder.AddSystem(DrakeCallsOnly(plant, plant.GetFrameByName(FOOT)))
     builder.Connect(plant.get_state_output_port(), floor.get_input_port(0))
-    for name, port in sensor_ports(plant):
-        builder.Connect(port, floor.GetInputPort(name))
+    for name in SENSED:
+        builder.Connect(plant.GetOutputPort(name), floor.GetInputPort(name))
     hold = builder.AddSystem(ZeroOrderHold(period, plant.num_actuators()))
     builder.Connect(floor.get_output_port(), hold.get_input_port())
     builder.Connect(hold.get_output_port(), plant.get_actuation_input_port())

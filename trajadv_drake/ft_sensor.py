@@ -33,6 +33,11 @@ from .sensor_noise import GaussianNoise
 from .wrench_estimation import ExternalWrenchEstimate
 
 
+# The plant's outputs the sensor reads, each into its input of the same name.
+SENSED = ("reaction_forces", "body_poses", "body_spatial_velocities",
+          "body_spatial_accelerations")
+
+
 class ForceTorqueSensor(LeafSystem):
     """The external wrench on the links beyond a weld, from its reaction force.
 
@@ -62,19 +67,10 @@ class ForceTorqueSensor(LeafSystem):
             plant, joint, frame or joint.child_body().body_frame(),
             compensation=compensation)
 
-        def abstract_input(name, port):
-            return self.DeclareAbstractInputPort(name, port.Allocate())
-
-        self._reactions = abstract_input(
-            "reaction_forces", plant.get_reaction_forces_output_port())
-        self._poses = abstract_input(
-            "body_poses", plant.get_body_poses_output_port())
-        self._velocities = abstract_input(
-            "body_spatial_velocities",
-            plant.get_body_spatial_velocities_output_port())
-        self._accelerations = abstract_input(
-            "body_spatial_accelerations",
-            plant.get_body_spatial_accelerations_output_port())
+        (self._reactions, self._poses, self._velocities,
+         self._accelerations) = [
+            self.DeclareAbstractInputPort(name, plant.GetOutputPort(
+                name).Allocate()) for name in SENSED]
         self.DeclareVectorOutputPort(
             "wrench", 6, self._calc_wrench, prerequisites_of_calc={
                 port.ticket() for port in (self._reactions, self._poses,
@@ -112,14 +108,8 @@ def AddForceTorqueSensor(builder: DiagramBuilder, *, plant: MultibodyPlant,
     """
     sensor = builder.AddNamedSystem("ft_sensor", ForceTorqueSensor(
         plant, joint, compensation=compensation, frame=frame))
-    for name, port in (
-            ("reaction_forces", plant.get_reaction_forces_output_port()),
-            ("body_poses", plant.get_body_poses_output_port()),
-            ("body_spatial_velocities",
-             plant.get_body_spatial_velocities_output_port()),
-            ("body_spatial_accelerations",
-             plant.get_body_spatial_accelerations_output_port())):
-        builder.Connect(port, sensor.GetInputPort(name))
+    for name in SENSED:
+        builder.Connect(plant.GetOutputPort(name), sensor.GetInputPort(name))
     noise = builder.AddNamedSystem("ft_noise", GaussianNoise(6, period))
     inputs = builder.AddNamedSystem("ft_inputs", Multiplexer([6, 6]))
     builder.Connect(sensor.get_output_port(), inputs.get_input_port(0))

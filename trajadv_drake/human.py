@@ -121,7 +121,7 @@ def AddHuman(builder: DiagramBuilder, *, plant: MultibodyPlant, body: RigidBody,
 
 def AddHumanHold(builder: DiagramBuilder, *, wrench: OutputPort,
                  plant: MultibodyPlant, body: RigidBody, p_BoBq_B,
-                 period: float) -> OutputPort:
+                 period: float) -> None:
     """Holds a human's ``wrench`` every ``period`` and applies it to ``plant``.
 
     ``human_hold`` (Drake's ZeroOrderHold, 6; zero before its first sample)
@@ -136,7 +136,7 @@ def AddHumanHold(builder: DiagramBuilder, *, wrench: OutputPort,
     with a plant step up to round-off would fall on either side of it.)
     ``human_force`` applies the held wrench at the point ``p_BoBq_B`` of
     ``body``; it reads only the hold's state, so Drake computes it once per
-    period. Returns the held wrench (``human_hold``'s output).
+    period.
     """
     hold = builder.AddNamedSystem("human_hold", ZeroOrderHold(
         period, 6, offset_sec=period - 0.5 * plant.time_step()))
@@ -146,4 +146,3 @@ def AddHumanHold(builder: DiagramBuilder, *, wrench: OutputPort,
     builder.Connect(hold.get_output_port(), force.get_input_port())
     builder.Connect(force.get_output_port(),
                     plant.get_applied_spatial_force_input_port())
-    return hold.get_output_port()

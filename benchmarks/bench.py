@@ -104,7 +104,7 @@ control period. Measures:
 ``peak_rss_mb``, ``reproduce_wall_s``
     This process's peak resident memory; the wall seconds of
     ``trajadv reproduce --out TMP`` in a subprocess (the console script next
-    to ``sys.executable``, else ``python -m trajadv_drake.cli``).
+    to ``sys.executable``, else ``python -m trajadv_drake.apps.cli``).
 
 Writes the numbers, their per-round values, notes, the machine and the goals
 (pass/fail) as JSON, and prints a table, the goals and the breakdown.
@@ -130,30 +130,28 @@ from importlib.metadata import version
 from pathlib import Path
 
 import numpy as np
+from pydrake.math import inv
 from pydrake.multibody.math import SpatialForce
+from pydrake.multibody.tree import JacobianWrtVariable, MultibodyForces
 from pydrake.systems.analysis import ResetIntegratorFromFlags, Simulator
 from pydrake.systems.controllers import InverseDynamicsController
-from pydrake.math import inv
-from pydrake.multibody.tree import JacobianWrtVariable, MultibodyForces
-from pydrake.systems.framework import (BasicVector, DiagramBuilder, EventStatus,
-                                       LeafSystem)
-from pydrake.systems.primitives import (ConstantVectorSource, TrajectorySource,
-                                        ZeroOrderHold)
+from pydrake.systems.framework import BasicVector, DiagramBuilder, EventStatus, LeafSystem
+from pydrake.systems.primitives import ConstantVectorSource, TrajectorySource, ZeroOrderHold
 from pydrake.trajectories import PiecewisePolynomial
 
 import trajadv_drake
-from trajadv_drake.advancement import Advancement
-from trajadv_drake.applied_force import AppliedForce
-from trajadv_drake.classifier import Classifier
-from trajadv_drake.controller import Controller
-from trajadv_drake.ft_sensor import SENSED, ForceTorqueSensor
-from trajadv_drake.human import Human
-from trajadv_drake.icub_leg import FOOT, HOME, add_leg_plant
-from trajadv_drake.reference import ReferenceSignals
-from trajadv_drake.scenario import Scenario, SensorConfig, WrenchPulse
-from trajadv_drake.sensor_noise import GaussianNoise
-from trajadv_drake.simulation import build_closed_loop, simulate
-from trajadv_drake.task_space import TaskSpace
+from trajadv_drake.method.advancement import Advancement
+from trajadv_drake.method.classifier import Classifier
+from trajadv_drake.method.controller import Controller
+from trajadv_drake.method.reference import ReferenceSignals
+from trajadv_drake.method.task_space import TaskSpace
+from trajadv_drake.robots.icub_leg import FOOT, HOME, add_leg_plant
+from trajadv_drake.runs.closed_loop import build_closed_loop, simulate
+from trajadv_drake.runs.scenario import Scenario, SensorConfig, WrenchPulse
+from trajadv_drake.world.applied_force import AppliedForce
+from trajadv_drake.world.ft_sensor import SENSED, ForceTorqueSensor
+from trajadv_drake.world.human import Human
+from trajadv_drake.world.sensor_noise import GaussianNoise
 
 PHYSICS_STEP = 0.001  # s, the plant's step in every measure
 KHZ = 0.001  # s, the 1 kHz control period
@@ -748,7 +746,7 @@ def reproduce_wall_s(timeout: float = 1800.0) -> tuple[float | None, str]:
     """Wall seconds of ``trajadv reproduce --out TMP``, or None and why."""
     trajadv = shutil.which("trajadv", path=os.path.dirname(sys.executable))
     command = ([trajadv] if trajadv else
-               [sys.executable, "-m", "trajadv_drake.cli"]) + ["reproduce", "--out"]
+               [sys.executable, "-m", "trajadv_drake.apps.cli"]) + ["reproduce", "--out"]
     with tempfile.TemporaryDirectory(prefix="trajadv-bench-") as tmp:
         start = time.perf_counter()
         try:

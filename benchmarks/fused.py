@@ -35,16 +35,15 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import ConstantVectorSource
 
-from trajadv_drake.advancement import advancement_rate
-from trajadv_drake.classifier import classify
-from trajadv_drake.controller import control_torques, desired_acceleration
-from trajadv_drake.icub_leg import add_leg_plant
-from trajadv_drake.reference import acceleration, pose_vector, velocity
-from trajadv_drake.scenario import (Scenario, WrenchPulse, method_config,
-                                   reference_path)
-from trajadv_drake.simulation import build_closed_loop
-from trajadv_drake.station import AddStation
-from trajadv_drake.task_space import TaskTermsCalculator
+from trajadv_drake.method.advancement import advancement_rate
+from trajadv_drake.method.classifier import classify
+from trajadv_drake.method.controller import control_torques, desired_acceleration
+from trajadv_drake.method.reference import acceleration, pose_vector, velocity
+from trajadv_drake.method.task_space import TaskTermsCalculator
+from trajadv_drake.robots.icub_leg import add_leg_plant
+from trajadv_drake.runs.closed_loop import build_closed_loop
+from trajadv_drake.runs.scenario import Scenario, WrenchPulse, method_config, reference_path
+from trajadv_drake.runs.station import AddStation
 
 KHZ = 0.001
 # A continuous 10 N push along the reference's first motion (+x), from 0.4 s.

@@ -19,10 +19,10 @@ import time
 
 import numpy as np
 
-from trajadv_drake.icub_leg import FOOT, make_leg_plant
-from trajadv_drake.robot import frame_jacobian
-from trajadv_drake.scenario import Scenario, WrenchPulse
-from trajadv_drake.simulation import DivergedError, simulate
+from trajadv_drake.robots.icub_leg import FOOT, make_leg_plant
+from trajadv_drake.runs.closed_loop import DivergedError, simulate
+from trajadv_drake.runs.scenario import Scenario, WrenchPulse
+from trajadv_drake.world.robot import frame_jacobian
 
 DURATION = 3.0  # s, each run
 MAX_FORCE = 50.0  # N per axis

@@ -1,4 +1,4 @@
-"""How long the reference check (``trajadv_drake.reachability``) adds to a run.
+"""How long the reference check (``trajadv_drake.runs.reachability``) adds to a run.
 
 Times ``check_scenario_reference`` on an already built closed loop, as
 ``simulate`` calls it, for the default 20 s run, the reproduction's eight
@@ -18,12 +18,15 @@ import statistics
 import sys
 import time
 
-from trajadv_drake.errors import InputError
-from trajadv_drake.reachability import (check_reference, check_scenario_reference,
-                                        scenario_psi_end)
-from trajadv_drake.reproduction import paper_scenarios
-from trajadv_drake.scenario import load_scenario
-from trajadv_drake.simulation import build_closed_loop
+from trajadv_drake.common.errors import InputError
+from trajadv_drake.runs.closed_loop import build_closed_loop
+from trajadv_drake.runs.reachability import (
+    check_reference,
+    check_scenario_reference,
+    scenario_psi_end,
+)
+from trajadv_drake.runs.scenario import load_scenario
+from trajadv_drake.studies.reproduction import paper_scenarios
 
 
 class Aperiodic:

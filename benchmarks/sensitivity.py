@@ -22,9 +22,9 @@ import os
 
 import numpy as np
 
-from trajadv_drake.reproduction import PUSH_START, TABLE_I
-from trajadv_drake.scenario import Scenario, SensorConfig, WrenchPulse
-from trajadv_drake.simulation import simulate
+from trajadv_drake.runs.closed_loop import simulate
+from trajadv_drake.runs.scenario import Scenario, SensorConfig, WrenchPulse
+from trajadv_drake.studies.reproduction import PUSH_START, TABLE_I
 
 NOISE = SensorConfig(noise_std=[0.5, 0.5, 0.5, 0.0, 0.0, 0.0])
 

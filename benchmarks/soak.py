@@ -29,12 +29,12 @@ from pathlib import Path
 import numpy as np
 from pydrake.systems.analysis import Simulator
 
-from trajadv_drake.diagnostics import run_warnings
-from trajadv_drake.reproduction import REALISTIC_SENSOR, TABLE_I
-from trajadv_drake.run_log import RunLog
-from trajadv_drake.scenario import Scenario, WrenchPulse
-from trajadv_drake.simulation import build_closed_loop
-from trajadv_drake.station import pushes
+from trajadv_drake.runs.closed_loop import build_closed_loop
+from trajadv_drake.runs.diagnostics import run_warnings
+from trajadv_drake.runs.run_log import RunLog
+from trajadv_drake.runs.scenario import Scenario, WrenchPulse
+from trajadv_drake.runs.station import pushes
+from trajadv_drake.studies.reproduction import REALISTIC_SENSOR, TABLE_I
 
 PUSH_EVERY_S = 20.0
 PUSH_OFFSET_S = 8.0

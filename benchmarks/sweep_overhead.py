@@ -30,9 +30,9 @@ from pathlib import Path
 
 import yaml
 
-import trajadv_drake.sweep as sweep_module
-from trajadv_drake.simulation import simulate
-from trajadv_drake.sweep_file import build_sweep
+import trajadv_drake.sweeps.sweep as sweep_module
+from trajadv_drake.runs.closed_loop import simulate
+from trajadv_drake.sweeps.sweep_file import build_sweep
 
 ROOT = Path(__file__).resolve().parent.parent
 

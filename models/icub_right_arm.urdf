@@ -2,7 +2,7 @@
 <!--
   Generated from icub-models 3.2.0 iCubGazeboV2_5 by `trajadv model`
   with the robot option set to arm and the out option set to models/ (see models/LICENSE.md), i.e.
-    python -c "from pathlib import Path; from trajadv_drake import icub_arm, icub_model; icub_model.generate(Path('models'), icub_arm.LIMB)"
+    python -c "from pathlib import Path; from trajadv_drake.robots import icub_arm, icub_model; icub_model.generate(Path('models'), icub_arm.LIMB)"
   Do not edit by hand.
 
   Derived from the iCub model of the robotology/icub-models project,

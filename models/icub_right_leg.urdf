@@ -2,7 +2,7 @@
 <!--
   Generated from icub-models 3.2.0 iCubGazeboV2_5 by `trajadv model`
   with the out option set to models/ (see models/LICENSE.md), i.e.
-    python -c "from pathlib import Path; from trajadv_drake import leg_model; leg_model.generate(Path('models'))"
+    python -c "from pathlib import Path; from trajadv_drake.robots import icub_leg, icub_model; icub_model.generate(Path('models'), icub_leg.LIMB)"
   Do not edit by hand.
 
   Derived from the iCub model of the robotology/icub-models project,

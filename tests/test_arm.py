@@ -14,14 +14,19 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput
 
-from trajadv_drake import icub_arm
-from trajadv_drake.ft_sensor import AddForceTorqueSensor
-from trajadv_drake.human import AddHuman, Push
-from trajadv_drake.robot import (add_robot_plant, frame_jacobian, ft_joint,
-                                 gravity_compensation, task_frame)
-from trajadv_drake.scenario import SensorConfig, load_scenario
-from trajadv_drake.simulation import simulate
-from trajadv_drake.wrench_estimation import distal_bodies
+from trajadv_drake.robots import icub_arm
+from trajadv_drake.runs.closed_loop import simulate
+from trajadv_drake.runs.scenario import SensorConfig, load_scenario
+from trajadv_drake.world.ft_sensor import AddForceTorqueSensor
+from trajadv_drake.world.human import AddHuman, Push
+from trajadv_drake.world.robot import (
+    add_robot_plant,
+    frame_jacobian,
+    ft_joint,
+    gravity_compensation,
+    task_frame,
+)
+from trajadv_drake.world.wrench_estimation import distal_bodies
 
 SCENARIO = Path(__file__).resolve().parents[1] / "scenarios" / "arm_pick_place.yaml"
 H = 0.01  # s, the sensor's and the human's period

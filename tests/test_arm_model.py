@@ -14,8 +14,8 @@ import pytest
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import MultibodyPlant
 
-from trajadv_drake import icub_arm, icub_model
-from trajadv_drake.robot import joint_names
+from trajadv_drake.robots import icub_arm, icub_model
+from trajadv_drake.world.robot import joint_names
 
 MODELS = pathlib.Path(__file__).resolve().parents[1] / "models"
 URDF = MODELS / "icub_right_arm.urdf"
@@ -122,7 +122,7 @@ def test_chest_is_welded_where_the_standing_robot_has_it(source):
     # The hand is in front of the robot, on its right, at home.
     from pydrake.systems.framework import DiagramBuilder
 
-    from trajadv_drake.robot import add_robot_plant
+    from trajadv_drake.world.robot import add_robot_plant
     arm = add_robot_plant(DiagramBuilder(), icub_arm.ROBOT)
     p = arm.GetFrameByName("r_hand").CalcPoseInWorld(
         arm.CreateDefaultContext()).translation()

@@ -22,14 +22,13 @@ pytestmark = pytest.mark.skipif(
     not (CHROMIUM and CHROMEDRIVER),
     reason="chromium and chromedriver not found (apt-get install chromium chromium-driver)")
 
-from trajadv_drake.cli import main  # noqa: E402
-from trajadv_drake.icub_leg import make_leg_plant  # noqa: E402
-from trajadv_drake.live import (LEAD_DISPLAY, PUSH_BUTTON,  # noqa: E402
-                                PUSH_DURATION, LiveSession)
-from trajadv_drake.reproduction import ADVANCES_S, PSI_EQUALS_T  # noqa: E402
-from trajadv_drake.run_log import RunLog  # noqa: E402
-from trajadv_drake.scenario import ReferenceConfig, Scenario  # noqa: E402
-from trajadv_drake.visualization import new_meshcat  # noqa: E402
+from trajadv_drake.apps.cli import main  # noqa: E402
+from trajadv_drake.apps.live import LEAD_DISPLAY, PUSH_BUTTON, PUSH_DURATION, LiveSession  # noqa: E402
+from trajadv_drake.robots.icub_leg import make_leg_plant  # noqa: E402
+from trajadv_drake.runs.run_log import RunLog  # noqa: E402
+from trajadv_drake.runs.scenario import ReferenceConfig, Scenario  # noqa: E402
+from trajadv_drake.studies.reproduction import ADVANCES_S, PSI_EQUALS_T  # noqa: E402
+from trajadv_drake.world.scene import new_meshcat  # noqa: E402
 
 WAIT_S = 60.0  # wall-clock limit of any wait on the page (a loaded machine)
 SETTLE_S = 0.3  # s of simulated time after a push ends before psi is read
@@ -104,7 +103,7 @@ def assert_shows_the_leg(driver, png_path):
 
 def start_cli_live():
     live = subprocess.Popen(
-        [sys.executable, "-m", "trajadv_drake.cli", "live", "--port", "0"],
+        [sys.executable, "-m", "trajadv_drake.apps.cli", "live", "--port", "0"],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     line = live.stdout.readline()
     match = re.search(r"open (http://localhost:\d+) ", line)

@@ -4,15 +4,15 @@ import io
 import json
 import subprocess
 import sys
-import tomllib
 from pathlib import Path
 
 import numpy as np
 import pytest
+import tomllib
 
-from trajadv_drake.cli import main
-from trajadv_drake.progress import Progress
-from trajadv_drake.icub_leg import make_leg_plant
+from trajadv_drake.apps.cli import main
+from trajadv_drake.common.progress import Progress
+from trajadv_drake.robots.icub_leg import make_leg_plant
 
 BAD_SCENARIOS = {
     "unknown key": ("reference: {axis: x, speed: 2}\n", "reference.speed"),
@@ -57,7 +57,7 @@ def test_run_writes_the_log_contract(tmp_path):
                         "wrench: [10, 0, 0, 0, 0, 0]}]\n")
     out = tmp_path / "out"
     # The installed console script, as a user runs it.
-    done = subprocess.run([sys.executable, "-m", "trajadv_drake.cli", "run",
+    done = subprocess.run([sys.executable, "-m", "trajadv_drake.apps.cli", "run",
                            str(scenario), "--out", str(out)],
                           capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
@@ -75,7 +75,7 @@ def test_run_writes_the_log_contract(tmp_path):
 
 
 def test_help_lists_the_subcommands():
-    done = subprocess.run([sys.executable, "-m", "trajadv_drake.cli", "--help"],
+    done = subprocess.run([sys.executable, "-m", "trajadv_drake.apps.cli", "--help"],
                           capture_output=True, text=True, timeout=60)
     for command in ("run", "reproduce", "diagram", "model", "info"):
         assert command in done.stdout
@@ -122,7 +122,7 @@ def test_out_that_is_a_file_is_one_line(tmp_path, capsys):
 
 
 def test_a_diverged_run_is_an_error_not_a_silent_nan():
-    from trajadv_drake.simulation import DivergedError, _require_finite
+    from trajadv_drake.runs.closed_loop import DivergedError, _require_finite
 
     t = np.arange(5) * 1e-3
     tau = np.zeros((5, 6))
@@ -134,7 +134,7 @@ def test_a_diverged_run_is_an_error_not_a_silent_nan():
 
 def test_a_bug_is_a_traceback_not_an_input_error(tmp_path, monkeypatch):
     """Only the project's InputError is reported as bad input (exit 2)."""
-    import trajadv_drake.simulation as simulation
+    import trajadv_drake.runs.closed_loop as simulation
 
     def broken(scenario, **options):
         raise ValueError("operands could not be broadcast together")

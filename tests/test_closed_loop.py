@@ -10,10 +10,10 @@ import pytest
 from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RollPitchYaw, RotationMatrix
 
-from trajadv_drake.icub_leg import make_leg_plant
-from trajadv_drake.path import PathPoint, ReferencePath
-from trajadv_drake.scenario import Scenario, WrenchPulse
-from trajadv_drake.simulation import build_closed_loop, simulate
+from trajadv_drake.method.path import PathPoint, ReferencePath
+from trajadv_drake.robots.icub_leg import make_leg_plant
+from trajadv_drake.runs.closed_loop import build_closed_loop, simulate
+from trajadv_drake.runs.scenario import Scenario, WrenchPulse
 
 PUSH = dict(start=1.0, duration=0.75)
 
@@ -140,7 +140,7 @@ def test_no_block_holds_abstract_state(sensor, human):
     each period), and nothing but a Python call per physics step would run
     between control steps.
     """
-    from trajadv_drake.scenario import HumanConfig, SensorConfig
+    from trajadv_drake.runs.scenario import HumanConfig, SensorConfig
 
     loop = build_closed_loop(Scenario(sensor=SensorConfig(kind=sensor),
                                       human=HumanConfig(model=human)))

@@ -10,15 +10,21 @@ import math
 
 import numpy as np
 import pytest
-
 from test_reproduction import legend_overlaps
-from trajadv_drake.comparison import (COLUMNS, SPRING, VARIANTS, compare,
-                                      comparison_figures, run_name)
-from trajadv_drake.figures import plt
-from trajadv_drake.reproduction import PUSH_START, REALISTIC_SENSOR
-from trajadv_drake.run_log import RunLog
-from trajadv_drake.scenario import Scenario
-from trajadv_drake.simulation import simulate
+
+from trajadv_drake.runs.closed_loop import simulate
+from trajadv_drake.runs.run_log import RunLog
+from trajadv_drake.runs.scenario import Scenario
+from trajadv_drake.studies.comparison import (
+    COLUMNS,
+    SPRING,
+    VARIANTS,
+    compare,
+    comparison_figures,
+    run_name,
+)
+from trajadv_drake.studies.figures import plt
+from trajadv_drake.studies.reproduction import PUSH_START, REALISTIC_SENSOR
 
 DURATION = 11.0
 LAWS = ("paper", "authors", "psi_ddot")

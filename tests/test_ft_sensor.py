@@ -20,9 +20,9 @@ import math
 import numpy as np
 import pytest
 
-from trajadv_drake.reproduction import PUSH_START, REALISTIC_SENSOR, TABLE_I
-from trajadv_drake.scenario import Scenario, SensorConfig, WrenchPulse
-from trajadv_drake.simulation import simulate
+from trajadv_drake.runs.closed_loop import simulate
+from trajadv_drake.runs.scenario import Scenario, SensorConfig, WrenchPulse
+from trajadv_drake.studies.reproduction import PUSH_START, REALISTIC_SENSOR, TABLE_I
 
 PUSH_DURATION = 0.75  # s, the pushes of pushed()
 H = Scenario().control_period  # s, the sensor's and the human's sample period
@@ -221,7 +221,7 @@ def test_noise_still_lets_an_assistive_push_advance():
 
 
 def test_gaussian_noise_is_a_function_of_the_seed_and_the_sample_index():
-    from trajadv_drake.sensor_noise import BLOCK, GaussianNoise
+    from trajadv_drake.world.sensor_noise import BLOCK, GaussianNoise
 
     h = 0.01
     noise = GaussianNoise(6, h)

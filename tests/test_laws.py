@@ -18,20 +18,20 @@ from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.multibody.tree import JacobianWrtVariable
 
-from trajadv_drake.advancement import Advancement
-from trajadv_drake.classifier import Classifier
-from trajadv_drake.config import Gains, ImpedanceGains
-from trajadv_drake.controller import Controller
-from trajadv_drake.errors import InputError
-from trajadv_drake.icub_leg import FOOT, HOME, make_leg_plant
-from trajadv_drake.impedance import ImpedanceController
-from trajadv_drake.laws import authors_rate, psi_ddot_rate
-from trajadv_drake.path import Sinusoid
-from trajadv_drake.reference import Reference
-from trajadv_drake.scenario import dump_scenario, load_scenario
-from trajadv_drake.simulation import build_closed_loop
-from trajadv_drake.spring_human import Spring, SpringHuman
-from trajadv_drake.task_space import TaskTermsCalculator
+from trajadv_drake.common.errors import InputError
+from trajadv_drake.method.advancement import Advancement
+from trajadv_drake.method.classifier import Classifier
+from trajadv_drake.method.config import Gains, ImpedanceGains
+from trajadv_drake.method.controller import Controller
+from trajadv_drake.method.impedance import ImpedanceController
+from trajadv_drake.method.laws import authors_rate, psi_ddot_rate
+from trajadv_drake.method.path import Sinusoid
+from trajadv_drake.method.reference import Reference
+from trajadv_drake.method.task_space import TaskTermsCalculator
+from trajadv_drake.robots.icub_leg import FOOT, HOME, make_leg_plant
+from trajadv_drake.runs.closed_loop import build_closed_loop
+from trajadv_drake.runs.scenario import dump_scenario, load_scenario
+from trajadv_drake.world.spring_human import Spring, SpringHuman
 
 H = 0.01  # s, the default control period
 SEED = 1907

@@ -1,7 +1,7 @@
 """Tests of the generated iCub right-leg model (models/) and its generator.
 
 The expected values come from the *source* icub-models URDF, parsed here
-with xml.etree independently of trajadv_drake.leg_model, and are compared
+with xml.etree independently of trajadv_drake.robots.icub_model, and are compared
 with what pydrake reports for the committed models/icub_right_leg.urdf.
 """
 
@@ -16,7 +16,7 @@ from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import BodyIndex
 
-from trajadv_drake import leg_model
+from trajadv_drake.robots import icub_leg, icub_model
 
 MODELS = pathlib.Path(__file__).resolve().parents[1] / "models"
 URDF = MODELS / "icub_right_leg.urdf"
@@ -225,7 +225,7 @@ def test_foot_weld_and_sole_frame(plant, source):
 
 def test_committed_model_is_up_to_date(tmp_path):
     out = tmp_path / "models"
-    urdf = leg_model.generate(out)
+    urdf = icub_model.generate(out, icub_leg.LIMB)
     assert urdf == out / "icub_right_leg.urdf"
     assert urdf.read_bytes() == URDF.read_bytes(), "run: trajadv model --out models/"
     fresh = sorted(p.name for p in (out / "meshes").iterdir())
@@ -239,7 +239,7 @@ def test_committed_model_is_up_to_date(tmp_path):
 
 def test_unknown_robot_raises_one_line_value_error(tmp_path):
     with pytest.raises(ValueError) as info:
-        leg_model.generate(tmp_path / "out", robot="iCubNoSuchRobot")
+        icub_model.generate(tmp_path / "out", icub_leg.LIMB, robot="iCubNoSuchRobot")
     message = str(info.value)
     assert "iCubNoSuchRobot" in message
     assert "iCubGazeboV2_5" in message  # lists the available robots
@@ -254,5 +254,5 @@ def test_missing_mesh_raises_and_writes_nothing(tmp_path, monkeypatch):
     monkeypatch.setattr(icub_models, "get_models_path", lambda: fake / "robots")
     out = tmp_path / "out"
     with pytest.raises(FileNotFoundError, match=r"root_link_prt-binary\.stl"):
-        leg_model.generate(out)
+        icub_model.generate(out, icub_leg.LIMB)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["iCub"]

@@ -17,7 +17,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput
 
 import trajadv_drake as ta
-from trajadv_drake.human import AddHuman, Push
+from trajadv_drake.world.human import AddHuman, Push
 
 ROOT = Path(__file__).resolve().parents[1]
 ARM = Path(__file__).with_name("six_joint_arm.urdf")
@@ -120,7 +120,7 @@ def test_the_package_root_exports_the_public_api():
 
 
 def test_an_unfinalized_plant_or_bad_config_is_an_input_error():
-    from trajadv_drake.errors import InputError
+    from trajadv_drake.common.errors import InputError
 
     builder = DiagramBuilder()
     plant, _ = AddMultibodyPlantSceneGraph(builder, time_step=0.001)

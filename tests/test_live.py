@@ -1,8 +1,8 @@
 """``trajadv live`` without a browser: its messages and its bad input."""
 
-from trajadv_drake.cli import main
-from trajadv_drake.live import pace_warning
-from trajadv_drake.visualization import new_meshcat
+from trajadv_drake.apps.cli import main
+from trajadv_drake.apps.live import pace_warning
+from trajadv_drake.world.scene import new_meshcat
 
 
 def test_pace_warning_names_the_rate():

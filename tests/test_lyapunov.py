@@ -23,9 +23,9 @@ from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RotationMatrix
 from pydrake.multibody.tree import JacobianWrtVariable
 
-from trajadv_drake.reproduction import PUSH_START, TABLE_I
-from trajadv_drake.scenario import Scenario, WrenchPulse
-from trajadv_drake.simulation import build_closed_loop, simulate
+from trajadv_drake.runs.closed_loop import build_closed_loop, simulate
+from trajadv_drake.runs.scenario import Scenario, WrenchPulse
+from trajadv_drake.studies.reproduction import PUSH_START, TABLE_I
 
 
 def paper_to_drake(w):

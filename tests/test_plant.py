@@ -7,9 +7,8 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
-from trajadv_drake.icub_leg import (BASE, FOOT, HOME, JOINTS, add_leg_plant,
-                                    make_leg_plant)
-from trajadv_drake.robot import frame_jacobian, gravity_compensation, joint_names
+from trajadv_drake.robots.icub_leg import BASE, FOOT, HOME, JOINTS, add_leg_plant, make_leg_plant
+from trajadv_drake.world.robot import frame_jacobian, gravity_compensation, joint_names
 
 
 def foot_jacobian(plant, context):

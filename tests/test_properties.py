@@ -17,8 +17,8 @@ import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from trajadv_drake.scenario import Scenario, WrenchPulse
-from trajadv_drake.simulation import simulate
+from trajadv_drake.runs.closed_loop import simulate
+from trajadv_drake.runs.scenario import Scenario, WrenchPulse
 
 _spec = importlib.util.spec_from_file_location(
     "fuzz", Path(__file__).resolve().parents[1] / "benchmarks" / "fuzz.py")

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from trajadv_drake.cli import parser
+from trajadv_drake.apps.cli import parser
 
 ROOT = Path(__file__).resolve().parents[1]
 README = (ROOT / "README.md").read_text()

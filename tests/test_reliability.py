@@ -12,11 +12,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from trajadv_drake.cli import main
-from trajadv_drake.diagnostics import advancing_without_push, run_warnings
-from trajadv_drake.run_log import RunLog
-from trajadv_drake.scenario import Scenario, ScenarioError, load_scenario
-from trajadv_drake.simulation import simulate
+from trajadv_drake.apps.cli import main
+from trajadv_drake.runs.closed_loop import simulate
+from trajadv_drake.runs.diagnostics import advancing_without_push, run_warnings
+from trajadv_drake.runs.run_log import RunLog
+from trajadv_drake.runs.scenario import Scenario, ScenarioError, load_scenario
 
 WRITERS = {  # every command that writes, with arguments that would run it
     "run": ["run"],
@@ -63,7 +63,7 @@ def _only(path: Path, names: list[str]) -> None:
 def test_out_is_checked_before_any_work(command, tmp_path, capsys,
                                         monkeypatch):
     """An existing file, or a path under one: exit 2, one line naming --out."""
-    import trajadv_drake.simulation as simulation
+    import trajadv_drake.runs.closed_loop as simulation
 
     def no_simulation(*args, **kwargs):
         raise AssertionError("simulated before checking --out")
@@ -128,8 +128,8 @@ def test_jobs_below_one(jobs, tmp_path, capsys):
 # its shared prefix is short, so the process pool starts within seconds and
 # the 20 s branches keep it busy while the signal arrives (the run with an
 # ideal sensor, which shares no prefix, runs alone in a side process).
-REPRODUCE_SOON = ("import sys; import trajadv_drake.reproduction as r; "
-                  "r.PUSH_START = 0.5; from trajadv_drake.cli import main; "
+REPRODUCE_SOON = ("import sys; import trajadv_drake.studies.reproduction as r; "
+                  "r.PUSH_START = 0.5; from trajadv_drake.apps.cli import main; "
                   "sys.exit(main(sys.argv[1:]))")
 
 
@@ -200,7 +200,7 @@ def test_interrupted_run_leaves_nothing(tmp_path):
     (tmp_path / "s.yaml").write_text("duration: 600\n")
     started = time.monotonic()
     code, err, _ = _interrupt(
-        [sys.executable, "-m", "trajadv_drake.cli", "run", "s.yaml", "--out",
+        [sys.executable, "-m", "trajadv_drake.apps.cli", "run", "s.yaml", "--out",
          "out"], tmp_path, signal.SIGTERM, to_group=False,
         ready=lambda process, children: time.monotonic() - started > 3.0)
     assert code == 143
@@ -211,8 +211,8 @@ def test_interrupted_run_leaves_nothing(tmp_path):
 
 def test_a_signal_during_the_final_moves_waits_for_them(tmp_path, monkeypatch):
     """SIGTERM while staged_dir moves the finished entries: all of them land."""
-    from trajadv_drake.interrupts import Interrupted, interrupts_raise
-    from trajadv_drake.output import staged_dir
+    from trajadv_drake.common.interrupts import Interrupted, interrupts_raise
+    from trajadv_drake.common.output import staged_dir
 
     real_replace = os.replace
     moved = []
@@ -265,8 +265,8 @@ def test_a_500_N_push_says_what_happened(tmp_path, capsys):
 def test_psi_advancing_on_a_push_within_the_noise_is_a_warning():
     """A 0.8 N push under 0.2 N sensor noise advances psi; its reading stays
     inside the noise band, so the method cannot tell it from noise."""
-    from trajadv_drake.reproduction import REALISTIC_SENSOR
-    from trajadv_drake.scenario import WrenchPulse
+    from trajadv_drake.runs.scenario import WrenchPulse
+    from trajadv_drake.studies.reproduction import REALISTIC_SENSOR
 
     log = simulate(Scenario(duration=2.0, sensor=REALISTIC_SENSOR, wrenches=[
         WrenchPulse(start=1.0, duration=0.2, wrench=[0.8, 0, 0, 0, 0, 0])]))
@@ -287,8 +287,8 @@ def test_psi_advancing_on_a_push_within_the_noise_is_a_warning():
 def test_reproduce_prints_each_run_s_warnings(tmp_path):
     import io
 
-    from trajadv_drake.reproduction import run_all
-    from trajadv_drake.scenario import WrenchPulse
+    from trajadv_drake.runs.scenario import WrenchPulse
+    from trajadv_drake.studies.reproduction import run_all
 
     progress = io.StringIO()
     push = WrenchPulse(start=0.5, duration=0.2, wrench=[60, 0, 0, 0, 0, 0])
@@ -303,8 +303,8 @@ def test_reproduce_prints_each_run_s_warnings(tmp_path):
 
 
 def test_a_table_push_gives_no_warning():
-    from trajadv_drake.reproduction import REALISTIC_SENSOR
-    from trajadv_drake.scenario import WrenchPulse
+    from trajadv_drake.runs.scenario import WrenchPulse
+    from trajadv_drake.studies.reproduction import REALISTIC_SENSOR
 
     log = simulate(Scenario(duration=3.0, sensor=REALISTIC_SENSOR, wrenches=[
         WrenchPulse(start=1.0, duration=0.75, wrench=[10, 0, 0, 0, 0, 0])]))
@@ -374,7 +374,7 @@ def test_a_reference_out_of_reach_is_refused_before_running(tmp_path, capsys):
 def _closed_loop_without_check(text: str) -> RunLog:
     from pydrake.systems.analysis import Simulator
 
-    from trajadv_drake.simulation import build_closed_loop
+    from trajadv_drake.runs.closed_loop import build_closed_loop
 
     scenario = load_scenario(data=text)
     loop = build_closed_loop(scenario)
@@ -386,7 +386,7 @@ def _closed_loop_without_check(text: str) -> RunLog:
 
 def test_the_check_predicts_where_the_closed_loop_fails():
     """x amplitude 0.15 m: refused at psi ~ 1.9, where the loop saturates."""
-    from trajadv_drake.reachability import UnreachableError
+    from trajadv_drake.runs.reachability import UnreachableError
 
     text = "duration: 2.5\nreference: {amplitude: 0.15}\n"
     with pytest.raises(UnreachableError, match=r"psi = (\d\.\d\d)") as e:
@@ -424,7 +424,7 @@ def test_a_reference_within_reach_runs_as_before():
      "reference.points", (0.1, 4.0)),
 ])
 def test_unreachable_references_name_the_key_and_psi(text, key, psi):
-    from trajadv_drake.reachability import UnreachableError
+    from trajadv_drake.runs.reachability import UnreachableError
 
     with pytest.raises(UnreachableError, match=r"psi = (\d+\.\d\d)") as e:
         simulate(load_scenario(data=text))
@@ -434,9 +434,8 @@ def test_unreachable_references_name_the_key_and_psi(text, key, psi):
 
 
 def test_reachable_references_pass():
-    from trajadv_drake.reachability import (check_scenario_reference,
-                                            scenario_psi_end)
-    from trajadv_drake.simulation import build_closed_loop
+    from trajadv_drake.runs.closed_loop import build_closed_loop
+    from trajadv_drake.runs.reachability import check_scenario_reference, scenario_psi_end
 
     for text in ("{}", "reference: {axis: z, amplitude: 0.025}",
                  "controller: {task: position}", "reference: {axis: y}"):
@@ -493,9 +492,9 @@ def test_a_dropout_is_no_reading_and_no_push(dropout_runs):
 
 def test_a_dropout_removes_the_wrench_feed_forward(dropout_runs):
     """At the first lost step the torque lacks exactly Delta^-1 (c - Omega f)."""
-    from trajadv_drake.conventions import paper_to_drake
-    from trajadv_drake.icub_leg import FOOT, make_leg_plant
-    from trajadv_drake.robot import frame_jacobian
+    from trajadv_drake.common.spatial import paper_to_drake
+    from trajadv_drake.robots.icub_leg import FOOT, make_leg_plant
+    from trajadv_drake.world.robot import frame_jacobian
 
     lost_run, kept_run = dropout_runs
     t = lost_run["t"]

@@ -5,10 +5,10 @@ from pathlib import Path
 
 import pytest
 
-from trajadv_drake.render import STEM, graphviz_text, node_ids, render_diagram
-from trajadv_drake.run_log import LOGGING
-from trajadv_drake.scenario import Scenario
-from trajadv_drake.simulation import build_closed_loop
+from trajadv_drake.apps.render import STEM, graphviz_text, node_ids, render_diagram
+from trajadv_drake.runs.closed_loop import build_closed_loop
+from trajadv_drake.runs.run_log import LOGGING
+from trajadv_drake.runs.scenario import Scenario
 
 COMMITTED = Path(__file__).resolve().parents[1] / "diagrams" / f"{STEM}.dot"
 SYSTEMS = ("plant", "human", "human_hold", "human_force", "ft_sensor", "ft_noise",

@@ -7,13 +7,18 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from trajadv_drake.figures import run_figure
-from trajadv_drake.reproduction import (
-    CONTINUOUS_START, PUSH_START, TABLE_I, paper_figures, paper_scenarios,
-    reproduce)
-from trajadv_drake.run_log import RunLog
-from trajadv_drake.scenario import load_scenario
-from trajadv_drake.simulation import simulate
+from trajadv_drake.runs.closed_loop import simulate
+from trajadv_drake.runs.run_log import RunLog
+from trajadv_drake.runs.scenario import load_scenario
+from trajadv_drake.studies.figures import run_figure
+from trajadv_drake.studies.reproduction import (
+    CONTINUOUS_START,
+    PUSH_START,
+    TABLE_I,
+    paper_figures,
+    paper_scenarios,
+    reproduce,
+)
 
 ASSISTIVE = [n for n, (_, helps) in TABLE_I.items() if helps]
 AGNOSTIC = [n for n, (_, helps) in TABLE_I.items() if not helps]
@@ -162,7 +167,7 @@ def test_table_numbers_are_those_in_the_logs(results):
 def test_committed_scenarios_are_the_reproductions(tmp_path):
     from pathlib import Path
 
-    from trajadv_drake.reproduction import write_scenarios
+    from trajadv_drake.studies.reproduction import write_scenarios
 
     committed = Path(__file__).resolve().parents[1] / "scenarios"
     write_scenarios(tmp_path)
@@ -245,9 +250,9 @@ def test_readme_shows_this_table_and_these_figures(results):
 
 
 def test_a_side_run_that_fails_raises_in_the_caller(monkeypatch):
-    from trajadv_drake import reproduction
-    from trajadv_drake.scenario import Scenario
-    from trajadv_drake.simulation import DivergedError
+    from trajadv_drake.runs.closed_loop import DivergedError
+    from trajadv_drake.runs.scenario import Scenario
+    from trajadv_drake.studies import reproduction
 
     def diverges(scenario):
         raise DivergedError("the closed loop diverged: tau is not finite")

@@ -7,10 +7,10 @@ from pathlib import Path
 import pytest
 import yaml
 
-from trajadv_drake.cli import main
-from trajadv_drake.scenario import Scenario, ScenarioError, load_scenario
-from trajadv_drake.scenario_reference import PATH, markdown
-from trajadv_drake.settings import Range
+from trajadv_drake.apps.cli import main
+from trajadv_drake.common.settings import Range
+from trajadv_drake.runs.scenario import Scenario, ScenarioError, load_scenario
+from trajadv_drake.runs.scenario_reference import PATH, markdown
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -15,15 +15,15 @@ import numpy as np
 import pytest
 import yaml
 
-from trajadv_drake.cli import main
-from trajadv_drake.errors import InputError
-from trajadv_drake.heatmap import heat_maps
-from trajadv_drake.overrides import apply, parse_key
-from trajadv_drake.sweep_progress import SweepProgress
-from trajadv_drake.scenario import load_scenario
-from trajadv_drake import sweep_case
-from trajadv_drake.sweep import run_sweep
-from trajadv_drake.sweep_file import Stability, build_sweep, load_sweep
+from trajadv_drake.apps.cli import main
+from trajadv_drake.common.errors import InputError
+from trajadv_drake.runs.scenario import load_scenario
+from trajadv_drake.sweeps import sweep_case
+from trajadv_drake.sweeps.heatmap import heat_maps
+from trajadv_drake.sweeps.overrides import apply, parse_key
+from trajadv_drake.sweeps.sweep import run_sweep
+from trajadv_drake.sweeps.sweep_file import Stability, build_sweep, load_sweep
+from trajadv_drake.sweeps.sweep_progress import SweepProgress
 
 # 8 cases of 1 s (about 0.1 s each): a push from t = 0.2 s, while the
 # reference moves in +x, along +x (assistive) or +y (agnostic).
@@ -265,7 +265,7 @@ def test_heat_maps_for_each_pair_and_their_cells(tiny, tmp_path):
              "psi_dot_upper__polar.direction", "psi_dot_upper__polar.magnitude"]
     assert names == sorted(f"{p}{s}" for p in pairs for s in (".png", ".svg"))
     assert all((out / "heatmaps" / n).stat().st_size > 1000 for n in names)
-    from trajadv_drake.heatmap import _cells
+    from trajadv_drake.sweeps.heatmap import _cells
     axes = load_sweep(tiny[0]).axes
     adv = _cells(rows, "polar.magnitude", "polar.direction", axes,
                  "advancement_s", np.max)
@@ -301,7 +301,7 @@ def test_dask_cluster_gives_the_same_results(tiny, tmp_path):
 
 def test_unreachable_scheduler_is_one_line(tiny, tmp_path, capsys, monkeypatch):
     pytest.importorskip("distributed", reason="dask.distributed not installed")
-    monkeypatch.setattr("trajadv_drake.executor.CONNECT_TIMEOUT", "0.5s")
+    monkeypatch.setattr("trajadv_drake.common.processes.CONNECT_TIMEOUT", "0.5s")
     path, _, _ = tiny
     assert main(["sweep", str(path), "--out", str(tmp_path / "o"),
                  "--scheduler", "tcp://127.0.0.1:9"]) == 2
@@ -323,7 +323,7 @@ def test_keep_logs_writes_each_log(tmp_path):
 
 
 def test_a_diverged_case_is_finished_and_unstable(tmp_path, monkeypatch):
-    from trajadv_drake.simulation import DivergedError
+    from trajadv_drake.runs.closed_loop import DivergedError
 
     def diverge(scenario):
         raise DivergedError("the closed loop diverged: tau is not finite")
@@ -373,7 +373,7 @@ def test_killed_sweep_resumes_losing_only_the_cases_in_flight(tiny, tmp_path,
     out = tmp_path / "killed"
     # The command as a user runs it, one process, killed without warning.
     proc = subprocess.Popen(
-        [sys.executable, "-m", "trajadv_drake.cli", "sweep", str(path), "--out",
+        [sys.executable, "-m", "trajadv_drake.apps.cli", "sweep", str(path), "--out",
          str(out), "--jobs", "1"], stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL, start_new_session=True)
     deadline = time.monotonic() + 120
@@ -406,7 +406,7 @@ def test_progress_off_a_terminal_prints_every_tenth(monkeypatch):
     stream = io.StringIO()
     progress = SweepProgress(25, skipped=5, stream=stream)
     progress.start = 0.0  # each run takes 0.5 s
-    monkeypatch.setattr("trajadv_drake.sweep_progress.time.perf_counter",
+    monkeypatch.setattr("trajadv_drake.sweeps.sweep_progress.time.perf_counter",
                         lambda: progress.done * 0.5)
     for _ in range(20):
         progress.update()

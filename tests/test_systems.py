@@ -38,18 +38,18 @@ from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import DiscreteDerivative
 
-from trajadv_drake.applied_force import AppliedForce
-from trajadv_drake.advancement import Advancement, advancement_rate
-from trajadv_drake.classifier import Classifier
-from trajadv_drake.config import Gains
-from trajadv_drake.controller import Controller
-from trajadv_drake.human import Human, Push
-from trajadv_drake.icub_leg import FOOT, HOME, make_leg_plant
-from trajadv_drake.method import _add_low_pass
-from trajadv_drake.path import Sinusoid
-from trajadv_drake.reference import Reference
-from trajadv_drake.scenario import load_scenario
-from trajadv_drake.task_space import TaskSpace, TaskTerms, TaskTermsCalculator
+from trajadv_drake.method.advancement import Advancement, advancement_rate
+from trajadv_drake.method.classifier import Classifier
+from trajadv_drake.method.config import Gains
+from trajadv_drake.method.controller import Controller
+from trajadv_drake.method.path import Sinusoid
+from trajadv_drake.method.reference import Reference
+from trajadv_drake.method.task_space import TaskSpace, TaskTerms, TaskTermsCalculator
+from trajadv_drake.method.trajectory_advancement import _add_low_pass
+from trajadv_drake.robots.icub_leg import FOOT, HOME, make_leg_plant
+from trajadv_drake.runs.scenario import load_scenario
+from trajadv_drake.world.applied_force import AppliedForce
+from trajadv_drake.world.human import Human, Push
 
 H = 0.001  # s, a control period; every system takes it as an argument
 SEED = 20190
@@ -836,8 +836,8 @@ def test_controller_position_task(plant, continuous_plant, terms, state, case):
 
 def test_the_torque_is_held_one_control_period(plant):
     """``tau_hold`` samples the controller every period; latching fills it at t = 0."""
-    from trajadv_drake.scenario import Scenario
-    from trajadv_drake.simulation import build_closed_loop
+    from trajadv_drake.runs.closed_loop import build_closed_loop
+    from trajadv_drake.runs.scenario import Scenario
 
     loop = build_closed_loop(Scenario(duration=1.0))
     method = loop.method
@@ -957,9 +957,10 @@ def test_the_plant_feels_the_human_held_one_period():
     ``t_{k+1}`` is driven by the human's wrench at ``t_k - h/2``."""
     from pydrake.systems.analysis import Simulator
     from pydrake.systems.framework import EventStatus
-    from trajadv_drake.human import AddHuman, wrench_at
-    from trajadv_drake.icub_leg import add_leg_plant
     from pydrake.systems.primitives import ConstantVectorSource
+
+    from trajadv_drake.robots.icub_leg import add_leg_plant
+    from trajadv_drake.world.human import AddHuman, wrench_at
 
     period = 0.01
     full = paper_to_drake_by_hand(PAPER_WRENCH)

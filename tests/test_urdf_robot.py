@@ -11,9 +11,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from trajadv_drake.cli import main
-from trajadv_drake.scenario import load_scenario
-from trajadv_drake.simulation import simulate
+from trajadv_drake.apps.cli import main
+from trajadv_drake.runs.closed_loop import simulate
+from trajadv_drake.runs.scenario import load_scenario
 
 ARM = Path(__file__).with_name("six_joint_arm.urdf")
 HOME = [0.0, 0.5, -1.0, 0.3, 0.6, 0.2]

@@ -5,10 +5,10 @@ import numpy as np
 import pytest
 from pydrake.math import RollPitchYaw, RotationMatrix
 
-from trajadv_drake.controller import rotation_from_wxyz, rotation_log
-from trajadv_drake.path import Sinusoid, ViaPoints
-from trajadv_drake.scenario import ScenarioError, load_scenario
-from trajadv_drake.simulation import build_closed_loop, simulate
+from trajadv_drake.method.controller import rotation_from_wxyz, rotation_log
+from trajadv_drake.method.path import Sinusoid, ViaPoints
+from trajadv_drake.runs.closed_loop import build_closed_loop, simulate
+from trajadv_drake.runs.scenario import ScenarioError, load_scenario
 
 START = np.array([0.1, -0.2, 0.3])
 R0 = RotationMatrix(RollPitchYaw(0.2, -0.1, 0.4))

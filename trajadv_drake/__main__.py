@@ -1,0 +1,7 @@
+"""``python -m trajadv_drake``: the ``trajadv`` command line."""
+
+import sys
+
+from .apps.cli import main
+
+sys.exit(main())

@@ -1,0 +1,268 @@
+"""The ``trajadv`` command line: a thin layer over the library's entry points."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from .. import __version__
+
+
+def _run(args) -> None:
+    from ..common.output import staged_dir
+    from ..common.progress import Progress
+    from ..runs.closed_loop import simulate
+    from ..runs.scenario import load_scenario
+    from ..runs.verdict import classify_run
+
+    scenario = load_scenario(args.scenario)
+    progress = None
+    if not args.quiet and sys.stderr.isatty():
+        progress = Progress(scenario.duration, sys.stderr)
+    try:
+        log = simulate(scenario, monitor=progress)
+    finally:
+        if progress is not None:
+            progress.close()
+    with staged_dir(args.out) as tmp:
+        log.write(tmp)
+        if args.html:
+            from .recording import write_recording
+            write_recording(log, tmp)
+        if args.plot:
+            from ..studies.figures import plot_run
+            plot_run(log, tmp)
+    summary = log.summary()
+    if summary["time_to_goal_s"] is not None:
+        print(f"{args.out}: the reference reached its goal at "
+              f"{summary['time_to_goal_s']:.3f} s")
+    if summary["sensor_kind"] == "ideal":
+        print(f"{args.out}: ideal sensor (sensor.kind: ideal): the measured "
+              "wrench is the applied one")
+    for warning in summary["warnings"]:
+        print(f"trajadv run: warning: {warning}", file=sys.stderr)
+    advancement = round(summary["advancement_s"], 4) + 0.0  # no "-0.0000"
+    print(f"{args.out}: {classify_run(log)}, advancement "
+          f"{advancement:+.4f} s, psi_dot in "
+          f"[{summary['min_psi_dot']:.3f}, {summary['max_psi_dot']:.3f}], max "
+          f"tracking error {summary['max_tracking_error_m'] * 1e3:.3f} mm, max "
+          f"|tau| {summary['max_abs_tau']:.2f} N m")
+
+
+def _reproduce(args) -> None:
+    from ..studies.reproduction import reproduce
+    from .recording import write_recording
+
+    reproduce(Path(args.out), jobs=args.jobs,
+              per_run=write_recording if args.html else None)
+
+
+def _live(args) -> int:
+    import signal
+    import threading
+
+    from ..runs.scenario import load_scenario
+
+    stop = threading.Event()
+    previous = signal.signal(signal.SIGINT, lambda *_: stop.set())
+    try:
+        scenario = load_scenario(args.scenario)
+        session = _live_session(scenario, args.port)
+        print(f"trajadv live: open {session.meshcat.web_url()} in a browser "
+              f"(Ctrl-C stops)", flush=True)
+        session.run(stop=stop)
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    t, psi = session.latest
+    print(f"trajadv live: stopped at t = {t:.2f} s, psi - t = {psi - t:+.3f} s",
+          file=sys.stderr)
+    return 130  # the shell's code for a stop by Ctrl-C (SIGINT)
+
+
+def _live_session(scenario, port):
+    from ..common.errors import InputError
+    from ..world.scene import new_meshcat
+    from .live import LiveSession
+
+    if port is not None and not (port == 0 or 1024 <= port <= 65535):
+        raise InputError(f"--port {port}: must be 0 (any free port) or 1024 to 65535")
+    try:
+        meshcat = new_meshcat(port)
+    except RuntimeError as e:
+        raise InputError(f"--port {port}: {str(e).splitlines()[0]}") from None
+    return LiveSession(scenario, meshcat)
+
+
+def _compare(args) -> None:
+    from ..studies.comparison import compare
+
+    compare(Path(args.out), jobs=args.jobs)
+
+
+def _sweep(args) -> int:
+    from ..common.interrupts import Interrupted
+    from ..sweeps.sweep import run_sweep
+    from ..sweeps.sweep_file import load_sweep
+
+    try:
+        run_sweep(load_sweep(args.sweep), args.out, jobs=args.jobs,
+                  scheduler=args.scheduler, keep_logs=args.keep_logs)
+    except Interrupted as e:
+        print(f"\ntrajadv sweep: interrupted by {e}; the finished cases are kept, "
+              "run the same command again to resume", file=sys.stderr)
+        return e.exit_code
+    return 0
+
+
+def _diagram(args) -> None:
+    from .render import render_diagram
+
+    for path in render_diagram(Path(args.out)):
+        print(path)
+
+
+def _model(args) -> None:
+    from ..robots.icub_model import generate
+    from ..robots.registry import icub
+
+    print(generate(Path(args.out), icub(args.robot).limb, args.source))
+
+
+def _scenario_reference(args) -> None:
+    from ..runs.scenario_reference import markdown
+
+    if args.out is None:
+        print(markdown(), end="")
+    else:
+        from ..common.output import write_text_whole
+        write_text_whole(args.out, markdown())
+        print(args.out)
+
+
+def _info(args) -> None:
+    from pydrake.systems.framework import DiagramBuilder
+
+    from ..robots.registry import icub
+    from ..world.robot import add_robot_plant, summary
+
+    robot = icub(args.robot).robot
+    print(summary(add_robot_plant(DiagramBuilder(), robot), robot))
+
+
+def parser() -> argparse.ArgumentParser:
+    top = argparse.ArgumentParser(
+        prog="trajadv",
+        description="Trajectory advancement during human-robot collaboration "
+                    "(Tirupachuri et al., RO-MAN 2019) on Drake's iCub leg.")
+    top.add_argument("--version", action="version",
+                     version=f"%(prog)s {__version__}")
+    sub = top.add_subparsers(dest="command", required=True)
+
+    run = sub.add_parser("run", help="run one scenario, write log.npz and summary.json")
+    run.add_argument("scenario", nargs="?", default=None,
+                     help="scenario YAML (default: the built-in defaults, no push)")
+    run.add_argument("--out", required=True, help="output folder")
+    run.add_argument("--plot", action="store_true",
+                     help="also write run.png and run.svg (Fig. 5's panels)")
+    run.add_argument("--quiet", action="store_true",
+                     help="no progress line (shown only when stderr is a terminal)")
+    run.add_argument("--html", action="store_true",
+                     help="also write recording.html (Meshcat, opens offline)")
+    run.set_defaults(func=_run)
+
+    rep = sub.add_parser("reproduce", help="the paper's experiments: figures and table")
+    rep.add_argument("--out", required=True, help="output folder")
+    rep.add_argument("--jobs", type=int, default=None,
+                     help="parallel runs (default: the number of cores)")
+    rep.add_argument("--html", action="store_true",
+                     help="also write each run's recording.html")
+    rep.set_defaults(func=_reproduce)
+
+    live = sub.add_parser(
+        "live", help="run one scenario in real time in Meshcat; push it from the page")
+    live.add_argument("scenario", nargs="?", default=None,
+                      help="scenario YAML (default: the built-in defaults); it "
+                           "runs until Ctrl-C, its duration is not used")
+    live.add_argument("--port", type=int, default=None,
+                      help="Meshcat's port (default: the first free from 7000)")
+    live.set_defaults(func=_live)
+
+    com = sub.add_parser("compare", help="the advancement laws against the "
+                                         "baselines, on push (a) and a spring human")
+    com.add_argument("--out", required=True, help="output folder")
+    com.add_argument("--jobs", type=int, default=None,
+                     help="parallel runs (default: the number of cores)")
+    com.set_defaults(func=_compare)
+
+    swp = sub.add_parser("sweep", help="run every case of a sweep file (resumable)")
+    swp.add_argument("sweep", help="sweep YAML: a base scenario and the keys to vary")
+    swp.add_argument("--out", required=True, help="output folder (re-run to resume)")
+    where = swp.add_mutually_exclusive_group()
+    where.add_argument("--jobs", type=int, default=None,
+                       help="local processes (default: the number of cores)")
+    where.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                       help="a Dask scheduler, tcp://HOST:PORT (needs .[cluster])")
+    swp.add_argument("--keep-logs", action="store_true",
+                     help="also write each case's log.npz")
+    swp.set_defaults(func=_sweep)
+
+    dia = sub.add_parser("diagram", help="render the closed-loop diagram (DOT, SVG, PNG)")
+    dia.add_argument("--out", default="diagrams", help="output folder")
+    dia.set_defaults(func=_diagram)
+
+    mod = sub.add_parser("model", help="regenerate a limb's model in models/ "
+                                       "from icub-models")
+    mod.add_argument("--out", default="models", help="output folder")
+    mod.add_argument("--robot", default="leg", help="leg or arm (default: leg)")
+    mod.add_argument("--source", default="iCubGazeboV2_5",
+                     help="the icub-models robot it is taken from")
+    mod.set_defaults(func=_model)
+
+    ref = sub.add_parser("scenario-reference",
+                         help="every scenario key, its unit, default and range "
+                              "(the docs/scenario.md table)")
+    ref.add_argument("--out", default=None,
+                     help="file to write (default: print it)")
+    ref.set_defaults(func=_scenario_reference, out_is_file=True)
+
+    info = sub.add_parser("info", help="summarize the plant at its home posture")
+    info.add_argument("--robot", default="leg", help="leg or arm (default: leg)")
+    info.set_defaults(func=_info)
+    return top
+
+
+def _check_options(args) -> None:
+    """What the command line alone can show wrong, before any work."""
+    from ..common.errors import InputError
+    from ..common.output import check_output_dir, check_output_file
+
+    jobs = getattr(args, "jobs", None)
+    if jobs is not None and jobs < 1:
+        raise InputError(f"--jobs must be >= 1, got {jobs}")
+    if getattr(args, "out", None) is not None:
+        check = check_output_file if getattr(args, "out_is_file", False) \
+            else check_output_dir
+        check(args.out, "--out")
+
+
+def main(argv: list[str] | None = None) -> int:
+    from ..common.errors import InputError
+    from ..common.interrupts import Interrupted, interrupts_raise
+
+    with interrupts_raise():
+        args = parser().parse_args(argv)
+        try:
+            _check_options(args)
+            return args.func(args) or 0
+        except (InputError, OSError) as e:
+            print(f"trajadv {args.command}: error: {e}", file=sys.stderr)
+            return 2
+        except Interrupted as e:
+            print(f"trajadv {args.command}: interrupted by {e}; nothing left "
+                  "half-written", file=sys.stderr)
+            return e.exit_code
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,147 @@
+"""``trajadv live``: the closed loop in real time in Meshcat, pushed from the page.
+
+``LiveSession`` builds the scenario's closed loop with the interaction drawn
+(``visualization``) on a Meshcat, adds the page's controls and runs the
+Simulator at real-time rate 1 until it is stopped (the scenario's
+``duration`` is not used; its scripted pushes still happen):
+
+- sliders ``fx (N)``, ``fy (N)``, ``fz (N)`` and a ``Push`` button: each
+  click adds a ``PUSH_DURATION`` s ``sin^2`` push of that force at the task frame
+  to the human's pushes (``Human.set_pushes``, the block whose wrench
+  ``human_hold`` holds and ``human_force`` applies), starting at the next
+  look at the page;
+- ``psi - t (s)``: a slider used as a read-only display of the lead;
+- falling behind real time is reported on stderr; Meshcat's own
+  real-time-rate panel (``rtr%``) shows the rate in the page.
+
+Meshcat must be used from the thread that made it: build and run a session
+in one thread.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import threading
+import time
+
+from pydrake.geometry import Meshcat
+from pydrake.systems.analysis import Simulator
+
+from ..common.errors import InputError
+from ..runs.closed_loop import build_closed_loop
+from ..runs.reachability import check_scenario_reference
+from ..runs.scenario import Scenario, WrenchPulse
+from ..runs.station import pushes
+
+FORCE_SLIDERS = ("fx (N)", "fy (N)", "fz (N)")
+FORCE_LIMIT, FORCE_STEP = 30.0, 0.5  # N
+PUSH_BUTTON = "Push"
+PUSH_DURATION = 0.75  # s, as Table I's pushes
+LEAD_DISPLAY = "psi - t (s)"
+DISPLAY_LIMIT, DISPLAY_STEP = 1e6, 1e-3  # s
+LOOK_PERIOD = 1.0 / 30.0  # s of simulated time between looks at the page, about
+PACE_WINDOW = 2.0  # s of wall time over which the rate is measured
+SLOW_RATE = 0.9  # below this real-time rate, say so
+
+
+def pace_warning(wall: float, sim: float, *, since: tuple[float, float]
+                 ) -> str | None:
+    """The behind-real-time message for the window from ``since`` (wall, sim)."""
+    rate = (sim - since[1]) / (wall - since[0])
+    if rate >= SLOW_RATE:
+        return None
+    return (f"trajadv live: behind real time: rate {rate:.2f} over the last "
+            f"{wall - since[0]:.1f} s (t = {sim:.1f} s)")
+
+
+class LiveSession:
+    """A closed loop on ``meshcat``, initialized at t = 0 and ready to ``run``.
+
+    ``latest`` is ``(t, psi)`` after the last step and ``page_pushes`` the
+    ``(start, force)`` of each push from the page: plain values that another
+    thread may read.
+    """
+
+    def __init__(self, scenario: Scenario, meshcat: Meshcat):
+        if scenario.human.model != "scripted":
+            raise InputError("human.model must be scripted for trajadv live "
+                             f"(the page pushes), got {scenario.human.model!r}")
+        self.meshcat = meshcat
+        self.loop = build_closed_loop(scenario, meshcat=meshcat)
+        check_scenario_reference(self.loop.plant, self.loop.station.frame,
+                                 self.loop.path, [scenario])
+        for name in FORCE_SLIDERS:
+            meshcat.AddSlider(name, -FORCE_LIMIT, FORCE_LIMIT, FORCE_STEP, 0.0)
+        meshcat.AddButton(PUSH_BUTTON)
+        meshcat.AddSlider(LEAD_DISPLAY, -DISPLAY_LIMIT, DISPLAY_LIMIT,
+                          DISPLAY_STEP, 0.0)
+        # Looks on the control steps k * period (Drake's event times), so
+        # that psi is read where the update rule leaves it, psi(t_k).
+        self._period = scenario.control_period
+        self._steps_per_look = max(1, round(LOOK_PERIOD / self._period))
+        self.simulator = Simulator(self.loop.diagram)
+        self.context = self.simulator.get_mutable_context()
+        self.loop.set_initial_state(self.context, scenario.seed)
+        self.simulator.set_target_realtime_rate(1.0)
+        self.simulator.Initialize()
+        self._human = self.loop.station.human
+        self._human_context = self._human.GetMyMutableContextFromRoot(self.context)
+        self._advancement_context = self.loop.method.advancement.GetMyContextFromRoot(
+            self.context)
+        self._clicks = 0
+        self._shown_lead = None
+        self.page_pushes: list[tuple[float, list[float]]] = []
+        self.latest = (0.0, 0.0)
+        self._show()
+
+    def psi(self) -> float:
+        return float(self.loop.method.psi_output.Eval(self._advancement_context)[0])
+
+    def push(self, force) -> None:
+        """Adds a ``PUSH_DURATION`` s push of ``force`` (N, world) from now."""
+        start = self.context.get_time()
+        pulse = WrenchPulse(start=start, duration=PUSH_DURATION,
+                            wrench=[float(f) for f in force] + [0.0, 0.0, 0.0])
+        self._human.set_pushes(self._human_context, (
+            *self._human.pushes(self._human_context), *pushes([pulse])))
+        self.page_pushes.append((start, pulse.wrench[:3]))
+
+    def run(self, *, until: float = math.inf, stop: threading.Event | None = None,
+            report=sys.stdout, warn=sys.stderr) -> None:
+        """Runs in real time until ``until`` (s) or until ``stop`` is set.
+
+        Each page push is reported on ``report``.
+        """
+        stop = stop or threading.Event()
+        self.simulator.ResetStatistics()  # real time starts now
+        since = (time.monotonic(), self.context.get_time())
+        k = round(self.context.get_time() / self._period)
+        while not stop.is_set() and self.context.get_time() < until:
+            k += self._steps_per_look
+            self.simulator.AdvanceTo(min(k * self._period, until))
+            self._read_page(report)
+            self._show()
+            wall, sim = time.monotonic(), self.context.get_time()
+            if wall - since[0] >= PACE_WINDOW:
+                message = pace_warning(wall, sim, since=since)
+                if message:
+                    print(message, file=warn, flush=True)
+                since = (wall, sim)
+
+    def _read_page(self, report) -> None:
+        clicks = self.meshcat.GetButtonClicks(PUSH_BUTTON)
+        for _ in range(clicks - self._clicks):
+            self.push([self.meshcat.GetSliderValue(n) for n in FORCE_SLIDERS])
+            start, force = self.page_pushes[-1]
+            print(f"trajadv live: push [{force[0]:g}, {force[1]:g}, {force[2]:g}]"
+                  f" N from t = {start:.2f} s", file=report, flush=True)
+        self._clicks = clicks
+
+    def _show(self) -> None:
+        t, psi = self.context.get_time(), self.psi()
+        self.latest = (t, psi)
+        lead = round((psi - t) / DISPLAY_STEP) * DISPLAY_STEP
+        if lead != self._shown_lead:  # a message to the page only on a change
+            self.meshcat.SetSliderValue(LEAD_DISPLAY, lead)
+            self._shown_lead = lead

@@ -1,0 +1,10 @@
+"""The paper's method on any plant and task frame (knows no robot, no YAML).
+
+One module per concept: ``config`` (its settings), ``path`` (``x_d(psi)``),
+``reference`` (eq. trajectory-first/second-derivative), ``task_space`` (the
+dynamics terms), ``classifier`` (Wrench Classification), ``laws`` and
+``advancement`` (eq. update-rule and the psi integrator), ``rotations``
+(SO(3)), ``controller`` (eq. normal-control-torques-compact), ``impedance``
+(a baseline), and ``trajectory_advancement`` (``AddTrajectoryAdvancement``,
+which wires them).
+"""

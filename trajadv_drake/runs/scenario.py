@@ -1,0 +1,432 @@
+"""The scenario: every setting of one closed-loop run, loaded from YAML.
+
+The keys are the public contract of ``docs/design.md``. Every key has a
+default, so ``{}`` is a valid scenario. Loading goes through Drake's
+``yaml_load_typed``; before that, the YAML is walked once against the
+dataclasses so that an unknown key, a wrong type or an out-of-range value is
+reported in one line that names the field, e.g. ``controller.kp[2]``.
+
+User-facing 6-vectors are in the paper's order, ``[linear(3); angular(3)]``.
+"""
+
+
+import dataclasses
+import math
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import yaml
+from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
+from pydrake.math import RollPitchYaw, RotationMatrix
+
+from ..common.errors import InputError
+from ..common.settings import setting, violation
+from ..method.config import LAWS, Config, Gains
+from ..method.path import ReferencePath, Sinusoid, ViaPoints
+from ..world.wrench_estimation import COMPENSATIONS
+
+REFERENCE_KINDS = ("sinusoid", "via_points")
+ROBOTS = ("leg", "arm", "urdf")
+SENSOR_KINDS = ("ft", "ideal")
+HUMAN_MODELS = ("scripted", "spring")
+
+
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # LibYAML's, when built in
+
+
+class ScenarioError(InputError):
+    """A scenario that cannot be run; the message is one line naming the field."""
+
+
+def _zeros6() -> list[float]:
+    return [0.0] * 6
+
+
+SIX = dict(size=6, items="components [fx, fy, fz, tx, ty, tz]")
+ONLY_URDF = "only for model.robot: urdf"
+
+
+@dataclass
+class ReferenceConfig:
+    """The task frame's path, from its home pose (see ``path``).
+
+    ``kind: sinusoid`` is the paper's 1D sinusoid about the home position
+    (EXPERIMENTS): ``axis``, ``amplitude``, ``frequency``. ``kind: via_points``
+    starts at the home pose at rest and passes through ``points`` (m, offsets
+    from the home position along the world axes) at psi = ``times`` (s),
+    coming to rest at the last, the goal. ``orientations``, if given, are the
+    frame's orientation at each point: roll, pitch, yaw (rad) about the world
+    axes, applied to the home orientation; else it is held.
+    """
+
+    kind: str = setting("sinusoid", doc="the path: the paper's sinusoid or "
+                        "via points", choices=REFERENCE_KINDS)
+    axis: str = setting("x", doc="world axis of the sinusoid",
+                        choices=("x", "y", "z"))
+    amplitude: float = setting(0.05, unit="m", doc="the sinusoid's amplitude",
+                               low=0.0)
+    frequency: float = setting(0.1, unit="Hz", doc="the sinusoid's frequency",
+                               low=0.0, low_open=True)
+    points: list[list[float]] = setting(
+        unit="m", doc="via points, offsets from the home position",
+        default_factory=list, item_size=3, items="offsets [dx, dy, dz]",
+        rule="at least one for kind: via_points")
+    times: list[float] = setting(
+        unit="s", doc="the psi at each via point; the last is the goal",
+        default_factory=list, low=0.0, low_open=True,
+        rule="one per point, increasing")
+    orientations: list[list[float]] = setting(
+        unit="rad", doc="the frame's orientation at each via point, applied "
+        "to the home orientation; none: held", default_factory=list,
+        item_size=3, items="angles [roll, pitch, yaw]",
+        rule="none, or one per point")
+
+
+@dataclass
+class WrenchPulse:
+    """One scripted human push, applied at the foot origin in world orientation.
+
+    The magnitude follows ``sin^2`` from ``start`` to ``start + duration``: smooth
+    at both ends, as the paper's Gazebo plugin wrench (Wrench Classification).
+    ``duration: .inf`` with ``ramp`` > 0 gives a continuous push that ramps in.
+    """
+
+    start: float = setting(1.0, unit="s", doc="when the push begins", low=0.0,
+                           rule="< duration")
+    duration: float = setting(
+        0.75, unit="s", doc="how long it lasts; .inf: to the end of the run",
+        low=0.0, low_open=True, finite=False)
+    wrench: list[float] = setting(
+        unit="N, N m", doc="the wrench at the push's peak",
+        default_factory=lambda: [10.0, 0, 0, 0, 0, 0], **SIX)
+    ramp: float = setting(
+        0.0, unit="s", doc="ramp-in time of a continuous push", low=0.0,
+        rule="> 0 when duration is .inf")
+
+
+@dataclass
+class HumanConfig:
+    """Who pushes the task frame (``human``, ``spring_human``).
+
+    ``model: scripted`` applies the scenario's ``wrenches``. ``model: spring``
+    holds the frame through a spring-damper (``stiffness``, ``damping``) from
+    ``start`` for ``duration`` s, pulling it towards where the person wants
+    it: the reference path run ``speed`` times faster from ``start``.
+    """
+
+    model: str = setting("scripted", doc="the scenario's wrenches, or a "
+                         "spring-damper towards the path run faster",
+                         choices=HUMAN_MODELS,
+                         rule="spring: no wrenches")
+    stiffness: float = setting(500.0, unit="N/m", doc="the spring's "
+                               "stiffness", low=0.0)
+    damping: float = setting(20.0, unit="N s/m", doc="the spring's damping",
+                             low=0.0)
+    speed: float = setting(1.5, unit="-", doc="how many times faster than "
+                           "the reference the person wants the path run",
+                           low=0.0, low_open=True)
+    start: float = setting(8.0, unit="s", doc="when the person takes hold",
+                           low=0.0)
+    duration: float = setting(2.0, unit="s", doc="how long they hold on",
+                              low=0.0, low_open=True)
+
+
+@dataclass
+class SensorDropout:
+    """An interval with no sensor reading (NaN), as a driver losing packets."""
+
+    start: float = setting(1.0, unit="s", doc="when the reading is lost",
+                           low=0.0, rule="< duration")
+    duration: float = setting(
+        0.1, unit="s", doc="for how long; .inf: to the end of the run",
+        low=0.0, low_open=True, finite=False)
+
+
+@dataclass
+class SensorConfig:
+    """The force/torque sensor: which, and its noise model (paper order, N and N m).
+
+    ``kind: ft`` is the robot's F/T sensor (``model.ft_joint``'s weld), the
+    distal links compensated (``compensation``, see ``wrench_estimation``).
+    ``kind: ideal`` measures the human's wrench exactly as applied: no
+    sensor model, noise, bias or filter.
+    """
+
+    kind: str = setting("ft", doc="the robot's F/T sensor, or the applied "
+                        "wrench itself", choices=SENSOR_KINDS,
+                        rule="ideal: noise_std, bias and cutoff zero")
+    noise_std: list[float] = setting(
+        unit="N, N m", doc="white noise standard deviation per axis",
+        default_factory=_zeros6, low=0.0, **SIX)
+    bias: list[float] = setting(unit="N, N m", doc="constant offset per axis",
+                                default_factory=_zeros6, **SIX)
+    cutoff: float = setting(0.0, unit="Hz",
+                            doc="first-order low-pass in the sensor; 0: none",
+                            low=0.0)
+    compensation: str = setting(
+        "full", doc="what the estimate subtracts from the weld's reaction: the "
+        "distal links' inertial wrench (full), their weight only, or nothing; "
+        "see wrench_estimation", choices=COMPENSATIONS)
+    dropouts: list[SensorDropout] = field(default_factory=list)  # see sensor_dropouts
+
+
+@dataclass
+class ModelConfig:
+    """The robot and its initial posture.
+
+    ``robot: leg`` is the paper's iCub right leg on its pole, ``arm`` iCub's
+    right arm with its chest welded (``icub_leg``, ``icub_arm``). ``urdf`` is
+    any URDF: ``urdf`` (a path), ``base`` (the link welded to the world, at
+    the world's origin), ``frame`` (the task frame's body or frame), and
+    ``ft_joint`` (a weld for ``sensor.kind: ft``; empty: no F/T sensor).
+    ``home`` (rad, the plant's position order) is the initial posture and the
+    null-space posture; empty: the robot's own (zero for a URDF).
+    """
+
+    robot: str = setting("leg", doc="iCub's right leg (the paper's), its "
+                         "right arm, or any URDF", choices=ROBOTS)
+    urdf: str = setting("", doc="the URDF file",
+                        rule=f"an existing file; {ONLY_URDF}")
+    base: str = setting("", doc="the link welded to the world, at its origin",
+                        rule=f"required and {ONLY_URDF}")
+    frame: str = setting("", doc="the task frame's body or frame",
+                         rule=f"required and {ONLY_URDF}")
+    ft_joint: str = setting("", doc="the weld the F/T sensor reads; empty: "
+                            "none", rule=f"{ONLY_URDF}; empty needs sensor.kind: ideal")
+    home: list[float] = setting(
+        unit="rad", doc="initial and null-space posture, the plant's position "
+        "order; empty: the robot's own", default_factory=list,
+        rule="one angle per joint, within the joints' limits")
+
+
+# s: an hour of simulated time is minutes of wall time; longer runs go
+# through benchmarks/soak.py, which advances the simulator in chunks.
+MAX_DURATION = 3600.0
+
+
+@dataclass
+class Scenario:
+    """One closed-loop run of the iCub experiment. See ``docs/design.md``."""
+
+    duration: float = setting(20.0, unit="s", doc="simulated time",
+                              low=0.0, low_open=True, high=MAX_DURATION,
+                              rule=">= control_period")
+    plant_time_step: float = setting(
+        0.001, unit="s", doc="the physics step of the discrete plant",
+        low=0.0, high=0.002, low_open=True)
+    control_period: float = setting(
+        0.01, unit="s", doc="the period of every block of the method",
+        low=0.0, high=0.02, low_open=True,
+        rule="a whole multiple of plant_time_step")
+    psi_dot_upper: float = setting(10.0, unit="-",
+                                   doc="the upper limit of psi_dot", low=1.0)
+    law: str = setting("paper", doc="the advancement law: eq. update-rule, "
+                       "the authors' (Omega f projection) or the Remark's "
+                       "psi_ddot law; see laws", choices=LAWS)
+    regularization: float = setting(
+        1e-4, unit="m^2", doc="the paper's law's regularization, see "
+        "laws.advancement_rate", low=0.0)
+    authors_regularization: float = setting(
+        1e-4, unit="(m^2/s^3)^2", doc="the authors' law's regularization, "
+        "see laws.authors_rate", low=0.0)
+    psi_ddot_time_constant: float = setting(
+        0.05, unit="s", doc="the psi_ddot law's time constant, see "
+        "laws.psi_ddot_rate", low=0.0, low_open=True)
+    advance_only_when_assistive: bool = setting(
+        True, doc="apply the law only while the correction is active (false: "
+        "the paper's literal law); see advancement.Advancement")
+    alpha_min: float = setting(0.1, unit="m/s^2",
+                               doc="the classifier's dead-band on alpha", low=0.0)
+    psi_ddot_cutoff: float = setting(
+        0.0, unit="Hz", doc="low-pass on psi_ddot; 0: none", low=0.0)
+    reference: ReferenceConfig = field(default_factory=ReferenceConfig)
+    wrenches: list[WrenchPulse] = field(default_factory=list)
+    human: HumanConfig = field(default_factory=HumanConfig)
+    sensor: SensorConfig = field(default_factory=SensorConfig)
+    controller: Gains = field(default_factory=Gains)
+    model: ModelConfig = field(default_factory=ModelConfig)
+    seed: int = setting(0, doc="seed of the sensor noise", low=0, high=2**53)
+    tracking_error_warning: float = setting(
+        0.05, unit="m", doc="a tracking error (the norm of x - x_d) above it is a "
+        "warning in summary.json", low=0.0, low_open=True)
+
+
+def method_config(scenario: Scenario) -> Config:
+    """The settings of ``AddTrajectoryAdvancement`` that ``scenario`` gives."""
+    return Config(
+        control_period=scenario.control_period,
+        psi_dot_upper=scenario.psi_dot_upper, law=scenario.law,
+        regularization=scenario.regularization,
+        authors_regularization=scenario.authors_regularization,
+        psi_ddot_time_constant=scenario.psi_ddot_time_constant,
+        alpha_min=scenario.alpha_min,
+        advance_only_when_assistive=scenario.advance_only_when_assistive,
+        psi_ddot_cutoff=scenario.psi_ddot_cutoff, gains=scenario.controller,
+        posture=list(scenario.model.home) or None)
+
+
+def reference_path(reference: ReferenceConfig, X_WF) -> ReferencePath:
+    """The scenario's path about the task frame's home pose ``X_WF``."""
+    p_WF, R_WF = X_WF.translation(), X_WF.rotation()
+    if reference.kind == "sinusoid":
+        return Sinusoid(p_WF, R_WF, axis=reference.axis,
+                        amplitude=reference.amplitude,
+                        frequency=reference.frequency)
+    rotations = [RotationMatrix(RollPitchYaw(rpy)) @ R_WF
+                 for rpy in reference.orientations] or None
+    return ViaPoints(p_WF, R_WF, p_WF + np.array(reference.points),
+                     reference.times, rotations)
+
+
+def goal_psi(reference: ReferenceConfig) -> float | None:
+    """The psi at which a via-point path reaches its last point (else None)."""
+    return reference.times[-1] if reference.kind == "via_points" else None
+
+
+def path_span(reference: ReferenceConfig) -> float:
+    """The psi range of a scenario's path worth drawing: to the goal, or a period."""
+    return goal_psi(reference) or 1.0 / reference.frequency
+
+
+def load_scenario(path: "str | Path | None" = None, *, data: "str | None" = None
+                  ) -> Scenario:
+    """Loads and validates a scenario from a YAML file or string.
+
+    Raises ScenarioError with a one-line message naming the offending field.
+    """
+    if path is not None:
+        try:
+            data = Path(path).read_text()
+        except OSError as e:
+            raise ScenarioError(f"cannot read scenario {path}: {e.strerror}")
+    data = data if data is not None else "{}"
+    try:
+        tree = yaml.load(data, Loader=_LOADER)
+    except yaml.YAMLError as e:
+        raise ScenarioError(f"scenario is not valid YAML: {str(e).splitlines()[0]}")
+    tree = {} if tree is None else tree
+    _check_types(Scenario, tree, "")
+    scenario = yaml_load_typed(schema=Scenario, data=data or "{}")
+    validate(scenario)
+    return scenario
+
+
+def dump_scenario(scenario: Scenario) -> str:
+    """The scenario as YAML that ``load_scenario`` reads back unchanged."""
+    return yaml_dump_typed(scenario)
+
+
+def _check_types(schema, value, where: str) -> None:
+    """Walks YAML data against a dataclass schema; names the first bad field."""
+    if dataclasses.is_dataclass(schema):
+        if not isinstance(value, dict):
+            raise ScenarioError(f"{where or 'scenario'}: expected a mapping")
+        hints = typing.get_type_hints(schema)
+        for key, item in value.items():
+            name = f"{where}.{key}" if where else str(key)
+            if key not in hints:
+                raise ScenarioError(f"unknown key '{name}'")
+            _check_types(hints[key], item, name)
+    elif typing.get_origin(schema) is list:
+        if not isinstance(value, list):
+            raise ScenarioError(f"{where}: expected a list")
+        (item_type,) = typing.get_args(schema)
+        for i, item in enumerate(value):
+            _check_types(item_type, item, f"{where}[{i}]")
+    elif schema is float:
+        if isinstance(value, bool) or not (isinstance(value, (int, float))
+                                           or _is_float_text(value)):
+            raise ScenarioError(f"{where}: expected a number, got {value!r}")
+    elif schema is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ScenarioError(f"{where}: expected an integer, got {value!r}")
+    elif schema is bool:
+        if not isinstance(value, bool):
+            raise ScenarioError(f"{where}: expected true or false, got {value!r}")
+    elif schema is str:
+        if not isinstance(value, str):
+            raise ScenarioError(f"{where}: expected a string, got {value!r}")
+
+
+def _is_float_text(value) -> bool:
+    """A YAML 1.2 float that PyYAML's 1.1 resolver leaves as text (``1e-4``)."""
+    if not isinstance(value, str):
+        return False
+    try:
+        float(value)
+    except ValueError:
+        return False
+    return True
+
+
+def _require(ok: bool, where: str, message: str, value) -> None:
+    if not ok:
+        raise ScenarioError(f"{where} {message}, got {value!r}")
+
+
+def validate(s: Scenario) -> None:
+    """Each field within its ``Range`` (see ``settings``), then the rules across fields."""
+    message = violation(s)
+    if message:
+        raise ScenarioError(message)
+    steps = s.control_period / s.plant_time_step
+    _require(steps >= 1 - 1e-9 and abs(steps - round(steps)) < 1e-9,
+             "control_period", "must be a whole multiple of plant_time_step "
+             f"({s.plant_time_step} s)", s.control_period)
+    _require(s.duration >= s.control_period, "duration",
+             "must be at least one control_period", s.duration)
+    if s.reference.kind == "via_points":
+        _validate_via_points(s.reference)
+    for i, w in enumerate(s.wrenches):
+        _require(w.start < s.duration, f"wrenches[{i}].start",
+                 f"must be before the end of the run (duration {s.duration:g} s)",
+                 w.start)
+        _require(math.isfinite(w.duration) or w.ramp > 0, f"wrenches[{i}].ramp",
+                 "must be > 0 s for a continuous push (duration: .inf)", w.ramp)
+    _require(s.human.model == "scripted" or not s.wrenches, "wrenches",
+             "must be empty for human.model: spring (the spring is the push)",
+             len(s.wrenches))
+    if s.sensor.kind == "ideal":
+        for name in ("noise_std", "bias"):
+            _require(not any(getattr(s.sensor, name)), f"sensor.{name}",
+                     "must be zero for sensor.kind: ideal",
+                     getattr(s.sensor, name))
+        _require(s.sensor.cutoff == 0, "sensor.cutoff",
+                 "must be 0 for sensor.kind: ideal", s.sensor.cutoff)
+    for i, d in enumerate(s.sensor.dropouts):
+        _require(d.start < s.duration, f"sensor.dropouts[{i}].start",
+                 f"must be before the end of the run (duration {s.duration:g} s)",
+                 d.start)
+    _validate_model(s.model, s.sensor)
+
+
+def _validate_via_points(r: ReferenceConfig) -> None:
+    _require(len(r.points) >= 1, "reference.points",
+             "must list at least one point for kind: via_points", r.points)
+    _require(len(r.times) == len(r.points), "reference.times",
+             f"must give one psi per point ({len(r.points)})", r.times)
+    for i, t in enumerate(r.times[1:], start=1):
+        _require(t > r.times[i - 1], f"reference.times[{i}]",
+                 "must be increasing", t)
+    if r.orientations:
+        _require(len(r.orientations) == len(r.points), "reference.orientations",
+                 f"must give one [roll, pitch, yaw] per point ({len(r.points)})"
+                 " or none", r.orientations)
+
+
+def _validate_model(m: ModelConfig, sensor: SensorConfig) -> None:
+    if m.robot != "urdf":
+        for name in ("urdf", "base", "frame", "ft_joint"):
+            _require(not getattr(m, name), f"model.{name}", f"is {ONLY_URDF}",
+                     getattr(m, name))
+        return
+    _require(bool(m.urdf) and Path(m.urdf).is_file(), "model.urdf",
+             "must be an existing URDF file", m.urdf)
+    for name in ("base", "frame"):
+        _require(bool(getattr(m, name)), f"model.{name}",
+                 "must name a frame of the URDF for model.robot: urdf",
+                 getattr(m, name))
+    _require(bool(m.ft_joint) or sensor.kind == "ideal", "sensor.kind",
+             "must be ideal when the URDF has no model.ft_joint", sensor.kind)

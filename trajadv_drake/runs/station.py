@@ -1,0 +1,116 @@
+"""The experiment's world: the robot, the human, the F/T sensor.
+
+``AddStation`` builds what the paper's experiment has besides the method
+(manipulation's ``MakeHardwareStation`` plays the same part): the scenario's
+robot (``model.robot``: iCub's right leg on its pole, its right arm, or any
+URDF; a ``robot.Robot``) as a discrete MultibodyPlant stepping every
+``plant_time_step``, its base welded; the human pushing the task frame
+(``human.model``: scripted pushes, or a spring-damper towards the path run
+faster, ``spring_human``), its force held over each control period; the F/T sensor at the
+robot's sensor weld with its noise, read every control period, or an ideal
+sensor (``sensor.kind: ideal``: the human's held wrench, as it acts); either
+loses its reading during ``sensor.dropouts`` (``sensor_dropouts``). The
+scenario's user-facing 6-vectors (paper order) become Drake's order here,
+where the scenario enters the diagram.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.multibody.tree import Frame
+from pydrake.systems.framework import Context, DiagramBuilder, OutputPort
+
+from ..common.spatial import paper_to_drake
+from ..method.path import ReferencePath
+from ..robots import registry
+from ..world.ft_sensor import AddForceTorqueSensor, ForceTorqueSensor
+from ..world.human import AddHuman, Human, Push
+from ..world.robot import add_robot_plant, ft_joint, task_frame
+from ..world.sensor_dropouts import AddSensorDropouts
+from ..world.sensor_noise import GaussianNoise
+from ..world.spring_human import AddSpringHuman, Spring, SpringHuman
+from .scenario import ModelConfig, Scenario, WrenchPulse, reference_path
+
+
+@dataclass
+class Station:
+    """The station's systems and the ports the method connects to."""
+
+    plant: MultibodyPlant
+    entry: registry.Entry  # the robot and what the viewer needs of it
+    frame: Frame  # the task frame
+    path: ReferencePath  # the task frame's reference
+    human: Human | SpringHuman
+    ft_sensor: ForceTorqueSensor | None  # None for an ideal sensor
+    wrench_measured_output: OutputPort  # [torque; force] at the frame origin, world
+    wrench_applied_output: OutputPort  # the human's, held: what acts on the plant
+    noise: GaussianNoise | None  # the F/T sensor's; None for an ideal sensor
+
+    def set_seed(self, root_context: Context, seed: int) -> None:
+        """Seeds the sensor's noise in ``root_context``."""
+        if self.noise is not None:
+            self.noise.set_seed(self.noise.GetMyMutableContextFromRoot(
+                root_context), seed)
+
+
+def pushes(pulses: list[WrenchPulse]) -> list[Push]:
+    """The scenario's pushes (paper order) as the human's (Drake order)."""
+    return [Push(start=p.start, duration=p.duration, ramp=p.ramp,
+                 wrench=paper_to_drake(p.wrench)) for p in pulses]
+
+
+def scenario_robot(model: ModelConfig) -> registry.Entry:
+    """The robot of a scenario's ``model`` section, with what the viewer needs."""
+    if model.robot != "urdf":
+        return registry.icub(model.robot, "model.robot")
+    return registry.urdf(model.urdf, base=model.base, frame=model.frame,
+                         home=tuple(model.home), ft_joint=model.ft_joint or None)
+
+
+def AddStation(builder: DiagramBuilder, scenario: Scenario,
+               path: ReferencePath | None = None) -> Station:
+    """Adds the robot, the human, the sensor and its noise for ``scenario``.
+
+    ``path`` (default: the scenario's, about the task frame's home pose) is
+    the reference, which a spring human runs faster.
+    """
+    period = scenario.control_period
+    entry = scenario_robot(scenario.model)
+    robot = entry.robot
+    plant = add_robot_plant(builder, robot, time_step=scenario.plant_time_step,
+                            home=tuple(scenario.model.home) or None)
+    plant.set_name("plant")
+    frame = task_frame(plant, robot)
+    path = path or reference_path(
+        scenario.reference, frame.CalcPoseInWorld(plant.CreateDefaultContext()))
+    h = scenario.human
+    if h.model == "spring":
+        human = AddSpringHuman(builder, plant=plant, frame=frame, path=path,
+                               spring=Spring(h.stiffness, h.damping, h.speed,
+                                             h.start, h.duration),
+                               period=period)
+    else:
+        human = AddHuman(builder, plant=plant, body=frame.body(),
+                         pushes=pushes(scenario.wrenches), period=period,
+                         p_BoBq_B=frame.GetFixedPoseInBodyFrame().translation())
+    wrench_applied = builder.GetSubsystemByName("human_hold").get_output_port()
+    s = scenario.sensor
+    if s.kind == "ideal":  # the held wrench, as it acts on the plant
+        ft_sensor, noise, wrench_measured = None, None, wrench_applied
+    else:
+        wrench_measured = AddForceTorqueSensor(
+            builder, plant=plant, joint=ft_joint(plant, robot), period=period,
+            noise_std=paper_to_drake(s.noise_std), bias=paper_to_drake(s.bias),
+            cutoff=s.cutoff, compensation=s.compensation, frame=frame)
+        ft_sensor = builder.GetSubsystemByName("ft_sensor")
+        noise = builder.GetSubsystemByName("ft_noise")
+    if s.dropouts:
+        wrench_measured = AddSensorDropouts(builder, wrench_measured,
+                                            s.dropouts, period)
+    return Station(plant=plant, entry=entry, frame=frame, path=path,
+                   human=human, ft_sensor=ft_sensor,
+                   wrench_measured_output=wrench_measured,
+                   wrench_applied_output=wrench_applied, noise=noise)

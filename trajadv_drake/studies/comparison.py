@@ -1,0 +1,183 @@
+"""``trajadv compare``: the advancement laws against the baselines, on the same humans.
+
+Five controllers (``VARIANTS``): the paper's law, the authors' and the
+Remark's psi_ddot law (``law``, with the paper's controller), and the two
+baselines on the time-parametrized reference (``controller.mode``): ``time``
+(the same feedback linearization, which rejects the push) and ``impedance``
+(which yields to it). Each meets two humans (``HUMANS``): Table I's push (a),
+10 N along +x for 0.75 s from t = 8 s, whose force is fixed in advance, and
+the spring human (``human.model: spring``) who from t = 8 s for 2 s pulls the
+foot towards the path run 1.5 times faster, so that their force depends on how
+the robot responds. Every run has the reproduction's sensor noise and runs
+alone, in parallel (``reproduction.run_all``).
+
+``compare.csv`` and ``compare.md`` have one row per (controller, human):
+
+- ``advancement_s``: psi(T) - T;
+- ``human_work_j``: the work of the human's wrench on the task frame,
+  ``sum_k f_k . (p_{k+1} - p_k) + tau_k . omega_k h`` over the logged
+  samples (``wrench_applied[k]`` is held over ``[t_k, t_{k+1})``, so the
+  force's part is exact for the frame origin's path);
+- ``mean_abs_force_n``, ``peak_force_n``: the mean and the peak of ``||f||``
+  over the samples where the human acts;
+- ``max_tracking_error_m``, ``max_abs_tau``, ``saturated_steps``: the run's
+  summary.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import io
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..common.output import staged_dir
+from ..runs.run_log import RunLog
+from ..runs.scenario import HumanConfig, Scenario, WrenchPulse
+from ..runs.verdict import push_windows
+from .reproduction import PUSH_START, REALISTIC_SENSOR, TABLE_DURATION, TABLE_I, run_all
+
+# name: (law, controller.mode); a baseline has no law in effect (psi = t).
+VARIANTS = {
+    "paper": ("paper", "advancement"),
+    "authors": ("authors", "advancement"),
+    "psi_ddot": ("psi_ddot", "advancement"),
+    "time": ("paper", "time"),
+    "impedance": ("paper", "impedance"),
+}
+HUMANS = ("a", "spring")
+SPRING = HumanConfig(model="spring", start=PUSH_START, duration=2.0)
+COLUMNS = ("run", "law", "mode", "human", "advancement_s", "human_work_j",
+           "mean_abs_force_n", "peak_force_n", "max_tracking_error_m",
+           "max_abs_tau", "saturated_steps")
+
+
+def run_name(variant: str, human: str) -> str:
+    return f"{variant}_{human}"
+
+
+def compare_scenarios(base: Scenario | None = None,
+                      duration: float = TABLE_DURATION) -> dict[str, Scenario]:
+    """Every variant with every human, ``duration`` s each.
+
+    ``base`` gives the other settings; by default the reproduction's (the
+    assumed realistic sensor noise).
+    """
+    base = base or Scenario(sensor=REALISTIC_SENSOR)
+    push_a = [WrenchPulse(start=PUSH_START, duration=0.75,
+                          wrench=[float(f) for f in TABLE_I["a"][0]])]
+    humans = {"a": dict(wrenches=push_a, human=HumanConfig()),
+              "spring": dict(wrenches=[], human=SPRING)}
+    runs = {}
+    for human, pushes in humans.items():
+        for variant, (law, mode) in VARIANTS.items():
+            runs[run_name(variant, human)] = dataclasses.replace(
+                base, duration=duration, law=law,
+                controller=dataclasses.replace(base.controller, mode=mode),
+                **pushes)
+    return runs
+
+
+@dataclass
+class Row:
+    """One row of the comparison, from a run's log."""
+
+    run: str
+    law: str
+    mode: str
+    human: str
+    advancement_s: float
+    human_work_j: float
+    mean_abs_force_n: float
+    peak_force_n: float
+    max_tracking_error_m: float
+    max_abs_tau: float
+    saturated_steps: int
+
+
+def human_work(log: RunLog) -> float:
+    """The work of the human's wrench on the task frame, J (see the module)."""
+    wrench, t = log["wrench_applied"], log["t"]
+    force_work = np.einsum("ij,ij->", wrench[:-1, :3], np.diff(log["x"], axis=0))
+    torque_work = np.einsum("ij,ij,i->", wrench[:-1, 3:], log["xdot"][:-1, 3:],
+                            np.diff(t))
+    return float(force_work + torque_work)
+
+
+def comparison_row(name: str, log: RunLog) -> Row:
+    variant, human = name.rsplit("_", 1)
+    law, mode = VARIANTS[variant]
+    force = np.linalg.norm(log["wrench_applied"][:, :3], axis=1)
+    acting = push_windows(log)
+    s = log.summary()
+    return Row(
+        run=name, law=law if mode == "advancement" else "-", mode=mode,
+        human=human, advancement_s=s["advancement_s"],
+        human_work_j=human_work(log),
+        mean_abs_force_n=float(force[acting].mean()) if acting.any() else 0.0,
+        peak_force_n=float(force.max()),
+        max_tracking_error_m=s["max_tracking_error_m"],
+        max_abs_tau=s["max_abs_tau"], saturated_steps=s["saturated_steps"])
+
+
+def table_csv(rows: list[Row]) -> str:
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(COLUMNS)
+    for row in rows:
+        writer.writerow([f"{v:.6g}" if isinstance(v, float) else v
+                         for v in dataclasses.astuple(row)])
+    return buffer.getvalue()
+
+
+def table_markdown(rows: list[Row]) -> str:
+    lines = ["| run | law | mode | human | advancement (s) | human work (J) | "
+             "mean force (N) | peak force (N) | max tracking error (mm) | "
+             "max abs tau (N m) | saturated steps |",
+             "|" + "---|" * len(COLUMNS)]
+    for r in rows:
+        lines.append(
+            f"| {r.run} | {r.law} | {r.mode} | {r.human} | "
+            f"{r.advancement_s:+.3f} | {r.human_work_j:.3f} | "
+            f"{r.mean_abs_force_n:.2f} | {r.peak_force_n:.2f} | "
+            f"{r.max_tracking_error_m * 1e3:.2f} | {r.max_abs_tau:.2f} | "
+            f"{r.saturated_steps} |")
+    return "\n".join(lines) + "\n"
+
+
+def comparison_figures(logs: dict[str, RunLog]) -> dict:
+    """The figures of ``compare``, by file stem."""
+    from .comparison_figures import compare_figure, lyapunov_figure, psi_ddot_drift_figure
+
+    titles = {"a": "Table I's push (a)",
+              "spring": f"the spring human, who wants it {SPRING.speed:g} times "
+                        "faster"}
+    figures = {f"compare_{human}": compare_figure(
+        {v: logs[run_name(v, human)] for v in VARIANTS}, title)
+        for human, title in titles.items()}
+    figures["lyapunov_a"] = lyapunov_figure(logs[run_name("paper", "a")])
+    figures["psi_ddot_drift"] = psi_ddot_drift_figure(
+        {v: logs[run_name(v, "a")] for v in ("paper", "psi_ddot")})
+    return figures
+
+
+def compare(out_dir: Path, *, jobs: int | None = None,
+            base: Scenario | None = None, duration: float = TABLE_DURATION,
+            progress=sys.stderr) -> list[Row]:
+    """Runs the comparison and writes its runs, table and figures into ``out_dir``."""
+    from .figures import save
+
+    scenarios = compare_scenarios(base, duration)
+    with staged_dir(out_dir) as tmp:
+        logs = run_all(scenarios, tmp / "runs", jobs=jobs, progress=progress)
+        rows = [comparison_row(name, log) for name, log in logs.items()]
+        (tmp / "compare.csv").write_text(table_csv(rows))
+        (tmp / "compare.md").write_text(table_markdown(rows))
+        for stem, fig in comparison_figures(logs).items():
+            save(fig, tmp, stem)
+    print(table_markdown(rows), file=progress)
+    return rows

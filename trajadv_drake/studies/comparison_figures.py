@@ -1,0 +1,155 @@
+"""The figures of ``trajadv compare``: laws and baselines side by side, V, the Remark's drift.
+
+- ``compare_figure``: psi - t, the human's force and the tracking error of
+  every law and mode against one human.
+- ``lyapunov_figure``: V of eq. lyapunov-function and its finite difference
+  for one run, the samples where the Proposition's premises hold shaded.
+- ``psi_ddot_drift_figure``: psi_dot and psi - t of the paper's law and the
+  Remark's psi_ddot law, and how much psi - t moves once the push is over.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+from matplotlib.figure import Figure
+
+from ..runs.run_log import RunLog
+from .figures import plt  # figures selects matplotlib's Agg backend
+
+# One colour per controller; the baselines are dashed.
+STYLES = {
+    "paper": ("#1f4e9c", "-"),
+    "authors": ("#6a4c93", "-"),
+    "psi_ddot": ("#2a9d8f", "-"),
+    "time": ("#d62828", "--"),
+    "impedance": ("#f77f00", "--"),
+}
+LABELS = {
+    "paper": "paper's law (eq. update-rule)",
+    "authors": "authors' law ($\\Omega f$ projection)",
+    "psi_ddot": "Remark's $\\ddot\\psi$ law",
+    "time": "baseline: feedback linearization, $\\psi = t$",
+    "impedance": "baseline: impedance, $\\psi = t$",
+}
+
+
+def _outside_legend(fig, ax, rows: int = 2) -> None:
+    """One legend under the panels, off the data (``ax``'s lines)."""
+    handles, labels = ax.get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=-(-len(labels) // rows),
+               fontsize=9, frameon=False)
+    fig.tight_layout(rect=(0, 0.035 * (rows + 1), 1, 0.97))
+
+
+def _interaction_start(log: RunLog) -> float:
+    acting = np.any(log["wrench_applied"] != 0.0, axis=1)
+    return float(log["t"][np.argmax(acting)]) if acting.any() else 0.0
+
+
+def compare_figure(runs: Mapping[str, RunLog], title: str) -> Figure:
+    """psi - t, ||f|| and ||x - x_d|| of each run (keys of ``STYLES``)."""
+    fig, axes = plt.subplots(3, 1, figsize=(11, 8), sharex=True)
+    for name, log in runs.items():
+        color, style = STYLES[name]
+        t = log["t"]
+        kw = dict(color=color, ls=style, lw=1.3, label=LABELS[name])
+        axes[0].plot(t, log["psi"] - t, **kw)
+        axes[1].plot(t, np.linalg.norm(log["wrench_applied"][:, :3], axis=1),
+                     **kw)
+        axes[2].plot(t, 1e3 * log.tracking_error(), **kw)
+    first = next(iter(runs.values()))
+    start = _interaction_start(first)
+    axes[0].set_ylabel("$\\psi - t$ (s)")
+    axes[0].set_title("(a) advancement along the path")
+    axes[1].set_ylabel("$\\|f\\|$ (N)")
+    axes[1].set_title("(b) the human's force on the foot")
+    axes[2].set_ylabel("$\\|x - x_d\\|$ (mm)")
+    axes[2].set_title("(c) tracking error")
+    axes[2].set_xlabel("time (s)")
+    axes[2].set_xlim(start - 1.0, min(first["t"][-1], start + 6.0))
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    fig.suptitle(f"Laws and baselines: {title}")
+    _outside_legend(fig, axes[0])
+    return fig
+
+
+def premises(log: RunLog) -> np.ndarray:
+    """Samples where the Proposition's premises hold.
+
+    ``alpha > 0`` (the correction is active: alpha above the classifier's
+    dead-band) and eq. sdot-condition, which is
+    ``(xdot - xdot_d)^T xdot_d <= 0`` (the proof's step before it).
+    """
+    error = log["xdot"] - log["xdot_d"]
+    condition = np.einsum("ij,ij->i", error, log["xdot_d"]) <= 0.0
+    return np.any(log["correction"] != 0.0, axis=1) & condition
+
+
+def _shade(ax, t: np.ndarray, mask: np.ndarray, label: str) -> None:
+    """Shades the sample intervals [t_k, t_k+1) where ``mask`` holds."""
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], mask.astype(int), [0]])))
+    for i, (begin, end) in enumerate(zip(edges[::2], edges[1::2])):
+        ax.axvspan(t[begin], t[min(end, len(t) - 1)], color="#2a9d8f",
+                   alpha=0.18, lw=0, label=label if i == 0 else None)
+
+
+def lyapunov_figure(log: RunLog) -> Figure:
+    """V and ``(V_{k+1} - V_k) / h`` around the push, premises shaded."""
+    t, V = log["t"], log["lyapunov"]
+    dV = np.diff(V) / np.diff(t)
+    held = premises(log)[:-1]
+    start = _interaction_start(log)
+    window = (t >= start - 0.2) & (t <= start + 1.5)
+    fig, axes = plt.subplots(2, 1, figsize=(11, 6.5), sharex=True)
+    axes[0].semilogy(t[window], V[window], color="#1f4e9c", label="$V$")
+    axes[0].set_ylabel("$V$ (m$^2$/s$^2$)")
+    axes[0].set_title("(a) $V = \\frac{1}{2}\\|\\dot{\\tilde x}\\|^2 + "
+                      "\\frac{1}{2}\\int\\dot{\\tilde x}^T K_P "
+                      "\\int\\dot{\\tilde x}$ (eq. lyapunov-function)")
+    steps = window[:-1]
+    axes[1].step(t[:-1][steps], dV[steps], where="post", color="#1f4e9c",
+                 label="$(V_{k+1} - V_k)/h$, $h$ = 10 ms")
+    axes[1].axhline(0.0, color="k", lw=0.8)
+    axes[1].set_ylabel("$dV/dt$ (m$^2$/s$^3$)")
+    axes[1].set_title("(b) its finite difference over each control period")
+    axes[1].set_xlabel("time (s)")
+    for ax in axes:
+        _shade(ax, t[:-1][steps], held[steps],
+               "premises hold: $\\alpha > 0$, $\\dot\\psi \\geq "
+               "\\dot x^T \\partial_\\psi x_d / \\|\\partial_\\psi x_d\\|^2$")
+        ax.grid(alpha=0.3)
+    fig.suptitle("Lyapunov function under Table I's push (a), the paper's law")
+    _outside_legend(fig, axes[1], rows=1)
+    return fig
+
+
+def psi_ddot_drift_figure(runs: Mapping[str, RunLog]) -> Figure:
+    """psi_dot, psi - t, and psi - t's change after the push, per law."""
+    fig, axes = plt.subplots(3, 1, figsize=(11, 8))
+    for name, log in runs.items():
+        color, style = STYLES[name]
+        t, lead = log["t"], log["psi"] - log["t"]
+        kw = dict(color=color, ls=style, lw=1.3, label=LABELS[name])
+        start = _interaction_start(log)
+        near = (t >= start - 0.2) & (t <= start + 1.5)
+        axes[0].plot(t[near], log["psi_dot"][near], **kw)
+        axes[1].plot(t, lead, **kw)
+        after = t >= start + 2.0
+        axes[2].plot(t[after], 1e3 * (lead[after] - lead[after][0]), **kw)
+    axes[0].set_ylabel("$\\dot\\psi$ (-)")
+    axes[0].set_title("(a) $\\dot\\psi$ during the push")
+    axes[1].set_ylabel("$\\psi - t$ (s)")
+    axes[1].set_title("(b) the lead over the whole run")
+    axes[2].set_ylabel("change of $\\psi - t$ (ms)")
+    axes[2].set_title("(c) drift once the push is over: $\\psi - t$ from "
+                      "2 s after the push starts")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.set_xlabel("time (s)")
+    fig.suptitle("The Remark's $\\ddot\\psi$ law, $\\psi$ by double "
+                 "integration, with sensor noise")
+    _outside_legend(fig, axes[1], rows=1)
+    return fig

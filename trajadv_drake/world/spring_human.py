@@ -1,0 +1,120 @@
+"""A human who wants it faster (``human.model: spring``).
+
+The person holds the task frame through a translational spring-damper,
+pulling it towards where they want it: the same path run ``speed`` times
+faster from the moment they take hold,
+
+``x_h(t) = x_d(psi_h)``, ``psi_h = start + speed (t - start)``,
+``f = K (x_h - p_WF) + D (speed d_psi x_d(psi_h) - v_WF)``
+
+(linear parts; no torque: the hand holds the frame's origin) for
+``start <= t < start + duration``, and nothing outside that window: they
+take hold at ``start`` and let go. ``p_WF``, ``v_WF`` are the frame origin's
+position and velocity in world. Their wrench so depends on how the robot
+responds, which makes the effort of different controllers comparable. Like
+the scripted ``human.Human``, it is sampled and held every control period
+by ``human_hold`` and applied by ``human_force``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.multibody.tree import Frame
+from pydrake.systems.framework import DiagramBuilder, LeafSystem, ValueProducer
+
+from ..method.path import ReferencePath
+from .human import AddHumanHold
+
+
+@dataclass(frozen=True)
+class Spring:
+    """The person's grip and plan: N/m, N s/m, a speed factor and a window (s)."""
+
+    stiffness: float
+    damping: float
+    speed: float
+    start: float
+    duration: float
+
+
+class SpringHuman(LeafSystem):
+    """The spring-damper wrench on ``frame``, from time and the plant's state.
+
+    ``plant_state`` is the plant's ``[q; v]``. ``wrench`` (6) is
+    ``[torque; force]`` (Drake order) at the frame's origin with world
+    orientation (its torque is zero).
+
+    .. pydrake_system::
+
+        name: human
+        input_ports:
+        - plant_state
+        output_ports:
+        - wrench
+    """
+
+    def __init__(self, plant: MultibodyPlant, frame: Frame,
+                 path: ReferencePath, spring: Spring):
+        super().__init__()
+        self._plant, self._frame, self._path = plant, frame, path
+        self._spring = spring
+        self._state = self.DeclareVectorInputPort(
+            "plant_state", plant.num_multibody_states())
+        # The plant context for the kinematics, per Context (as task_space).
+        self._plant_context = self.DeclareCacheEntry(
+            "plant_context", ValueProducer(
+                allocate=AbstractValue.Make(plant.CreateDefaultContext()).Clone,
+                calc=self._set_plant_state),
+            prerequisites_of_calc={self._state.ticket()})
+        self.DeclareVectorOutputPort(
+            "wrench", 6, self._calc_wrench,
+            prerequisites_of_calc={self.time_ticket(), self._state.ticket()})
+
+    def target(self, t: float) -> tuple[np.ndarray, np.ndarray]:
+        """Where the person wants the frame at ``t``, and how fast (m, m/s)."""
+        s = self._spring
+        point = self._path.evaluate(s.start + s.speed * (t - s.start))
+        return point.position, s.speed * point.d_psi[3:]
+
+    def _wrench_at(self, plant_context, t: float) -> np.ndarray:
+        s = self._spring
+        if not s.start <= t < s.start + s.duration:
+            return np.zeros(6)
+        position = self._frame.CalcPoseInWorld(plant_context).translation()
+        velocity = self._frame.CalcSpatialVelocityInWorld(
+            plant_context).translational()
+        x_h, v_h = self.target(t)
+        force = s.stiffness * (x_h - position) + s.damping * (v_h - velocity)
+        return np.concatenate([np.zeros(3), force])
+
+    def _set_plant_state(self, context, value):
+        self._plant.SetPositionsAndVelocities(value.get_mutable_value(),
+                                              self._state.Eval(context))
+
+    def _calc_wrench(self, context, output):
+        output.SetFromVector(self._wrench_at(self._plant_context.Eval(context),
+                                             context.get_time()))
+
+
+def AddSpringHuman(builder: DiagramBuilder, *, plant: MultibodyPlant,
+                   frame: Frame, path: ReferencePath, spring: Spring,
+                   period: float) -> SpringHuman:
+    """Adds ``human`` holding ``frame`` of ``plant``, its force held each ``period``.
+
+    Its ``plant_state`` input is the plant's state output; ``human_hold``
+    samples it and ``human_force`` applies it as for the scripted human
+    (``human.AddHumanHold``).
+    """
+    human = builder.AddNamedSystem("human", SpringHuman(plant, frame, path,
+                                                        spring))
+    builder.Connect(plant.get_state_output_port(),
+                    human.GetInputPort("plant_state"))
+    AddHumanHold(builder, wrench=human.GetOutputPort("wrench"), plant=plant,
+                 body=frame.body(),
+                 p_BoBq_B=frame.GetFixedPoseInBodyFrame().translation(),
+                 period=period)
+    return human

@@ -26,7 +26,7 @@ from trajadv_drake.runs.reachability import (
     scenario_psi_end,
 )
 from trajadv_drake.runs.scenario import load_scenario
-from trajadv_drake.studies.reproduction import paper_scenarios
+from trajadv_drake.studies.paper import paper_scenarios
 
 
 class Aperiodic:

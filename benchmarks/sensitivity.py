@@ -24,7 +24,7 @@ import numpy as np
 
 from trajadv_drake.runs.closed_loop import simulate
 from trajadv_drake.runs.scenario import Scenario, SensorConfig, WrenchPulse
-from trajadv_drake.studies.reproduction import PUSH_START, TABLE_I
+from trajadv_drake.studies.paper import PUSH_START, TABLE_I
 
 NOISE = SensorConfig(noise_std=[0.5, 0.5, 0.5, 0.0, 0.0, 0.0])
 

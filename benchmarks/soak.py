@@ -34,7 +34,7 @@ from trajadv_drake.runs.diagnostics import run_warnings
 from trajadv_drake.runs.run_log import RunLog
 from trajadv_drake.runs.scenario import Scenario, WrenchPulse
 from trajadv_drake.runs.station import pushes
-from trajadv_drake.studies.reproduction import REALISTIC_SENSOR, TABLE_I
+from trajadv_drake.studies.paper import REALISTIC_SENSOR, TABLE_I
 
 PUSH_EVERY_S = 20.0
 PUSH_OFFSET_S = 8.0

@@ -1,5 +1,3 @@
-duration: 20.0
-plant_time_step: 0.001
 control_period: 0.01
 psi_dot_upper: 10.0
 law: paper
@@ -9,6 +7,8 @@ psi_ddot_time_constant: 0.05
 advance_only_when_assistive: true
 alpha_min: 0.1
 psi_ddot_cutoff: 0.0
+duration: 20.0
+plant_time_step: 0.001
 reference:
   kind: sinusoid
   axis: x

@@ -16,7 +16,6 @@ from trajadv_drake.runs.closed_loop import simulate
 from trajadv_drake.runs.run_log import RunLog
 from trajadv_drake.runs.scenario import Scenario
 from trajadv_drake.studies.comparison import (
-    COLUMNS,
     SPRING,
     VARIANTS,
     compare,
@@ -24,7 +23,7 @@ from trajadv_drake.studies.comparison import (
     run_name,
 )
 from trajadv_drake.studies.figures import plt
-from trajadv_drake.studies.reproduction import PUSH_START, REALISTIC_SENSOR
+from trajadv_drake.studies.paper import PUSH_START, REALISTIC_SENSOR
 
 DURATION = 11.0
 LAWS = ("paper", "authors", "psi_ddot")
@@ -43,7 +42,11 @@ def test_the_table_and_the_figures(compared):
     out, rows, _ = compared
     with open(out / "compare.csv") as f:
         table = list(csv.DictReader(f))
-    assert tuple(table[0].keys()) == COLUMNS
+    # docs/design.md's columns of compare.csv, in order.
+    assert tuple(table[0].keys()) == (
+        "run", "law", "mode", "human", "advancement_s", "human_work_j",
+        "mean_abs_force_n", "peak_force_n", "max_tracking_error_m",
+        "max_abs_tau", "saturated_steps")
     expected = [run_name(v, h) for h in ("a", "spring") for v in VARIANTS]
     assert [r["run"] for r in table] == expected
     for r in table:

@@ -22,7 +22,7 @@ import pytest
 
 from trajadv_drake.runs.closed_loop import simulate
 from trajadv_drake.runs.scenario import Scenario, SensorConfig, WrenchPulse
-from trajadv_drake.studies.reproduction import PUSH_START, REALISTIC_SENSOR, TABLE_I
+from trajadv_drake.studies.paper import PUSH_START, REALISTIC_SENSOR, TABLE_I
 
 PUSH_DURATION = 0.75  # s, the pushes of pushed()
 H = Scenario().control_period  # s, the sensor's and the human's sample period

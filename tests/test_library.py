@@ -17,6 +17,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput
 
 import trajadv_drake as ta
+from trajadv_drake.common.errors import InputError
 from trajadv_drake.world.human import AddHuman, Push
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -135,3 +136,35 @@ def test_an_unfinalized_plant_or_bad_config_is_an_input_error():
     with pytest.raises(InputError, match="psi_dot_upper"):
         ta.AddTrajectoryAdvancement(builder, plant=plant, frame=frame, path=path,
                                     config=ta.Config(psi_dot_upper=0.5))
+
+
+def test_a_method_setting_is_declared_once_and_checked_alike_from_yaml_and_python():
+    """Config and Scenario share MethodSettings' fields: one default, range and
+    message, whether the setting comes from a scenario's YAML or from Python."""
+    import dataclasses
+
+    from trajadv_drake.method.config import MethodSettings
+    from trajadv_drake.runs.scenario import load_scenario
+
+    shared = {f.name: f for f in dataclasses.fields(MethodSettings)}
+    for schema in (ta.Config, ta.Scenario):
+        mine = {f.name: f for f in dataclasses.fields(schema)}
+        for name, f in shared.items():
+            assert mine[name].metadata == f.metadata, (schema, name)
+            assert mine[name].default == f.default, (schema, name)
+    builder = DiagramBuilder()
+    plant, _ = AddMultibodyPlantSceneGraph(builder, time_step=0.001)
+    Parser(plant).AddModels(str(ARM))
+    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base"))
+    plant.Finalize()
+    frame = plant.GetFrameByName("hand")
+    path = ta.Sinusoid(np.zeros(3), np.eye(3), axis="x", amplitude=0.05, frequency=0.1)
+    for key, value in (("psi_dot_upper", 0.5), ("control_period", 0.0015),
+                       ("control_period", 0.05), ("law", "other")):
+        with pytest.raises(InputError) as from_yaml:
+            load_scenario(data=f"{key}: {value}")
+        with pytest.raises(InputError) as from_python:
+            ta.AddTrajectoryAdvancement(builder, plant=plant, frame=frame, path=path,
+                                        config=ta.Config(**{key: value}))
+        assert str(from_yaml.value) == str(from_python.value), key
+        assert str(from_yaml.value).startswith(f"{key} must be"), key

@@ -25,7 +25,7 @@ from pydrake.multibody.tree import JacobianWrtVariable
 
 from trajadv_drake.runs.closed_loop import build_closed_loop, simulate
 from trajadv_drake.runs.scenario import Scenario, WrenchPulse
-from trajadv_drake.studies.reproduction import PUSH_START, TABLE_I
+from trajadv_drake.studies.paper import PUSH_START, TABLE_I
 
 
 def paper_to_drake(w):

@@ -8,7 +8,7 @@ import re
 from trajadv_drake.apps.recording import write_recording
 from trajadv_drake.runs.closed_loop import simulate
 from trajadv_drake.runs.scenario import Scenario, WrenchPulse
-from trajadv_drake.studies.reproduction import write_per_run
+from trajadv_drake.studies.batch import write_per_run
 
 
 def test_recordings_over_the_pool_write_one_self_contained_page_per_run(tmp_path):

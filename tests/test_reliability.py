@@ -1,5 +1,6 @@
 """Bad input, faults and interrupts: one line, the right exit code, nothing half-written."""
 
+import dataclasses
 import os
 import re
 import signal
@@ -16,6 +17,7 @@ from trajadv_drake.apps.cli import main
 from trajadv_drake.runs.closed_loop import simulate
 from trajadv_drake.runs.diagnostics import advancing_without_push, run_warnings
 from trajadv_drake.runs.run_log import RunLog
+from trajadv_drake.method.config import Gains
 from trajadv_drake.runs.scenario import Scenario, ScenarioError, load_scenario
 
 WRITERS = {  # every command that writes, with arguments that would run it
@@ -128,8 +130,8 @@ def test_jobs_below_one(jobs, tmp_path, capsys):
 # its shared prefix is short, so the process pool starts within seconds and
 # the 20 s branches keep it busy while the signal arrives (the run with an
 # ideal sensor, which shares no prefix, runs alone in a side process).
-REPRODUCE_SOON = ("import sys; import trajadv_drake.studies.reproduction as r; "
-                  "r.PUSH_START = 0.5; from trajadv_drake.apps.cli import main; "
+REPRODUCE_SOON = ("import sys; import trajadv_drake.studies.paper as p; "
+                  "p.PUSH_START = 0.5; from trajadv_drake.apps.cli import main; "
                   "sys.exit(main(sys.argv[1:]))")
 
 
@@ -266,7 +268,7 @@ def test_psi_advancing_on_a_push_within_the_noise_is_a_warning():
     """A 0.8 N push under 0.2 N sensor noise advances psi; its reading stays
     inside the noise band, so the method cannot tell it from noise."""
     from trajadv_drake.runs.scenario import WrenchPulse
-    from trajadv_drake.studies.reproduction import REALISTIC_SENSOR
+    from trajadv_drake.studies.paper import REALISTIC_SENSOR
 
     log = simulate(Scenario(duration=2.0, sensor=REALISTIC_SENSOR, wrenches=[
         WrenchPulse(start=1.0, duration=0.2, wrench=[0.8, 0, 0, 0, 0, 0])]))
@@ -288,7 +290,7 @@ def test_reproduce_prints_each_run_s_warnings(tmp_path):
     import io
 
     from trajadv_drake.runs.scenario import WrenchPulse
-    from trajadv_drake.studies.reproduction import run_all
+    from trajadv_drake.studies.batch import run_all
 
     progress = io.StringIO()
     push = WrenchPulse(start=0.5, duration=0.2, wrench=[60, 0, 0, 0, 0, 0])
@@ -304,7 +306,7 @@ def test_reproduce_prints_each_run_s_warnings(tmp_path):
 
 def test_a_table_push_gives_no_warning():
     from trajadv_drake.runs.scenario import WrenchPulse
-    from trajadv_drake.studies.reproduction import REALISTIC_SENSOR
+    from trajadv_drake.studies.paper import REALISTIC_SENSOR
 
     log = simulate(Scenario(duration=3.0, sensor=REALISTIC_SENSOR, wrenches=[
         WrenchPulse(start=1.0, duration=0.75, wrench=[10, 0, 0, 0, 0, 0])]))
@@ -446,6 +448,16 @@ def test_reachable_references_pass():
     s = load_scenario(data="duration: 10\npsi_dot_upper: 4\nwrenches: "
                            "[{start: 2, duration: 1}, {start: 9, duration: 5}]")
     assert scenario_psi_end(s) == 10 + 4 * (1 + 1)
+    # The baselines hold psi = t whatever psi_dot_upper says (the method's
+    # psi_dot_bound), so their reference is checked only up to the duration
+    # plus the pushes' time at psi_dot = 1.
+    for mode in ("time", "impedance"):
+        baseline = dataclasses.replace(s, controller=Gains(mode=mode))
+        assert scenario_psi_end(baseline) == 10 + 1 * (1 + 1)
+    # The spring human acts from human.start for human.duration.
+    spring = load_scenario(data="duration: 10\npsi_dot_upper: 4\n"
+                                "human: {model: spring, start: 2, duration: 3}")
+    assert scenario_psi_end(spring) == 10 + 4 * 3
 
 
 # --- sensor dropouts ----------------------------------------------------

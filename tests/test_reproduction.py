@@ -11,14 +11,8 @@ from trajadv_drake.runs.closed_loop import simulate
 from trajadv_drake.runs.run_log import RunLog
 from trajadv_drake.runs.scenario import load_scenario
 from trajadv_drake.studies.figures import run_figure
-from trajadv_drake.studies.reproduction import (
-    CONTINUOUS_START,
-    PUSH_START,
-    TABLE_I,
-    paper_figures,
-    paper_scenarios,
-    reproduce,
-)
+from trajadv_drake.studies.paper import CONTINUOUS_START, PUSH_START, TABLE_I, paper_scenarios
+from trajadv_drake.studies.reproduction import paper_figures, reproduce
 
 ASSISTIVE = [n for n, (_, helps) in TABLE_I.items() if helps]
 AGNOSTIC = [n for n, (_, helps) in TABLE_I.items() if not helps]
@@ -167,7 +161,7 @@ def test_table_numbers_are_those_in_the_logs(results):
 def test_committed_scenarios_are_the_reproductions(tmp_path):
     from pathlib import Path
 
-    from trajadv_drake.studies.reproduction import write_scenarios
+    from trajadv_drake.studies.paper import write_scenarios
 
     committed = Path(__file__).resolve().parents[1] / "scenarios"
     write_scenarios(tmp_path)
@@ -247,18 +241,3 @@ def test_readme_shows_this_table_and_these_figures(results):
         # Each figure the reproduction writes, committed and embedded.
         assert f"](diagrams/{png.name})" in readme, png.name
         assert (root / "diagrams" / png.name).is_file(), png.name
-
-
-def test_a_side_run_that_fails_raises_in_the_caller(monkeypatch):
-    from trajadv_drake.runs.closed_loop import DivergedError
-    from trajadv_drake.runs.scenario import Scenario
-    from trajadv_drake.studies import reproduction
-
-    def diverges(scenario):
-        raise DivergedError("the closed loop diverged: tau is not finite")
-
-    monkeypatch.setattr(reproduction, "simulate", diverges)
-    side = reproduction._start_alone("x", Scenario(duration=0.01))
-    with pytest.raises(DivergedError, match="tau is not finite"):
-        reproduction._finish_alone(*side)
-    assert side[1].exitcode == 0  # the error came back; the process ended

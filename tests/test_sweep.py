@@ -188,7 +188,7 @@ def test_jobs_below_1_exits_2_naming_jobs(tiny, tmp_path, capsys):
     assert main(["sweep", str(path), "--out", str(tmp_path / "o"),
                  "--jobs", "0"]) == 2
     err = capsys.readouterr().err
-    assert err == "trajadv sweep: error: --jobs must be >= 1, got 0\n"
+    assert err == "trajadv sweep: error: --jobs must be an integer >= 1, got 0\n"
     # The library says so too, naming the option it comes from.
     with pytest.raises(InputError, match=r"^--jobs must be an integer >= 1, got 0$"):
         run_sweep(load_sweep(path), tmp_path / "o", jobs=0)

@@ -234,12 +234,11 @@ def parser() -> argparse.ArgumentParser:
 
 def _check_options(args) -> None:
     """What the command line alone can show wrong, before any work."""
-    from ..common.errors import InputError
     from ..common.output import check_output_dir, check_output_file
+    from ..common.processes import check_jobs
 
-    jobs = getattr(args, "jobs", None)
-    if jobs is not None and jobs < 1:
-        raise InputError(f"--jobs must be >= 1, got {jobs}")
+    if getattr(args, "jobs", None) is not None:
+        check_jobs(args.jobs)
     if getattr(args, "out", None) is not None:
         check = check_output_file if getattr(args, "out_is_file", False) \
             else check_output_dir

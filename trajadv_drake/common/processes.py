@@ -1,35 +1,46 @@
-"""Where a sweep's cases run: a local process pool, or a Dask cluster.
+"""The one place that makes processes: local forked workers, or a Dask cluster.
 
 ``map_unordered(function, tasks, jobs=..., scheduler=...)`` calls
 ``function(*task)`` for every task and yields the results as they finish.
-Without a scheduler the calls run in ``jobs`` local processes (forked, so
-they start warm); with ``scheduler`` (``tcp://HOST:PORT``, or any address
-``distributed.Client`` accepts) they are submitted to that Dask cluster,
-whose workers must have this package installed. Either way ``function`` and
-its arguments are the same, so the results are too. When the caller stops
-early (an error, Ctrl-C, SIGTERM) the calls not yet started are cancelled.
+
+- **Local** (no scheduler): ``jobs`` worker processes, forked from this one,
+  so they start warm and inherit ``function`` and ``tasks`` as they are:
+  a closure over a built diagram and a Context runs without being pickled
+  (the reproduction's branches, the figure pool); only the results travel
+  back, pickled. ``launch`` starts the workers at once and returns the
+  ``Batch`` to iterate later, so that work can go on in this process
+  meanwhile (the reproduction runs a shared prefix while a lone run goes on
+  in a worker).
+- **Dask** (``scheduler``: ``tcp://HOST:PORT``, or any address
+  ``distributed.Client`` accepts): the calls are submitted to that cluster,
+  whose workers must have this package installed; ``function`` must then be
+  picklable (a module-level function).
+
+Either way ``function`` and its arguments are the same, so the results are
+too. An exception in a call is raised here, in the caller, with its type
+and message. A worker that dies (killed, out of memory) is an error naming
+its exit code, not a hang.
+
+The interrupt policy, for every pool: workers are forked with SIGINT and
+SIGTERM blocked, then ignore SIGINT (a Ctrl-C reaches the whole process
+group; this process ends them) and die on SIGTERM (``interrupts``). When the
+caller stops early (an error, Ctrl-C, SIGTERM) the workers are ended and the
+calls not yet started never run.
 """
 
 from __future__ import annotations
 
 import multiprocessing
 import os
+import pickle
 from collections.abc import Callable, Iterator, Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from multiprocessing.connection import wait
 
 from .errors import InputError
 from .interrupts import deferred_interrupts, signals_blocked, worker_handlers
 
 CONNECT_TIMEOUT = "10s"  # to reach a Dask scheduler
-
-
-def map_unordered(function: Callable, tasks: Sequence[tuple], *,
-                  jobs: int | None = None, scheduler: str | None = None
-                  ) -> Iterator:
-    """Yields ``function(*task)`` for each task, in the order they finish."""
-    if scheduler is not None:
-        return _dask(_connect(scheduler), function, tasks)
-    return _local(function, tasks, check_jobs(jobs))
+_STOP = None  # sent to a worker: no more tasks
 
 
 def check_jobs(jobs: int | None) -> int:
@@ -40,20 +51,111 @@ def check_jobs(jobs: int | None) -> int:
     return jobs
 
 
-def _local(function, tasks, jobs) -> Iterator:
-    # The workers ignore SIGINT (a Ctrl-C stops the sweep once, in its own
-    # process) and are forked with the signals blocked: see ``interrupts``.
-    pool = ProcessPoolExecutor(max(1, min(jobs, len(tasks))),
-                               mp_context=multiprocessing.get_context("fork"),
-                               initializer=worker_handlers)
-    try:
-        with signals_blocked():
-            futures = [pool.submit(function, *task) for task in tasks]
-        for future in as_completed(futures):
-            yield future.result()
-    finally:
+def map_unordered(function: Callable, tasks: Sequence[tuple], *,
+                  jobs: int | None = None, scheduler: str | None = None
+                  ) -> Iterator:
+    """Yields ``function(*task)`` for each task, in the order they finish."""
+    if scheduler is not None:
+        return _dask(_connect(scheduler), function, tasks)
+    return iter(launch(function, tasks, jobs=jobs))
+
+
+class WorkerDied(RuntimeError):
+    """A worker process ended without returning its call's result."""
+
+
+class Batch:
+    """Local workers already running ``function`` over ``tasks``; iterate for
+    the results as they finish. Iterating to the end, or leaving the ``with``
+    block, ends the workers."""
+
+    def __init__(self, function: Callable, tasks: Sequence[tuple], jobs: int):
+        self._tasks = list(tasks)
+        self._next = 0
+        self._workers: dict = {}  # connection -> (process, task index)
+        context = multiprocessing.get_context("fork")
+        with signals_blocked():  # no worker unaccounted for, see interrupts
+            for _ in range(min(jobs, len(self._tasks))):
+                parent, child = context.Pipe()
+                process = context.Process(
+                    target=_serve, args=(child, function, self._tasks), daemon=True)
+                process.start()
+                child.close()
+                self._workers[parent] = [process, None]
+        for connection in list(self._workers):
+            self._assign(connection)
+
+    def _assign(self, connection) -> None:
+        if self._next < len(self._tasks):
+            connection.send(self._next)
+            self._workers[connection][1] = self._next
+            self._next += 1
+        else:
+            connection.send(_STOP)
+            self._workers[connection][1] = None
+
+    def __iter__(self) -> Iterator:
+        try:
+            while busy := {c: w for c, w in self._workers.items() if w[1] is not None}:
+                sentinels = {w[0].sentinel: c for c, w in busy.items()}
+                for ready in wait([*busy, *sentinels]):
+                    connection = sentinels.get(ready, ready)
+                    if self._workers[connection][1] is None:
+                        continue  # answered in this round already
+                    yield self._receive(connection)
+                    self._assign(connection)
+        finally:
+            self.close()
+
+    def _receive(self, connection):
+        process, index = self._workers[connection]
+        try:
+            ok, value = connection.recv()
+        except (EOFError, OSError):
+            process.join()
+            raise WorkerDied(f"a worker process died (exit code {process.exitcode}) "
+                             f"running task {index}") from None
+        if not ok:
+            raise value
+        return value
+
+    def close(self) -> None:
+        """Ends the workers (those still running are terminated)."""
         with deferred_interrupts():
-            pool.shutdown(wait=False, cancel_futures=True)
+            for connection, (process, _) in self._workers.items():
+                if process.is_alive():
+                    process.terminate()
+                process.join()
+                connection.close()
+            self._workers = {}
+
+    def __enter__(self) -> Batch:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+def launch(function: Callable, tasks: Sequence[tuple], *,
+           jobs: int | None = None) -> Batch:
+    """Starts ``jobs`` forked workers on ``tasks`` now; see ``Batch``."""
+    return Batch(function, tasks, check_jobs(jobs))
+
+
+def _serve(connection, function: Callable, tasks: list[tuple]) -> None:
+    """A worker: calls ``function(*tasks[i])`` for each index it is sent."""
+    worker_handlers()
+    while (index := connection.recv()) is not _STOP:
+        try:
+            result = (True, function(*tasks[index]))
+        except Exception as error:  # raised again in the caller
+            result = (False, error)
+        try:
+            connection.send(result)
+        except (pickle.PicklingError, TypeError, AttributeError) as error:
+            connection.send((False, RuntimeError(
+                f"task {index}: its result cannot be sent back ({error})")))
+    connection.close()
 
 
 def _connect(scheduler: str):
@@ -62,12 +164,12 @@ def _connect(scheduler: str):
         from distributed import Client
     except ImportError:
         raise InputError("--scheduler needs dask.distributed: "
-                         "pip install -e \".[cluster]\"")
+                         "pip install -e \".[cluster]\"") from None
     try:
         return Client(scheduler, timeout=CONNECT_TIMEOUT)
     except (OSError, TimeoutError, ValueError) as e:
         reason = str(e).splitlines()[0] if str(e) else type(e).__name__
-        raise InputError(f"--scheduler {scheduler}: cannot connect ({reason})")
+        raise InputError(f"--scheduler {scheduler}: cannot connect ({reason})") from None
 
 
 def _dask(client, function, tasks) -> Iterator:

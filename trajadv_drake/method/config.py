@@ -9,11 +9,13 @@ or a baseline), ``Config.law`` the advancement law (``laws``).
 """
 
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..common.settings import setting
+from ..common.errors import InputError
+from ..common.settings import setting, violation
 
 TASKS = ("pose", "position")
 MODES = ("advancement", "time", "impedance")
@@ -111,19 +113,99 @@ class Gains:
         return slice(0, 6) if self.task == "pose" else slice(3, 6)
 
 
+# s: the longest control period; the psi_ddot delay and the held torque lag by
+# one period, and at 50 Hz the 400/s^2 task gains are already near their limit.
+MAX_CONTROL_PERIOD = 0.02
+
+
 @dataclass
-class Config:
+class MethodSettings:
+    """The method's own settings, declared once.
+
+    ``Config`` (the library's) and ``runs.scenario.Scenario`` (the YAML's
+    top-level keys) both are these, so each setting has one default, unit,
+    range and meaning, one check (``check_settings``) and one line in
+    ``docs/scenario.md``.
+    """
+
+    control_period: float = setting(
+        0.01, unit="s", doc="the period of every block of the method (the "
+        "authors' Ts)", low=0.0, high=MAX_CONTROL_PERIOD, low_open=True,
+        rule="a whole multiple of the plant's time step")
+    psi_dot_upper: float = setting(10.0, unit="-",
+                                   doc="the upper limit of psi_dot", low=1.0)
+    law: str = setting("paper", doc="the advancement law: eq. update-rule, "
+                       "the authors' (Omega f projection) or the Remark's "
+                       "psi_ddot law; see laws", choices=LAWS)
+    regularization: float = setting(
+        1e-4, unit="m^2", doc="the paper's law's regularization, see "
+        "laws.advancement_rate", low=0.0)
+    authors_regularization: float = setting(
+        1e-4, unit="(m^2/s^3)^2", doc="the authors' law's regularization, "
+        "see laws.authors_rate", low=0.0)
+    psi_ddot_time_constant: float = setting(
+        0.05, unit="s", doc="the psi_ddot law's time constant, see "
+        "laws.psi_ddot_rate", low=0.0, low_open=True)
+    advance_only_when_assistive: bool = setting(
+        True, doc="apply the law only while the correction is active (false: "
+        "the paper's literal law); see advancement.Advancement")
+    alpha_min: float = setting(0.1, unit="m/s^2",
+                               doc="the classifier's dead-band on alpha", low=0.0)
+    psi_ddot_cutoff: float = setting(
+        0.0, unit="Hz", doc="low-pass on psi_ddot; 0: none", low=0.0)
+
+    def psi_dot_bound(self, mode: str) -> float:
+        """The bound on psi_dot in effect under controller ``mode``.
+
+        ``psi_dot_upper`` for the paper's controller; 1 for the baselines,
+        which run on the time-parametrized reference (psi = t).
+        """
+        return self.psi_dot_upper if mode == "advancement" else 1.0
+
+
+@dataclass
+class Config(MethodSettings):
     """Everything ``AddTrajectoryAdvancement`` needs besides the plant, frame and path."""
 
-    control_period: float = 0.01  # s, every block of the method (the authors' Ts)
-    psi_dot_upper: float = 10.0
-    law: str = "paper"  # paper, authors or psi_ddot: see laws
-    regularization: float = 1e-4  # m^2, see laws.advancement_rate
-    authors_regularization: float = 1e-4  # (m^2/s^3)^2, see laws.authors_rate
-    psi_ddot_time_constant: float = 0.05  # s, see laws.psi_ddot_rate
-    alpha_min: float = 0.1  # m/s^2, the classifier's dead-band
-    advance_only_when_assistive: bool = True  # see advancement.Advancement
-    psi_ddot_cutoff: float = 0.0  # Hz; 0: the plain one-step-delayed difference
     gains: Gains = field(default_factory=Gains)
-    # The null-space posture (rad, position order); None: the plant's default positions.
+    # The null-space posture (rad, position order); None: the plant's default
+    # positions. A scenario gives it as model.home.
     posture: list[float] | None = None
+
+    @classmethod
+    def of(cls, settings: MethodSettings, *, gains: Gains,
+           posture: list[float] | None = None) -> "Config":
+        """The config with ``settings``' method settings (e.g. a scenario's)."""
+        return cls(**{f.name: getattr(settings, f.name)
+                      for f in dataclasses.fields(MethodSettings)},
+                   gains=gains, posture=posture)
+
+
+def control_period_violation(control_period: float, plant_time_step: float,
+                             key: str = "control_period") -> str | None:
+    """Why ``control_period`` cannot run on a plant stepping every
+    ``plant_time_step`` (0: a continuous plant, any period), or None."""
+    if plant_time_step <= 0:
+        return None
+    steps = control_period / plant_time_step
+    if steps >= 1 - 1e-9 and abs(steps - round(steps)) < 1e-9:
+        return None
+    return (f"{key} must be a whole multiple of the plant's time step "
+            f"({plant_time_step:g} s), got {control_period!r}")
+
+
+def check_settings(config: Config, *, num_positions: int,
+                   plant_time_step: float) -> None:
+    """Raises InputError naming the first setting of ``config`` that cannot work.
+
+    The same ranges and messages as a scenario's (``settings.violation``),
+    then what depends on the plant.
+    """
+    message = violation(config) or control_period_violation(
+        config.control_period, plant_time_step)
+    if message is None and config.posture is not None \
+            and len(config.posture) != num_positions:
+        message = (f"posture must have {num_positions} angles, got "
+                   f"{config.posture!r}")
+    if message:
+        raise InputError(message)

@@ -40,7 +40,7 @@ from pydrake.systems.primitives import DiscreteDerivative, LinearSystem, PassThr
 from ..common.errors import InputError
 from .advancement import Advancement
 from .classifier import Classifier
-from .config import LAWS, MODES, TASKS, Config
+from .config import Config, check_settings
 from .controller import Controller
 from .impedance import ImpedanceController
 from .path import ReferencePath
@@ -86,49 +86,6 @@ class TrajectoryAdvancement:
         self.tau_hold.GetMyMutableContextFromRoot(
             root_context).SetDiscreteState(tau)
 
-    def systems(self) -> dict:
-        """The method's systems by name (the filter only if one was added)."""
-        found = {name: getattr(self, name) for name in SYSTEMS}
-        system = self.psi_ddot_output.get_system()
-        if system is not self.psi_ddot_delay:
-            found[system.get_name()] = system
-        return found
-
-
-SYSTEMS = ("task_space", "advancement", "psi_ddot_delay", "reference",
-           "classifier", "controller", "tau_hold")
-
-
-def check_config(config: Config, plant: MultibodyPlant) -> None:
-    """Raises ValueError naming the first setting that cannot work."""
-    gains = config.gains
-    checks = [
-        (config.control_period > 0, "control_period", "must be > 0 s"),
-        (config.psi_dot_upper >= 1, "psi_dot_upper", "must be >= 1"),
-        (config.regularization >= 0, "regularization", "must be >= 0"),
-        (config.alpha_min >= 0, "alpha_min", "must be >= 0"),
-        (config.psi_ddot_cutoff >= 0, "psi_ddot_cutoff", "must be >= 0 Hz"),
-        (config.law in LAWS, "law", f"must be one of {LAWS}"),
-        (config.authors_regularization >= 0, "authors_regularization",
-         "must be >= 0"),
-        (config.psi_ddot_time_constant > 0, "psi_ddot_time_constant",
-         "must be > 0 s"),
-        (gains.mode in MODES, "gains.mode", f"must be one of {MODES}"),
-        (min(gains.impedance.stiffness()) >= 0
-         and min(gains.impedance.damping()) >= 0, "gains.impedance",
-         "must be >= 0"),
-        (gains.task in TASKS, "gains.task", f"must be one of {TASKS}"),
-        (gains.torque_limit > 0, "gains.torque_limit", "must be > 0"),
-        (min(gains.kp()) > 0 and min(gains.kd()) > 0, "gains.kp/kd",
-         "must be > 0"),
-        (config.posture is None
-         or len(config.posture) == plant.num_positions(), "posture",
-         f"must have {plant.num_positions()} angles"),
-    ]
-    for ok, name, message in checks:
-        if not ok:
-            raise InputError(f"config.{name} {message}")
-
 
 def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
                              frame: Frame, path: ReferencePath,
@@ -146,17 +103,17 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     config = config or Config()
     if not plant.is_finalized():
         raise InputError("AddTrajectoryAdvancement: the plant must be finalized")
-    check_config(config, plant)
+    check_settings(config, num_positions=plant.num_positions(),
+                   plant_time_step=plant.time_step())
     period = config.control_period
     posture = (plant.GetDefaultPositions() if config.posture is None
                else np.asarray(config.posture, dtype=float))
 
     add = builder.AddNamedSystem
     task_space = add("task_space", TaskSpace(plant, frame))
-    advances = config.gains.mode == "advancement"
     advancement = add("advancement", Advancement(
         period=period,
-        psi_dot_upper=config.psi_dot_upper if advances else 1.0,
+        psi_dot_upper=config.psi_dot_bound(config.gains.mode),
         regularization=config.regularization,
         gate=config.advance_only_when_assistive, law=config.law,
         authors_regularization=config.authors_regularization,

@@ -173,49 +173,45 @@ def simulate_branches(scenarios: Mapping[str, Scenario], *,
 
     The prefix (every setting alike, no push yet) runs once; each branch
     continues from a copy of its Context (the noise is a function of the
-    seed, a parameter of the Context, and of time), with its own pushes. The logs are those of running each scenario alone.
-    ``map_branches(function, names)`` runs ``function`` on each name and
-    yields its ``(name, RunLog)`` results: ``map`` (the default) in this
-    process, or a process pool forked after the prefix has run.
+    seed, a parameter of the Context, and of time), with its own pushes.
+    The logs are those of running each scenario alone.
+    ``map_branches(function, tasks)`` calls ``function(*task)`` for each
+    ``(name,)`` task and yields its ``(name, RunLog)`` results: ``map`` (the
+    default) in this process, or ``processes.map_unordered``, whose workers
+    are forked after the prefix has run and so start from it.
     """
-    global _BRANCHING
     first = next(iter(scenarios.values()))
     prefix = shared_prefix(scenarios)
     loop = build_closed_loop(first)
     check_scenario_reference(loop.plant, loop.station.frame, loop.path,
                              scenarios.values())
     simulator = Simulator(loop.diagram)
-    context = simulator.get_mutable_context()
-    loop.station.human.set_pushes(
-        loop.station.human.GetMyMutableContextFromRoot(context), [])
-    loop.set_initial_state(context, first.seed)
+    prefix_context = simulator.get_mutable_context()
+    human = loop.station.human
+    human.set_pushes(human.GetMyMutableContextFromRoot(prefix_context), [])
+    loop.set_initial_state(prefix_context, first.seed)
     simulator.Initialize()
     simulator.AdvanceTo(prefix)
-    _BRANCHING = (loop, context, dict(scenarios))
-    try:
-        return dict(map_branches(_run_branch, list(scenarios)))
-    finally:
-        _BRANCHING = None
+
+    def run_branch(name: str) -> tuple[str, RunLog]:
+        scenario = scenarios[name]
+        context = prefix_context.Clone()
+        human.set_pushes(human.GetMyMutableContextFromRoot(context),
+                         pushes(scenario.wrenches))
+        branch = Simulator(loop.diagram, context)
+        branch.Initialize(InitializeParams(suppress_initialization_events=True))
+        _drop_repeated_sample(loop.run_logger.logger.FindMutableLog(context))
+        branch.AdvanceTo(scenario.duration)
+        return name, _finish(loop, scenario, context)
+
+    return dict(map_branches(run_branch, [(name,) for name in scenarios]))
 
 
-_BRANCHING = None  # (loop, prefix context, scenarios) while branches run
-
-
-def _run_branch(name: str) -> tuple[str, RunLog]:
-    loop, prefix_context, scenarios = _BRANCHING
-    scenario = scenarios[name]
-    context = prefix_context.Clone()
-    human = loop.station.human
-    human.set_pushes(human.GetMyMutableContextFromRoot(context),
-                     pushes(scenario.wrenches))
-    simulator = Simulator(loop.diagram, context)
-    simulator.Initialize(InitializeParams(suppress_initialization_events=True))
-    # Initialize publishes the prefix's last sample again: drop the copy.
-    log = loop.run_logger.logger.FindMutableLog(context)
+def _drop_repeated_sample(log) -> None:
+    """Initialize publishes the prefix's last sample again: drops the copy."""
     times, data = log.sample_times().copy(), log.data().copy()
-    assert times[-1] == times[-2] and np.array_equal(data[:, -1], data[:, -2])
+    if not (times[-1] == times[-2] and np.array_equal(data[:, -1], data[:, -2])):
+        raise RuntimeError("the branch's log does not repeat the prefix's last sample")
     log.Clear()
     for time, sample in zip(times[:-1], data.T[:-1]):
         log.AddData(time, sample)
-    simulator.AdvanceTo(scenario.duration)
-    return name, _finish(loop, scenario, context)

@@ -15,10 +15,11 @@ starts (``build_closed_loop`` refuses a singular home). A periodic path
 comes to rest (``ReferencePath.end``) up to its end.
 
 ``psi_end`` for a scenario (``scenario_psi_end``) is the run's duration
-plus ``psi_dot_upper`` times the pushes' time within the run: psi_dot is 1
-without a push (the law's gate) and at most ``psi_dot_upper``. With the
-literal law (``advance_only_when_assistive: false``) psi_dot may exceed 1 at
-any time: ``psi_dot_upper`` times the duration.
+plus the bound on psi_dot in effect (``MethodSettings.psi_dot_bound``: 1 for
+the baselines) times the time the human acts within the run (the pushes, or
+the spring human's hold): psi_dot is 1 without a push (the law's gate). With
+the literal law (``advance_only_when_assistive: false``) psi_dot may exceed
+1 at any time: the bound times the duration.
 """
 
 from __future__ import annotations
@@ -52,11 +53,15 @@ class UnreachableError(InputError):
 
 def scenario_psi_end(scenario) -> float:
     """The largest psi a scenario's run can reach (see the module docstring)."""
+    bound = scenario.psi_dot_bound(scenario.controller.mode)
     if not scenario.advance_only_when_assistive:
-        return scenario.psi_dot_upper * scenario.duration
-    pushing = sum(max(0.0, min(w.start + w.duration, scenario.duration) - w.start)
-                  for w in scenario.wrenches)
-    return scenario.duration + scenario.psi_dot_upper * pushing
+        return bound * scenario.duration
+    acting = [(w.start, w.duration) for w in scenario.wrenches]
+    if scenario.human.model == "spring":
+        acting = [(scenario.human.start, scenario.human.duration)]
+    pushing = sum(max(0.0, min(start + duration, scenario.duration) - start)
+                  for start, duration in acting)
+    return scenario.duration + bound * pushing
 
 
 class _Problem:

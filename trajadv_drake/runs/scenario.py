@@ -23,7 +23,7 @@ from pydrake.math import RollPitchYaw, RotationMatrix
 
 from ..common.errors import InputError
 from ..common.settings import setting, violation
-from ..method.config import LAWS, Config, Gains
+from ..method.config import Config, Gains, MethodSettings, control_period_violation
 from ..method.path import ReferencePath, Sinusoid, ViaPoints
 from ..world.wrench_estimation import COMPENSATIONS
 
@@ -207,8 +207,13 @@ MAX_DURATION = 3600.0
 
 
 @dataclass
-class Scenario:
-    """One closed-loop run of the iCub experiment. See ``docs/design.md``."""
+class Scenario(MethodSettings):
+    """One closed-loop run of the iCub experiment. See ``docs/design.md``.
+
+    Its first keys are the method's (``MethodSettings``, shared with
+    ``Config``); ``controller`` is the method's ``Gains`` and ``model.home``
+    its null-space posture.
+    """
 
     duration: float = setting(20.0, unit="s", doc="simulated time",
                               low=0.0, low_open=True, high=MAX_DURATION,
@@ -216,31 +221,6 @@ class Scenario:
     plant_time_step: float = setting(
         0.001, unit="s", doc="the physics step of the discrete plant",
         low=0.0, high=0.002, low_open=True)
-    control_period: float = setting(
-        0.01, unit="s", doc="the period of every block of the method",
-        low=0.0, high=0.02, low_open=True,
-        rule="a whole multiple of plant_time_step")
-    psi_dot_upper: float = setting(10.0, unit="-",
-                                   doc="the upper limit of psi_dot", low=1.0)
-    law: str = setting("paper", doc="the advancement law: eq. update-rule, "
-                       "the authors' (Omega f projection) or the Remark's "
-                       "psi_ddot law; see laws", choices=LAWS)
-    regularization: float = setting(
-        1e-4, unit="m^2", doc="the paper's law's regularization, see "
-        "laws.advancement_rate", low=0.0)
-    authors_regularization: float = setting(
-        1e-4, unit="(m^2/s^3)^2", doc="the authors' law's regularization, "
-        "see laws.authors_rate", low=0.0)
-    psi_ddot_time_constant: float = setting(
-        0.05, unit="s", doc="the psi_ddot law's time constant, see "
-        "laws.psi_ddot_rate", low=0.0, low_open=True)
-    advance_only_when_assistive: bool = setting(
-        True, doc="apply the law only while the correction is active (false: "
-        "the paper's literal law); see advancement.Advancement")
-    alpha_min: float = setting(0.1, unit="m/s^2",
-                               doc="the classifier's dead-band on alpha", low=0.0)
-    psi_ddot_cutoff: float = setting(
-        0.0, unit="Hz", doc="low-pass on psi_ddot; 0: none", low=0.0)
     reference: ReferenceConfig = field(default_factory=ReferenceConfig)
     wrenches: list[WrenchPulse] = field(default_factory=list)
     human: HumanConfig = field(default_factory=HumanConfig)
@@ -255,16 +235,8 @@ class Scenario:
 
 def method_config(scenario: Scenario) -> Config:
     """The settings of ``AddTrajectoryAdvancement`` that ``scenario`` gives."""
-    return Config(
-        control_period=scenario.control_period,
-        psi_dot_upper=scenario.psi_dot_upper, law=scenario.law,
-        regularization=scenario.regularization,
-        authors_regularization=scenario.authors_regularization,
-        psi_ddot_time_constant=scenario.psi_ddot_time_constant,
-        alpha_min=scenario.alpha_min,
-        advance_only_when_assistive=scenario.advance_only_when_assistive,
-        psi_ddot_cutoff=scenario.psi_ddot_cutoff, gains=scenario.controller,
-        posture=list(scenario.model.home) or None)
+    return Config.of(scenario, gains=scenario.controller,
+                     posture=list(scenario.model.home) or None)
 
 
 def reference_path(reference: ReferenceConfig, X_WF) -> ReferencePath:
@@ -371,10 +343,9 @@ def validate(s: Scenario) -> None:
     message = violation(s)
     if message:
         raise ScenarioError(message)
-    steps = s.control_period / s.plant_time_step
-    _require(steps >= 1 - 1e-9 and abs(steps - round(steps)) < 1e-9,
-             "control_period", "must be a whole multiple of plant_time_step "
-             f"({s.plant_time_step} s)", s.control_period)
+    message = control_period_violation(s.control_period, s.plant_time_step)
+    if message:
+        raise ScenarioError(message)
     _require(s.duration >= s.control_period, "duration",
              "must be at least one control_period", s.duration)
     if s.reference.kind == "via_points":

@@ -17,7 +17,6 @@ where the scenario enters the diagram.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
 
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Frame

@@ -9,7 +9,7 @@ baselines on the time-parametrized reference (``controller.mode``): ``time``
 the spring human (``human.model: spring``) who from t = 8 s for 2 s pulls the
 foot towards the path run 1.5 times faster, so that their force depends on how
 the robot responds. Every run has the reproduction's sensor noise and runs
-alone, in parallel (``reproduction.run_all``).
+alone, in parallel (``batch.run_all``).
 
 ``compare.csv`` and ``compare.md`` have one row per (controller, human):
 
@@ -26,9 +26,7 @@ alone, in parallel (``reproduction.run_all``).
 
 from __future__ import annotations
 
-import csv
 import dataclasses
-import io
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -39,7 +37,9 @@ from ..common.output import staged_dir
 from ..runs.run_log import RunLog
 from ..runs.scenario import HumanConfig, Scenario, WrenchPulse
 from ..runs.verdict import push_windows
-from .reproduction import PUSH_START, REALISTIC_SENSOR, TABLE_DURATION, TABLE_I, run_all
+from .batch import run_all
+from .paper import PUSH_START, REALISTIC_SENSOR, TABLE_DURATION, TABLE_I
+from .tables import Column, csv_text, markdown
 
 # name: (law, controller.mode); a baseline has no law in effect (psi = t).
 VARIANTS = {
@@ -51,9 +51,6 @@ VARIANTS = {
 }
 HUMANS = ("a", "spring")
 SPRING = HumanConfig(model="spring", start=PUSH_START, duration=2.0)
-COLUMNS = ("run", "law", "mode", "human", "advancement_s", "human_work_j",
-           "mean_abs_force_n", "peak_force_n", "max_tracking_error_m",
-           "max_abs_tau", "saturated_steps")
 
 
 def run_name(variant: str, human: str) -> str:
@@ -64,7 +61,7 @@ def compare_scenarios(base: Scenario | None = None,
                       duration: float = TABLE_DURATION) -> dict[str, Scenario]:
     """Every variant with every human, ``duration`` s each.
 
-    ``base`` gives the other settings; by default the reproduction's (the
+    ``base`` gives the other settings; by default the paper's (the
     assumed realistic sensor noise).
     """
     base = base or Scenario(sensor=REALISTIC_SENSOR)
@@ -124,29 +121,27 @@ def comparison_row(name: str, log: RunLog) -> Row:
         max_abs_tau=s["max_abs_tau"], saturated_steps=s["saturated_steps"])
 
 
+MARKDOWN = (
+    Column("run", lambda r: r.run),
+    Column("law", lambda r: r.law),
+    Column("mode", lambda r: r.mode),
+    Column("human", lambda r: r.human),
+    Column("advancement (s)", lambda r: f"{r.advancement_s:+.3f}"),
+    Column("human work (J)", lambda r: f"{r.human_work_j:.3f}"),
+    Column("mean force (N)", lambda r: f"{r.mean_abs_force_n:.2f}"),
+    Column("peak force (N)", lambda r: f"{r.peak_force_n:.2f}"),
+    Column("max tracking error (mm)", lambda r: f"{r.max_tracking_error_m * 1e3:.2f}"),
+    Column("max abs tau (N m)", lambda r: f"{r.max_abs_tau:.2f}"),
+    Column("saturated steps", lambda r: str(r.saturated_steps)),
+)
+
+
 def table_csv(rows: list[Row]) -> str:
-    buffer = io.StringIO()
-    writer = csv.writer(buffer, lineterminator="\n")
-    writer.writerow(COLUMNS)
-    for row in rows:
-        writer.writerow([f"{v:.6g}" if isinstance(v, float) else v
-                         for v in dataclasses.astuple(row)])
-    return buffer.getvalue()
+    return csv_text(rows, Row)
 
 
 def table_markdown(rows: list[Row]) -> str:
-    lines = ["| run | law | mode | human | advancement (s) | human work (J) | "
-             "mean force (N) | peak force (N) | max tracking error (mm) | "
-             "max abs tau (N m) | saturated steps |",
-             "|" + "---|" * len(COLUMNS)]
-    for r in rows:
-        lines.append(
-            f"| {r.run} | {r.law} | {r.mode} | {r.human} | "
-            f"{r.advancement_s:+.3f} | {r.human_work_j:.3f} | "
-            f"{r.mean_abs_force_n:.2f} | {r.peak_force_n:.2f} | "
-            f"{r.max_tracking_error_m * 1e3:.2f} | {r.max_abs_tau:.2f} | "
-            f"{r.saturated_steps} |")
-    return "\n".join(lines) + "\n"
+    return markdown(rows, MARKDOWN)
 
 
 def comparison_figures(logs: dict[str, RunLog]) -> dict:

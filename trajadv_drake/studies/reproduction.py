@@ -1,25 +1,16 @@
 """``trajadv reproduce``: the paper's RESULTS section from this code.
 
-Table I's six test wrenches each run on their own while the reference moves
-in +x, with ``psi_dot_upper = 10``; a seventh run has no wrench, and an
-eighth has no wrench and an ideal sensor (the paper's Fig. 3 floor). The
-real-robot scenario pushes in +x continuously from t = 30 s to the end. The
-runs with the same sensor are alike until the first push at t = 8 s: that
-prefix runs once, and the runs branch from a copy of it, in parallel over the
-cores (the logs are those of each run alone). Each run's scenario is written beside its log,
-so any row re-runs alone with ``trajadv run``.
+The paper's runs (``paper``) go through ``batch.run_all``: those with the
+same sensor are alike until the first push at t = 8 s, so that prefix runs
+once and the runs branch from a copy of it, in parallel over the cores (the
+logs are those of each run alone). Each row of the results table checks the
+paper's claim for its run on the logs. Each run's scenario is written beside
+its log, so any row re-runs alone with ``trajadv run``.
 """
 
 from __future__ import annotations
 
-import csv
-import dataclasses
-import io
-import math
-import multiprocessing
-import os
 import sys
-import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -27,39 +18,17 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..common.errors import InputError
-from ..common.interrupts import deferred_interrupts, signals_blocked, worker_handlers
 from ..common.output import staged_dir
-from ..runs.closed_loop import simulate, simulate_branches
-from ..runs.diagnostics import run_warnings
+from ..common.processes import check_jobs
 from ..runs.run_log import RunLog
-from ..runs.scenario import Scenario, SensorConfig, WrenchPulse, dump_scenario
+from ..runs.scenario import Scenario
 from ..runs.verdict import AGNOSTIC, ASSISTIVE, NO_WRENCH, both, classify_run, push_windows
+from .batch import run_all, save_figures, write_per_run
+from .paper import CONTINUOUS_START, NO_PUSH, PUSH_START, TABLE_I, paper_scenarios
+from .tables import Column, csv_text, markdown
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
-
-# Table I (forces in N); "assistive" is the paper's classification.
-TABLE_I = {
-    "a": ([10, 0, 0, 0, 0, 0], True),
-    "b": ([5, 10, 0, 0, 0, 0], True),
-    "c": ([5, 0, 10, 0, 0, 0], True),
-    "d": ([-10, 0, 0, 0, 0, 0], False),
-    "e": ([0, -10, 0, 0, 0, 0], False),
-    "f": ([0, 0, 10, 0, 0, 0], False),
-}
-PUSH_START = 8.0  # s: psi = t = 8 is in the reference's +x phase (7.5 to 12.5 s)
-TABLE_DURATION = 20.0  # s
-CONTINUOUS_START = 30.0  # s, as in the paper's real-robot run
-CONTINUOUS_DURATION = 60.0  # s
-CONTINUOUS_FORCE = 10.0  # N along +x
-CONTINUOUS_RAMP = 0.5  # s
-# An assumed F/T noise profile (no figures for iCub's foot sensor are given in
-# the paper): white noise of 0.2 N / 0.005 N m std, and residual offsets after
-# the usual zeroing at start-up of 0.1 N / 0.002 N m.
-REALISTIC_SENSOR = SensorConfig(
-    noise_std=[0.2, 0.2, 0.2, 0.005, 0.005, 0.005],
-    bias=[0.1, -0.1, 0.1, 0.002, -0.002, 0.002], cutoff=20.0)
 
 ADVANCES_S = 0.1  # psi(T) - T of an assistive run (the closed-loop test's bound)
 STILL_S = 1e-3  # |psi(T) - T| of an agnostic run
@@ -69,30 +38,6 @@ SETTLED_ERROR_M = 1e-3  # tracking error bound 2 s after a push
 SETTLE_S = 2.0
 
 
-NO_PUSH = ("none", "none_ideal")  # no wrench; realistic and ideal sensor
-
-
-def paper_scenarios(base: Scenario | None = None) -> dict[str, Scenario]:
-    """The reproduction's runs: Table I's a..f, ``none``, ``none_ideal``, ``continuous``.
-
-    ``base`` gives every setting but the pushes and the duration (and the
-    sensor of ``none_ideal``, which has none of its noise); by default the
-    paper's, with the assumed realistic sensor noise.
-    """
-    base = base or Scenario(sensor=REALISTIC_SENSOR)
-
-    def with_pushes(duration, pushes):
-        return dataclasses.replace(base, duration=duration, wrenches=pushes)
-
-    runs = {name: with_pushes(TABLE_DURATION, [WrenchPulse(
-        start=PUSH_START, duration=0.75, wrench=[float(f) for f in wrench])])
-        for name, (wrench, _) in TABLE_I.items()}
-    runs["none"] = with_pushes(TABLE_DURATION, [])
-    runs["none_ideal"] = dataclasses.replace(runs["none"], sensor=SensorConfig())
-    runs["continuous"] = with_pushes(CONTINUOUS_DURATION, [WrenchPulse(
-        start=CONTINUOUS_START, duration=math.inf,
-        wrench=[CONTINUOUS_FORCE, 0, 0, 0, 0, 0], ramp=CONTINUOUS_RAMP)])
-    return runs
 
 
 @dataclass
@@ -172,154 +117,26 @@ def table_rows(logs: dict[str, RunLog]) -> list[Row]:
     return rows
 
 
-COLUMNS = ("run", "classification", "advancement_s", "max_psi_dot",
-           "max_tracking_error_m", "max_abs_tau", "saturated", "tracking_ok",
-           "paper_claim", "claim")
-
-
-def _cells(row: Row) -> list[str]:
-    values = [getattr(row, c) for c in COLUMNS]
-    return [f"{v:.6g}" if isinstance(v, float) else str(v) for v in values]
+MARKDOWN = (
+    Column("run", lambda r: r.run),
+    Column("classification", lambda r: r.classification),
+    Column("advancement (s)", lambda r: f"{r.advancement_s:+.4f}"),
+    Column("max psi_dot", lambda r: f"{r.max_psi_dot:.3f}"),
+    Column("max tracking error (mm)", lambda r: f"{r.max_tracking_error_m * 1e3:.3f}"),
+    Column("max abs tau (N m)", lambda r: f"{r.max_abs_tau:.2f}"),
+    Column("saturated", lambda r: "yes" if r.saturated else "no"),
+    Column("tracking bound", lambda r: "ok" if r.tracking_ok else "exceeded"),
+    Column("paper's claim", lambda r: r.paper_claim),
+    Column("holds", lambda r: r.claim),
+)
 
 
 def table_csv(rows: list[Row]) -> str:
-    buffer = io.StringIO()
-    writer = csv.writer(buffer, lineterminator="\n")
-    writer.writerow(COLUMNS)
-    writer.writerows(_cells(r) for r in rows)
-    return buffer.getvalue()
+    return csv_text(rows, Row)
 
 
 def table_markdown(rows: list[Row]) -> str:
-    header = ("| run | classification | advancement (s) | max psi_dot | "
-              "max tracking error (mm) | max abs tau (N m) | saturated | "
-              "tracking bound | paper's claim | holds |")
-    lines = [header, "|" + "---|" * 10]
-    for r in rows:
-        lines.append(
-            f"| {r.run} | {r.classification} | {r.advancement_s:+.4f} | "
-            f"{r.max_psi_dot:.3f} | {r.max_tracking_error_m * 1e3:.3f} | "
-            f"{r.max_abs_tau:.2f} | {'yes' if r.saturated else 'no'} | "
-            f"{'ok' if r.tracking_ok else 'exceeded'} | {r.paper_claim} | "
-            f"{r.claim} |")
-    return "\n".join(lines) + "\n"
-
-
-def _process_pool(jobs: int):
-    """``map_branches`` for ``simulate_branches``: a pool forked after the prefix."""
-    def run(function, names):
-        pool = None
-        try:
-            with signals_blocked():
-                pool = multiprocessing.get_context("fork").Pool(
-                    jobs, initializer=worker_handlers)
-            yield from pool.imap_unordered(function, names)
-        finally:
-            if pool is not None:
-                with deferred_interrupts():
-                    pool.terminate()
-    return run
-
-
-def run_all(scenarios: dict[str, Scenario], folder: Path, *,
-            jobs: int | None = None, progress=sys.stderr) -> dict[str, RunLog]:
-    """Runs the scenarios into ``folder/NAME`` (shared prefix, parallel branches).
-
-    Scenarios that differ only in their pushes and duration share a prefix;
-    each such group runs in turn. With ``jobs`` > 1, a scenario that shares
-    its prefix with no other runs alone in a side process meanwhile, on the
-    core that a prefix leaves idle; if none shares a prefix, a pool of
-    ``jobs`` processes runs them all.
-    """
-    if jobs is not None and jobs < 1:
-        raise InputError(f"jobs must be >= 1, got {jobs}")
-    jobs = min(jobs or os.cpu_count() or 1, len(scenarios))
-    # The longest run first, so the last worker does not start it alone.
-    ordered = dict(sorted(scenarios.items(), key=lambda item: -item[1].duration))
-    groups: dict[str, dict[str, Scenario]] = {}
-    for name, scenario in ordered.items():
-        key = dump_scenario(dataclasses.replace(scenario, wrenches=[], duration=0.0))
-        groups.setdefault(key, {})[name] = scenario
-    start = time.perf_counter()
-    print(f"running {len(ordered)} scenarios on {jobs} processes", file=progress)
-    logs = {}
-
-    def report(results):
-        for name, log in results:
-            (folder / name).mkdir(parents=True)
-            log.write(folder / name)
-            logs[name] = log
-            print(f"  [{len(logs)}/{len(ordered)}] {name:<10} (elapsed "
-                  f"{time.perf_counter() - start:5.1f} s)", file=progress,
-                  flush=True)
-            for warning in run_warnings(log):
-                print(f"  {name}: warning: {warning}", file=progress)
-            yield name, log
-
-    shared = [group for group in groups.values() if len(group) > 1]
-    alone = [next(iter(group.items())) for group in groups.values()
-             if len(group) == 1]
-    if not shared and jobs > 1:
-        # No prefix to share (``trajadv compare``): a pool of jobs runs them.
-        for _ in report(_process_pool(jobs)(_simulate_named, alone)):
-            pass
-        return {name: logs[name] for name in scenarios}
-    side = []
-    try:
-        if jobs > 1:
-            for item in alone:
-                with signals_blocked():  # no process unaccounted for
-                    side.append(_start_alone(*item))
-        for group in shared:
-            simulate_branches(group, map_branches=lambda function, names:
-                              report(_process_pool(jobs)(function, names)))
-        for _ in report(_finish_alone(*process) for process in side):
-            pass
-    finally:  # after an interrupt or an error, the side runs end too
-        with deferred_interrupts():
-            for _, process, _ in side:
-                if process.is_alive():
-                    process.terminate()
-                process.join()
-    if jobs == 1:
-        for _ in report(_simulate_named(item) for item in alone):
-            pass
-    return {name: logs[name] for name in scenarios}
-
-
-def _simulate_named(item: tuple[str, Scenario]) -> tuple[str, RunLog]:
-    name, scenario = item
-    return name, simulate(scenario)
-
-
-def _start_alone(name: str, scenario: Scenario):
-    """A forked process running ``simulate(scenario)``; see ``_finish_alone``.
-
-    Start it inside ``signals_blocked`` (see ``interrupts``)."""
-    context = multiprocessing.get_context("fork")
-    receiver, sender = context.Pipe(duplex=False)
-    process = context.Process(target=_run_alone, args=(sender, scenario))
-    process.start()
-    sender.close()
-    return name, process, receiver
-
-
-def _run_alone(sender, scenario: Scenario) -> None:
-    worker_handlers()
-    try:
-        result = simulate(scenario)
-    except Exception as error:  # re-raised in the parent by _finish_alone
-        result = error
-    sender.send(result)
-    sender.close()
-
-
-def _finish_alone(name: str, process, receiver) -> tuple[str, RunLog]:
-    result = receiver.recv()
-    process.join()
-    if isinstance(result, Exception):
-        raise result
-    return name, result
+    return markdown(rows, MARKDOWN)
 
 
 def paper_figure_makers(logs: dict[str, RunLog], rows: list[Row]
@@ -353,46 +170,6 @@ def paper_figures(logs: dict[str, RunLog], rows: list[Row]
             in paper_figure_makers(logs, rows).items()}
 
 
-_DRAWING = None  # (figure makers, folder) while a pool draws them
-
-
-def _draw(stem: str) -> str:
-    from .figures import save
-
-    makers, folder = _DRAWING
-    save(makers[stem](), folder, stem)
-    return stem
-
-
-def save_figures(makers: dict[str, Callable[[], Figure]], folder: Path, *,
-                 jobs: int) -> None:
-    """Draws and writes each figure (PNG and SVG), ``jobs`` at a time.
-
-    Drawing is most of ``reproduce``'s time after the runs; a process pool
-    forked with the runs in memory draws the figures side by side.
-    """
-    global _DRAWING
-    _DRAWING = (makers, folder)
-    try:
-        if jobs > 1:
-            for _ in _process_pool(min(jobs, len(makers)))(_draw, list(makers)):
-                pass
-        else:
-            for stem in makers:
-                _draw(stem)
-    finally:
-        _DRAWING = None
-
-
-def write_per_run(write: Callable[[RunLog, Path], object],
-                  logs: dict[str, RunLog], folder: Path, *,
-                  jobs: int | None = None) -> None:
-    """Calls ``write(log, folder / NAME)`` for each run, over a process pool."""
-    jobs = min(jobs or os.cpu_count() or 1, len(logs))
-    with multiprocessing.get_context("fork").Pool(jobs) as pool:
-        pool.starmap(write, [(log, folder / name) for name, log in logs.items()])
-
-
 def reproduce(out_dir: Path, *, jobs: int | None = None,
               base: Scenario | None = None,
               per_run: Callable[[RunLog, Path], object] | None = None,
@@ -403,7 +180,7 @@ def reproduce(out_dir: Path, *, jobs: int | None = None,
     (``trajadv reproduce --html``: its Meshcat recording).
     """
     scenarios = paper_scenarios(base)
-    jobs = jobs or os.cpu_count() or 1
+    jobs = check_jobs(jobs)
     with staged_dir(out_dir) as tmp:
         logs = run_all(scenarios, tmp / "runs", jobs=jobs, progress=progress)
         if per_run is not None:
@@ -414,10 +191,3 @@ def reproduce(out_dir: Path, *, jobs: int | None = None,
         save_figures(paper_figure_makers(logs, rows), tmp, jobs=jobs)
     print(table_markdown(rows), file=progress)
     return rows
-
-
-def write_scenarios(folder: Path) -> None:
-    """Writes the reproduction's scenarios as YAML (the ``scenarios/`` folder)."""
-    folder.mkdir(parents=True, exist_ok=True)
-    for name, scenario in paper_scenarios().items():
-        (folder / f"{name}.yaml").write_text(dump_scenario(scenario))

@@ -221,9 +221,9 @@ def test_run_plot_labels_each_run_as_its_table_row(results):
     _, rows, logs = results
     for name, log in logs.items():
         fig = run_figure(log)
-        (legend,) = fig.legends
-        texts = [t.get_text() for t in legend.get_texts()]
-        assert texts[0] == f"(this run) {rows[name].classification}", name
+        runs, _ = fig.legends  # the run's colour; the line styles
+        texts = [t.get_text() for t in runs.get_texts()]
+        assert texts == [f"this run: {rows[name].classification}"], name
         plt.close(fig)
 
 

@@ -1,11 +1,15 @@
 """The figures of ``trajadv compare``: laws and baselines side by side, V, the Remark's drift.
 
 - ``compare_figure``: psi - t, the human's force and the tracking error of
-  every law and mode against one human.
+  every law and mode against one human; a force that is the same under every
+  controller (a scripted push) is drawn once, as such.
 - ``lyapunov_figure``: V of eq. lyapunov-function and its finite difference
   for one run, the samples where the Proposition's premises hold shaded.
 - ``psi_ddot_drift_figure``: psi_dot and psi - t of the paper's law and the
   Remark's psi_ddot law, and how much psi - t moves once the push is over.
+
+Panel titles carry no letters: they would read as Table I's runs a to f
+(push (a) is in the titles).
 """
 
 from __future__ import annotations
@@ -18,14 +22,20 @@ from matplotlib.figure import Figure
 from ..runs.run_log import RunLog
 from .figures import plt  # figures selects matplotlib's Agg backend
 
-# One colour per controller; the baselines are dashed.
+# One colour per controller; the baselines are dashed, their dashes offset by
+# one dash so that where both keep psi = t the line alternates their colours
+# rather than one hiding the other.
 STYLES = {
     "paper": ("#1f4e9c", "-"),
     "authors": ("#6a4c93", "-"),
     "psi_ddot": ("#2a9d8f", "-"),
-    "time": ("#d62828", "--"),
-    "impedance": ("#f77f00", "--"),
+    "time": ("#d62828", (0, (3, 3))),
+    "impedance": ("#f77f00", (3, (3, 3))),
 }
+SAME_FORCE = dict(color="k", ls="-", lw=1.3)  # one force for every controller
+# Curves closer than this fraction of their peak are one line to the eye
+# (a panel is some 200 px tall).
+COINCIDE = 1e-3
 LABELS = {
     "paper": "paper's law (eq. update-rule)",
     "authors": "authors' law ($\\Omega f$ projection)",
@@ -35,11 +45,14 @@ LABELS = {
 }
 
 
-def _outside_legend(fig, ax, rows: int = 2) -> None:
-    """One legend under the panels, off the data (``ax``'s lines)."""
-    handles, labels = ax.get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=-(-len(labels) // rows),
-               fontsize=9, frameon=False)
+def _outside_legend(fig, axes, rows: int = 2) -> None:
+    """One legend under the panels, off the data: the labelled lines of ``axes``."""
+    entries = {}
+    for ax in axes:
+        for handle, label in zip(*ax.get_legend_handles_labels(), strict=True):
+            entries.setdefault(label, handle)
+    fig.legend(list(entries.values()), list(entries), loc="lower center",
+               ncol=-(-len(entries) // rows), fontsize=9, frameon=False)
     fig.tight_layout(rect=(0, 0.035 * (rows + 1), 1, 0.97))
 
 
@@ -48,31 +61,60 @@ def _interaction_start(log: RunLog) -> float:
     return float(log["t"][np.argmax(acting)]) if acting.any() else 0.0
 
 
+def _human_force(log: RunLog) -> np.ndarray:
+    """||f||: the norm of the force the human applies, per sample."""
+    return np.linalg.norm(log["wrench_applied"][:, :3], axis=1)
+
+
+def same_force(runs: Mapping[str, RunLog]) -> bool:
+    """Whether the human's force is one curve under every run (a scripted push).
+
+    The same sample times and forces within ``COINCIDE`` of the peak.
+    """
+    logs = list(runs.values())
+    t, force = logs[0]["t"], _human_force(logs[0])
+    tolerance = COINCIDE * max(float(np.abs(force).max()), 1e-12)
+    return all(np.array_equal(log["t"], t)
+               and np.abs(_human_force(log) - force).max() <= tolerance
+               for log in logs[1:])
+
+
 def compare_figure(runs: Mapping[str, RunLog], title: str) -> Figure:
-    """psi - t, ||f|| and ||x - x_d|| of each run (keys of ``STYLES``)."""
+    """psi - t, ||f|| and ||x - x_d|| of each run (keys of ``STYLES``).
+
+    A force that is the same under every run is drawn once, labelled so;
+    otherwise one curve per run.
+    """
     fig, axes = plt.subplots(3, 1, figsize=(11, 8), sharex=True)
+    one_force = len(runs) > 1 and same_force(runs)
     for name, log in runs.items():
         color, style = STYLES[name]
         t = log["t"]
         kw = dict(color=color, ls=style, lw=1.3, label=LABELS[name])
         axes[0].plot(t, log["psi"] - t, **kw)
-        axes[1].plot(t, np.linalg.norm(log["wrench_applied"][:, :3], axis=1),
-                     **kw)
+        if not one_force:
+            axes[1].plot(t, _human_force(log), **kw)
         axes[2].plot(t, 1e3 * log.tracking_error(), **kw)
     first = next(iter(runs.values()))
+    force_title = "the human's force on the foot"
+    if one_force:
+        axes[1].plot(first["t"], _human_force(first), **SAME_FORCE,
+                     label=f"the human's force, the same under all {len(runs)} "
+                           "controllers")
+        force_title += ": the same under every controller"
     start = _interaction_start(first)
     axes[0].set_ylabel("$\\psi - t$ (s)")
-    axes[0].set_title("(a) advancement along the path")
+    axes[0].set_title("advancement along the path")
     axes[1].set_ylabel("$\\|f\\|$ (N)")
-    axes[1].set_title("(b) the human's force on the foot")
+    axes[1].set_title(force_title)
     axes[2].set_ylabel("$\\|x - x_d\\|$ (mm)")
-    axes[2].set_title("(c) tracking error")
+    axes[2].set_title("tracking error")
     axes[2].set_xlabel("time (s)")
     axes[2].set_xlim(start - 1.0, min(first["t"][-1], start + 6.0))
     for ax in axes:
         ax.grid(alpha=0.3)
     fig.suptitle(f"Laws and baselines: {title}")
-    _outside_legend(fig, axes[0])
+    _outside_legend(fig, axes[:2], rows=2 + one_force)
     return fig
 
 
@@ -91,7 +133,7 @@ def premises(log: RunLog) -> np.ndarray:
 def _shade(ax, t: np.ndarray, mask: np.ndarray, label: str) -> None:
     """Shades the sample intervals [t_k, t_k+1) where ``mask`` holds."""
     edges = np.flatnonzero(np.diff(np.concatenate([[0], mask.astype(int), [0]])))
-    for i, (begin, end) in enumerate(zip(edges[::2], edges[1::2])):
+    for i, (begin, end) in enumerate(zip(edges[::2], edges[1::2], strict=True)):
         ax.axvspan(t[begin], t[min(end, len(t) - 1)], color="#2a9d8f",
                    alpha=0.18, lw=0, label=label if i == 0 else None)
 
@@ -106,7 +148,7 @@ def lyapunov_figure(log: RunLog) -> Figure:
     fig, axes = plt.subplots(2, 1, figsize=(11, 6.5), sharex=True)
     axes[0].semilogy(t[window], V[window], color="#1f4e9c", label="$V$")
     axes[0].set_ylabel("$V$ (m$^2$/s$^2$)")
-    axes[0].set_title("(a) $V = \\frac{1}{2}\\|\\dot{\\tilde x}\\|^2 + "
+    axes[0].set_title("$V = \\frac{1}{2}\\|\\dot{\\tilde x}\\|^2 + "
                       "\\frac{1}{2}\\int\\dot{\\tilde x}^T K_P "
                       "\\int\\dot{\\tilde x}$ (eq. lyapunov-function)")
     steps = window[:-1]
@@ -114,7 +156,7 @@ def lyapunov_figure(log: RunLog) -> Figure:
                  label="$(V_{k+1} - V_k)/h$, $h$ = 10 ms")
     axes[1].axhline(0.0, color="k", lw=0.8)
     axes[1].set_ylabel("$dV/dt$ (m$^2$/s$^3$)")
-    axes[1].set_title("(b) its finite difference over each control period")
+    axes[1].set_title("its finite difference over each control period")
     axes[1].set_xlabel("time (s)")
     for ax in axes:
         _shade(ax, t[:-1][steps], held[steps],
@@ -122,7 +164,7 @@ def lyapunov_figure(log: RunLog) -> Figure:
                "\\dot x^T \\partial_\\psi x_d / \\|\\partial_\\psi x_d\\|^2$")
         ax.grid(alpha=0.3)
     fig.suptitle("Lyapunov function under Table I's push (a), the paper's law")
-    _outside_legend(fig, axes[1], rows=1)
+    _outside_legend(fig, axes[1:], rows=1)
     return fig
 
 
@@ -140,16 +182,16 @@ def psi_ddot_drift_figure(runs: Mapping[str, RunLog]) -> Figure:
         after = t >= start + 2.0
         axes[2].plot(t[after], 1e3 * (lead[after] - lead[after][0]), **kw)
     axes[0].set_ylabel("$\\dot\\psi$ (-)")
-    axes[0].set_title("(a) $\\dot\\psi$ during the push")
+    axes[0].set_title("$\\dot\\psi$ during the push")
     axes[1].set_ylabel("$\\psi - t$ (s)")
-    axes[1].set_title("(b) the lead over the whole run")
+    axes[1].set_title("the lead over the whole run")
     axes[2].set_ylabel("change of $\\psi - t$ (ms)")
-    axes[2].set_title("(c) drift once the push is over: $\\psi - t$ from "
+    axes[2].set_title("drift once the push is over: $\\psi - t$ from "
                       "2 s after the push starts")
     for ax in axes:
         ax.grid(alpha=0.3)
         ax.set_xlabel("time (s)")
     fig.suptitle("The Remark's $\\ddot\\psi$ law, $\\psi$ by double "
                  "integration, with sensor noise")
-    _outside_legend(fig, axes[1], rows=1)
+    _outside_legend(fig, axes[1:2], rows=1)
     return fig

@@ -1,11 +1,14 @@
 """Figures in the layout of the paper's Fig. 3 (tracking error, no wrench), Fig. 5 and Fig. 6.
 
-Fig. 5 and Fig. 6 have six panels, titled as the paper's sub-figures: (a) the
-external interaction wrench, (b) the correction wrench, (c) psi_dot, (d) psi,
-(e) the reference trajectory, (f) the trajectory tracking error. Runs with an
-assistive push are drawn in cool colours, agnostic ones in warm colours and
-runs without a push in grey. Every legend sits in a row above the panels, off
-the data. The builders return a Figure; ``save`` writes it as PNG and SVG.
+Fig. 5 and Fig. 6 have the six panels of the paper's sub-figures: the
+external interaction wrench, the correction wrench, psi_dot, psi, the
+reference trajectory and the trajectory tracking error. Their titles carry no
+sub-figure letters, which would read as Table I's runs a to f. Colour is the
+run: runs with an assistive push in cool colours, agnostic ones in warm
+colours and runs without a push in grey, each labelled ``run <name>: <kind>``.
+Line style is the quantity (the force along x, y or z; the reference with
+psi = t), keyed in a legend of its own. Every legend sits above the panels,
+off the data. The builders return a Figure; ``save`` writes it as PNG and SVG.
 """
 
 from __future__ import annotations
@@ -16,33 +19,35 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
-from matplotlib.lines import Line2D  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
 
-from ..runs.run_log import RunLog  # noqa: E402
-from ..runs.verdict import NO_WRENCH, classify_run, is_assistive, motion_axis  # noqa: E402
+from ..runs.run_log import RunLog
+from ..runs.verdict import NO_WRENCH, classify_run, is_assistive, motion_axis
 
 ASSISTIVE_COLORS = ("#1f4e9c", "#2a9d8f", "#6a4c93", "#3a86ff")
 AGNOSTIC_COLORS = ("#d62828", "#f77f00", "#b5651d", "#e76f51")
 NO_WRENCH_COLOR = "#555555"
-FORCE_STYLES = ("-", "--", ":")  # f_x, f_y, f_z in panel (a)
-PSI_EQUALS_T = dict(color="k", ls=(0, (1, 1.5)), lw=1.2)  # psi = t in (d), (e)
-# A row above the panels; it carries the figure's title, which constrained
-# layout would otherwise place over it.
-LEGEND = dict(loc="outside upper center", fontsize=8, frameon=False,
-              title_fontsize=12)
-
-# The paper's sub-figures of Fig. 5 and Fig. 6, and the y label of each.
-TITLES = {
-    "wrench": "(a) External interaction wrench",
-    "correction": r"(b) Correction wrench $\alpha\,\dot{x}_d/\|\dot{x}_d\|$",
-    "psi_dot": r"(c) $\dot{\psi}$",
-    "psi": r"(d) $\psi$",
-    "reference": "(e) Reference trajectory",
-    "error": "(f) Trajectory tracking error",
-}
+FORCE_STYLES = ("-", "--", ":")  # the force along x, y, z
+FORCE_LABELS = tuple(f"force along {axis}" for axis in "xyz")
+PSI_EQUALS_T = dict(color="k", ls=(0, (1, 1.5)), lw=1.2)  # psi = t and x_d(t)
+PSI_EQUALS_T_LABEL = r"reference with $\psi = t$"
+STYLE_COLOR = "0.35"  # the line-style key's lines: a style, not a run
+# A row above the panels. The runs' legend carries the figure's title, which
+# constrained layout would otherwise place in the legends' row, over them.
+LEGEND = dict(fontsize=8, frameon=False)
+TITLE_SIZE, KEY_TITLE_SIZE = 12, 10  # the figure's title; the style key's
+# The panels' titles: the paper's sub-figures of Fig. 5 and Fig. 6, in order.
+TITLES = (
+    "External interaction wrench",
+    r"Correction wrench $\alpha\,\dot{x}_d/\|\dot{x}_d\|$",
+    r"$\dot{\psi}$",
+    r"$\psi$",
+    "Reference trajectory",
+    "Trajectory tracking error",
+)
 
 
 def save(fig: Figure, out_dir: Path, stem: str) -> list[Path]:
@@ -81,20 +86,27 @@ def advancement_figure(runs: Mapping[str, RunLog], kinds: Mapping[str, str],
                        ) -> Figure:
     """The six panels of Fig. 5 / Fig. 6 for a set of runs along one world axis.
 
-    ``kinds`` labels each run (``run_classification.classify_run``);
-    ``zoom`` (s) narrows panels (a) to (c) to the pushes.
+    ``kinds`` classifies each run (``verdict.classify_run``); each is
+    labelled ``run <name>: <kind>``. ``zoom`` (s) narrows the wrench,
+    correction and psi_dot panels to the pushes.
     """
-    colors = _colors(kinds)
+    return _advancement({f"run {name}: {kinds[name]}": (log, kinds[name])
+                         for name, log in runs.items()}, title, zoom)
+
+
+def _advancement(runs: Mapping[str, tuple[RunLog, str]], title: str,
+                 zoom: tuple[float, float] | None) -> Figure:
+    """``advancement_figure`` of runs keyed by their legend label, with their kind."""
+    colors = _colors({label: kind for label, (_, kind) in runs.items()})
     fig, axes = plt.subplots(3, 2, figsize=(13, 10.5), layout="constrained")
     (ax_f, ax_c), (ax_pd, ax_p), (ax_x, ax_e) = axes
-    first = next(iter(runs.values()))
+    first = next(iter(runs.values()))[0]
     axis = motion_axis(first)
-    axis_name = "xyz"[axis]
-    handles, styles = [], set()
-    for name, log in runs.items():
-        t, color = log["t"], colors[name]
+    run_handles, forces = [], set()
+    for label, (log, _) in runs.items():
+        t, color = log["t"], colors[label]
         for k in _forces_drawn(log, axis):
-            styles.add(k)
+            forces.add(k)
             ax_f.plot(t, log["wrench_measured"][:, k], FORCE_STYLES[k],
                       color=color, lw=1)
         ax_c.plot(t, log["correction"][:, axis], color=color)
@@ -102,30 +114,34 @@ def advancement_figure(runs: Mapping[str, RunLog], kinds: Mapping[str, str],
         ax_p.plot(t, log["psi"], color=color)
         ax_x.plot(t, log["x_d"][:, axis], color=color)
         ax_e.plot(t, 1e3 * log.tracking_error(), color=color)
-        handles.append(Line2D([], [], color=color, label=f"({name}) {kinds[name]}"))
+        run_handles.append(Line2D([], [], color=color, label=label))
     ax_p.plot(first["t"], first["t"], **PSI_EQUALS_T)
     ax_x.plot(first["t"], _time_reference(first, axis), **PSI_EQUALS_T)
-    handles += [Line2D([], [], color="0.35", ls=FORCE_STYLES[k], lw=1,
-                       label=f"(a) $f_{'xyz'[k]}$") for k in sorted(styles)]
-    handles.append(Line2D([], [], **PSI_EQUALS_T,
-                          label=r"(d), (e) with $\psi = t$"))
-    labels = {
-        ax_f: "measured force (N)",
-        ax_c: f"correction along {axis_name} (m/s$^2$)",
-        ax_pd: r"$\dot{\psi}$ (-)",
-        ax_p: r"$\psi$ (s)",
-        ax_x: f"$x_d$ along {axis_name} (m)",
-        ax_e: r"$\|x - x_d\|$ (mm)",
-    }
-    for ax, key in zip(axes.flat, TITLES):
-        ax.set_title(TITLES[key])
-        ax.set_ylabel(labels[ax])
+    style_handles = [Line2D([], [], color=STYLE_COLOR, ls=FORCE_STYLES[k], lw=1,
+                            label=FORCE_LABELS[k]) for k in sorted(forces)]
+    style_handles.append(Line2D([], [], **PSI_EQUALS_T, label=PSI_EQUALS_T_LABEL))
+    axis_name = "xyz"[axis]
+    y_labels = (
+        "measured force (N)",
+        f"correction along {axis_name} (m/s$^2$)",
+        r"$\dot{\psi}$ (-)",
+        r"$\psi$ (s)",
+        f"$x_d$ along {axis_name} (m)",
+        r"$\|x - x_d\|$ (mm)",
+    )
+    for ax, panel, y_label in zip(axes.flat, TITLES, y_labels, strict=True):
+        ax.set_title(panel)
+        ax.set_ylabel(y_label)
         ax.set_xlabel("time (s)")
         ax.grid(alpha=0.3)
     if zoom is not None:
         for ax in (ax_f, ax_c, ax_pd):
             ax.set_xlim(*zoom)
-    fig.legend(handles=handles, ncol=min(len(handles), 5), title=title, **LEGEND)
+    fig.legend(handles=run_handles, ncol=min(len(run_handles), 3), title=title,
+               title_fontsize=TITLE_SIZE, loc="outside upper left", **LEGEND)
+    fig.legend(handles=style_handles, ncol=1 + (len(style_handles) > 2),
+               title="line style", title_fontsize=KEY_TITLE_SIZE,
+               loc="outside upper right", **LEGEND)
     return fig
 
 
@@ -137,7 +153,7 @@ def tracking_error_figure(panels: Mapping[str, RunLog]) -> Figure:
     """
     fig, axes = plt.subplots(len(panels), 1, figsize=(9, 2.6 + 2.4 * len(panels)),
                              layout="constrained", squeeze=False)
-    for ax, (title, log) in zip(axes[:, 0], panels.items()):
+    for ax, (title, log) in zip(axes[:, 0], panels.items(), strict=True):
         error = 1e3 * (log["x"] - log["x_d"])
         for k in range(3):
             ax.plot(log["t"], error[:, k], lw=1, color=f"C{k}")
@@ -149,16 +165,21 @@ def tracking_error_figure(panels: Mapping[str, RunLog]) -> Figure:
     handles = [Line2D([], [], color=f"C{k}", lw=1, label=f"${'xyz'[k]}$ component")
                for k in range(3)]
     handles.append(Line2D([], [], color="k", lw=1.5, label=r"$\|x - x_d\|$"))
-    fig.legend(handles=handles, ncol=4, **LEGEND,
-               title="Trajectory tracking error under no external wrenches")
+    fig.legend(handles=handles, ncol=4, loc="outside upper center", **LEGEND,
+               title="Trajectory tracking error under no external wrenches",
+               title_fontsize=TITLE_SIZE)
     return fig
 
 
 def run_figure(log: RunLog) -> Figure:
-    """Fig. 5's panels for one run (``trajadv run --plot``), labelled as the table would."""
-    return advancement_figure({"this run": log}, {"this run": classify_run(log)},
-                              "Trajectory advancement along "
-                              f"{'xyz'[motion_axis(log)]}, one run")
+    """Fig. 5's panels for one run (``trajadv run --plot``), labelled ``this run: <kind>``.
+
+    The run is not one of Table I's, so it carries no run letter.
+    """
+    kind = classify_run(log)
+    return _advancement({f"this run: {kind}": (log, kind)},
+                        f"Trajectory advancement along {'xyz'[motion_axis(log)]}, "
+                        "one run", None)
 
 
 def plot_run(log: RunLog, out_dir: Path) -> list[Path]:

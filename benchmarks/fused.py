@@ -121,12 +121,11 @@ def fused_loop(scenario: Scenario):
     path = reference_path(scenario.reference, foot.CalcPoseInWorld(home))
     method = builder.AddSystem(FusedMethod(plant, foot, path,
                                            method_config(scenario)))
-    builder.Connect(plant.get_state_output_port(),
+    builder.Connect(station.port("plant_state"),
                     method.GetInputPort("plant_state"))
     builder.Connect(station.wrench_measured_output,
                     method.GetInputPort("wrench_measured"))
-    builder.Connect(method.GetOutputPort("tau"),
-                    plant.get_actuation_input_port())
+    builder.Connect(method.GetOutputPort("tau"), station.port("actuation"))
     diagram = builder.Build()
     calculator = TaskTermsCalculator(plant, foot)
     J = calculator.calc(home).J
@@ -221,7 +220,7 @@ def main(argv=None) -> int:
     _, context = step_cpu_us(diagram, setup, 1000)
     out["structured_psi_minus_t_at_1_5_s"] = float(
         loop.method.psi_output.Eval(
-            loop.method.advancement.GetMyContextFromRoot(context))[0]
+            loop.method.diagram.GetMyContextFromRoot(context))[0]
         - context.get_time())
     text = json.dumps(out, indent=2)
     print(text)

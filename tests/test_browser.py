@@ -103,7 +103,7 @@ def assert_shows_the_leg(driver, png_path):
 
 def start_cli_live():
     live = subprocess.Popen(
-        [sys.executable, "-m", "trajadv_drake.apps.cli", "live", "--port", "0"],
+        [sys.executable, "-m", "trajadv_drake", "live", "--port", "0"],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     line = live.stdout.readline()
     match = re.search(r"open (http://localhost:\d+) ", line)

@@ -7,6 +7,7 @@ t = 1 s for 0.75 s meets a reference moving in +x.
 
 import numpy as np
 import pytest
+from pydrake.systems.framework import Diagram
 from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RollPitchYaw, RotationMatrix
 
@@ -34,22 +35,40 @@ def along():
 
 
 def feedthrough_edges(diagram, extra=()):
-    """The same-instant dependency graph of ``diagram``.
+    """The same-instant dependency graph of ``diagram``, subdiagrams flattened.
 
-    Nodes are (system, "u", i) and (system, "y", j); edges are the diagram's
-    connections (y -> u) and each system's direct feedthrough (u -> y), plus
-    ``extra`` ((system, i, j): pretend input i feeds output j through).
+    Nodes are (system, "u", i) and (system, "y", j) of leaf systems and of
+    the (sub)diagrams' own ports; edges are the connections (y -> u), each
+    exported port to or from what it forwards, and each leaf system's direct
+    feedthrough (u -> y), plus ``extra`` ((system, i, j): pretend input i
+    feeds output j through).
     """
     edges = {}
-    for system in diagram.GetSystems():
-        for i in range(system.num_input_ports()):
-            for j in range(system.num_output_ports()):
-                if system.HasDirectFeedthrough(i, j):
-                    edges.setdefault((system, "u", i), []).append((system, "y", j))
+
+    def add(a, b):
+        edges.setdefault(a, []).append(b)
+
+    def walk(d):
+        for system in d.GetSystems():
+            if isinstance(system, Diagram):
+                walk(system)
+                continue
+            for i in range(system.num_input_ports()):
+                for j in range(system.num_output_ports()):
+                    if system.HasDirectFeedthrough(i, j):
+                        add((system, "u", i), (system, "y", j))
+        for (target, i), (source, j) in d.connection_map().items():
+            add((source, "y", int(j)), (target, "u", int(i)))
+        for k in range(d.num_input_ports()):
+            for target, i in d.GetInputPortLocators(d.get_input_port(k).get_index()):
+                add((d, "u", k), (target, "u", int(i)))
+        for k in range(d.num_output_ports()):
+            source, j = d.get_output_port_locator(d.get_output_port(k).get_index())
+            add((source, "y", int(j)), (d, "y", k))
+
+    walk(diagram)
     for system, i, j in extra:
-        edges.setdefault((system, "u", int(i)), []).append((system, "y", int(j)))
-    for (target, i), (source, j) in diagram.connection_map().items():
-        edges.setdefault((source, "y", int(j)), []).append((target, "u", int(i)))
+        add((system, "u", int(i)), (system, "y", int(j)))
     return edges
 
 

@@ -52,8 +52,8 @@ def run_arm(force_x: float, duration: float = 4.0):
     builder.Connect(human.GetOutputPort("wrench"), method.wrench_measured_input)
     period = method.config.control_period
     psi_log = LogVectorOutput(method.psi_output, builder, publish_period=period)
-    twist_log = LogVectorOutput(method.task_space.GetOutputPort("twist"),
-                                builder, publish_period=period)
+    correction_log = LogVectorOutput(method.correction_output, builder,
+                                     publish_period=period)
     state_log = LogVectorOutput(plant.get_state_output_port(), builder,
                                 publish_period=period)
     diagram = builder.Build()
@@ -63,7 +63,7 @@ def run_arm(force_x: float, duration: float = 4.0):
     context = simulator.get_context()
     t = psi_log.FindLog(context).sample_times()
     psi = psi_log.FindLog(context).data()[0]
-    assert twist_log.FindLog(context).data().shape == (6, len(t))
+    assert correction_log.FindLog(context).data().shape == (6, len(t))
     # The hand's position from the logged states, against x_d(psi).
     plant_context = plant.CreateDefaultContext()
     error = []

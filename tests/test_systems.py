@@ -849,13 +849,13 @@ def test_the_torque_is_held_one_control_period(plant):
         method.controller.GetOutputPort("tau").get_index())
     context = loop.diagram.CreateDefaultContext()
     hold_context = hold.GetMyContextFromRoot(context)
-    np.testing.assert_array_equal(method.tau_output.Eval(hold_context),
+    np.testing.assert_array_equal(hold.get_output_port().Eval(hold_context),
                                   np.zeros(6))  # the hold's default
     loop.set_initial_state(context, seed=0)  # sets the state, then latches
     tau = method.controller.GetOutputPort("tau").Eval(
         method.controller.GetMyContextFromRoot(context))
     assert np.abs(tau).max() > 1.0  # gravity is held up
-    np.testing.assert_array_equal(method.tau_output.Eval(hold_context), tau)
+    np.testing.assert_array_equal(hold.get_output_port().Eval(hold_context), tau)
 
 
 def test_gains_assemble_drake_order_from_halves():

@@ -96,7 +96,8 @@ class LiveSession:
         self._show()
 
     def psi(self) -> float:
-        return float(self.loop.method.psi_output.Eval(self._advancement_context)[0])
+        return float(self.loop.method.advancement.GetOutputPort("psi").Eval(
+            self._advancement_context)[0])
 
     def push(self, force) -> None:
         """Adds a ``PUSH_DURATION`` s push of ``force`` (N, world) from now."""

@@ -1,155 +1,152 @@
-"""The closed loop of docs/design.md as a picture: ``diagrams/closed_loop.{dot,svg,png}``.
+"""The closed loop of docs/design.md as pictures: ``diagrams/<name>.{dot,svg,png}``.
 
-``render_diagram`` builds the closed loop, asks Drake for its Graphviz text
-(``GetGraphvizString``, one level deep), and makes it read like the paper's
-block diagram: the logging systems (``LOGGING``) are dropped, the plant is
-split into an inputs node and an outputs node (Drake's ``split`` option) so
-the loop reads left to right, and Drake's node ids, which are process-wide system
-counters, are replaced by the system names (``plant_in``, ``controller``, ...)
-so the DOT text is the same on every run. SVG and PNG are drawn with pydot,
-which calls Graphviz's ``dot`` program.
+Three pictures, one per Diagram of the closed loop (``PICTURES``):
+``closed_loop`` (the station, the method and the logger, with the signals
+between them), ``station`` (the robot, the human, the F/T sensor) and
+``method`` (``trajectory_advancement``: the paper's blocks). Each is drawn
+from the Diagram itself: a node per subsystem, named after it, with its type
+and only its connected ports (the plant's dozens of unused ports stay out),
+the Diagram's own input and output ports at its left and right, and one
+edge per connection. The DOT text depends only on the names, so it is the
+same on every run. SVG and PNG are drawn with pydot, which calls
+Graphviz's ``dot`` program.
 """
 
 from __future__ import annotations
 
-import re
+import html
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 import pydot
 from pydrake.systems.framework import Diagram
 
 from ..common.output import staged_dir
-from ..runs.closed_loop import build_closed_loop
-from ..runs.run_log import LOGGING
+from ..runs.closed_loop import ClosedLoop, build_closed_loop
 from ..runs.scenario import Scenario
 
-STEM = "closed_loop"
-GRAPHVIZ_OPTIONS = {"plant/split": "I/O"}
+PICTURES: dict[str, Callable[[ClosedLoop], Diagram]] = {
+    "closed_loop": lambda loop: loop.diagram,
+    "station": lambda loop: loop.station.diagram,
+    "method": lambda loop: loop.method.diagram,
+}
 INSTALL_DOT = ("install Graphviz to render SVG and PNG: `sudo apt-get install graphviz` "
                "(macOS: `brew install graphviz`)")
+INPUTS, OUTPUTS = "inputs", "outputs"  # the nodes of a Diagram's own ports
+# Graphviz's layout: left to right, as the paper's block diagram reads; the
+# ranks close together so that a picture is not a long strip.
+GRAPH = ('rankdir=LR; ranksep=0.3; nodesep=0.4; newrank=true;\n'
+         'node [shape=plaintext, fontname="Helvetica", fontsize=11];\n'
+         'edge [fontname="Helvetica", fontsize=9, arrowsize=0.6];\n')
 
-# Drake's DOT, one level deep: a node block per subsystem, ``s<id>`` (or
-# ``s<id>in`` / ``s<id>out`` when split), ending with a line ``>];``, and one
-# edge per connection, ``s<a>:y<i>:e -> s<b>:u<j>:w``.
-_NODE = re.compile(r"^(s\d+)(in|out)?( \[.*?^>\];\n)", re.S | re.M)
-_EDGE = re.compile(r"^(?P<source>s\d+)(?P<out>in|out)?:y(?P<output>\d+):e -> "
-                   r"(?P<target>s\d+)(?P<into>in|out)?:u(?P<input>\d+):w\n", re.M)
-_GRAPH = re.compile(r"^digraph _(\d+) \{$", re.M)
-_NAME_SHOWN = re.compile(r"^name=(.*)$", re.M)
-_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+
+def connections(diagram: Diagram) -> list[tuple[str, str, str, str]]:
+    """Every signal of ``diagram`` as (source, output, target, input) names.
+
+    The Diagram's own input ports are the sources of ``INPUTS``, its output
+    ports the targets of ``OUTPUTS``.
+    """
+    found = []
+    for (target, i), (source, j) in diagram.connection_map().items():
+        found.append((source.get_name(), source.get_output_port(j).get_name(),
+                      target.get_name(), target.get_input_port(i).get_name()))
+    for k in range(diagram.num_input_ports()):
+        port = diagram.get_input_port(k)
+        for target, i in diagram.GetInputPortLocators(port.get_index()):
+            found.append((INPUTS, port.get_name(), target.get_name(),
+                          target.get_input_port(i).get_name()))
+    for k in range(diagram.num_output_ports()):
+        port = diagram.get_output_port(k)
+        source, j = diagram.get_output_port_locator(port.get_index())
+        found.append((source.get_name(), source.get_output_port(j).get_name(),
+                      OUTPUTS, port.get_name()))
+    return sorted(found)
+
+
+def _node(name: str, kind: str, inputs: list[str], outputs: list[str]) -> str:
+    """A system as an HTML-like table: its name and type, then its ports."""
+    rows = [f'<TR><TD COLSPAN="2" BGCOLOR="lightgrey"><B>{html.escape(name)}</B>'
+            + (f'<BR/><FONT POINT-SIZE="9">{html.escape(kind)}</FONT>' if kind else "")
+            + "</TD></TR>"]
+    for k in range(max(len(inputs), len(outputs))):
+        cells = []
+        for side, ports in (("u", inputs), ("y", outputs)):
+            if k < len(ports):
+                cells.append(f'<TD PORT="{side}_{ports[k]}" ALIGN="{"LEFT" if side == "u" else "RIGHT"}">'
+                             f"{html.escape(ports[k])}</TD>")
+            else:
+                cells.append("<TD></TD>")
+        rows.append("<TR>" + "".join(cells) + "</TR>")
+    return (f'"{name}" [label=<<TABLE BORDER="1" CELLBORDER="0" CELLSPACING="0" '
+            f'CELLPADDING="2">{"".join(rows)}</TABLE>>];\n')
+
+
+def graphviz_text(diagram: Diagram, name: str) -> str:
+    """The DOT text of ``diagram``'s picture (see the module docstring)."""
+    edges = connections(diagram)
+    used_in: dict[str, list[str]] = {}
+    used_out: dict[str, list[str]] = {}
+    for source, output, target, input_ in edges:
+        used_out.setdefault(source, [])
+        if output not in used_out[source]:
+            used_out[source].append(output)
+        used_in.setdefault(target, [])
+        if input_ not in used_in[target]:
+            used_in[target].append(input_)
+    lines = [f'digraph {name} {{\n', GRAPH,
+             f'label=<<B>{html.escape(diagram.get_name())}</B>>; labelloc=t;\n']
+    if diagram.num_input_ports():
+        lines.append("{rank=source; " + _node(
+            INPUTS, "", [], [diagram.get_input_port(k).get_name()
+                             for k in range(diagram.num_input_ports())]) + "}\n")
+    for system in diagram.GetSystems():
+        system_name = system.get_name()
+        kind = type(system).__name__.split("_[")[0]
+        ins = [system.get_input_port(k).get_name() for k in range(system.num_input_ports())]
+        outs = [system.get_output_port(k).get_name()
+                for k in range(system.num_output_ports())]
+        lines.append(_node(system_name, kind,
+                           [p for p in ins if p in used_in.get(system_name, [])],
+                           [p for p in outs if p in used_out.get(system_name, [])]))
+    if diagram.num_output_ports():
+        lines.append("{rank=sink; " + _node(
+            OUTPUTS, "", [diagram.get_output_port(k).get_name()
+                          for k in range(diagram.num_output_ports())], []) + "}\n")
+    for source, output, target, input_ in edges:
+        lines.append(f'"{source}":"y_{output}":e -> "{target}":"u_{input_}":w;\n')
+    lines.append("}\n")
+    return "".join(lines)
 
 
 def render_diagram(out_dir: Path, scenario=None) -> list[Path]:
-    """Writes ``closed_loop.dot``, ``.svg`` and ``.png`` of the closed loop.
+    """Writes each picture of ``PICTURES`` as ``.dot``, ``.svg`` and ``.png``.
 
     ``scenario`` defaults to ``Scenario()``. Where Graphviz's ``dot`` is
-    missing, only the DOT is written and one line on stderr says how to get
-    it. The files are written into a temporary folder beside ``out_dir`` and
-    moved into place when complete. Returns the files written.
+    missing, only the DOT files are written and one line on stderr says how
+    to get it. The files are written into a temporary folder beside
+    ``out_dir`` and moved into place when complete. Returns the files written.
     """
     loop = build_closed_loop(scenario if scenario is not None else Scenario())
-    dot = graphviz_text(loop.diagram)
-
     out_dir = Path(out_dir)
+    names = []
     with staged_dir(out_dir) as tmp:
-        names = [f"{STEM}.dot"]
-        (tmp / names[0]).write_text(dot)
-        graph = pydot.graph_from_dot_data(dot)[0]
+        graphs = {}
+        for stem, diagram_of in PICTURES.items():
+            dot = graphviz_text(diagram_of(loop), stem)
+            (tmp / f"{stem}.dot").write_text(dot)
+            names.append(f"{stem}.dot")
+            graphs[stem] = pydot.graph_from_dot_data(dot)[0]
         try:
-            for fmt in ("svg", "png"):
-                graph.write(str(tmp / f"{STEM}.{fmt}"), format=fmt)
-                names.append(f"{STEM}.{fmt}")
+            for stem, graph in graphs.items():
+                for fmt in ("svg", "png"):
+                    graph.write(str(tmp / f"{stem}.{fmt}"), format=fmt)
+                    names.append(f"{stem}.{fmt}")
         except FileNotFoundError:  # pydot's OSError(ENOENT): no `dot` on PATH
             print(f"trajadv diagram: Graphviz's `dot` was not found, wrote only "
-                  f"{out_dir / names[0]}; {INSTALL_DOT}", file=sys.stderr)
-            names = names[:1]
+                  f"the .dot files in {out_dir}; {INSTALL_DOT}", file=sys.stderr)
+            names = [n for n in names if n.endswith(".dot")]
             for partial in tmp.iterdir():
                 if partial.name not in names:
                     partial.unlink()
     return [out_dir / name for name in names]
-
-
-def graphviz_text(diagram: Diagram) -> str:
-    """The diagram's DOT without loggers, node ids named after the systems."""
-    dot = diagram.GetGraphvizString(max_depth=1, options=GRAPHVIZ_OPTIONS)
-    return normalize(dot, diagram)
-
-
-def node_ids(diagram: Diagram) -> dict[str, str]:
-    """The DOT node id of each subsystem that ``graphviz_text`` keeps, by name.
-
-    A split system has two nodes, ``<id>_in`` and ``<id>_out``.
-    """
-    ids, taken = {}, set()
-    for system in diagram.GetSystems():
-        if system.get_name() in LOGGING:
-            continue
-        name = system.get_name()
-        node = name if _IDENTIFIER.fullmatch(name) else ""
-        if not node or node in taken or node in ("node", "edge", "graph"):
-            node = f"system{len(ids)}"
-        ids[name] = node
-        taken.add(node)
-    return ids
-
-
-def normalize(dot: str, diagram: Diagram) -> str:
-    """Drops the loggers from Drake's DOT and renames its nodes and graph.
-
-    Drake's ``s<id>`` node ids and the ``_<id>`` graph id count every system
-    made so far in the process; the result names them after the systems
-    instead, so it is the same on every run. Raises RuntimeError if the text
-    is not laid out as Drake 1.x writes it.
-    """
-    blocks = list(_NODE.finditer(dot))
-    drake_ids = list(dict.fromkeys(m.group(1) for m in blocks))
-    systems = diagram.GetSystems()
-    if len(drake_ids) != len(systems):
-        raise RuntimeError(f"the diagram's DOT has {len(drake_ids)} nodes for "
-                           f"{len(systems)} systems; Drake's format changed?")
-    # Drake lists the nodes in the order the systems were added.
-    named = node_ids(diagram)
-    renamed: dict[str, str | None] = {}
-    for drake_id, system in zip(drake_ids, systems):
-        renamed[drake_id] = named.get(system.get_name())
-        label = next(m.group(0) for m in blocks if m.group(1) == drake_id)
-        shown = _NAME_SHOWN.search(label)
-        if shown and shown.group(1) != system.get_name():
-            raise RuntimeError(f"DOT node {drake_id} is {shown.group(1)}, "
-                               f"expected {system.get_name()}")
-
-    def node(match: re.Match) -> str:
-        new = renamed[match.group(1)]
-        if new is None:  # a logging system
-            return ""
-        side = f"_{match.group(2)}" if match.group(2) else ""
-        return new + side + match.group(3)
-
-    def edge(match: re.Match) -> tuple[tuple[int, int], str] | None:
-        source, target = renamed[match["source"]], renamed[match["target"]]
-        if source is None or target is None:
-            return None
-        out = f"_{match['out']}" if match["out"] else ""
-        into = f"_{match['into']}" if match["into"] else ""
-        line = (f"{source}{out}:y{match['output']}:e -> "
-                f"{target}{into}:u{match['input']}:w\n")
-        return (order[match["target"]], int(match["input"])), line
-
-    # Drake writes the edges in the order of a map keyed by pointers, so
-    # they are sorted here by target system and input port: one edge each.
-    order = {drake_id: i for i, drake_id in enumerate(drake_ids)}
-    edges = list(_EDGE.finditer(dot))
-    if not edges:
-        raise RuntimeError("the diagram's DOT has no edges; Drake's format changed?")
-    kept = sorted(filter(None, map(edge, edges)))
-    dot = (dot[:edges[0].start()] + "".join(line for _, line in kept)
-           + _EDGE.sub("", dot[edges[0].start():]))
-    dot = _NODE.sub(node, dot)
-    graph = _GRAPH.search(dot)
-    if graph is None:
-        raise RuntimeError("the diagram's DOT has no `digraph _<id>` line")
-    number = graph.group(1)
-    dot = _GRAPH.sub("digraph closed_loop {", dot, count=1)
-    return re.sub(rf"^subgraph cluster{number}(\w*) \{{$", r"subgraph cluster_\1 {",
-                  dot, flags=re.M)

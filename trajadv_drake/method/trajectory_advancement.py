@@ -1,8 +1,9 @@
 """``AddTrajectoryAdvancement``: the paper's method, added to any diagram.
 
-For a finalized MultibodyPlant with a welded base and a task frame, it adds
-the method's named systems to a ``DiagramBuilder`` and wires them as the
-paper's closed loop (``docs/design.md``):
+For a finalized MultibodyPlant with a welded base and a task frame, it builds
+the method's named systems as one Diagram of their own,
+``trajectory_advancement`` (manipulation's station is built the same way),
+adds it to the caller's ``DiagramBuilder`` and connects it to the plant:
 
     plant.state -> task_space -> (task_terms, twist)
     advancement (psi, psi_dot) -> psi_ddot_delay -> reference (x_d, xdot_d, xddot_d)
@@ -24,6 +25,19 @@ time-parametrized reference, where ``advancement`` runs with
 linearization without the correction, and ``impedance``
 (``impedance.ImpedanceController`` in the ``controller`` block's place, same
 ports). The diagram is the same in every case.
+
+.. pydrake_system::
+
+    name: trajectory_advancement
+    input_ports:
+    - plant_state
+    - wrench_measured
+    output_ports:
+    - tau
+    - psi
+    - psi_dot
+    - psi_ddot
+    - correction
 """
 
 from __future__ import annotations
@@ -34,8 +48,8 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Frame
-from pydrake.systems.framework import Context, DiagramBuilder, InputPort, OutputPort
-from pydrake.systems.primitives import DiscreteDerivative, LinearSystem, PassThrough, ZeroOrderHold
+from pydrake.systems.framework import Context, Diagram, DiagramBuilder, InputPort, OutputPort
+from pydrake.systems.primitives import DiscreteDerivative, LinearSystem, ZeroOrderHold
 
 from ..common.errors import InputError
 from .advancement import Advancement
@@ -52,12 +66,17 @@ from .task_space import TaskSpace
 class TrajectoryAdvancement:
     """What ``AddTrajectoryAdvancement`` added: its ports and systems by name.
 
+    ``diagram``: the method's Diagram (``trajectory_advancement``); its
+    systems are the fields named after them.
     ``wrench_measured_input``: the measured wrench at the task frame's origin,
     world orientation, Drake order ``[torque; force]`` (6).
     ``psi_output``, ``psi_dot_output``: the path parameter and its rate (1).
     ``psi_ddot_output``: the delayed (and optionally filtered) psi_ddot (1).
     ``tau_output``: the held torque that drives the plant (nu).
+    ``correction_output``: the classifier's correction (6, Drake order).
     """
+
+    diagram: Diagram
 
     task_space: TaskSpace
     advancement: Advancement
@@ -71,6 +90,7 @@ class TrajectoryAdvancement:
     psi_dot_output: OutputPort
     psi_ddot_output: OutputPort
     tau_output: OutputPort
+    correction_output: OutputPort
     config: Config
 
     def latch_initial_torque(self, root_context: Context) -> None:
@@ -89,14 +109,18 @@ class TrajectoryAdvancement:
 
 def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
                              frame: Frame, path: ReferencePath,
-                             config: Config | None = None
+                             config: Config | None = None,
+                             plant_state: OutputPort | None = None,
+                             actuation: InputPort | None = None
                              ) -> TrajectoryAdvancement:
     """Adds the method for ``plant``'s ``frame`` tracking ``path`` to ``builder``.
 
-    ``plant`` must be finalized and in ``builder``, with a welded base and
-    one actuator per joint velocity or more joints than the task's rows.
-    Its state output feeds ``task_space``; ``controller.tau``, held by
-    ``tau_hold``, drives its actuation input (see ``latch_initial_torque``).
+    ``plant`` must be finalized, with a welded base and one actuator per
+    joint velocity or more joints than the task's rows. Its state output
+    feeds ``task_space``; ``controller.tau``, held by ``tau_hold``, drives
+    its actuation input (see ``latch_initial_torque``). Where the plant is
+    inside a diagram of its own (a station), ``plant_state`` and
+    ``actuation`` are that diagram's ports for them in ``builder``.
     The path should start at the frame's initial pose (the controller's
     position integral is the pose error, see ``controller``).
     """
@@ -109,7 +133,8 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     posture = (plant.GetDefaultPositions() if config.posture is None
                else np.asarray(config.posture, dtype=float))
 
-    add = builder.AddNamedSystem
+    inner = DiagramBuilder()
+    add = inner.AddNamedSystem
     task_space = add("task_space", TaskSpace(plant, frame))
     advancement = add("advancement", Advancement(
         period=period,
@@ -128,18 +153,15 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     kind = ImpedanceController if config.gains.mode == "impedance" else Controller
     controller = add("controller", kind(
         config.gains, actuation=plant.MakeActuationMatrix(), posture=posture))
-    tau_hold = add("tau_hold", ZeroOrderHold(period,
-                                             plant.num_actuated_dofs()))
+    tau_hold = add("tau_hold", ZeroOrderHold(period, plant.num_actuated_dofs()))
 
-    connect = builder.Connect
-    connect(plant.get_state_output_port(), task_space.GetInputPort("plant_state"))
+    connect = inner.Connect
     terms = task_space.GetOutputPort("task_terms")
     connect(task_space.GetOutputPort("twist"), advancement.GetInputPort("xdot"))
     connect(advancement.GetOutputPort("psi_dot"), delay.get_input_port())
     psi_ddot = delay.get_output_port()
     if config.psi_ddot_cutoff > 0:
-        psi_ddot = _add_low_pass(builder, psi_ddot, config.psi_ddot_cutoff,
-                                 period)
+        psi_ddot = _add_low_pass(inner, psi_ddot, config.psi_ddot_cutoff, period)
     for name in ("psi", "psi_dot"):
         connect(advancement.GetOutputPort(name), reference.GetInputPort(name))
     connect(psi_ddot, reference.GetInputPort("psi_ddot"))
@@ -156,20 +178,30 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     connect(classifier.GetOutputPort("omega_f"),
             advancement.GetInputPort("omega_f"))
     connect(controller.GetOutputPort("tau"), tau_hold.get_input_port())
-    connect(tau_hold.get_output_port(), plant.get_actuation_input_port())
-    # One input for the measured wrench, fanned out to its two readers
-    # (a C++ PassThrough: no Python in the loop).
-    wrench = add("wrench_measured", PassThrough(6))
-    for consumer in (classifier, controller):
-        connect(wrench.get_output_port(),
-                consumer.GetInputPort("wrench_measured"))
+
+    inner.ExportInput(task_space.GetInputPort("plant_state"), "plant_state")
+    # One input for the measured wrench, read by the classifier and the controller.
+    wrench = inner.ExportInput(classifier.GetInputPort("wrench_measured"),
+                               "wrench_measured")
+    inner.ConnectInput(wrench, controller.GetInputPort("wrench_measured"))
+    inner.ExportOutput(tau_hold.get_output_port(), "tau")
+    inner.ExportOutput(advancement.GetOutputPort("psi"), "psi")
+    inner.ExportOutput(advancement.GetOutputPort("psi_dot"), "psi_dot")
+    inner.ExportOutput(psi_ddot, "psi_ddot")
+    inner.ExportOutput(classifier.GetOutputPort("correction"), "correction")
+    method = builder.AddNamedSystem("trajectory_advancement", inner.Build())
+
+    builder.Connect(plant_state or plant.get_state_output_port(),
+                    method.GetInputPort("plant_state"))
+    builder.Connect(method.GetOutputPort("tau"),
+                    actuation or plant.get_actuation_input_port())
     return TrajectoryAdvancement(
-        task_space=task_space, advancement=advancement, psi_ddot_delay=delay,
-        reference=reference, classifier=classifier, controller=controller,
-        tau_hold=tau_hold, wrench_measured_input=wrench.get_input_port(),
-        psi_output=advancement.GetOutputPort("psi"),
-        psi_dot_output=advancement.GetOutputPort("psi_dot"),
-        psi_ddot_output=psi_ddot, tau_output=tau_hold.get_output_port(),
+        diagram=method, task_space=task_space, advancement=advancement,
+        psi_ddot_delay=delay, reference=reference, classifier=classifier,
+        controller=controller, tau_hold=tau_hold,
+        wrench_measured_input=method.GetInputPort("wrench_measured"),
+        **{f"{name}_output": method.GetOutputPort(name)
+           for name in ("psi", "psi_dot", "psi_ddot", "tau", "correction")},
         config=config)
 
 

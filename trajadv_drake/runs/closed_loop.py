@@ -42,7 +42,11 @@ class ClosedLoop:
         return self.station.plant
 
     def system(self, name: str):
-        return self.diagram.GetSubsystemByName(name)
+        """The system called ``name``: at the top, in the station or in the method."""
+        for diagram in (self.diagram, self.station.diagram, self.method.diagram):
+            if diagram.HasSubsystemNamed(name):
+                return diagram.GetSubsystemByName(name)
+        raise KeyError(f"no system named {name!r}")
 
     def set_initial_state(self, root_context: Context, seed: int) -> None:
         """The task frame on the reference at t = 0, and the noise seeded."""
@@ -72,11 +76,12 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
     frame = station.frame
     home = plant.CreateDefaultContext()
     path = station.path
-    method = AddTrajectoryAdvancement(builder, plant=plant, frame=frame,
-                                      path=path, config=method_config(scenario))
+    method = AddTrajectoryAdvancement(
+        builder, plant=plant, frame=frame, path=path, config=method_config(scenario),
+        plant_state=station.port("plant_state"), actuation=station.port("actuation"))
     builder.Connect(station.wrench_measured_output, method.wrench_measured_input)
     run_logger = AddRunLogger(builder, recorded_ports(
-        plant, method, station.wrench_measured_output,
+        station.port("plant_state"), method, station.wrench_measured_output,
         station.wrench_applied_output),
         period=scenario.control_period)
     if meshcat is not None:
@@ -84,11 +89,12 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
         AddInteractionVisualization(
             builder, meshcat, plant=plant, frame=frame, path=path,
             span=path_span(scenario.reference),
-            pole=station.entry.pole, psi=method.psi_output,
-            wrench=station.human.GetOutputPort("wrench"),
-            correction=method.classifier.GetOutputPort("correction"))
+            pole=station.entry.pole, query_object=station.port("query_object"),
+            body_poses=station.port("body_poses"), psi=method.psi_output,
+            wrench=station.wrench_applied_output,
+            correction=method.correction_output)
     diagram = builder.Build()
-    diagram.set_name("trajectory_advancement")
+    diagram.set_name("closed_loop")
     J = method.task_space.calculator.calc(home).J
     rows = J[scenario.controller.rows()]
     if np.linalg.matrix_rank(rows) < rows.shape[0]:

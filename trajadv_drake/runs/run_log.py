@@ -67,16 +67,17 @@ def AddRunLogger(builder: DiagramBuilder, recorded: dict[str, OutputPort], *,
                               in zip(recorded, sizes, ends)})
 
 
-def recorded_ports(plant: MultibodyPlant, method: TrajectoryAdvancement,
+def recorded_ports(plant_state: OutputPort, method: TrajectoryAdvancement,
                    wrench_measured: OutputPort, wrench_applied: OutputPort
                    ) -> dict[str, OutputPort]:
     """The state outputs the logger records, by log name.
 
+    ``plant_state`` is the plant's ``[q; v]``.
     ``wrench_applied`` is the human's held wrench (``human_hold``), the one
     acting on the plant.
     """
     return {
-        "state": plant.get_state_output_port(),
+        "state": plant_state,
         "psi": method.psi_output,
         "psi_dot": method.psi_dot_output,
         "psi_ddot": method.psi_ddot_output,

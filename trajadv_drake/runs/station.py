@@ -12,6 +12,21 @@ sensor (``sensor.kind: ideal``: the human's held wrench, as it acts); either
 loses its reading during ``sensor.dropouts`` (``sensor_dropouts``). The
 scenario's user-facing 6-vectors (paper order) become Drake's order here,
 where the scenario enters the diagram.
+
+They are one Diagram, ``station``, whose ports are what the method, the
+logger and a viewer connect to:
+
+.. pydrake_system::
+
+    name: station
+    input_ports:
+    - actuation
+    output_ports:
+    - plant_state
+    - wrench_measured
+    - wrench_applied
+    - body_poses
+    - query_object
 """
 
 from __future__ import annotations
@@ -20,7 +35,7 @@ from dataclasses import dataclass
 
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Frame
-from pydrake.systems.framework import Context, DiagramBuilder, OutputPort
+from pydrake.systems.framework import Context, Diagram, DiagramBuilder, OutputPort
 
 from ..common.spatial import paper_to_drake
 from ..method.path import ReferencePath
@@ -36,17 +51,32 @@ from .scenario import ModelConfig, Scenario, WrenchPulse, reference_path
 
 @dataclass
 class Station:
-    """The station's systems and the ports the method connects to."""
+    """The station's Diagram, its systems and the ports the method connects to."""
 
+    diagram: Diagram
     plant: MultibodyPlant
     entry: registry.Entry  # the robot and what the viewer needs of it
     frame: Frame  # the task frame
     path: ReferencePath  # the task frame's reference
     human: Human | SpringHuman
     ft_sensor: ForceTorqueSensor | None  # None for an ideal sensor
-    wrench_measured_output: OutputPort  # [torque; force] at the frame origin, world
-    wrench_applied_output: OutputPort  # the human's, held: what acts on the plant
     noise: GaussianNoise | None  # the F/T sensor's; None for an ideal sensor
+
+    def port(self, name: str):
+        """The station's input or output port called ``name``."""
+        if self.diagram.HasInputPort(name):
+            return self.diagram.GetInputPort(name)
+        return self.diagram.GetOutputPort(name)
+
+    @property
+    def wrench_measured_output(self) -> OutputPort:
+        """``[torque; force]`` at the task frame's origin, world orientation."""
+        return self.diagram.GetOutputPort("wrench_measured")
+
+    @property
+    def wrench_applied_output(self) -> OutputPort:
+        """The human's held wrench: what acts on the plant."""
+        return self.diagram.GetOutputPort("wrench_applied")
 
     def set_seed(self, root_context: Context, seed: int) -> None:
         """Seeds the sensor's noise in ``root_context``."""
@@ -69,13 +99,14 @@ def scenario_robot(model: ModelConfig) -> registry.Entry:
                          home=tuple(model.home), ft_joint=model.ft_joint or None)
 
 
-def AddStation(builder: DiagramBuilder, scenario: Scenario,
+def AddStation(outer: DiagramBuilder, scenario: Scenario,
                path: ReferencePath | None = None) -> Station:
-    """Adds the robot, the human, the sensor and its noise for ``scenario``.
+    """Adds the station for ``scenario``: the robot, the human, the sensor.
 
     ``path`` (default: the scenario's, about the task frame's home pose) is
     the reference, which a spring human runs faster.
     """
+    builder = DiagramBuilder()
     period = scenario.control_period
     entry = scenario_robot(scenario.model)
     robot = entry.robot
@@ -109,7 +140,13 @@ def AddStation(builder: DiagramBuilder, scenario: Scenario,
     if s.dropouts:
         wrench_measured = AddSensorDropouts(builder, wrench_measured,
                                             s.dropouts, period)
-    return Station(plant=plant, entry=entry, frame=frame, path=path,
-                   human=human, ft_sensor=ft_sensor,
-                   wrench_measured_output=wrench_measured,
-                   wrench_applied_output=wrench_applied, noise=noise)
+    builder.ExportInput(plant.get_actuation_input_port(), "actuation")
+    builder.ExportOutput(plant.get_state_output_port(), "plant_state")
+    builder.ExportOutput(wrench_measured, "wrench_measured")
+    builder.ExportOutput(wrench_applied, "wrench_applied")
+    builder.ExportOutput(plant.get_body_poses_output_port(), "body_poses")
+    builder.ExportOutput(builder.GetSubsystemByName("scene_graph")
+                         .get_query_output_port(), "query_object")
+    diagram = outer.AddNamedSystem("station", builder.Build())
+    return Station(diagram=diagram, plant=plant, entry=entry, frame=frame,
+                   path=path, human=human, ft_sensor=ft_sensor, noise=noise)

@@ -213,11 +213,17 @@ class InteractionVisualizer(LeafSystem):
 
 
 def AddRobotVisualizer(builder: DiagramBuilder, meshcat: Meshcat, *,
+                       query_object: OutputPort | None = None,
                        publish_period: float = PUBLISH_PERIOD) -> MeshcatVisualizer:
-    """The robot's meshes (illustration geometry of the builder's scene graph)."""
-    scene_graph = builder.GetSubsystemByName("scene_graph")
+    """The robot's meshes (illustration geometry of a scene graph).
+
+    ``query_object`` is a scene graph's query port; by default that of the
+    builder's ``scene_graph``.
+    """
+    if query_object is None:
+        query_object = builder.GetSubsystemByName("scene_graph").get_query_output_port()
     return MeshcatVisualizer.AddToBuilder(
-        builder, scene_graph, meshcat, MeshcatVisualizerParams(
+        builder, query_object, meshcat, MeshcatVisualizerParams(
             role=Role.kIllustration, prefix="illustration",
             publish_period=publish_period, enable_alpha_slider=True,
             initial_alpha_slider_value=ROBOT_ALPHA))
@@ -226,20 +232,22 @@ def AddRobotVisualizer(builder: DiagramBuilder, meshcat: Meshcat, *,
 def AddInteractionVisualization(builder: DiagramBuilder, meshcat: Meshcat, *,
                                 plant: MultibodyPlant, frame: Frame,
                                 path: ReferencePath, span: float, pole: bool,
+                                query_object: OutputPort, body_poses: OutputPort,
                                 psi: OutputPort, wrench: OutputPort,
                                 correction: OutputPort) -> InteractionVisualizer:
     """Adds the robot's visualizer and the interaction's, connected.
 
-    ``frame`` is the task frame, ``wrench`` the human's (at its origin),
-    ``span`` and ``pole`` as ``InteractionScene``'s.
+    ``frame`` is the task frame of ``plant``, whose ``body_poses`` and scene
+    graph's ``query_object`` are given as ports of ``builder``; ``wrench``
+    is the human's (at the frame's origin); ``span`` and ``pole`` as
+    ``InteractionScene``'s.
     """
-    AddRobotVisualizer(builder, meshcat)
+    AddRobotVisualizer(builder, meshcat, query_object=query_object)
     home = frame.CalcPoseInWorld(plant.CreateDefaultContext()).translation()
     scene = InteractionScene(meshcat, path, span=span, frame_home=home, pole=pole)
     system = builder.AddNamedSystem("interaction_visualizer", InteractionVisualizer(
         scene, path, frame=frame))
-    builder.Connect(plant.get_body_poses_output_port(),
-                    system.GetInputPort("body_poses"))
+    builder.Connect(body_poses, system.GetInputPort("body_poses"))
     for name, port in (("psi", psi), ("wrench", wrench),
                        ("correction", correction)):
         builder.Connect(port, system.GetInputPort(name))

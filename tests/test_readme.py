@@ -1,101 +1,72 @@
-"""The README and the docs: commands that run as written, links that resolve, no stray references."""
+"""README.md: its two commands, and what it says they take and show.
 
+The links, the other commands and the length of README.md are checked with
+the pages of docs/ in test_docs.py; its table and figures in
+test_reproduction.py; its Python example in test_library.py.
+"""
+
+import json
 import re
-import shlex
-import subprocess
 import sys
 from pathlib import Path
 
 import pytest
 
-from trajadv_drake.apps.cli import parser
+from trajadv_drake.runs.scenario import Scenario, load_scenario
+from trajadv_drake.studies.paper import CONTINUOUS_START, PUSH_START
 
 ROOT = Path(__file__).resolve().parents[1]
-README = (ROOT / "README.md").read_text()
 
 
-def commands() -> list[str]:
-    """Every command in the README: the lines of its bash blocks, then inline code that runs one."""
-    blocks = re.findall(r"```bash\n(.*?)```", README, flags=re.S)
-    lines = [line.split("  #")[0].strip() for block in blocks
-             for line in block.splitlines() if line.strip()]
-    prose = re.sub(r"```.*?```", "", README, flags=re.S)
-    inline = re.findall(r"`((?:\.venv/bin/\w|python|pip|trajadv )[^`]*)`", prose)
-    return lines + inline
+def text_of(name: str) -> str:
+    return (ROOT / name).read_text()
+
+
+def flat(text: str) -> str:
+    """The text with every run of whitespace as one space (prose wraps anywhere)."""
+    return re.sub(r"\s+", " ", text)
+
+
+README = flat(text_of("README.md"))
 
 
 def test_the_first_two_commands_install_reproduce_and_test():
-    first, second = commands()[:2]
-    assert first.startswith("python3 -m venv .venv && .venv/bin/pip install -e")
-    assert first.endswith(".venv/bin/trajadv reproduce --out results")
+    blocks = re.findall(r"```bash\n(.*?)```", text_of("README.md"), flags=re.S)
+    first, second = (block.strip() for block in blocks[:2])
+    assert first == ('python3 -m venv .venv && .venv/bin/pip install -e ".[test]" '
+                     "&& .venv/bin/trajadv reproduce --out results")
     assert second == ".venv/bin/python -m pytest -q"
 
 
-def test_every_later_command_runs_from_the_venv_as_written():
-    later = commands()[2:]
-    assert len(later) >= 8
-    scripts = {}
-    for command in later:
-        program, *args = shlex.split(command)
-        # Nothing activates .venv, so a bare `trajadv` or `python` would fail.
-        assert program in (".venv/bin/trajadv", ".venv/bin/python"), command
-        if program == ".venv/bin/trajadv":
-            if args == ["--version"]:
-                continue
-            parser().parse_args(args)  # exits (fails the test) on a bad command
-        else:
-            script, *options = args
-            assert (ROOT / script).is_file(), command
-            scripts.setdefault(script, set()).update(
-                o for o in options if o.startswith("--"))
-    assert scripts
-    for script, options in scripts.items():
-        done = subprocess.run([sys.executable, str(ROOT / script), "--help"],
-                              capture_output=True, text=True, timeout=120)
-        assert done.returncode == 0, done.stderr
-        for option in options:
-            assert option in done.stdout, (script, option)
+def test_the_python_it_needs_is_the_projects():
+    (version,) = re.findall(r"Python (3\.\d+) or newer", README)
+    # tomllib is not in Python 3.10's standard library.
+    assert f'requires-python = ">={version}"' in text_of("pyproject.toml")
 
 
-def test_graphviz_is_named_with_its_install_line_and_the_dot_fallback():
-    assert "`sudo apt-get install graphviz`" in README
-    assert "writes only `closed_loop.dot`" in README
+def test_the_reproductions_time_is_the_benchmarks():
+    bench = json.loads(text_of("docs/performance/bench.json"))
+    assert (f"took {bench['reproduce_wall_s']:.0f} s on a shared "
+            f"{bench['machine']['cores']}-core machine") in README
 
 
-@pytest.mark.parametrize("word", ["issue", "tracker", "session", "ticket"])
-def test_no_words_about_how_the_project_is_managed(word):
-    assert not re.search(rf"\b{word}", README, flags=re.I), word
+def test_the_environments_size_is_about_this_ones():
+    if sys.prefix == sys.base_prefix:
+        pytest.skip("not run from a virtual environment")
+    (stated,) = re.findall(r"`\.venv` \(about ([\d.]+) GB\)", README)
+    size = sum(f.stat().st_size for f in Path(sys.prefix).rglob("*")
+               if f.is_file() and not f.is_symlink()) / 1e9
+    # An environment differs a little from machine to machine.
+    assert 0.6 * size < float(stated) < 1.6 * size, (stated, size)
 
 
-def test_every_link_and_image_resolves():
-    targets = re.findall(r"\]\(([^)#]+)\)", README)
-    targets += re.findall(r"`((?:docs|diagrams|scenarios|benchmarks|models|tests)/[^`*]+)`",
-                          README)
-    assert "docs/design.md" in targets and "docs/scenario.md" in targets
-    for target in targets:
-        if "://" not in target:
-            assert (ROOT / target.split()[0]).exists(), target
-
-
-def tracked_text_files():
-    listed = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True,
-                            text=True, check=True).stdout.split()
-    for name in listed:
-        path = ROOT / name
-        if path.suffix in (".py", ".md", ".toml", ".yaml", ".dot", ".txt", ".urdf"):
-            yield name, path.read_text()
-
-
-def test_nothing_refers_outside_the_repository_for_its_design():
-    outside = ["../" + "shared", "/work/" + "shared", "DESIGN" + ".md"]
-    for name, text in tracked_text_files():
-        for needle in outside:
-            assert needle not in text, (name, needle)
-
-
-def test_design_references_name_the_design_document():
-    mentions = [(name, m) for name, text in tracked_text_files()
-                for m in re.findall(r"[\w./-]*design\.md", text, flags=re.I)]
-    assert len(mentions) >= 8
-    assert {m for _, m in mentions} == {"docs/design.md"}, mentions
-    assert (ROOT / "docs/design.md").is_file()
+def test_the_rates_and_the_pushes_are_the_codes():
+    defaults = Scenario()
+    design = flat(text_of("docs/design.md"))
+    assert f"stepping every {defaults.plant_time_step * 1e3:g} ms" in README
+    assert f"updated every {defaults.control_period * 1e3:g} ms" in README
+    assert f"({defaults.plant_time_step * 1e3:g} ms by default" in design
+    assert f"({defaults.control_period * 1e3:g} ms by default" in design
+    push = load_scenario(ROOT / "scenarios" / "a.yaml").wrenches[0]
+    assert f"for {push.duration:g} s at t = {PUSH_START:g} s" in README
+    assert f"from t = {CONTINUOUS_START:g} s" in README

@@ -47,8 +47,12 @@ def unpack(revision: str, folder: Path) -> str:
 def start(package: str, rounds: int, control_period: float | None
           ) -> Simulator:
     """A simulator of ``package``'s closed loop under push (a), initialized."""
-    scenario = importlib.import_module(f"{package}.scenario")
-    diagram = importlib.import_module(f"{package}.simulation")
+    try:  # the layered package, or a revision of the flat one
+        scenario = importlib.import_module(f"{package}.runs.scenario")
+        diagram = importlib.import_module(f"{package}.runs.closed_loop")
+    except ModuleNotFoundError:
+        scenario = importlib.import_module(f"{package}.scenario")
+        diagram = importlib.import_module(f"{package}.simulation")
     push = scenario.WrenchPulse(start=0.0, duration=CHUNK * (rounds + 1),
                                 wrench=[10.0, 0, 0, 0, 0, 0])
     rates = {} if control_period is None else {"control_period": control_period}

@@ -11,8 +11,9 @@ what ``task_space``, ``reference``, ``classifier``, ``advancement``,
 station (plant, human, F/T sensor) is the library's, unchanged. Both loops
 run at 1 kHz control on the 1 ms plant with a continuous 10 N push along the
 reference's motion (+x, from 0.4 s), in interleaved rounds; each step is
-timed by a Simulator monitor (at each plant step's time) on the thread's CPU clock (``time.thread_time_ns``: the machine is
-shared, so CPU time is steadier than wall time). Reported: the 10th
+timed by a Simulator monitor (at each plant step's time) on the thread's CPU
+clock (``time.thread_time_ns``: the machine is shared, so CPU time is
+steadier than wall time). Reported: the 10th
 percentile and the median of each loop's microseconds per step, the bare
 plant's, and each loop's Python cost per control step (its step less the
 bare plant's). A fused loop that tracks like the structured one (its psi and

@@ -64,7 +64,7 @@ def main(argv=None) -> int:
                        ("refused (amplitude 0.5)", "reference: {amplitude: 0.5}")):
         scenario = load_scenario(data=text)
         loop = build_closed_loop(scenario)
-        report[name] = timed(lambda: check_scenario_reference(
+        report[name] = timed(lambda loop=loop, scenario=scenario: check_scenario_reference(
             loop.plant, loop.station.frame, loop.path, [scenario]), args.repeats)
     runs = paper_scenarios()
     loop = build_closed_loop(runs["none"])

@@ -58,7 +58,7 @@ def _open_loop_estimate(compensation):
     torques = builder.AddSystem(ConstantVectorSource(u))
     builder.Connect(torques.get_output_port(), plant.get_actuation_input_port())
     wrench = np.array([0.2, -0.1, 0.3, 2.0, -3.0, 4.0])  # [torque; force]
-    human = AddHuman(builder, plant=plant, body=hand.body(), pushes=[Push(
+    AddHuman(builder, plant=plant, body=hand.body(), pushes=[Push(
         start=0.0, duration=np.inf, wrench=wrench, ramp=0.05)], period=H)
     reading = AddForceTorqueSensor(
         builder, plant=plant, joint=ft_joint(plant, icub_arm.ROBOT), period=H,

@@ -7,9 +7,9 @@ t = 1 s for 0.75 s meets a reference moving in +x.
 
 import numpy as np
 import pytest
-from pydrake.systems.framework import Diagram
 from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RollPitchYaw, RotationMatrix
+from pydrake.systems.framework import Diagram
 
 from trajadv_drake.method.path import PathPoint, ReferencePath
 from trajadv_drake.robots.icub_leg import make_leg_plant

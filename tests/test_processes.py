@@ -7,8 +7,7 @@ import signal
 import pytest
 
 from trajadv_drake.common.errors import InputError
-from trajadv_drake.common.processes import (WorkerDied, check_jobs, launch,
-                                            map_unordered)
+from trajadv_drake.common.processes import WorkerDied, check_jobs, launch, map_unordered
 from trajadv_drake.runs.closed_loop import DivergedError
 
 

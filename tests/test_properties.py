@@ -4,14 +4,11 @@ Hypothesis draws 1 to 3 pushes (any start in a 3 s run, 0.05 to 2 s long,
 up to 50 N and 2 N m per axis). Whatever the pushes: every logged signal is
 finite, ``1 <= psi_dot <= psi_dot_upper`` (eq. update-rule's clamp), psi
 never decreases, and the tracking error stays within what the unsaturated
-closed loop allows (``benchmarks/fuzz.py``'s ``error_bound``: the
-correction and the uncancelled wrench through the critically damped error
-dynamics), unless a torque saturated and the run's warnings say so.
+closed loop allows (``guarantees.error_bound``: the correction and the
+uncancelled wrench through the critically damped error dynamics), unless a
+torque saturated and the run's warnings say so.
 ``benchmarks/fuzz.py --n N`` runs many more of these.
 """
-
-import importlib.util
-from pathlib import Path
 
 import numpy as np
 from hypothesis import HealthCheck, given, settings
@@ -19,11 +16,7 @@ from hypothesis import strategies as st
 
 from trajadv_drake.runs.closed_loop import simulate
 from trajadv_drake.runs.scenario import Scenario, WrenchPulse
-
-_spec = importlib.util.spec_from_file_location(
-    "fuzz", Path(__file__).resolve().parents[1] / "benchmarks" / "fuzz.py")
-fuzz = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(fuzz)
+from trajadv_drake.studies import guarantees as fuzz
 
 DURATION = fuzz.DURATION
 force = st.floats(-fuzz.MAX_FORCE, fuzz.MAX_FORCE)
@@ -42,9 +35,12 @@ push = st.builds(
        seed=st.integers(0, 2**31 - 1))
 def test_random_pushes_keep_the_guarantees(pushes, seed):
     scenario = Scenario(duration=DURATION, wrenches=pushes, seed=seed)
-    log = simulate(scenario)  # raises DivergedError on a non-finite log
+    # The log as it is, finite or not: the assert below is the check.
+    log = simulate(scenario, require_finite=False)
     for name, array in log.arrays.items():
-        assert np.isfinite(array).all(), name
+        if name != "wrench_measured":  # NaN there is a sensor dropout (none here)
+            assert np.isfinite(array).all(), name
+    assert np.isfinite(log["wrench_measured"]).all()
     psi_dot = log["psi_dot"]
     assert psi_dot.min() >= 1.0 and psi_dot.max() <= scenario.psi_dot_upper
     assert np.diff(log["psi"]).min() >= 0.0

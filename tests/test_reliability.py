@@ -14,10 +14,10 @@ import numpy as np
 import pytest
 
 from trajadv_drake.apps.cli import main
+from trajadv_drake.method.config import Gains
 from trajadv_drake.runs.closed_loop import simulate
 from trajadv_drake.runs.diagnostics import advancing_without_push, run_warnings
 from trajadv_drake.runs.run_log import RunLog
-from trajadv_drake.method.config import Gains
 from trajadv_drake.runs.scenario import Scenario, ScenarioError, load_scenario
 
 WRITERS = {  # every command that writes, with arguments that would run it
@@ -226,10 +226,10 @@ def test_a_signal_during_the_final_moves_waits_for_them(tmp_path, monkeypatch):
         moved.append(Path(target).name)
 
     monkeypatch.setattr(os, "replace", replace_and_signal)
-    with interrupts_raise(), pytest.raises(Interrupted) as e:
-        with staged_dir(tmp_path / "out") as tmp:
-            for name in "abc":
-                (tmp / name).write_text(name)
+    with interrupts_raise(), pytest.raises(Interrupted) as e, \
+            staged_dir(tmp_path / "out") as tmp:
+        for name in "abc":
+            (tmp / name).write_text(name)
     assert e.value.exit_code == 143
     assert moved == list("abc")
     _only(tmp_path, ["out"])

@@ -1,4 +1,5 @@
-"""docs/scenario.md: generated from the scenario dataclasses, and the ranges it states are enforced."""
+"""docs/scenario.md: generated from the scenario dataclasses, and the ranges it
+states are enforced."""
 
 import dataclasses
 import typing

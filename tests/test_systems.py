@@ -1049,4 +1049,4 @@ def test_lyapunov_output(plant, terms, state, case, task, rows):
     assert expected > 1e-3  # both terms nontrivial
     assert 0.5 * e @ (KP[rows] * e) > 1e-3
     # Products of O(1) numbers from the same kinematics: round-off only.
-    assert V == pytest.approx(expected, rel=SAME_ARITHMETIC)
+    assert pytest.approx(expected, rel=SAME_ARITHMETIC) == V

@@ -72,8 +72,9 @@ def _node(name: str, kind: str, inputs: list[str], outputs: list[str]) -> str:
     for k in range(max(len(inputs), len(outputs))):
         cells = []
         for side, ports in (("u", inputs), ("y", outputs)):
+            align = "LEFT" if side == "u" else "RIGHT"
             if k < len(ports):
-                cells.append(f'<TD PORT="{side}_{ports[k]}" ALIGN="{"LEFT" if side == "u" else "RIGHT"}">'
+                cells.append(f'<TD PORT="{side}_{ports[k]}" ALIGN="{align}">'
                              f"{html.escape(ports[k])}</TD>")
             else:
                 cells.append("<TD></TD>")

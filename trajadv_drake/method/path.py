@@ -24,7 +24,7 @@ from ..common.errors import InputError
 AXES = {"x": 0, "y": 1, "z": 2}
 
 
-# Not frozen: a frozen dataclass's __init__ costs ~1.5 us more per control step.
+# Not frozen: a frozen dataclass's __init__ is slower, and this is made every control step.
 @dataclass(slots=True)
 class PathPoint:
     """``x_d(psi)``, ``d_psi x_d`` and ``d_psi^2 x_d`` at one psi.

@@ -30,7 +30,7 @@ from pydrake.systems.framework import LeafSystem, ValueProducer
 
 
 # Not frozen: a frozen dataclass's __init__ sets each field through
-# object.__setattr__, ~3 us more per control step.
+# object.__setattr__, which is slower, and this is made every control step.
 @dataclass(slots=True)
 class TaskTerms:
     """Eq. equations-of-motion terms at one plant state. Shared: do not modify."""

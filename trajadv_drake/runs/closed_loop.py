@@ -20,8 +20,9 @@ from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 from ..common.errors import InputError
 from ..method.path import ReferencePath
 from ..method.trajectory_advancement import AddTrajectoryAdvancement, TrajectoryAdvancement
+from .logger import AddRunLogger, RunLogger, collect_logs, recorded_ports
 from .reachability import check_scenario_reference
-from .run_log import AddRunLogger, RunLog, RunLogger, collect_logs, recorded_ports
+from .run_log import RunLog
 from .scenario import Scenario, method_config, path_span
 from .station import AddStation, Station, pushes
 
@@ -122,15 +123,21 @@ def _require_finite(arrays: dict[str, np.ndarray]) -> None:
             f"{arrays['t'][bad[name]]:.3f} s; check the gains and control_period")
 
 
-def _finish(loop: ClosedLoop, scenario: Scenario, context: Context) -> RunLog:
+def _finish(loop: ClosedLoop, scenario: Scenario, context: Context,
+            require_finite: bool = True) -> RunLog:
     arrays = loop.logs(context)
-    _require_finite(arrays)
+    if require_finite:
+        _require_finite(arrays)
     return RunLog(scenario, arrays)
 
 
 def simulate(scenario: Scenario, *, path: ReferencePath | None = None,
-             meshcat=None, monitor: Callable | None = None) -> RunLog:
+             meshcat=None, monitor: Callable | None = None,
+             require_finite: bool = True) -> RunLog:
     """Runs ``scenario`` for its duration and returns its logs.
+
+    A log with a non-finite value (the sensor's dropouts aside) raises
+    DivergedError, unless ``require_finite`` is false.
 
     ``monitor(context)``, if given, is the Simulator's monitor: called after
     every step (``trajadv run`` shows its progress with one).
@@ -147,7 +154,7 @@ def simulate(scenario: Scenario, *, path: ReferencePath | None = None,
     loop.set_initial_state(context, scenario.seed)
     simulator.Initialize()
     simulator.AdvanceTo(scenario.duration)
-    return _finish(loop, scenario, context)
+    return _finish(loop, scenario, context, require_finite)
 
 
 def shared_prefix(scenarios: Mapping[str, Scenario]) -> float:

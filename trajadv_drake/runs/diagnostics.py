@@ -11,10 +11,9 @@ never the systems:
   the steps with ``psi_dot > 1`` and no measured push above the sensor's
   noise within ``PUSH_WINDOW_S`` of the step. The noise band of an
   axis is ``3 noise_std + |bias|`` plus ``COMPENSATION_FLOOR``, a margin
-  for the compensation's error when the robot moves hard (an earlier sensor
-  model read 0.3 to 0.4 N, and advanced psi, after a 500 N push on iCub's
-  foot; a push that helps starts advancing psi at ~0.15 N, and a 10 N
-  push's reading passes 0.5 N within 0.06 s). The window covers the
+  for the compensation's error when the robot moves hard (a push that helps
+  starts advancing psi at ~0.15 N, and a 10 N push's reading passes 0.5 N
+  within 0.06 s). The window covers the
   one-step delay of psi_dot and those first, weak samples of a push's
   ``sin^2`` ramp. A push whose reading never leaves the band but that
   advances psi is reported too: the method cannot tell it from noise.

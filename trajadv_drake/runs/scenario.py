@@ -272,12 +272,12 @@ def load_scenario(path: "str | Path | None" = None, *, data: "str | None" = None
         try:
             data = Path(path).read_text()
         except OSError as e:
-            raise ScenarioError(f"cannot read scenario {path}: {e.strerror}")
+            raise ScenarioError(f"cannot read scenario {path}: {e.strerror}") from None
     data = data if data is not None else "{}"
     try:
         tree = yaml.load(data, Loader=_LOADER)
     except yaml.YAMLError as e:
-        raise ScenarioError(f"scenario is not valid YAML: {str(e).splitlines()[0]}")
+        raise ScenarioError(f"scenario is not valid YAML: {str(e).splitlines()[0]}") from None
     tree = {} if tree is None else tree
     _check_types(Scenario, tree, "")
     scenario = yaml_load_typed(schema=Scenario, data=data or "{}")
@@ -317,9 +317,8 @@ def _check_types(schema, value, where: str) -> None:
     elif schema is bool:
         if not isinstance(value, bool):
             raise ScenarioError(f"{where}: expected true or false, got {value!r}")
-    elif schema is str:
-        if not isinstance(value, str):
-            raise ScenarioError(f"{where}: expected a string, got {value!r}")
+    elif schema is str and not isinstance(value, str):
+        raise ScenarioError(f"{where}: expected a string, got {value!r}")
 
 
 def _is_float_text(value) -> bool:

@@ -27,7 +27,8 @@ def push_windows(log: RunLog) -> np.ndarray:
 
 
 def motion_axis(log: RunLog) -> int:
-    """The world axis shown and classified along: the sinusoid's, or the one a path moves most along."""
+    """The world axis shown and classified along: the sinusoid's, or the one
+    a path moves most along."""
     r = log.scenario.reference
     if r.kind == "sinusoid":
         return "xyz".index(r.axis)

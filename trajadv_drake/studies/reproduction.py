@@ -150,8 +150,8 @@ def paper_figure_makers(logs: dict[str, RunLog], rows: list[Row]
     kinds = {r.run: r.classification for r in rows}
     return {
         "fig3_tracking_error": lambda: tracking_error_figure({
-            "(a) Ideal F/T sensor": logs["none_ideal"],
-            "(b) F/T sensor with the assumed realistic noise": logs["none"]}),
+            "Ideal F/T sensor": logs["none_ideal"],
+            "F/T sensor with the assumed realistic noise": logs["none"]}),
         "fig5_simulation": lambda: advancement_figure(
             {name: logs[name] for name in TABLE_I}, kinds,
             "Simulation: 1D trajectory advancement along x, Table I's test "

@@ -8,8 +8,8 @@
 - ``sweep.csv``: one row per case, in case order: ``case``, the varied values,
   every one-value field of ``summary.json`` (empty where it is null; its
   ``warnings`` joined by "; "),
-  ``diverged`` (the message, or empty) and ``stable`` (``sweep_case.stable``); floats are written with
-  ``repr``, so equal results give equal files;
+  ``diverged`` (the message, or empty) and ``stable`` (``sweep_case.stable``);
+  floats are written with ``repr``, so equal results give equal files;
 - ``heatmaps/A__B.png`` and ``.svg`` for each pair of grid axes
   (``heatmap.heat_maps``).
 

@@ -94,11 +94,11 @@ def load_sweep(path: str | Path) -> Sweep:
     try:
         text = path.read_text()
     except OSError as e:
-        raise SweepError(f"cannot read sweep {path}: {e.strerror}")
+        raise SweepError(f"cannot read sweep {path}: {e.strerror}") from None
     try:
         spec = yaml.safe_load(text)
     except yaml.YAMLError as e:
-        raise SweepError(f"sweep {path} is not valid YAML: {str(e).splitlines()[0]}")
+        raise SweepError(f"sweep {path} is not valid YAML: {str(e).splitlines()[0]}") from None
     sweep = build_sweep({} if spec is None else spec, root=path.parent)
     sweep.name = path.name
     return sweep
@@ -152,7 +152,7 @@ def _base_tree(base, root: Path) -> dict:
                      "must be a scenario path or mapping", base)
             scenario = load_scenario(data=yaml.safe_dump(base))
     except ScenarioError as e:
-        raise SweepError(f"sweep base: {e}")
+        raise SweepError(f"sweep base: {e}") from None
     return yaml.safe_load(dump_scenario(scenario))
 
 
@@ -160,7 +160,7 @@ def _check_key(key, where: str) -> str:
     try:
         parse_key(key)
     except InputError as e:
-        raise SweepError(f"{where}: {e}")
+        raise SweepError(f"{where}: {e}") from None
     return key
 
 
@@ -291,4 +291,4 @@ def _case_scenario(case_id: str, tree: dict, overrides: dict,
     try:
         return load_scenario(data=yaml.dump(apply(tree, overrides), Dumper=_DUMPER))
     except InputError as e:
-        raise SweepError(f"{where}: {e}")
+        raise SweepError(f"{where}: {e}") from None

@@ -5,11 +5,11 @@ Sample ``k``, held over ``[k h, (k + 1) h)``, is a pure function of the seed
 ``BLOCK`` samples are drawn with numpy's ``default_rng([seed, block])``. A
 copy of the Context so continues the same sequence, and no state is updated.
 
-Drake's ``RandomSource`` keeps its generator in abstract state, which takes a
-periodic unrestricted update; the Simulator then re-collects every system's
-witness functions and every state-dependent cache is invalidated, about
-22 us per control step of the closed loop at 1 kHz (an A/B of the two in
-one process). This block costs one Python call per sample read.
+Why not Drake's ``RandomSource``: it keeps its generator in abstract state,
+which takes a periodic unrestricted update, after which the Simulator
+re-collects every system's witness functions and every state-dependent cache
+is invalidated. This block has no state and costs one Python call per sample
+read.
 """
 
 from __future__ import annotations

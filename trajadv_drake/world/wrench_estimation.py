@@ -37,7 +37,7 @@ COMPENSATIONS = ("full", "weight", "none")
 
 
 def _cross(a, b) -> list:
-    """``a x b`` for 3-sequences of floats (``np.cross`` costs ~15 us a call)."""
+    """``a x b`` for 3-sequences of floats (``np.cross``'s overhead is far larger)."""
     a0, a1, a2 = a
     b0, b1, b2 = b
     return [a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0]

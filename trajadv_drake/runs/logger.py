@@ -1,0 +1,129 @@
+"""The run's logger, and ``log.npz``'s arrays rebuilt from what it recorded.
+
+The logger records only state, which Drake's C++ systems output without a
+Python call: the plant's ``[q; v]``, ``psi``, ``psi_dot``, ``psi_ddot``, the
+held torques, the measured wrench and the human's held wrench. One
+Multiplexer stacks them into one VectorLogSink, sampled every control period
+at the values that period's updates see. What follows from those, or from
+the scenario, is computed again after the run, sample by sample, with the
+same functions the systems use: the task frame's pose and twist, the
+reference, alpha, the correction, V and the saturation flags (a torque at its
+limit). So the logs hold exactly what the systems saw, without a Python call
+for the logger. ``run_log.RunLog`` is the saved artifact.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.systems.framework import DiagramBuilder, OutputPort
+from pydrake.systems.primitives import LogVectorOutput, Multiplexer
+
+from ..common.spatial import drake_to_paper
+from ..method.classifier import classify
+from ..method.controller import lyapunov
+from ..method.path import ReferencePath
+from ..method.reference import pose_vector, velocity
+from ..method.trajectory_advancement import TrajectoryAdvancement
+
+# The logging systems, which the diagram's pictures leave out.
+LOGGING = ("log_multiplexer", "logger")
+SIX_VECTORS = ("xdot", "xdot_d", "wrench_applied", "wrench_measured",
+               "correction")
+
+
+@dataclass
+class RunLogger:
+    """The logger and the rows of each recorded signal in its vector."""
+
+    logger: object  # VectorLogSink
+    rows: dict[str, slice]
+
+
+def AddRunLogger(builder: DiagramBuilder, recorded: dict[str, OutputPort], *,
+                 period: float) -> RunLogger:
+    """Records ``recorded`` (state outputs) every ``period`` in one sink."""
+    sizes = [port.size() for port in recorded.values()]
+    stack = builder.AddNamedSystem(LOGGING[0], Multiplexer(sizes))
+    for i, port in enumerate(recorded.values()):
+        builder.Connect(port, stack.get_input_port(i))
+    logger = LogVectorOutput(stack.get_output_port(), builder,
+                             publish_period=period)
+    logger.set_name(LOGGING[1])
+    ends = np.cumsum(sizes)
+    return RunLogger(logger, {name: slice(end - size, end) for name, size, end
+                              in zip(recorded, sizes, ends)})
+
+
+def recorded_ports(plant_state: OutputPort, method: TrajectoryAdvancement,
+                   wrench_measured: OutputPort, wrench_applied: OutputPort
+                   ) -> dict[str, OutputPort]:
+    """The state outputs the logger records, by log name.
+
+    ``plant_state`` is the plant's ``[q; v]``.
+    ``wrench_applied`` is the human's held wrench (``human_hold``), the one
+    acting on the plant.
+    """
+    return {
+        "state": plant_state,
+        "psi": method.psi_output,
+        "psi_dot": method.psi_dot_output,
+        "psi_ddot": method.psi_ddot_output,
+        "tau": method.tau_output,
+        "wrench_measured": wrench_measured,
+        "wrench_applied": wrench_applied,
+    }
+
+
+def collect_logs(run_logger: RunLogger, root_context, *, plant: MultibodyPlant,
+                 method: TrajectoryAdvancement, path: ReferencePath
+                 ) -> dict[str, np.ndarray]:
+    """The ``log.npz`` arrays: the recorded signals and those computed from them."""
+    log = run_logger.logger.FindLog(root_context)
+    data = log.data()
+    arrays = {"t": log.sample_times().copy()}
+    for name, rows in run_logger.rows.items():
+        block = data[rows].T.copy()
+        arrays[name] = block[:, 0] if block.shape[1] == 1 else block
+    arrays.update(_computed(arrays, plant=plant, method=method, path=path))
+    arrays["tau_saturated"] = (np.abs(arrays["tau"])
+                               >= method.config.gains.torque_limit)
+    # NaN readings are sensor dropouts (sensor_dropouts), which the method
+    # took as no push.
+    arrays["sensor_valid"] = np.isfinite(arrays["wrench_measured"]).all(axis=1)
+    nq = plant.num_positions()
+    state = arrays.pop("state")
+    arrays["q"], arrays["v"] = state[:, :nq], state[:, nq:]
+    for name in SIX_VECTORS:
+        arrays[name] = drake_to_paper(arrays[name])
+    return arrays
+
+
+def _computed(arrays, *, plant, method, path) -> dict[str, np.ndarray]:
+    """x, x_d, xdot, xdot_d, alpha, correction and V at each sample.
+
+    The same calls as ``task_space``, ``reference``, ``classifier`` and
+    ``controller`` make on the same recorded inputs.
+    """
+    n = len(arrays["t"])
+    calculator = method.task_space.calculator
+    config = method.config
+    plant_context = plant.CreateDefaultContext()
+    out = {"x": np.empty((n, 3)), "x_d": np.empty((n, 3)),
+           "xdot": np.empty((n, 6)), "xdot_d": np.empty((n, 6)),
+           "alpha": np.empty(n), "correction": np.empty((n, 6)),
+           "lyapunov": np.empty(n)}
+    for k in range(n):
+        plant.SetPositionsAndVelocities(plant_context, arrays["state"][k])
+        terms = calculator.calc(plant_context)
+        point = path.evaluate(arrays["psi"][k])
+        x_d, xdot_d = pose_vector(point), velocity(point, arrays["psi_dot"][k])
+        alpha, correction = classify(terms.Omega @ arrays["wrench_measured"][k],
+                                     xdot_d, config.alpha_min)
+        out["x"][k], out["x_d"][k] = terms.position, x_d[4:]
+        out["xdot"][k], out["xdot_d"][k] = terms.twist, xdot_d
+        out["alpha"][k], out["correction"][k] = alpha, correction
+        out["lyapunov"][k] = lyapunov(terms, config.gains, x_d, xdot_d)
+    return out

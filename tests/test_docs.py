@@ -485,7 +485,8 @@ def test_the_performance_tables_are_the_stored_benchmarks():
         rows = table_rows(block(page, name))
         assert rows, name
         for _, key, value in rows:
-            assert shown_as(data[key.strip("`")], value) == value, (name, key)
+            stored = shown_as(data[key.strip("`")], value)
+            assert stored == value, f"{name} table, {key}: the JSON has {stored}"
     goals = table_rows(block(page, "goals"))
     assert [row[1].strip("`") for row in goals] == list(bench["goals"])
     for goal, key, value, met in goals:

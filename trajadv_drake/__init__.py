@@ -19,13 +19,23 @@ experiment's blocks), ``robots`` (iCub), ``runs`` (a scenario to its log),
 
 __version__ = "0.2.0"
 
-from .method.advancement import Advancement, advancement_rate
+from .method.advancement import Advancement
 from .method.classifier import Classifier, classify
 from .method.config import Config, Gains
 from .method.controller import Controller
+from .method.controllers import (
+    CONTROLLERS,
+    ControllerChoice,
+    DeformationImpedance,
+    FeedbackLinearization,
+    Impedance,
+)
+from .method.frame_task import FrameTask
+from .method.laws import LAWS, Law, advancement_rate, register
 from .method.path import PathPoint, ReferencePath, Sinusoid, ViaPoints
 from .method.reference import Reference
-from .method.task_space import TaskSpace, TaskTerms
+from .method.task import Task, TaskTerms
+from .method.task_space import TaskSpace
 from .method.trajectory_advancement import AddTrajectoryAdvancement, TrajectoryAdvancement
 from .runs.closed_loop import build_closed_loop, simulate
 from .runs.run_log import RunLog
@@ -33,9 +43,11 @@ from .runs.scenario import Scenario, ScenarioError, load_scenario
 from .world.human import AddHuman, Push
 
 __all__ = [
-    "AddHuman", "AddTrajectoryAdvancement", "Advancement", "Classifier", "Config",
-    "Controller", "Gains", "PathPoint", "Push", "Reference", "ReferencePath", "RunLog",
-    "Scenario", "ScenarioError", "Sinusoid", "TaskSpace", "TaskTerms",
-    "TrajectoryAdvancement", "ViaPoints", "advancement_rate", "build_closed_loop",
-    "classify", "load_scenario", "simulate",
+    "CONTROLLERS", "LAWS", "AddHuman", "AddTrajectoryAdvancement", "Advancement",
+    "Classifier", "Config", "Controller", "ControllerChoice", "DeformationImpedance",
+    "FeedbackLinearization", "FrameTask", "Gains", "Impedance", "Law", "PathPoint",
+    "Push", "Reference", "ReferencePath", "RunLog", "Scenario", "ScenarioError",
+    "Sinusoid", "Task", "TaskSpace", "TaskTerms", "TrajectoryAdvancement", "ViaPoints",
+    "advancement_rate", "build_closed_loop", "classify", "load_scenario", "register",
+    "simulate",
 ]

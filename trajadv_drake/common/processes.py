@@ -49,6 +49,10 @@ from .errors import InputError
 from .interrupts import deferred_interrupts, signals_blocked, worker_handlers
 
 CONNECT_TIMEOUT = "10s"  # to reach a Dask scheduler
+# Where a process may fork while Drake's and numpy's threads run: Linux.
+# Elsewhere (macOS forbids it: a forked child may crash in a system
+# library) local work runs in this process, one call at a time.
+CAN_FORK = sys.platform.startswith("linux")
 _STOP = None  # sent to a worker: no more tasks
 
 
@@ -92,6 +96,9 @@ class Batch:
         self._tasks = list(tasks)
         self._next = 0
         self._workers: dict = {}  # connection -> (process, task index)
+        self._serial = None if CAN_FORK else function
+        if not CAN_FORK:
+            return
         context = multiprocessing.get_context("fork")
         with signals_blocked():  # no worker unaccounted for, see interrupts
             for _ in range(min(jobs, len(self._tasks))):
@@ -114,6 +121,10 @@ class Batch:
             self._workers[connection][1] = None
 
     def __iter__(self) -> Iterator:
+        if self._serial is not None:  # no fork: in this process
+            for task in self._tasks:
+                yield self._serial(*task)
+            return
         try:
             while busy := {c: w for c, w in self._workers.items() if w[1] is not None}:
                 sentinels = {w[0].sentinel: c for c, w in busy.items()}
@@ -180,7 +191,10 @@ def _serve(connection, function: Callable, tasks: list[tuple]) -> None:
 def in_child(function: Callable, *args):
     """``function(*args)`` in a child process forked for it; its result, or
     its exception raised here. The child dies with this process (Linux's
-    parent-death signal) and takes its memory with it when the call ends."""
+    parent-death signal) and takes its memory with it when the call ends.
+    Where no process may fork (``CAN_FORK``), the call runs here."""
+    if not CAN_FORK:
+        return function(*args)
     read, write = os.pipe()
     with signals_blocked():
         pid = os.fork()

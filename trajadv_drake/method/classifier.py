@@ -46,10 +46,10 @@ import math
 
 import numpy as np
 from pydrake.common.value import AbstractValue
-from pydrake.systems.framework import LeafSystem
+from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
 
 from ..common.errors import InputError
-from .task_space import TaskTerms
+from .task import TaskTerms
 
 NOT_CONNECTED = ("wrench_measured_input is not connected: connect the measured "
                  "wrench ([torque; force] at the task frame, 6) to it")
@@ -103,15 +103,20 @@ def classify(omega_f: np.ndarray, xdot_d: np.ndarray, alpha_min: float = 0.0,
 class Classifier(LeafSystem):
     """Splits the measured wrench's acceleration ``Omega f`` into helpful and not.
 
-    ``wrench_measured`` (6) is ``[torque; force]`` at the task frame's origin,
-    world orientation (NaN, a sensor dropout: no push); ``xdot_d`` and
-    ``correction`` (6) are
+    ``wrench_measured`` (``k``: 6 per interaction frame) is ``[torque;
+    force]`` at the task's interaction frames' origins, world orientation
+    (NaN, a sensor dropout: no push); ``xdot_d`` and ``correction`` (6) are
     ``[angular; linear]``; ``alpha`` (1) is in m/s^2 (or rad/s^2).
     ``omega_f`` (6, ``[angular; linear]``) is ``Omega f`` itself, for the
     authors' advancement law. ``task_terms`` is ``task_space``'s output.
-    ``noise_std`` (6, ``[torque; force]``, N m and N) is the reading's
-    stated noise per axis, which sets the noise band (``noise_band``);
-    None or zero: the dead band is ``alpha_min`` alone.
+    ``alpha`` and ``correction`` share one cache entry: ``classify`` runs
+    once per step for both.
+
+    Its settings are numeric parameters of the Context (``set_parameters``):
+    ``alpha_min``, ``two_sided`` and ``noise_std`` (``k``, ``[torque;
+    force]`` per interaction frame, N m and N), the reading's stated noise
+    per axis, which sets the noise band (``noise_band``); zero: the dead band
+    is ``alpha_min`` alone.
 
     .. pydrake_system::
 
@@ -127,23 +132,45 @@ class Classifier(LeafSystem):
     """
 
     def __init__(self, *, alpha_min: float = 0.0, two_sided: bool = False,
-                 noise_std=None):
+                 noise_std=None, wrench_size: int = 6):
         super().__init__()
-        self._alpha_min = alpha_min
-        self._two_sided = two_sided
-        self._noise_std = (np.asarray(noise_std, dtype=float)
-                           if noise_std is not None and np.any(noise_std)
-                           else None)
+        self._size = wrench_size
         self._terms = self.DeclareAbstractInputPort(
-            "task_terms", AbstractValue.Make(None))
-        self._wrench = self.DeclareVectorInputPort("wrench_measured", 6)
+            "task_terms", AbstractValue.Make(TaskTerms()))
+        self._wrench = self.DeclareVectorInputPort("wrench_measured", wrench_size)
         self._xdot_d = self.DeclareVectorInputPort("xdot_d", 6)
-        self.DeclareVectorOutputPort("alpha", 1, self._calc_alpha)
-        self.DeclareVectorOutputPort("correction", 6, self._calc_correction)
+        self._parameters = self.DeclareNumericParameter(BasicVector(
+            self._vector(alpha_min, two_sided, noise_std)))
+        self._classification = self.DeclareCacheEntry(
+            "classification", ValueProducer(
+                allocate=AbstractValue.Make((0.0, np.zeros(6))).Clone,
+                calc=self._calc_classification),
+            prerequisites_of_calc={self.all_input_ports_ticket(),
+                                   self.all_parameters_ticket()})
+        self.DeclareVectorOutputPort(
+            "alpha", 1, self._calc_alpha,
+            prerequisites_of_calc={self._classification.ticket()})
+        self.DeclareVectorOutputPort(
+            "correction", 6, self._calc_correction,
+            prerequisites_of_calc={self._classification.ticket()})
         self.DeclareVectorOutputPort(
             "omega_f", 6, self._calc_omega_f,
             prerequisites_of_calc={self._terms.ticket(), self._wrench.ticket()})
         self.DeclareInitializationPublishEvent(self._check_connected)
+
+    def _vector(self, alpha_min: float, two_sided: bool, noise_std) -> np.ndarray:
+        noise = (np.zeros(self._size) if noise_std is None
+                 else np.asarray(noise_std, dtype=float))
+        if noise.shape != (self._size,):
+            raise InputError(f"classifier: noise_std must have {self._size} "
+                             f"values, got {noise.shape[0] if noise.ndim else 1}")
+        return np.concatenate([[alpha_min, float(two_sided)], noise])
+
+    def set_parameters(self, context, *, alpha_min: float, two_sided: bool,
+                       noise_std=None) -> None:
+        """Sets the dead band, the sides and the stated noise in ``context``."""
+        context.get_mutable_numeric_parameter(self._parameters) \
+            .SetFromVector(self._vector(alpha_min, two_sided, noise_std))
 
     def _check_connected(self, context):
         """At the simulation's start: the measured wrench must be connected
@@ -151,21 +178,22 @@ class Classifier(LeafSystem):
         if not self._wrench.HasValue(context):
             raise InputError(NOT_CONNECTED)
 
-    def _omega_f(self, context) -> np.ndarray:
+    def _calc_classification(self, context, value):
         terms: TaskTerms = self._terms.Eval(context)
-        return terms.Omega @ self._wrench.Eval(context)
-
-    def _classify(self, context) -> tuple[float, np.ndarray]:
-        terms: TaskTerms = self._terms.Eval(context)
-        return classify(terms.Omega @ self._wrench.Eval(context),
-                        self._xdot_d.Eval(context), self._alpha_min, self._two_sided,
-                        Omega=terms.Omega, noise_std=self._noise_std)
+        parameters = context.get_numeric_parameter(
+            self._parameters).get_value()
+        noise_std = parameters[2:]
+        value.set_value(classify(
+            terms.Omega @ self._wrench.Eval(context), self._xdot_d.Eval(context),
+            parameters[0], bool(parameters[1]), Omega=terms.Omega,
+            noise_std=noise_std if noise_std.any() else None))
 
     def _calc_alpha(self, context, output):
-        output.SetAtIndex(0, self._classify(context)[0])
+        output.SetAtIndex(0, self._classification.Eval(context)[0])
 
     def _calc_correction(self, context, output):
-        output.SetFromVector(self._classify(context)[1])
+        output.SetFromVector(self._classification.Eval(context)[1])
 
     def _calc_omega_f(self, context, output):
-        output.SetFromVector(self._omega_f(context))
+        terms: TaskTerms = self._terms.Eval(context)
+        output.SetFromVector(terms.Omega @ self._wrench.Eval(context))

@@ -16,10 +16,11 @@ import numpy as np
 
 from ..common.errors import InputError
 from ..common.settings import setting, violation
+from .laws import LAWS, law_settings
 
 TASKS = ("pose", "position")
+# The controllers' names (``controllers.CONTROLLERS`` maps each to its system).
 MODES = ("advancement", "time", "impedance", "deformation")
-LAWS = ("paper", "authors", "psi_ddot", "phase_stopping")
 
 
 def _three(value: float, unit: str, doc: str, low_open: bool = True):
@@ -140,9 +141,17 @@ class Gains:
 MAX_CONTROL_PERIOD = 0.02
 
 
-@dataclass
+def _with_law_settings(cls):
+    """Adds every registered law's own settings (``laws.Law.settings``) to ``cls``'s fields."""
+    for name, declared in law_settings().items():
+        cls.__annotations__[name] = float
+        setattr(cls, name, declared)
+    return dataclass(cls)
+
+
+@_with_law_settings
 class MethodSettings:
-    """The method's own settings, declared once.
+    """The method's own settings, declared once (each law's own in ``laws``).
 
     ``Config`` (the library's) and ``runs.scenario.Scenario`` (the YAML's
     top-level keys) both are these, so each setting has one default, unit,
@@ -162,19 +171,10 @@ class MethodSettings:
         "laws)", low=0.0, high=1.0, low_open=True)
     law: str = setting("paper", doc="the advancement law: eq. update-rule, "
                        "the authors' (Omega f projection) or the Remark's "
-                       "psi_ddot law; see laws", choices=LAWS)
+                       "psi_ddot law; see laws", choices=tuple(LAWS))
     regularization: float = setting(
         1e-4, unit="m^2", doc="the paper's law's regularization, see "
         "laws.advancement_rate", low=0.0)
-    authors_regularization: float = setting(
-        1e-4, unit="(m^2/s^3)^2", doc="the authors' law's regularization, "
-        "see laws.authors_rate", low=0.0)
-    phase_stopping_gain: float = setting(
-        1e5, unit="m^-2", doc="k of the phase_stopping law, psi_dot = 1 / (1 "
-        "+ k ||x - x_d||^2); see laws.phase_stopping_rate", low=0.0)
-    psi_ddot_time_constant: float = setting(
-        0.05, unit="s", doc="the psi_ddot law's time constant, see "
-        "laws.psi_ddot_rate", low=0.0, low_open=True)
     advance_only_when_assistive: bool = setting(
         True, doc="apply the law only while the correction is active (false: "
         "the paper's literal law); see advancement.Advancement")
@@ -185,35 +185,14 @@ class MethodSettings:
     psi_ddot_cutoff: float = setting(
         0.0, unit="Hz", doc="low-pass on psi_ddot; 0: none", low=0.0)
 
-    def psi_dot_bound(self, mode: str) -> float:
-        """The bound on psi_dot in effect under controller ``mode``.
-
-        ``psi_dot_upper`` for the paper's controller; 1 for the baselines,
-        which run on the time-parametrized reference (psi = t).
-        """
-        return self.psi_dot_upper if mode == "advancement" else 1.0
-
-    def psi_dot_floor(self, mode: str) -> float:
-        """The lower bound on psi_dot under ``mode``: ``psi_dot_lower``, 1 for a baseline."""
-        return self.psi_dot_lower if mode == "advancement" else 1.0
-
-    def lets_hindering_through(self, mode: str) -> bool:
-        """Whether the classifier lets a push against the path through.
-
-        Two-sided advancement (``psi_dot_lower < 1``) slows the task for it;
-        ``phase_stopping`` needs the frame displaced either way to slow.
-        """
-        return mode == "advancement" and (self.psi_dot_lower < 1.0
-                                          or self.law == "phase_stopping")
-
 
 @dataclass
 class Config(MethodSettings):
     """Everything ``AddTrajectoryAdvancement`` needs besides the plant, frame and path."""
 
     gains: Gains = field(default_factory=Gains)
-    # The null-space posture (rad, position order); None: the plant's default
-    # positions. A scenario gives it as model.home.
+    # The null-space posture (rad, position order); None: the plant's
+    # positions in the Context at initialization. A scenario gives model.home.
     posture: list[float] | None = None
     # The measured wrench's noise as the classifier reads it, after any
     # filter; it widens the classifier's dead band above alpha_min
@@ -240,6 +219,26 @@ class Config(MethodSettings):
         """The reading's noise per axis, ``[torque; force]`` (Drake's order)."""
         return np.array([*self.wrench_noise_torque, *self.wrench_noise_force],
                         dtype=float)
+
+
+# What a diagram is built for; every other setting of the method is a number
+# in its Context (``TrajectoryAdvancement.set_config``).
+STRUCTURAL_SETTINGS = ("control_period", "law", "advance_only_when_assistive",
+                       "psi_ddot_cutoff")
+STRUCTURAL_GAINS = ("mode", "task")
+
+
+def structural_gains(gains: Gains) -> Gains:
+    """``gains`` with its numbers at their defaults: what a diagram is built for."""
+    return Gains(**{name: getattr(gains, name) for name in STRUCTURAL_GAINS},
+                 deformation=DeformationSettings(window=gains.deformation.window))
+
+
+def numeric_settings(settings: MethodSettings) -> dict:
+    """The method settings of ``settings`` that are numbers of a Context, by name."""
+    return {f.name: getattr(settings, f.name)
+            for f in dataclasses.fields(MethodSettings)
+            if f.name not in STRUCTURAL_SETTINGS}
 
 
 def control_period_violation(control_period: float, plant_time_step: float,

@@ -95,7 +95,8 @@ class Deformation(LeafSystem):
     is ``[d; ddot; dddot]`` (m, m/s, m/s^2), for the log.
 
     State: ``Gamma`` (3 N: the next N waypoints' displacements, after this
-    step's) and ``offset``.
+    step's) and ``offset``. The admittance is a numeric parameter of the
+    Context (``set_parameters``).
 
     .. pydrake_system::
 
@@ -116,8 +117,9 @@ class Deformation(LeafSystem):
         super().__init__()
         self._period = period
         self._n = waypoints(window, period)
-        # mu delta H, per unit force (m/N).
-        self._gain = admittance * period * deformation_shape(self._n)
+        self._shape = deformation_shape(self._n)
+        # mu, a numeric parameter of the Context (the window sets the state's size).
+        self._admittance = self.DeclareNumericParameter(BasicVector([admittance]))
         self._x_d = self.DeclareVectorInputPort("x_d", 7)
         self._xdot_d = self.DeclareVectorInputPort("xdot_d", 6)
         self._xddot_d = self.DeclareVectorInputPort("xddot_d", 6)
@@ -140,6 +142,11 @@ class Deformation(LeafSystem):
     def num_waypoints(self) -> int:
         return self._n
 
+    def set_parameters(self, context, *, admittance: float) -> None:
+        """Sets the admittance ``mu`` (m/(N s)) in ``context``."""
+        context.get_mutable_numeric_parameter(
+            self._admittance).SetAtIndex(0, admittance)
+
     def _deformed(self, name: str, rows: slice, part: int):
         port = self.GetInputPort(name)
 
@@ -159,7 +166,9 @@ class Deformation(LeafSystem):
             force = np.zeros(3)
         moved = np.zeros_like(gamma)
         moved[:-1] = gamma[1:]
-        moved += np.outer(self._gain, force)
+        admittance = context.get_numeric_parameter(
+            self._admittance).GetAtIndex(0)
+        moved += np.outer(admittance * self._period * self._shape, force)  # mu delta H
         d = moved[0]
         after = moved[1] if self._n > 1 else np.zeros(3)
         h = self._period

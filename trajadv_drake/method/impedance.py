@@ -21,42 +21,54 @@ from __future__ import annotations
 
 import numpy as np
 from pydrake.math import inv
-from pydrake.systems.framework import LeafSystem
 
 from .config import Gains
-from .controller import declare_controller_inputs, lyapunov, pose_error
-from .task_space import TaskTerms
+from .controller import lyapunov
+from .task import TaskTerms
+from .task_controller import TaskController, pose_error
+
+# The gains vector's layout (a numeric parameter of the Context); K_P is the
+# feedback linearization's, for V.
+STIFFNESS, DAMPING, KP = slice(0, 6), slice(6, 12), slice(12, 18)
+LIMIT, POSTURE_KP, POSTURE_KD, PINV_DAMPING = 18, 19, 20, 21
 
 
-def impedance_torques(terms: TaskTerms, gains: Gains, x_d, xdot_d,
-                      posture: np.ndarray, B_pinv: np.ndarray) -> np.ndarray:
+def gains_vector(gains: Gains) -> np.ndarray:
+    """``[K (6); D (6); K_P (6); torque_limit; posture_kp; posture_kd; pinv_damping]``."""
+    return np.array([*gains.impedance.stiffness(), *gains.impedance.damping(),
+                     *gains.kp(), gains.torque_limit, gains.posture_kp,
+                     gains.posture_kd, gains.pinv_damping])
+
+
+def impedance_torques(terms: TaskTerms, rows: slice, x_d, xdot_d,
+                      posture: np.ndarray, *, stiffness: np.ndarray,
+                      damping: np.ndarray, posture_kp: float, posture_kd: float,
+                      pinv_damping: float, B_pinv: np.ndarray) -> np.ndarray:
     """``B^+ (J^T F + h)`` (plus the null-space posture), before saturation."""
-    rows = gains.rows()
-    stiffness = gains.impedance.stiffness()[rows]
-    damping = gains.impedance.damping()[rows]
     J = terms.J[rows]
-    F = (-stiffness * pose_error(terms, x_d)[rows]
-         - damping * (terms.twist - xdot_d)[rows])
+    F = (-stiffness[rows] * pose_error(terms, x_d)[rows]
+         - damping[rows] * (terms.twist - xdot_d)[rows])
     joint = J.T @ F + terms.h
     if J.shape[0] < J.shape[1]:
-        tau_0 = (gains.posture_kp * (posture - terms.q)
-                 - gains.posture_kd * terms.v)
-        JJt = J @ J.T + gains.pinv_damping * np.eye(J.shape[0])
+        tau_0 = posture_kp * (posture - terms.q) - posture_kd * terms.v
+        JJt = J @ J.T + pinv_damping * np.eye(J.shape[0])
         joint += tau_0 - J.T @ (inv(JJt) @ (J @ tau_0))
     return B_pinv @ joint
 
 
-class ImpedanceController(LeafSystem):
+class ImpedanceController(TaskController):
     """The joint torques of the impedance baseline, saturated.
 
     The same ports as ``controller.Controller``, so the diagram keeps its
-    shape (its name is ``controller`` too): ``tau`` (nu) is computed from
-    ``task_terms``, ``x_d`` (7, ``[qw, qx, qy, qz, x, y, z]``) and
-    ``xdot_d`` (6, ``[angular; linear]``), clipped to ``gains.torque_limit``;
-    ``xddot_d``, ``correction`` and ``wrench_measured`` are connected and not
-    read (no feedforward, no classifier, no wrench cancellation).
-    ``lyapunov`` (1) is V of eq. lyapunov-function with the feedback
-    linearization's ``K_P``, as the logs of the other modes have it.
+    shape (its name is ``controller`` too): ``tau_commanded`` (nu) is
+    computed from ``task_terms``, ``x_d`` (7, ``[qw, qx, qy, qz, x, y, z]``)
+    and ``xdot_d`` (6, ``[angular; linear]``), clipped to the torque limit,
+    and ``tau`` holds it over each period; ``xddot_d``, ``correction`` and
+    ``wrench_measured`` are connected and not read (no feedforward, no
+    classifier, no wrench cancellation). ``lyapunov`` (1) is V of eq.
+    lyapunov-function with the feedback linearization's ``K_P``, as the logs
+    of the other modes have it. The gains are a numeric parameter of the
+    Context (``set_parameters``).
 
     .. pydrake_system::
 
@@ -69,33 +81,38 @@ class ImpedanceController(LeafSystem):
         - correction
         - wrench_measured
         output_ports:
+        - tau_commanded
         - tau
         - lyapunov
     """
 
-    def __init__(self, gains: Gains, *, actuation: np.ndarray,
-                 posture: np.ndarray):
-        """``actuation`` is the plant's actuation matrix ``B`` (nv x nu)."""
-        super().__init__()
-        self._B_pinv = np.linalg.pinv(actuation)
-        self._gains = gains
-        self._limit = gains.torque_limit
-        self._posture = np.asarray(posture, dtype=float)
-        self._terms, self._x_d, self._xdot_d, *_ = declare_controller_inputs(
-            self)
-        read = {self._terms.ticket(), self._x_d.ticket(), self._xdot_d.ticket()}
-        self.DeclareVectorOutputPort("tau", actuation.shape[1], self._calc_tau,
-                                     prerequisites_of_calc=read)
-        self.DeclareVectorOutputPort("lyapunov", 1, self._calc_lyapunov,
-                                     prerequisites_of_calc=read)
+    def __init__(self, gains: Gains, *, actuation: np.ndarray, posture=None,
+                 num_positions: int | None = None, period: float = 0.01,
+                 task_name: str = "the task", wrench_size: int = 6):
+        self._rows = gains.rows()
+        super().__init__(
+            actuation=actuation, period=period, gains=gains_vector(gains),
+            num_positions=num_positions or (len(posture) if posture is not None
+                                            else actuation.shape[0]),
+            posture=posture, pose_task=gains.task == "pose",
+            task_name=task_name, wrench_size=wrench_size,
+            reads=("task_terms", "x_d", "xdot_d"))
 
-    def _calc_tau(self, context, output):
+    LIMIT = LIMIT
+
+    def set_parameters(self, context, gains: Gains) -> None:
+        """Sets ``gains``' numbers in ``context`` (its task is the system's)."""
+        self.set_gains(context, gains_vector(gains))
+
+    def torques(self, context, terms, gains, posture):
         tau = impedance_torques(
-            self._terms.Eval(context), self._gains, self._x_d.Eval(context),
-            self._xdot_d.Eval(context), self._posture, self._B_pinv)
-        output.SetFromVector(np.clip(tau, -self._limit, self._limit))
+            terms, self._rows, self._x_d.Eval(context), self._xdot_d.Eval(context),
+            posture, stiffness=gains[STIFFNESS], damping=gains[DAMPING],
+            posture_kp=gains[POSTURE_KP], posture_kd=gains[POSTURE_KD],
+            pinv_damping=gains[PINV_DAMPING], B_pinv=self._B_pinv)
+        limit = gains[LIMIT]
+        return np.clip(tau, -limit, limit)
 
-    def _calc_lyapunov(self, context, output):
-        output.SetAtIndex(0, lyapunov(
-            self._terms.Eval(context), self._gains, self._x_d.Eval(context),
-            self._xdot_d.Eval(context)))
+    def lyapunov_value(self, context, terms, gains):
+        return lyapunov(terms, self._rows, gains[KP], self._x_d.Eval(context),
+                        self._xdot_d.Eval(context))

@@ -1,37 +1,49 @@
-"""The advancement laws: how psi_dot follows from the task frame's motion.
+"""The advancement laws: how psi_dot follows from the task's motion.
 
-Each law is a small pure function of the quantities at one control step;
-``advancement.Advancement`` applies the one its ``law`` names (``config.LAWS``)
-while its gate is open, and ``psi_dot = 1`` otherwise.
+Each law is one registered class (``register``): its settings (keys of the
+method's settings, declared here and nowhere else), its equation in its
+docstring, and its rate, a small pure function of the quantities at one
+control step. ``advancement.Advancement`` applies the law it is built with
+while its gate is open (``Law.gated``), and ``psi_dot = 1`` otherwise;
+``LAWS`` is the registry by name (a scenario's ``law``).
 
-- ``paper``, ``advancement_rate``: eq. update-rule, the twist projected on
-  ``d_psi x_d``.
-- ``authors``, ``authors_rate``: the law of the authors' Simulink model as we
-  read it, the twist projected on the wrench's task acceleration ``Omega f``.
-- ``psi_ddot``, ``psi_ddot_rate``: the paper's Remark, an update rule for
-  psi_ddot (psi_dot driven towards eq. update-rule's value), psi from double
-  integration.
-- ``phase_stopping``, ``phase_stopping_rate``: the dynamical-movement-primitive
-  answer, the phase slowed by the tracking error (it only ever slows).
+- ``paper``, ``PaperLaw``, ``advancement_rate``: eq. update-rule, the twist
+  projected on ``d_psi x_d``.
+- ``authors``, ``AuthorsLaw``, ``authors_rate``: the law of the authors'
+  Simulink model as we read it, the twist projected on the wrench's task
+  acceleration ``Omega f``.
+- ``psi_ddot``, ``PsiDdotLaw``, ``psi_ddot_rate``: the paper's Remark, an
+  update rule for psi_ddot (psi_dot driven towards eq. update-rule's value),
+  psi from double integration.
+- ``phase_stopping``, ``PhaseStoppingLaw``, ``phase_stopping_rate``: the
+  dynamical-movement-primitive answer, the phase slowed by the tracking
+  error (it only ever slows).
 
 Two-sided advancement (``psi_dot_lower < 1``): the classifier lets a
 hindering push through too (``classifier``), and while it acts the rate is
-``hindering_rate``, the least-squares rate of eq. update-rule unregularized
-and clamped to ``[psi_dot_lower, 1]`` (a helpful push keeps the paper's
-laws, clamped to ``[1, psi_dot_upper]``). The Proposition's premise for
-``alpha < 0`` is the mirror of eq. sdot-condition,
-``psi_dot <= xdot^T d_psi x_d / ||d_psi x_d||^2`` (``dV/dt = -xdot~^T K_D
-xdot~ + alpha xdot~^T xdot_d / ||xdot_d||`` needs ``xdot~^T xdot_d >= 0``
-there). ``hindering_rate`` meets it wherever neither of two things holds:
-its clamp at ``psi_dot_lower`` is active (the frame held back below
-``psi_dot_lower`` times the path's speed, or pushed backwards), as the
-one-sided law's premise fails at ``psi_dot_upper``; or the path is within its
-turning-point band, ``||d_psi x_d||^2 <= reg``, where it gives 1.
+``Law.hindering``, for the paper's laws ``hindering_rate``, the
+least-squares rate of eq. update-rule unregularized and clamped to
+``[psi_dot_lower, 1]`` (a helpful push keeps the paper's laws, clamped to
+``[1, psi_dot_upper]``). The Proposition's premise for ``alpha < 0`` is the
+mirror of eq. sdot-condition, ``psi_dot <= xdot^T d_psi x_d / ||d_psi
+x_d||^2`` (``dV/dt = -xdot~^T K_D xdot~ + alpha xdot~^T xdot_d /
+||xdot_d||`` needs ``xdot~^T xdot_d >= 0`` there). ``hindering_rate`` meets
+it wherever neither of two things holds: its clamp at ``psi_dot_lower`` is
+active (the frame held back below ``psi_dot_lower`` times the path's speed,
+or pushed backwards), as the one-sided law's premise fails at
+``psi_dot_upper``; or the path is within its turning-point band, ``||d_psi
+x_d||^2 <= reg``, where it gives 1.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+from typing import ClassVar
+
+import numpy as np
+
+from ..common.settings import setting
 
 
 def advancement_rate(xdot, d_psi_xd, *, psi_dot_upper: float,
@@ -155,3 +167,151 @@ def phase_stopping_rate(error, *, gain: float) -> float:
     is in ``(0, 1]``: it only ever slows.
     """
     return 1.0 / (1.0 + gain * float(error @ error))
+
+
+@dataclass(slots=True)
+class Step:
+    """What a law reads at one control step.
+
+    ``xdot`` and ``d_psi_x_d`` (6, ``[angular; linear]``); ``lower`` and
+    ``upper`` the clamp in effect; ``regularization`` eq. update-rule's;
+    ``own`` the law's own settings, in the order of ``Law.settings``;
+    ``omega_f``, ``terms`` and ``x_d`` evaluate, when called, the inputs
+    that only some laws read (``Law.reads``).
+    """
+
+    xdot: np.ndarray
+    d_psi_x_d: np.ndarray
+    lower: float
+    upper: float
+    regularization: float
+    own: np.ndarray
+    omega_f: object
+    terms: object
+    x_d: object
+
+
+class Law:
+    """An advancement law. Subclass it, give it a ``name`` and ``@register`` it.
+
+    ``settings``: its own settings, each a key of the method's settings
+    (``config.MethodSettings``, a scenario's top level), name to ``setting``.
+    ``reads``: the inputs of ``Advancement`` it needs besides the twist and
+    ``d_psi x_d`` (``omega_f``, ``task_terms``, ``x_d``); only those are
+    connected. ``gated``: applied only while the classifier's correction is
+    active. ``hindering_too``: it needs the classifier to let a push against
+    the path through, whatever ``psi_dot_lower``. ``feeds_forward``: the
+    reference's ``xddot_d`` includes ``d_psi x_d psi_ddot``.
+    """
+
+    name: ClassVar[str]
+    settings: ClassVar[dict] = {}
+    reads: ClassVar[tuple[str, ...]] = ()
+    gated: ClassVar[bool] = True
+    hindering_too: ClassVar[bool] = False
+    feeds_forward: ClassVar[bool] = True
+
+    def rate(self, step: Step) -> float:
+        """The law's psi_dot (or its target), clamped to ``[lower, upper]``."""
+        raise NotImplementedError
+
+    def hindering(self, step: Step) -> float:
+        """The rate while a hindering push acts (two-sided advancement)."""
+        return hindering_rate(step.xdot, step.d_psi_x_d, psi_dot_lower=step.lower,
+                              band=step.regularization)
+
+    def next_psi_dot(self, previous: float, rate: float, period: float,
+                     own: np.ndarray) -> float:
+        """psi_dot over the next period, from the previous one and ``rate``."""
+        return rate
+
+
+LAWS: dict[str, Law] = {}
+
+
+def register(cls: type[Law]) -> type[Law]:
+    """Adds a law to ``LAWS`` under its ``name``."""
+    LAWS[cls.name] = cls()
+    return cls
+
+
+def law_settings() -> dict:
+    """Every registered law's own settings, name to ``setting``."""
+    return {name: declared for law in LAWS.values()
+            for name, declared in law.settings.items()}
+
+
+@register
+class PaperLaw(Law):
+    """Eq. update-rule, regularized: ``advancement_rate``."""
+
+    name = "paper"
+
+    def rate(self, step: Step) -> float:
+        return advancement_rate(step.xdot, step.d_psi_x_d, psi_dot_upper=step.upper,
+                                regularization=step.regularization,
+                                psi_dot_lower=step.lower)
+
+
+@register
+class AuthorsLaw(Law):
+    """The authors' Simulink law, the twist matched along ``Omega f``: ``authors_rate``.
+
+    Under a hindering push it is its own rate clamped to ``[psi_dot_lower, 1]``.
+    """
+
+    name = "authors"
+    settings = {"authors_regularization": setting(
+        1e-4, unit="(m^2/s^3)^2", doc="the authors' law's regularization, "
+        "see laws.authors_rate", low=0.0)}
+    reads = ("omega_f",)
+
+    def rate(self, step: Step) -> float:
+        return authors_rate(step.xdot, step.d_psi_x_d, step.omega_f(),
+                            psi_dot_upper=step.upper, regularization=step.own[0],
+                            psi_dot_lower=step.lower)
+
+    def hindering(self, step: Step) -> float:
+        return authors_rate(step.xdot, step.d_psi_x_d, step.omega_f(),
+                            psi_dot_upper=1.0, regularization=step.own[0],
+                            psi_dot_lower=step.lower)
+
+
+@register
+class PsiDdotLaw(PaperLaw):
+    """The Remark's law: psi_dot driven towards eq. update-rule's value, ``psi_ddot_rate``.
+
+    The reference's acceleration leaves out ``d_psi x_d psi_ddot``.
+    """
+
+    name = "psi_ddot"
+    settings = {"psi_ddot_time_constant": setting(
+        0.05, unit="s", doc="the psi_ddot law's time constant, see "
+        "laws.psi_ddot_rate", low=0.0, low_open=True)}
+    feeds_forward = False
+
+    def next_psi_dot(self, previous: float, rate: float, period: float,
+                     own: np.ndarray) -> float:
+        return previous + period * psi_ddot_rate(
+            previous, rate, time_constant=own[0], period=period)
+
+
+@register
+class PhaseStoppingLaw(Law):
+    """Phase stopping: the tracking error slows the phase, ``phase_stopping_rate``.
+
+    Not gated (it slows whatever the push), and it needs the frame displaced
+    either way, so its classifier lets a hindering push through.
+    """
+
+    name = "phase_stopping"
+    settings = {"phase_stopping_gain": setting(
+        1e5, unit="m^-2", doc="k of the phase_stopping law, psi_dot = 1 / (1 "
+        "+ k ||x - x_d||^2); see laws.phase_stopping_rate", low=0.0)}
+    reads = ("task_terms", "x_d")
+    gated = False
+    hindering_too = True
+
+    def rate(self, step: Step) -> float:
+        error = step.terms().position - step.x_d()[4:]
+        return phase_stopping_rate(error, gain=step.own[0])

@@ -1,33 +1,34 @@
 """``AddTrajectoryAdvancement``: the paper's method, added to any diagram.
 
-For a finalized MultibodyPlant with a welded base and a task frame, it builds
-the method's named systems as one Diagram of their own,
-``trajectory_advancement`` (manipulation's station is built the same way),
-adds it to the caller's ``DiagramBuilder`` and connects it to the plant:
+For a finalized MultibodyPlant and a task (a ``task.Task``; a frame gives
+the paper's ``frame_task.FrameTask``), it builds the method's named systems
+as one Diagram of their own, ``trajectory_advancement`` (manipulation's
+station is built the same way), adds it to the caller's ``DiagramBuilder``
+and connects it to the plant:
 
     plant.state -> task_space -> (task_terms, twist)
     advancement (psi, psi_dot) -> psi_ddot_delay -> reference (x_d, xdot_d, xddot_d)
     task_terms, wrench_measured, xdot_d -> classifier -> correction
-    task_terms, reference, correction, wrench_measured -> controller -> tau_hold
+    task_terms, reference, correction, wrench_measured -> controller -> tau
         -> plant.actuation
 
 Every block updates at ``config.control_period``; the plant may step faster.
-``advancement`` integrates psi once per period; ``tau_hold`` (Drake's
-ZeroOrderHold) samples the controller once per period and holds its torque
-over the plant's steps in between; the other blocks are functions of their
-inputs, computed (and cached by Drake) when those samples ask for them.
-The caller connects a measured wrench to ``wrench_measured_input``.
+``advancement`` integrates psi once per period; the controller samples its
+torque once per period and holds it over the plant's steps in between
+(``task_controller``); the other blocks are functions of their inputs,
+computed (and cached by Drake) when those samples ask for them. The caller
+connects a measured wrench to ``wrench_measured_input``.
 
-``config.law`` picks the advancement law (``laws``); ``config.gains.mode``
-the controller: the paper's (``advancement``), or a baseline on the
-time-parametrized reference, where ``advancement`` runs with
-``psi_dot_upper = 1`` (so ``psi = t``): ``time``, the same feedback
-linearization without the correction, and ``impedance``
-(``impedance.ImpedanceController`` in the ``controller`` block's place, same
-ports). The diagram is the same in those cases; ``deformation`` (Losey and
-O'Malley's trajectory deformation) is the impedance with one more block,
-``deformation`` (``deformation.Deformation``), between the reference and the
-controller: the measured wrench deforms the reference the controller tracks.
+``config.law`` picks the advancement law (``laws.LAWS``); ``controller``
+the controller (``controllers``): by default ``config.gains.mode``'s, the
+paper's (``advancement``) or a baseline on the time-parametrized reference,
+where ``advancement`` holds ``psi = t``; ``None`` adds no controller, and
+the caller drives the plant from the exported reference.
+
+The method's numeric settings (bounds, gains, dead bands, the law's
+constants, the stated noise) are parameters of the Context:
+``TrajectoryAdvancement.set_config`` writes a Config's into a Context, so
+runs that differ only in them share one diagram.
 
 .. pydrake_system::
 
@@ -41,6 +42,10 @@ controller: the measured wrench deforms the reference the controller tracks.
     - psi_dot
     - psi_ddot
     - correction
+    - alpha
+    - x_d
+    - xdot_d
+    - xddot_d
 """
 
 from __future__ import annotations
@@ -52,19 +57,23 @@ import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Frame
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder, InputPort, OutputPort
-from pydrake.systems.primitives import DiscreteDerivative, LinearSystem, ZeroOrderHold
+from pydrake.systems.primitives import DiscreteDerivative, LinearSystem
 
 from ..common.errors import InputError
 from .advancement import Advancement
 from .classifier import NOT_CONNECTED, Classifier
-from .config import Config, check_settings
-from .controller import Controller
+from .config import STRUCTURAL_SETTINGS, Config, check_settings, structural_gains
+from .controllers import CONTROLLERS, REFERENCE_OUTPUTS, AddedController, ControllerChoice, Wiring
 from .deformation import Deformation
-from .impedance import ImpedanceController
+from .frame_task import FrameTask
+from .laws import LAWS, Law
 from .path import ReferencePath
 from .reference import Reference
-from .rotations import rotation_log, rotation_of
+from .task import Task
+from .task_controller import TaskController
 from .task_space import TaskSpace
+
+DEFAULT = object()  # ``controller=``: the one ``config.gains.mode`` names
 
 
 @dataclass
@@ -73,113 +82,181 @@ class TrajectoryAdvancement:
 
     ``diagram``: the method's Diagram (``trajectory_advancement``); its
     systems are the fields named after them.
-    ``wrench_measured_input``: the measured wrench at the task frame's origin,
-    world orientation, Drake order ``[torque; force]`` (6).
+    ``wrench_measured_input``: the measured wrench at the task's interaction
+    frames' origins, world orientation, Drake order ``[torque; force]`` (6
+    per frame).
     ``psi_output``, ``psi_dot_output``: the path parameter and its rate (1).
     ``psi_ddot_output``: the delayed (and optionally filtered) psi_ddot (1).
-    ``tau_output``: the held torque that drives the plant (nu).
+    ``x_d_output`` (7, ``[qw, qx, qy, qz, x, y, z]``), ``xdot_d_output`` and
+    ``xddot_d_output`` (6, ``[angular; linear]``, world): the reference the
+    controller tracks (the deformed one under ``deformation``).
     ``correction_output``: the classifier's correction (6, Drake order).
-    ``deformation``: the trajectory deformation (``mode: deformation``), or None.
+    ``tau_output``: the held torque that drives the plant (nu), or None
+    without a controller. ``controller`` and ``deformation`` are None where
+    not added.
     """
 
     diagram: Diagram
-
+    task: Task
+    choice: ControllerChoice | None
     task_space: TaskSpace
     advancement: Advancement
     psi_ddot_delay: DiscreteDerivative
     reference: Reference
     classifier: Classifier
-    controller: Controller | ImpedanceController
-    tau_hold: ZeroOrderHold
+    controller: TaskController | None
     wrench_measured_input: InputPort
     psi_output: OutputPort
     psi_dot_output: OutputPort
     psi_ddot_output: OutputPort
-    tau_output: OutputPort
     correction_output: OutputPort
+    x_d_output: OutputPort
+    xdot_d_output: OutputPort
+    xddot_d_output: OutputPort
+    tau_output: OutputPort | None
     config: Config
+    added: AddedController | None = None
     deformation: Deformation | None = None
 
-    def latch_initial_torque(self, root_context: Context) -> None:
-        """Sets the held torque to the controller's at ``root_context``.
+    @property
+    def advances(self) -> bool:
+        """Whether psi advances (the paper's controller, or none): else psi = t."""
+        return self.choice is None or self.choice.advances
 
-        Call it once the plant's initial state is set, so that the plant's
-        first step already runs on the controller's torque (a ZeroOrderHold
-        holds zero until its first sample, which takes effect after the
-        first step).
+    def set_config(self, root_context: Context, config: Config) -> None:
+        """Writes ``config``'s numeric settings into ``root_context``.
+
+        What changes the diagram (the law, the controller, the task rows,
+        the rates, the deformation's window, the psi_ddot filter) must be
+        the built config's: an InputError otherwise.
+        """
+        structural = structure_violation(self.config, config)
+        if structural:
+            raise InputError(structural)
+        check_settings(config, num_positions=self.task.plant.num_positions(),
+                       plant_time_step=self.task.plant.time_step())
+        law = self.advancement.law
+        lower, upper = ((config.psi_dot_lower, config.psi_dot_upper)
+                        if self.advances else (1.0, 1.0))
+        self.advancement.set_parameters(
+            self.advancement.GetMyMutableContextFromRoot(root_context),
+            psi_dot_upper=upper, psi_dot_lower=lower,
+            regularization=config.regularization,
+            **{name: getattr(config, name) for name in law.settings})
+        self.classifier.set_parameters(
+            self.classifier.GetMyMutableContextFromRoot(root_context),
+            **_classifier_settings(config, self.advances, law, self.task))
+        if self.choice is not None:
+            self.choice.set_parameters(self.added, root_context, config)
+            self.controller.set_posture(
+                self.controller.GetMyMutableContextFromRoot(root_context),
+                config.posture)
+
+    def latch_initial_torque(self, root_context: Context) -> None:
+        """Fills the controller's held torque from ``root_context``.
+
+        The controller's initialization event does this at the Simulator's
+        start; call it to hold the torque without one (e.g. before
+        evaluating ``tau_output`` on a Context of your own).
         """
         if not self.wrench_measured_input.HasValue(
                 self.diagram.GetMyContextFromRoot(root_context)):
             raise InputError(NOT_CONNECTED)
-        tau = self.controller.GetOutputPort("tau").Eval(
-            self.controller.GetMyContextFromRoot(root_context))
-        self.tau_hold.GetMyMutableContextFromRoot(
-            root_context).SetDiscreteState(tau)
+        if self.controller is not None:
+            self.controller.latch(self.controller.GetMyMutableContextFromRoot(
+                root_context))
+
+
+def structure_violation(built: Config, config: Config) -> str | None:
+    """Why ``config`` needs another diagram than ``built``'s, or None."""
+    for name in STRUCTURAL_SETTINGS:
+        if getattr(config, name) != getattr(built, name):
+            return (f"{name} is {getattr(config, name)!r}, the diagram was "
+                    f"built for {getattr(built, name)!r}: build another")
+    if structural_gains(config.gains) != structural_gains(built.gains):
+        return ("controller: its mode, task or deformation.window differ from "
+                "the diagram's: build another")
+    return None
+
+
+def _classifier_settings(config: Config, advances: bool, law: Law,
+                         task: Task) -> dict:
+    noise = config.wrench_noise()
+    frames = task.interaction_size // 6
+    return dict(alpha_min=config.alpha_min,
+                # Two-sided advancement slows the task for a hindering push;
+                # phase stopping needs the frame displaced either way to slow.
+                two_sided=advances and (config.psi_dot_lower < 1.0
+                                        or law.hindering_too),
+                noise_std=np.tile(noise, frames))
 
 
 def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
-                             frame: Frame, path: ReferencePath,
+                             path: ReferencePath, frame: Frame | None = None,
+                             task: Task | None = None,
                              config: Config | None = None,
+                             controller=DEFAULT,
                              plant_state: OutputPort | None = None,
                              actuation: InputPort | None = None
                              ) -> TrajectoryAdvancement:
-    """Adds the method for ``plant``'s ``frame`` tracking ``path`` to ``builder``.
+    """Adds the method for ``plant``'s ``frame`` (or ``task``) tracking ``path``.
 
-    ``plant`` must be finalized, with a welded base and one actuator per
-    joint velocity or more joints than the task's rows. Its state output
-    feeds ``task_space``; ``controller.tau``, held by ``tau_hold``, drives
-    its actuation input (see ``latch_initial_torque``). Where the plant is
-    inside a diagram of its own (a station), ``plant_state`` and
+    ``plant`` must be finalized. ``frame`` makes the paper's task
+    (``FrameTask``: a welded base, the wrench at the frame); ``task`` is any
+    other ``task.Task``. The plant's state output feeds ``task_space``; the
+    controller's held torque drives its actuation input. ``controller`` is a
+    ``controllers.ControllerChoice``; by default ``config.gains.mode``'s;
+    ``None`` adds none and connects nothing to the actuation. Where the plant
+    is inside a diagram of its own (a station), ``plant_state`` and
     ``actuation`` are that diagram's ports for them in ``builder``.
-    The path must start at the frame's pose at the plant's default positions
-    (the controller's position integral is the pose error, see
-    ``controller``), within ``START_TOLERANCE_M`` and, for a pose task,
-    ``START_TOLERANCE_RAD``. A plant that is not finalized or has a floating
-    base, a frame of another plant, such a path or a setting out of range is
-    an InputError here; an unconnected ``wrench_measured_input`` is one at
-    ``latch_initial_torque`` or the simulation's start.
+    The path must start at the task's pose at the plant's positions in the
+    Context when the simulation starts (checked then, by the controller's
+    initialization event). A plant that is not finalized or, for a frame,
+    has a floating base, a frame of another plant, or a setting out of range
+    is an InputError here; an unconnected ``wrench_measured_input`` is one at
+    the simulation's start.
     """
     config = config or Config()
     if not plant.is_finalized():
         raise InputError("AddTrajectoryAdvancement: the plant must be finalized")
+    if (frame is None) == (task is None):
+        raise InputError("AddTrajectoryAdvancement: give a frame or a task, not both")
     check_settings(config, num_positions=plant.num_positions(),
                    plant_time_step=plant.time_step())
-    _check_plant_frame_path(plant, frame, path, config)
+    if task is None:
+        _check_frame(plant, frame)
+        task = FrameTask(plant, frame)
+    choice = CONTROLLERS[config.gains.mode] if controller is DEFAULT else controller
+    if choice is not None:
+        message = choice.check(config)
+        if message:
+            raise InputError(message)
+    advances = choice is None or choice.advances
     period = config.control_period
-    posture = (plant.GetDefaultPositions() if config.posture is None
-               else np.asarray(config.posture, dtype=float))
+    law = LAWS[config.law]
+    # A baseline holds psi = t: a gated law clamped to [1, 1] (an ungated
+    # one, phase stopping, has no clamp: the paper's law stands in for it).
+    run_law = law if advances or law.gated else LAWS["paper"]
 
     inner = DiagramBuilder()
     add = inner.AddNamedSystem
-    task_space = add("task_space", TaskSpace(plant, frame))
-    mode = config.gains.mode
+    task_space = add("task_space", TaskSpace(task))
+    bounds = ((config.psi_dot_lower, config.psi_dot_upper) if advances
+              else (1.0, 1.0))
     advancement = add("advancement", Advancement(
-        period=period,
-        psi_dot_upper=config.psi_dot_bound(mode),
+        period=period, psi_dot_lower=bounds[0], psi_dot_upper=bounds[1],
         regularization=config.regularization,
-        gate=config.advance_only_when_assistive,
-        # A baseline holds psi = t: a law clamped to [1, 1] (phase stopping
-        # has no clamp, so the paper's law stands in for it).
-        law=config.law if mode == "advancement" or config.law != "phase_stopping"
-        else "paper",
-        authors_regularization=config.authors_regularization,
-        time_constant=config.psi_ddot_time_constant,
-        psi_dot_lower=config.psi_dot_floor(mode),
-        phase_stopping_gain=config.phase_stopping_gain))
+        gate=config.advance_only_when_assistive, law=run_law.name,
+        **{name: getattr(config, name) for name in run_law.settings}))
     # The Remark's one-step-delayed difference of psi_dot. The default
     # suppress_initial_transient holds it at 0 for the first two steps, as a
     # history of psi_dot = 1 (the initial state) would.
     delay = add("psi_ddot_delay", DiscreteDerivative(1, period))
     reference = add("reference", Reference(
-        path, psi_ddot_feedforward=config.law != "psi_ddot"))
+        path, psi_ddot_feedforward=law.feeds_forward))
     classifier = add("classifier", Classifier(
-        alpha_min=config.alpha_min, noise_std=config.wrench_noise(),
-        two_sided=config.lets_hindering_through(mode)))
-    kind = (ImpedanceController if mode in ("impedance", "deformation")
-            else Controller)
-    controller = add("controller", kind(
-        config.gains, actuation=plant.MakeActuationMatrix(), posture=posture))
-    tau_hold = add("tau_hold", ZeroOrderHold(period, plant.num_actuated_dofs()))
+        wrench_size=task.interaction_size,
+        **_classifier_settings(config, advances, run_law, task)))
 
     connect = inner.Connect
     terms = task_space.GetOutputPort("task_terms")
@@ -195,70 +272,63 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
             advancement.GetInputPort("d_psi_x_d"))
     connect(terms, classifier.GetInputPort("task_terms"))
     connect(reference.GetOutputPort("xdot_d"), classifier.GetInputPort("xdot_d"))
-    connect(terms, controller.GetInputPort("task_terms"))
-    tracked = reference
-    deformation = None
-    if mode == "deformation":
-        settings = config.gains.deformation
-        deformation = add("deformation", Deformation(
-            period=period, window=settings.window,
-            admittance=settings.admittance))
-        for name in ("x_d", "xdot_d", "xddot_d"):
-            connect(reference.GetOutputPort(name),
-                    deformation.GetInputPort(name))
-        tracked = deformation
-    for name in ("x_d", "xdot_d", "xddot_d"):
-        connect(tracked.GetOutputPort(name), controller.GetInputPort(name))
-    for consumer in (controller, advancement):
-        connect(classifier.GetOutputPort("correction"),
-                consumer.GetInputPort("correction"))
-    connect(classifier.GetOutputPort("omega_f"),
-            advancement.GetInputPort("omega_f"))
-    if advancement.law == "phase_stopping":  # the tracking error, only it reads
+    connect(classifier.GetOutputPort("correction"),
+            advancement.GetInputPort("correction"))
+    if "omega_f" in run_law.reads:
+        connect(classifier.GetOutputPort("omega_f"),
+                advancement.GetInputPort("omega_f"))
+    if "task_terms" in run_law.reads:
         connect(terms, advancement.GetInputPort("task_terms"))
+    if "x_d" in run_law.reads:
         connect(reference.GetOutputPort("x_d"), advancement.GetInputPort("x_d"))
-    connect(controller.GetOutputPort("tau"), tau_hold.get_input_port())
 
     inner.ExportInput(task_space.GetInputPort("plant_state"), "plant_state")
     # One input for the measured wrench, read by the classifier and the controller.
     wrench = inner.ExportInput(classifier.GetInputPort("wrench_measured"),
                                "wrench_measured")
-    inner.ConnectInput(wrench, controller.GetInputPort("wrench_measured"))
+    added = None
+    tracked = reference
+    if choice is not None:
+        added = choice.add(Wiring(
+            builder=inner, task=task, config=config,
+            posture=None if config.posture is None
+            else np.asarray(config.posture, dtype=float),
+            terms=terms, correction=classifier.GetOutputPort("correction"),
+            reference=reference,
+            connect_wrench=lambda port: inner.ConnectInput(wrench, port)))
+        tracked = added.tracked
+        inner.ExportOutput(added.controller.GetOutputPort("tau"), "tau")
+    deformation = added.others.get("deformation") if added else None
     if deformation is not None:
-        inner.ConnectInput(wrench, deformation.GetInputPort("wrench_measured"))
         inner.ExportOutput(deformation.GetOutputPort("offset"), "deformation")
-    inner.ExportOutput(tau_hold.get_output_port(), "tau")
     inner.ExportOutput(advancement.GetOutputPort("psi"), "psi")
     inner.ExportOutput(advancement.GetOutputPort("psi_dot"), "psi_dot")
     inner.ExportOutput(psi_ddot, "psi_ddot")
     inner.ExportOutput(classifier.GetOutputPort("correction"), "correction")
+    inner.ExportOutput(classifier.GetOutputPort("alpha"), "alpha")
+    for name in REFERENCE_OUTPUTS:
+        inner.ExportOutput(tracked.GetOutputPort(name), name)
     method = builder.AddNamedSystem("trajectory_advancement", inner.Build())
 
     builder.Connect(plant_state or plant.get_state_output_port(),
                     method.GetInputPort("plant_state"))
-    builder.Connect(method.GetOutputPort("tau"),
-                    actuation or plant.get_actuation_input_port())
+    if choice is not None:
+        builder.Connect(method.GetOutputPort("tau"),
+                        actuation or plant.get_actuation_input_port())
+    outputs = ("psi", "psi_dot", "psi_ddot", "correction", *REFERENCE_OUTPUTS)
     return TrajectoryAdvancement(
-        diagram=method, task_space=task_space, advancement=advancement,
-        psi_ddot_delay=delay, reference=reference, classifier=classifier,
-        controller=controller, tau_hold=tau_hold,
+        diagram=method, task=task, choice=choice, task_space=task_space,
+        advancement=advancement, psi_ddot_delay=delay, reference=reference,
+        classifier=classifier,
+        controller=added.controller if added else None,
         wrench_measured_input=method.GetInputPort("wrench_measured"),
-        **{f"{name}_output": method.GetOutputPort(name)
-           for name in ("psi", "psi_dot", "psi_ddot", "tau", "correction")},
-        config=config, deformation=deformation)
+        **{f"{name}_output": method.GetOutputPort(name) for name in outputs},
+        tau_output=method.GetOutputPort("tau") if added else None,
+        config=config, added=added, deformation=deformation)
 
 
-# How far the path's start may be from the frame's pose at the plant's
-# default positions: the controller's integral term is the pose error, so an
-# offset is a step the controller jumps at on the first step.
-START_TOLERANCE_M = 0.01
-START_TOLERANCE_RAD = 0.1
-
-
-def _check_plant_frame_path(plant: MultibodyPlant, frame: Frame,
-                            path: ReferencePath, config: Config) -> None:
-    """InputError naming the argument: a floating base, a frame of another
-    plant, or a path that does not start at the frame's pose."""
+def _check_frame(plant: MultibodyPlant, frame: Frame) -> None:
+    """InputError naming the argument: a floating base, a frame of another plant."""
     floating = plant.GetFloatingBaseBodies()
     if floating:
         names = ", ".join(plant.get_body(b).name() for b in sorted(floating))
@@ -267,23 +337,6 @@ def _check_plant_frame_path(plant: MultibodyPlant, frame: Frame,
     if frame.GetParentPlant() is not plant:
         raise InputError(f"AddTrajectoryAdvancement: frame '{frame.name()}' is "
                          "not a frame of plant")
-    X_WF = frame.CalcPoseInWorld(plant.CreateDefaultContext())
-    start = path.evaluate(0.0)
-    offset = float(np.linalg.norm(start.position - X_WF.translation()))
-    if offset > START_TOLERANCE_M:
-        raise InputError(
-            f"AddTrajectoryAdvancement: path starts {offset:.3g} m from frame "
-            f"'{frame.name()}' at the plant's default positions (at most "
-            f"{START_TOLERANCE_M:g} m); start it at the frame's pose")
-    if config.gains.task == "pose":
-        R_WD = rotation_of(tuple(start.quaternion.tolist()))
-        angle = float(np.linalg.norm(rotation_log(X_WF.rotation().matrix() @ R_WD.T)))
-        if angle > START_TOLERANCE_RAD:
-            raise InputError(
-                f"AddTrajectoryAdvancement: path starts {angle:.3g} rad from "
-                f"frame '{frame.name()}''s orientation at the plant's default "
-                f"positions (at most {START_TOLERANCE_RAD:g} rad); start it at "
-                "the frame's pose")
 
 
 def _add_low_pass(builder: DiagramBuilder, signal: OutputPort, cutoff: float,

@@ -22,10 +22,12 @@ next chunk of the same trunk goes on from it; a trunk runs at most about
 once per worker.
 
 **Memory.** A worker builds a closed loop once per structure
-(``closed_loop.closed_loop_for``) and runs every case of it by setting its
-Context. Once it has built ``closed_loop.MAX_LOOPS`` diagrams, a chunk of a
-new structure runs in a child process forked for it (``processes.in_child``),
-so the worker's memory stays flat however many cases and structures it runs.
+(``closed_loop.LOOPS``) and runs every case of it by setting its Context
+(its pushes, seed and the method's numeric settings). Once it has built
+``LOOPS.capacity`` diagrams, a chunk of a new structure runs in a child
+process forked for it (``processes.in_child``, where the platform lets a
+process fork), so the worker's memory stays flat however many cases and
+structures it runs.
 
 **Failures.** A case's exception (Drake's solver, a divergence, an
 unreachable reference, a model found bad late) is that case's result; the
@@ -47,7 +49,7 @@ import numpy as np
 from pydrake.systems.analysis import Simulator
 
 from ..common import processes
-from .closed_loop import ClosedLoop, advance, branch, builds_left, closed_loop_for, simulate
+from .closed_loop import LOOPS, ClosedLoop, advance, branch, closed_loop_for, simulate
 from .logger import LogPrefix
 from .run_log import RunLog
 from .scenario import HumanConfig, Scenario, dump_scenario
@@ -116,7 +118,7 @@ def plan(cases: dict[str, Scenario], jobs: int) -> list[Chunk]:
 def run_chunk(chunk: Chunk, finish: Callable) -> list:
     """The chunk's results, ``finish(...)`` of each case; the per-task
     function of every executor."""
-    if not builds_left(chunk.cases[0][1]):
+    if not LOOPS.has_room_for(chunk.cases[0][1]):
         return processes.in_child(_run_chunk, chunk, finish)
     return _run_chunk(chunk, finish)
 

@@ -5,11 +5,13 @@
 initial state is part of the result and ``ClosedLoop.start`` applies it.
 
 One diagram serves every scenario of the same *structure*: what a run
-varies without changing the diagram (the pushes, the seed, the duration)
-is set in its Context (``ClosedLoop.start``). ``closed_loop_for`` keeps the
-diagrams of this process by structure, so running many scenarios builds
-each structure once: pydrake keeps every Python system alive for good, so a
-diagram per run would grow the process by about 2 MB a run.
+varies without changing the diagram (the pushes, the seed, the duration,
+and the method's numeric settings: gains, bounds, dead bands, the law's
+constants) is set in its Context (``ClosedLoop.start``). ``LOOPS`` (a
+``LoopCache``) keeps the diagrams of this process by structure, so running
+many scenarios builds each structure once: pydrake keeps every Python system
+alive for good, so a diagram per run would grow the process by about 2 MB a
+run.
 ``runs.branching`` runs many scenarios from shared prefixes.
 """
 
@@ -41,6 +43,7 @@ from .logger import (
 )
 from .reachability import check_scenario_reference, scenario_psi_end
 from .run_log import RunLog
+from ..method.config import numeric_settings, structural_gains
 from .scenario import HumanConfig, Scenario, dump_scenario, method_config, path_span
 from .station import AddStation, Station, pushes, spring_plan
 
@@ -70,12 +73,12 @@ class ClosedLoop:
         raise KeyError(f"no system named {name!r}")
 
     def set_initial_state(self, root_context: Context, seed: int) -> None:
-        """The task frame on the reference at t = 0, and the noise seeded."""
+        """The task frame on the reference at t = 0, and the noise seeded
+        (the controller latches its torque at initialization)."""
         self.station.set_seed(root_context, seed)
         self.plant.SetPositionsAndVelocities(
             self.plant.GetMyMutableContextFromRoot(root_context),
             self.initial_state)
-        self.method.latch_initial_torque(root_context)
 
     def set_person(self, root_context: Context, scenario: Scenario) -> None:
         """The human of ``scenario`` in the Context: the scripted human's
@@ -88,7 +91,9 @@ class ClosedLoop:
             human.set_pushes(context, pushes(scenario.wrenches))
 
     def start(self, root_context: Context, scenario: Scenario) -> None:
-        """``root_context`` at t = 0 for ``scenario``: the human, seed, state."""
+        """``root_context`` at t = 0 for ``scenario``: the method's settings,
+        the human, the seed, the state."""
+        self.method.set_config(root_context, method_config(scenario))
         self.set_person(root_context, scenario)
         self.set_initial_state(root_context, scenario.seed)
 
@@ -104,14 +109,14 @@ class ClosedLoop:
              ) -> dict[str, np.ndarray]:
         """The ``log.npz`` arrays of the run in ``root_context`` (which
         continues ``prefix``, if given: ``logger.collect_logs``)."""
-        return collect_logs(self.run_logger, root_context, plant=self.plant,
-                            method=self.method, path=self.path, prefix=prefix)
+        return collect_logs(self.run_logger, root_context, method=self.method,
+                            prefix=prefix)
 
     def log_prefix(self, root_context: Context, prefix: LogPrefix | None = None
                    ) -> LogPrefix:
         """The logs so far of the run in ``root_context``, for its branches."""
-        return log_prefix(self.run_logger, root_context, plant=self.plant,
-                          method=self.method, path=self.path, prefix=prefix)
+        return log_prefix(self.run_logger, root_context, method=self.method,
+                          prefix=prefix)
 
 
 def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
@@ -148,7 +153,7 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
             correction=method.correction_output)
     diagram = builder.Build()
     diagram.set_name("closed_loop")
-    J = method.task_space.calculator.calc(home).J
+    J = method.task.calc(home).J
     rows = J[scenario.controller.rows()]
     if np.linalg.matrix_rank(rows) < rows.shape[0]:
         raise InputError(f"model.home: the task frame's Jacobian is singular "
@@ -165,10 +170,14 @@ class DivergedError(InputError):
 
 def structure_key(scenario: Scenario) -> str:
     """What the diagram depends on: the scenario but its pushes, the spring
-    person's plan, seed and duration (and a URDF's file, by size and time)."""
+    person's plan, seed, duration and the method's numeric settings (and a
+    URDF's file, by size and time)."""
+    defaults = Scenario()
     key = dump_scenario(dataclasses.replace(
         scenario, wrenches=[], seed=0, duration=0.0,
-        human=HumanConfig(model=scenario.human.model)))
+        human=HumanConfig(model=scenario.human.model),
+        controller=structural_gains(scenario.controller),
+        **{name: getattr(defaults, name) for name in numeric_settings(scenario)}))
     if scenario.model.robot == "urdf":
         try:
             stat = Path(scenario.model.urdf).stat()
@@ -178,46 +187,55 @@ def structure_key(scenario: Scenario) -> str:
     return key
 
 
-MAX_LOOPS = 16  # diagrams kept by ``closed_loop_for``, about 2 MB each
-_loops: OrderedDict[str, ClosedLoop] = OrderedDict()
-_loops_lock = threading.Lock()
-_built = 0  # diagrams built by closed_loop_for in this process
+class LoopCache:
+    """This process's closed loops by structure, each built once.
+
+    The last ``capacity`` structures are kept; a structure beyond them is
+    built again when it comes back (its old diagram stays in memory: pydrake
+    frees no Python system). ``built`` counts the builds, so a worker can
+    tell when a new structure would grow it past ``capacity`` diagrams
+    (``runs.branching`` then runs it in a child process where it can). A
+    child forked while another thread held the lock gets a lock of its own.
+    """
+
+    def __init__(self, capacity: int = 16):
+        self.capacity = capacity  # diagrams kept, about 2 MB each
+        self.built = 0
+        self._loops: OrderedDict[str, ClosedLoop] = OrderedDict()
+        self._lock = threading.Lock()
+        self._pid = os.getpid()
+
+    def _locked(self) -> threading.Lock:
+        if os.getpid() != self._pid:  # a forked child
+            self._lock, self._pid = threading.Lock(), os.getpid()
+        return self._lock
+
+    def get(self, scenario: Scenario) -> ClosedLoop:
+        """The closed loop for ``scenario``'s structure."""
+        key = structure_key(scenario)
+        with self._locked():
+            loop = self._loops.get(key)
+            if loop is None:
+                loop = build_closed_loop(scenario)
+                self.built += 1
+                self._loops[key] = loop
+                if len(self._loops) > self.capacity:
+                    self._loops.popitem(last=False)
+            self._loops.move_to_end(key)
+            return loop
+
+    def has_room_for(self, scenario: Scenario) -> bool:
+        """Whether ``get(scenario)`` stays within ``capacity`` diagrams built
+        in this process (its structure is kept, or fewer were built)."""
+        return structure_key(scenario) in self._loops or self.built < self.capacity
 
 
-def _unlock_in_child() -> None:
-    # A child forked while another thread held the lock would wait forever.
-    global _loops_lock
-    _loops_lock = threading.Lock()
-
-
-os.register_at_fork(after_in_child=_unlock_in_child)
+LOOPS = LoopCache()
 
 
 def closed_loop_for(scenario: Scenario) -> ClosedLoop:
-    """This process's closed loop for ``scenario``'s structure, built once.
-
-    The last ``MAX_LOOPS`` structures are kept; a structure beyond them is
-    built again when it comes back (its old diagram stays in memory: pydrake
-    frees no Python system).
-    """
-    global _built
-    key = structure_key(scenario)
-    with _loops_lock:
-        loop = _loops.get(key)
-        if loop is None:
-            loop = build_closed_loop(scenario)
-            _built += 1
-            _loops[key] = loop
-            if len(_loops) > MAX_LOOPS:
-                _loops.popitem(last=False)
-        _loops.move_to_end(key)
-        return loop
-
-
-def builds_left(scenario: Scenario) -> bool:
-    """Whether ``closed_loop_for(scenario)`` stays within MAX_LOOPS diagrams
-    built in this process (its structure is kept, or fewer were built)."""
-    return structure_key(scenario) in _loops or _built < MAX_LOOPS
+    """This process's closed loop for ``scenario``'s structure (``LOOPS``)."""
+    return LOOPS.get(scenario)
 
 
 def _require_finite(arrays: dict[str, np.ndarray]) -> None:

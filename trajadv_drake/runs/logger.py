@@ -1,15 +1,21 @@
-"""The run's logger, and ``log.npz``'s arrays rebuilt from what it recorded.
+"""The run's logger, and ``log.npz``'s arrays: what the method computed, read back.
 
-The logger records only state, which Drake's C++ systems output without a
-Python call: the plant's ``[q; v]``, ``psi``, ``psi_dot``, ``psi_ddot``, the
-held torques, the measured wrench and the human's held wrench. One
-Multiplexer stacks them into one VectorLogSink, sampled every control period
-at the values that period's updates see. What follows from those, or from
-the scenario, is computed again after the run, sample by sample, with the
-same functions the systems use: the task frame's pose and twist, the
-reference, alpha, the correction, V and the saturation flags (a torque at its
-limit). So the logs hold exactly what the systems saw, without a Python call
-for the logger. ``run_log.RunLog`` is the saved artifact.
+The logger records, every control period, the values the method's systems
+computed at that period's step: the plant's ``[q; v]``, ``psi``,
+``psi_dot``, ``psi_ddot``, the held torques, the classifier's ``alpha``
+and ``correction``, the reference the controller tracked (``x_d``,
+``xdot_d``, the deformed one under ``mode: deformation``), the measured
+wrench and the human's held wrench. One Multiplexer stacks them into one
+VectorLogSink. Those are the outputs the method's own updates read at the
+same step, so recording them costs no computation of its own (Drake caches
+them) and the log is what the method computed, in every mode.
+
+What no update reads is computed after the run by the method's own systems
+on a Context of their own, with the recorded inputs and the run's
+parameters: the task's position and twist (``task_space``), the undeformed
+path at psi (``reference``), V (the controller's ``lyapunov`` port) and the
+saturation flags (the controller's torque limit in the run's Context).
+``run_log.RunLog`` is the saved artifact.
 """
 
 from __future__ import annotations
@@ -17,15 +23,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from pydrake.multibody.plant import MultibodyPlant
+from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import DiagramBuilder, OutputPort
 from pydrake.systems.primitives import LogVectorOutput, Multiplexer
 
 from ..common.spatial import drake_to_paper
-from ..method.classifier import classify
-from ..method.controller import lyapunov
-from ..method.path import ReferencePath
-from ..method.reference import pose_vector, velocity
 from ..method.trajectory_advancement import TrajectoryAdvancement
 
 # The logging systems, which the diagram's pictures leave out.
@@ -44,7 +46,7 @@ class RunLogger:
 
 def AddRunLogger(builder: DiagramBuilder, recorded: dict[str, OutputPort], *,
                  period: float) -> RunLogger:
-    """Records ``recorded`` (state outputs) every ``period`` in one sink."""
+    """Records ``recorded`` every ``period`` in one sink."""
     sizes = [port.size() for port in recorded.values()]
     stack = builder.AddNamedSystem(LOGGING[0], Multiplexer(sizes))
     for i, port in enumerate(recorded.values()):
@@ -60,11 +62,10 @@ def AddRunLogger(builder: DiagramBuilder, recorded: dict[str, OutputPort], *,
 def recorded_ports(plant_state: OutputPort, method: TrajectoryAdvancement,
                    wrench_measured: OutputPort, wrench_applied: OutputPort
                    ) -> dict[str, OutputPort]:
-    """The state outputs the logger records, by log name.
+    """The ports the logger records, by log name.
 
-    ``plant_state`` is the plant's ``[q; v]``.
-    ``wrench_applied`` is the human's held wrench (``human_hold``), the one
-    acting on the plant.
+    ``plant_state`` is the plant's ``[q; v]``. ``wrench_applied`` is the
+    human's held wrench (``human_hold``), the one acting on the plant.
     """
     recorded = {
         "state": plant_state,
@@ -72,6 +73,10 @@ def recorded_ports(plant_state: OutputPort, method: TrajectoryAdvancement,
         "psi_dot": method.psi_dot_output,
         "psi_ddot": method.psi_ddot_output,
         "tau": method.tau_output,
+        "alpha": method.diagram.GetOutputPort("alpha"),
+        "correction": method.correction_output,
+        "x_d": method.x_d_output,
+        "xdot_d": method.xdot_d_output,
         "wrench_measured": wrench_measured,
         "wrench_applied": wrench_applied,
     }
@@ -99,34 +104,35 @@ def _recorded(run_logger: RunLogger, root_context) -> dict[str, np.ndarray]:
     return arrays
 
 
-def log_prefix(run_logger: RunLogger, root_context, *, plant: MultibodyPlant,
-               method: TrajectoryAdvancement, path: ReferencePath,
+def log_prefix(run_logger: RunLogger, root_context, *,
+               method: TrajectoryAdvancement,
                prefix: LogPrefix | None = None) -> LogPrefix:
     """The LogPrefix of the run in ``root_context`` (itself continuing ``prefix``)."""
     recorded = _recorded(run_logger, root_context)
-    return LogPrefix(recorded, _computed(recorded, plant=plant, method=method,
-                                         path=path, prefix=prefix))
+    return LogPrefix(recorded, _computed(recorded, root_context, method=method,
+                                         prefix=prefix))
 
 
-def collect_logs(run_logger: RunLogger, root_context, *, plant: MultibodyPlant,
-                 method: TrajectoryAdvancement, path: ReferencePath,
+def collect_logs(run_logger: RunLogger, root_context, *,
+                 method: TrajectoryAdvancement,
                  prefix: LogPrefix | None = None) -> dict[str, np.ndarray]:
     """The ``log.npz`` arrays: the recorded signals and those computed from them.
 
     The computed rows of the samples that ``prefix`` recorded alike are its own
-    (the same calls on the same inputs give the same values).
+    (the same systems on the same inputs give the same values).
     """
     arrays = _recorded(run_logger, root_context)
-    arrays.update(_computed(arrays, plant=plant, method=method, path=path,
-                            prefix=prefix))
-    arrays["tau_saturated"] = (np.abs(arrays["tau"])
-                               >= method.config.gains.torque_limit)
+    arrays.update(_computed(arrays, root_context, method=method, prefix=prefix))
+    controller = method.controller
+    limit = controller.torque_limit(controller.GetMyContextFromRoot(root_context))
+    arrays["tau_saturated"] = np.abs(arrays["tau"]) >= limit
     # NaN readings are sensor dropouts (sensor_dropouts), which the method
     # took as no push.
     arrays["sensor_valid"] = np.isfinite(arrays["wrench_measured"]).all(axis=1)
-    nq = plant.num_positions()
+    nq = method.task.plant.num_positions()
     state = arrays.pop("state")
     arrays["q"], arrays["v"] = state[:, :nq], state[:, nq:]
+    arrays["x_d"] = arrays["x_d"][:, 4:]
     for name in SIX_VECTORS:
         arrays[name] = drake_to_paper(arrays[name])
     return arrays
@@ -144,47 +150,46 @@ def _shared_rows(arrays, prefix: LogPrefix | None) -> int:
     return m
 
 
-def _computed(arrays, *, plant, method, path, prefix: LogPrefix | None = None
-              ) -> dict[str, np.ndarray]:
-    """x, x_d, x_path, xdot, xdot_d, alpha, correction and V at each sample.
+class _Evaluator:
+    """One of the method's systems on a Context of its own, with the run's
+    parameters: set its inputs, evaluate an output."""
 
-    ``x_path`` is the scenario's path at psi, undeformed; ``x_d`` and
-    ``xdot_d`` are the deformed trajectory's under ``mode: deformation``.
+    def __init__(self, system, root_context):
+        self.system = system
+        self.context = system.CreateDefaultContext()
+        self.context.get_mutable_parameters().SetFrom(
+            system.GetMyContextFromRoot(root_context).get_parameters())
 
-    The same calls as ``task_space``, ``reference``, ``classifier`` and
-    ``controller`` make on the same recorded inputs; for the samples
-    ``prefix`` shares, its values.
+    def __call__(self, output: str, **inputs):
+        for name, value in inputs.items():
+            self.system.GetInputPort(name).FixValue(self.context, value)
+        return self.system.GetOutputPort(output).Eval(self.context)
+
+
+def _computed(arrays, root_context, *, method: TrajectoryAdvancement,
+              prefix: LogPrefix | None = None) -> dict[str, np.ndarray]:
+    """x, xdot, x_path and V at each sample, by the method's own systems.
+
+    ``x_path`` is the path at psi, undeformed (the ``reference`` block's);
+    for the samples ``prefix`` shares, its values.
     """
     n = len(arrays["t"])
-    calculator = method.task_space.calculator
-    config = method.config
-    two_sided = config.lets_hindering_through(config.gains.mode)
-    deformed = arrays.get("deformation")
-    plant_context = plant.CreateDefaultContext()
-    noise_std = config.wrench_noise() if any(config.wrench_noise()) else None
-    out = {"x": np.empty((n, 3)), "x_d": np.empty((n, 3)),
-           "x_path": np.empty((n, 3)),
-           "xdot": np.empty((n, 6)), "xdot_d": np.empty((n, 6)),
-           "alpha": np.empty(n), "correction": np.empty((n, 6)),
-           "lyapunov": np.empty(n)}
+    task_space = _Evaluator(method.task_space, root_context)
+    reference = _Evaluator(method.reference, root_context)
+    controller = _Evaluator(method.controller, root_context)
+    out = {"x": np.empty((n, 3)), "x_path": np.empty((n, 3)),
+           "xdot": np.empty((n, 6)), "lyapunov": np.empty(n)}
     shared = _shared_rows(arrays, prefix)
     if shared:
         for name, values in out.items():
             values[:shared] = prefix.computed[name][:shared]
     for k in range(shared, n):
-        plant.SetPositionsAndVelocities(plant_context, arrays["state"][k])
-        terms = calculator.calc(plant_context)
-        point = path.evaluate(arrays["psi"][k])
-        x_d, xdot_d = pose_vector(point), velocity(point, arrays["psi_dot"][k])
-        if deformed is not None:  # the trajectory the controller tracked
-            x_d[4:] += deformed[k, :3]
-            xdot_d[3:] += deformed[k, 3:6]
-        alpha, correction = classify(terms.Omega @ arrays["wrench_measured"][k],
-                                     xdot_d, config.alpha_min, two_sided,
-                                     Omega=terms.Omega, noise_std=noise_std)
-        out["x"][k], out["x_d"][k] = terms.position, x_d[4:]
-        out["x_path"][k] = point.position
-        out["xdot"][k], out["xdot_d"][k] = terms.twist, xdot_d
-        out["alpha"][k], out["correction"][k] = alpha, correction
-        out["lyapunov"][k] = lyapunov(terms, config.gains, x_d, xdot_d)
+        terms = task_space("task_terms", plant_state=arrays["state"][k])
+        out["x"][k], out["xdot"][k] = terms.position, terms.twist
+        out["x_path"][k] = reference(
+            "x_d", psi=[arrays["psi"][k]], psi_dot=[arrays["psi_dot"][k]],
+            psi_ddot=[arrays["psi_ddot"][k]])[4:]
+        out["lyapunov"][k] = controller(
+            "lyapunov", task_terms=AbstractValue.Make(terms),
+            x_d=arrays["x_d"][k], xdot_d=arrays["xdot_d"][k])[0]
     return out

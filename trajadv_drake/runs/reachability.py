@@ -15,8 +15,8 @@ starts (``build_closed_loop`` refuses a singular home). A periodic path
 comes to rest (``ReferencePath.end``) up to its end.
 
 ``psi_end`` for a scenario (``scenario_psi_end``) is the run's duration
-plus the bound on psi_dot in effect (``MethodSettings.psi_dot_bound``: 1 for
-the baselines) times the time the human acts within the run (the pushes, or
+plus the bound on psi_dot in effect (``psi_dot_upper``; 1 for the
+baselines, whose controller does not advance, ``ControllerChoice.advances``) times the time the human acts within the run (the pushes, or
 the spring human's hold): psi_dot is 1 without a push (the law's gate). With
 the literal law (``advance_only_when_assistive: false``) psi_dot may exceed
 1 at any time: the bound times the duration.
@@ -37,6 +37,7 @@ from pydrake.solvers import Solve
 
 from ..common.errors import InputError
 from ..method.config import Gains
+from ..method.controllers import CONTROLLERS
 from ..method.path import ReferencePath
 from .scenario import reference_path
 
@@ -57,7 +58,8 @@ class UnreachableError(InputError):
 
 def scenario_psi_end(scenario) -> float:
     """The largest psi a scenario's run can reach (see the module docstring)."""
-    bound = scenario.psi_dot_bound(scenario.controller.mode)
+    bound = (scenario.psi_dot_upper if CONTROLLERS[scenario.controller.mode].advances
+             else 1.0)
     if not scenario.advance_only_when_assistive:
         return bound * scenario.duration
     acting = [(w.start, w.duration) for w in scenario.wrenches]

@@ -1,0 +1,179 @@
+"""The controller choice: which system turns the reference into torques.
+
+As manipulation's ``model_drivers`` choose a driver by its config's type,
+``AddTrajectoryAdvancement`` takes a ``ControllerChoice`` and lets it add
+its systems. ``CONTROLLERS`` maps a scenario's ``controller.mode`` to one:
+
+- ``advancement``: ``FeedbackLinearization(corrects=True)``, the paper's
+  controller (``controller.Controller``) with the classifier's correction,
+  psi advancing;
+- ``time``: ``FeedbackLinearization(corrects=False)``, the same without the
+  correction, psi = t: the classical controller that rejects every push;
+- ``impedance``: ``Impedance()`` (``impedance.ImpedanceController``) on the
+  time-parametrized reference;
+- ``deformation``: ``DeformationImpedance()``, Losey and O'Malley's
+  trajectory deformation (``deformation.Deformation``) between the reference
+  and the same impedance.
+
+A choice says whether psi advances under it (``advances``: else the
+advancement block holds psi = t) and adds its systems (``add``); a user's
+own controller is a new subclass, or ``controller=None`` and the method's
+reference outputs wired by hand.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import ClassVar
+
+import numpy as np
+from pydrake.systems.framework import DiagramBuilder, LeafSystem, OutputPort
+
+from .config import Config, deformation_violation
+from .controller import Controller
+from .deformation import Deformation
+from .impedance import ImpedanceController
+from .task import Task
+
+REFERENCE_OUTPUTS = ("x_d", "xdot_d", "xddot_d")
+
+
+@dataclass
+class Wiring:
+    """What a controller choice connects to, inside the method's builder.
+
+    ``reference``: the system whose ``x_d``, ``xdot_d``, ``xddot_d`` it
+    tracks; ``terms`` and ``correction``: ``task_space``'s and the
+    classifier's outputs; ``connect_wrench(port)`` connects the method's
+    measured-wrench input to ``port``.
+    """
+
+    builder: DiagramBuilder
+    task: Task
+    config: Config
+    posture: np.ndarray | None
+    terms: OutputPort
+    correction: OutputPort
+    reference: LeafSystem
+    connect_wrench: object
+
+
+@dataclass
+class AddedController:
+    """What a choice added: the controller (``tau``, ``lyapunov``), the
+    system whose reference it tracks, and its other systems by name."""
+
+    controller: LeafSystem
+    tracked: LeafSystem
+    others: dict = field(default_factory=dict)
+
+
+class ControllerChoice:
+    """A controller for the method; see the module docstring."""
+
+    name: ClassVar[str] = ""
+    advances: ClassVar[bool] = False
+
+    def add(self, wiring: Wiring) -> AddedController:
+        raise NotImplementedError
+
+    def check(self, config: Config) -> str | None:
+        """Why ``config`` cannot run this controller, or None."""
+        return None
+
+    def set_parameters(self, added: AddedController, root_context,
+                       config: Config) -> None:
+        """Sets ``config``'s numbers in the added systems' Contexts."""
+        controller = added.controller
+        controller.set_parameters(controller.GetMyMutableContextFromRoot(
+            root_context), config.gains)
+
+
+def _add_task_controller(wiring: Wiring, system, tracked) -> AddedController:
+    builder = wiring.builder
+    controller = builder.AddNamedSystem("controller", system)
+    builder.Connect(wiring.terms, controller.GetInputPort("task_terms"))
+    for name in REFERENCE_OUTPUTS:
+        builder.Connect(tracked.GetOutputPort(name), controller.GetInputPort(name))
+    builder.Connect(wiring.correction, controller.GetInputPort("correction"))
+    wiring.connect_wrench(controller.GetInputPort("wrench_measured"))
+    return AddedController(controller, tracked)
+
+
+def _common(wiring: Wiring) -> dict:
+    plant = wiring.task.plant
+    return dict(actuation=plant.MakeActuationMatrix(), posture=wiring.posture,
+                num_positions=plant.num_positions(),
+                period=wiring.config.control_period, task_name=wiring.task.name,
+                wrench_size=wiring.task.interaction_size)
+
+
+@dataclass(frozen=True)
+class FeedbackLinearization(ControllerChoice):
+    """Eq. normal-control-torques-compact; ``corrects``: with the correction, psi advancing."""
+
+    corrects: bool = True
+
+    @property
+    def advances(self) -> bool:  # type: ignore[override]
+        return self.corrects
+
+    @property
+    def name(self) -> str:  # type: ignore[override]
+        return "advancement" if self.corrects else "time"
+
+    def add(self, wiring: Wiring) -> AddedController:
+        return _add_task_controller(wiring, Controller(
+            wiring.config.gains, corrects=self.corrects, **_common(wiring)),
+            wiring.reference)
+
+
+@dataclass(frozen=True)
+class Impedance(ControllerChoice):
+    """The task-space impedance on the time-parametrized reference."""
+
+    name: ClassVar[str] = "impedance"
+
+    def add(self, wiring: Wiring) -> AddedController:
+        return _add_task_controller(wiring, ImpedanceController(
+            wiring.config.gains, **_common(wiring)), wiring.reference)
+
+
+@dataclass(frozen=True)
+class DeformationImpedance(ControllerChoice):
+    """The impedance on the reference the measured force deforms (Losey and O'Malley)."""
+
+    name: ClassVar[str] = "deformation"
+
+    def add(self, wiring: Wiring) -> AddedController:
+        config = wiring.config
+        settings = config.gains.deformation
+        deformation = wiring.builder.AddNamedSystem("deformation", Deformation(
+            period=config.control_period, window=settings.window,
+            admittance=settings.admittance))
+        for name in REFERENCE_OUTPUTS:
+            wiring.builder.Connect(wiring.reference.GetOutputPort(name),
+                                   deformation.GetInputPort(name))
+        wiring.connect_wrench(deformation.GetInputPort("wrench_measured"))
+        added = _add_task_controller(wiring, ImpedanceController(
+            config.gains, **_common(wiring)), deformation)
+        added.others["deformation"] = deformation
+        return added
+
+    def check(self, config: Config) -> str | None:
+        return deformation_violation(config.gains, config.control_period)
+
+    def set_parameters(self, added, root_context, config) -> None:
+        super().set_parameters(added, root_context, config)
+        deformation = added.others["deformation"]
+        deformation.set_parameters(
+            deformation.GetMyMutableContextFromRoot(root_context),
+            admittance=config.gains.deformation.admittance)
+
+
+CONTROLLERS: dict[str, ControllerChoice] = {
+    "advancement": FeedbackLinearization(corrects=True),
+    "time": FeedbackLinearization(corrects=False),
+    "impedance": Impedance(),
+    "deformation": DeformationImpedance(),
+}

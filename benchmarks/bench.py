@@ -479,7 +479,7 @@ def framework_floor_rtf(duration: float) -> float:
     plant = loop.plant
     plant_context = plant.CreateDefaultContext()
     plant.SetPositionsAndVelocities(plant_context, loop.initial_state)
-    held["terms"] = loop.method.task_space.calculator.calc(plant_context)
+    held["terms"] = loop.method.task_space.task.calc(plant_context)
     applied = loop.system("human_force")
     applied._force.F_Bq_W = SpatialForce(tau=np.zeros(3), f=np.zeros(3))
     held["forces"] = [applied._force]
@@ -728,7 +728,7 @@ def controller_step_us(steps: int, seed: int = 0) -> dict[str, float]:
         start = clock()
         controller._calc_tau(controller_context, output)
         own.append((clock() - start) / 1e3)
-    calculator = loop.method.task_space.calculator
+    calculator = loop.method.task_space.task
     scratch = plant.CreateDefaultContext()
     for x in states[::-1]:
         plant.SetPositionsAndVelocities(scratch, x)

@@ -40,7 +40,7 @@ from trajadv_drake.method.advancement import advancement_rate
 from trajadv_drake.method.classifier import classify
 from trajadv_drake.method.controller import control_torques, desired_acceleration
 from trajadv_drake.method.reference import acceleration, pose_vector, velocity
-from trajadv_drake.method.task_space import TaskTermsCalculator
+from trajadv_drake.method.frame_task import FrameTask
 from trajadv_drake.robots.icub_leg import add_leg_plant
 from trajadv_drake.runs.closed_loop import build_closed_loop
 from trajadv_drake.runs.scenario import Scenario, WrenchPulse, method_config, reference_path
@@ -59,7 +59,7 @@ class FusedMethod(LeafSystem):
     def __init__(self, plant, frame, path, config):
         super().__init__()
         self._plant, self._path, self._config = plant, path, config
-        self._calculator = TaskTermsCalculator(plant, frame)
+        self._calculator = FrameTask(plant, frame)
         self._plant_context = plant.CreateDefaultContext()  # prototype only
         gains = config.gains
         self._gains, self._kp, self._kd = gains, gains.kp(), gains.kd()
@@ -128,7 +128,7 @@ def fused_loop(scenario: Scenario):
                     method.GetInputPort("wrench_measured"))
     builder.Connect(method.GetOutputPort("tau"), station.port("actuation"))
     diagram = builder.Build()
-    calculator = TaskTermsCalculator(plant, foot)
+    calculator = FrameTask(plant, foot)
     J = calculator.calc(home).J
     v0 = np.linalg.lstsq(J, path.evaluate(0.0).d_psi, rcond=None)[0]
     x0 = np.concatenate([plant.GetPositions(home), v0])

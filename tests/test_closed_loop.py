@@ -123,7 +123,7 @@ def test_diagram_has_no_algebraic_loop_and_the_delay_is_what_breaks_it():
     # undelayed derivative, tau from the current reference, and xdot from the
     # current tau. With those feedthroughs the check finds the cycle, so the
     # check above can fail; the state outputs of advancement, psi_ddot_delay,
-    # tau_hold and the discrete plant are what break it.
+    # the controller's held tau and the discrete plant are what break it.
     method, plant = loop.method, loop.plant
     def index(system, name):
         return system.GetInputPort(name).get_index()
@@ -133,7 +133,8 @@ def test_diagram_has_no_algebraic_loop_and_the_delay_is_what_breaks_it():
         (method.advancement, index(method.advancement, "xdot"),
          out(method.advancement, "psi_dot")),
         (method.psi_ddot_delay, 0, 0),
-        (method.tau_hold, 0, 0),
+        *((method.controller, i, out(method.controller, "tau"))
+          for i in range(method.controller.num_input_ports())),
         (plant, plant.get_actuation_input_port().get_index(),
          plant.get_state_output_port().get_index()),
     ]
@@ -142,9 +143,12 @@ def test_diagram_has_no_algebraic_loop_and_the_delay_is_what_breaks_it():
     assert cycle is not None
     names = {node[0].get_name() for node in cycle}
     assert {"advancement", "psi_ddot_delay", "reference", "controller",
-            "tau_hold", "plant", "task_space"} <= names
-    for name in ("advancement", "psi_ddot_delay", "tau_hold"):
+            "plant", "task_space"} <= names
+    for name in ("advancement", "psi_ddot_delay"):
         assert not loop.system(name).HasAnyDirectFeedthrough(), name
+    controller = method.controller
+    for i in range(controller.num_input_ports()):
+        assert not controller.HasDirectFeedthrough(i, out(controller, "tau"))
 
 
 @pytest.mark.parametrize("sensor, human", [("ft", "scripted"),

@@ -270,3 +270,27 @@ def test_gaussian_noise_is_a_function_of_the_seed_and_the_sample_index():
     assert not np.array_equal(at(5 * h, copy), first_block[5])
     # Read out of order, the samples are the same (no state is updated).
     np.testing.assert_array_equal(at(3 * h), first_block[3])
+
+
+def test_gaussian_noise_in_a_simulation_reads_its_block_from_its_state():
+    """Initialized, the noise's state holds the current block, drawn again
+    every BLOCK periods: the same samples as drawn on demand."""
+    from pydrake.systems.analysis import Simulator
+
+    from trajadv_drake.world.sensor_noise import BLOCK, GaussianNoise
+
+    h = 0.01
+    noise = GaussianNoise(6, h)
+    simulator = Simulator(noise)
+    context = simulator.get_mutable_context()
+    noise.set_seed(context, 7)
+    simulator.Initialize()
+    port = noise.get_output_port()
+    first_block = np.random.default_rng([7, 0]).standard_normal((BLOCK, 6))
+    second_block = np.random.default_rng([7, 1]).standard_normal((BLOCK, 6))
+    assert context.get_discrete_state(0).GetAtIndex(0) == 0.0  # block 0 held
+    simulator.AdvanceTo(5 * h)
+    np.testing.assert_array_equal(port.Eval(context), first_block[5])
+    simulator.AdvanceTo((BLOCK + 2) * h)
+    assert context.get_discrete_state(0).GetAtIndex(0) == 1.0  # drawn anew
+    np.testing.assert_array_equal(port.Eval(context), second_block[2])

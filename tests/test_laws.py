@@ -27,7 +27,7 @@ from trajadv_drake.method.impedance import ImpedanceController
 from trajadv_drake.method.laws import authors_rate, psi_ddot_rate
 from trajadv_drake.method.path import Sinusoid
 from trajadv_drake.method.reference import Reference
-from trajadv_drake.method.task_space import TaskTermsCalculator
+from trajadv_drake.method.frame_task import FrameTask
 from trajadv_drake.robots.icub_leg import FOOT, HOME, make_leg_plant
 from trajadv_drake.runs.closed_loop import build_closed_loop
 from trajadv_drake.runs.scenario import dump_scenario, load_scenario
@@ -79,7 +79,7 @@ def task_terms(plant, state):
     """The library's ``task_terms`` (the systems' input; test_systems checks it)."""
     context = plant.CreateDefaultContext()
     plant.SetPositionsAndVelocities(context, state)
-    return TaskTermsCalculator(plant, plant.GetFrameByName(FOOT)).calc(context)
+    return FrameTask(plant, plant.GetFrameByName(FOOT)).calc(context)
 
 
 # --------------------------------------------------------------------------
@@ -188,14 +188,14 @@ def test_advancement_psi_ddot_law_integrates_twice():
     target = min(10.0, max(1.0, (XDOT @ D_PSI) / (D_PSI @ D_PSI + 1e-4)))
     assert target > 2.0
     T, psi_dot0 = 0.05, 1.5
-    psi, psi_dot = advance("psi_ddot", psi_dot0=psi_dot0, time_constant=T)
+    psi, psi_dot = advance("psi_ddot", psi_dot0=psi_dot0, psi_ddot_time_constant=T)
     # psi_ddot drives psi_dot towards eq. update-rule's value; then psi.
     expected_psi_dot = target + (psi_dot0 - target) * math.exp(-H / T)
     assert psi_dot == pytest.approx(expected_psi_dot, rel=1e-12)
     assert psi == pytest.approx(2.0 + H * expected_psi_dot, rel=1e-12)
     # Gate closed: the target is 1, so psi_dot relaxes to it.
     _, relaxed = advance("psi_ddot", psi_dot0=3.0, correction=np.zeros(6),
-                         time_constant=T)
+                         psi_ddot_time_constant=T)
     assert relaxed == pytest.approx(1.0 + 2.0 * math.exp(-H / T), rel=1e-12)
 
 
@@ -260,7 +260,7 @@ def reference_pose(plant, state):
     return x_d, R_err  # R_err = R_WF R_WD^T
 
 
-def controller_output(kind, gains, plant, state, correction, port="tau"):
+def controller_output(kind, gains, plant, state, correction, port="tau_commanded"):
     x_d, _ = reference_pose(plant, state)
     system = kind(gains, actuation=np.eye(6), posture=np.asarray(HOME))
     context = system.CreateDefaultContext()
@@ -324,7 +324,7 @@ def test_impedance_torques(plant, continuous_plant, state):
                  for i in range(count)]
         assert names == [getattr(reference, f"get_{ports}_port")(i).get_name()
                          for i in range(count)]
-    tau_index = system.GetOutputPort("tau").get_index()
+    tau_index = system.GetOutputPort("tau_commanded").get_index()
     for name in ("xddot_d", "correction", "wrench_measured"):
         assert not system.HasDirectFeedthrough(
             system.GetInputPort(name).get_index(), tau_index), name

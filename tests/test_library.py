@@ -206,17 +206,70 @@ def test_misuse_is_an_input_error_where_it_is_made():
                                     frame=other.GetFrameByName("hand"),
                                     path=_hand_path(plant))
     hand = plant.GetFrameByName("hand")
-    with pytest.raises(InputError, match=r"path starts 0.03 m from frame 'hand'"):
-        ta.AddTrajectoryAdvancement(builder, plant=plant, frame=hand,
-                                    path=_hand_path(plant, offset=(0, 0.03, 0)))
-    turned = RotationMatrix.MakeZRotation(0.3).matrix()
-    with pytest.raises(InputError, match=r"path starts 0.3 rad from frame 'hand'"):
-        ta.AddTrajectoryAdvancement(builder, plant=plant, frame=hand,
-                                    path=_hand_path(plant, rotation=turned))
-    # A position task does not track the orientation: the turned path is fine.
     ta.AddTrajectoryAdvancement(builder, plant=plant, frame=hand,
-                                path=_hand_path(plant, rotation=turned),
+                                path=_hand_path(plant),
                                 config=ta.Config(gains=ta.Gains(task="position")))
+
+
+def _initialized(path_of, *, config=None, posture=None):
+    """Initializes the arm's loop with the path ``path_of(plant)``, its plant
+    at ``posture`` in the Context (default: its default positions), no push."""
+    from pydrake.systems.primitives import ConstantVectorSource
+
+    builder = DiagramBuilder()
+    plant = _arm_plant(builder)
+    method = ta.AddTrajectoryAdvancement(
+        builder, plant=plant, frame=plant.GetFrameByName("hand"),
+        path=path_of(plant), config=config)
+    zero = builder.AddSystem(ConstantVectorSource(np.zeros(6)))
+    builder.Connect(zero.get_output_port(), method.wrench_measured_input)
+    simulator = Simulator(builder.Build())
+    context = simulator.get_mutable_context()
+    if posture is not None:
+        plant.SetPositions(plant.GetMyMutableContextFromRoot(context), posture)
+    simulator.Initialize()
+    return simulator, plant, method
+
+
+def test_the_path_must_start_at_the_frame_in_the_context():
+    """The start is checked at initialization, from the Context's posture: a
+    path away from the frame there is one InputError naming the distance."""
+    from pydrake.math import RotationMatrix
+
+    with pytest.raises(InputError, match=r"^the path starts 0.03 m from frame 'hand'"):
+        _initialized(lambda plant: _hand_path(plant, offset=(0, 0.03, 0)))
+    turned = RotationMatrix.MakeZRotation(0.3).matrix()
+    with pytest.raises(InputError, match=r"^the path starts 0.3 rad from frame 'hand'"):
+        _initialized(lambda plant: _hand_path(plant, rotation=turned))
+    # A position task does not track the orientation: the turned path is fine.
+    _initialized(lambda plant: _hand_path(plant, rotation=turned),
+                 config=ta.Config(gains=ta.Gains(task="position")))
+
+
+def test_a_posture_set_in_the_context_is_the_truth():
+    """The Drake idiom, ``plant.SetPositions(plant_context, q0)``: a path that
+    starts at the frame's pose at q0, not at the default positions, runs,
+    and the posture the null space would hold is q0."""
+    q0 = np.array(HOME) + np.array([0.1, -0.2, 0.15, 0.1, -0.1, 0.2])
+
+    def path_at_q0(plant):
+        context = plant.CreateDefaultContext()
+        plant.SetPositions(context, q0)
+        X_WH = plant.GetFrameByName("hand").CalcPoseInWorld(context)
+        return ta.Sinusoid(X_WH.translation(), X_WH.rotation().matrix(),
+                           axis="x", amplitude=0.05, frequency=0.1)
+
+    simulator, plant, method = _initialized(path_at_q0, posture=q0)
+    held = method.controller.posture(
+        method.controller.GetMyContextFromRoot(simulator.get_context()))
+    np.testing.assert_array_equal(held, q0)
+    simulator.AdvanceTo(1.0)
+    context = plant.GetMyContextFromRoot(simulator.get_context())
+    position = plant.GetFrameByName("hand").CalcPoseInWorld(context).translation()
+    psi = method.psi_output.Eval(method.diagram.GetMyContextFromRoot(
+        simulator.get_context()))[0]
+    # The 400/s^2 gains track the 5 cm sinusoid within millimetres.
+    assert np.linalg.norm(position - path_at_q0(plant).evaluate(psi).position) < 5e-3
 
 
 def test_an_unconnected_measured_wrench_is_an_input_error_at_the_start():

@@ -52,8 +52,7 @@ EDGES = {
         # One input for the measured wrench, read by both consumers.
         (INPUTS, "wrench_measured", "classifier", "wrench_measured"),
         (INPUTS, "wrench_measured", "controller", "wrench_measured"),
-        ("controller", "tau", "tau_hold", "u"),
-        ("tau_hold", "y", OUTPUTS, "tau"),
+        ("controller", "tau", OUTPUTS, "tau"),
     },
 }
 DOT_EDGE = re.compile(r'^"(\w+)":"y_(\w+)":e -> "(\w+)":"u_(\w+)":w;$', re.M)

@@ -38,13 +38,16 @@ from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import DiscreteDerivative
 
-from trajadv_drake.method.advancement import Advancement, advancement_rate
+from trajadv_drake.method.advancement import Advancement
+from trajadv_drake.method.laws import advancement_rate
 from trajadv_drake.method.classifier import Classifier
 from trajadv_drake.method.config import Gains
 from trajadv_drake.method.controller import Controller
 from trajadv_drake.method.path import Sinusoid
 from trajadv_drake.method.reference import Reference
-from trajadv_drake.method.task_space import TaskSpace, TaskTerms, TaskTermsCalculator
+from trajadv_drake.method.frame_task import FrameTask
+from trajadv_drake.method.task import TaskTerms
+from trajadv_drake.method.task_space import TaskSpace
 from trajadv_drake.method.trajectory_advancement import _add_low_pass
 from trajadv_drake.robots.icub_leg import FOOT, HOME, make_leg_plant
 from trajadv_drake.runs.scenario import load_scenario
@@ -92,7 +95,7 @@ def state(plant):
 
 def task_space_terms(plant, state) -> TaskTerms:
     """The ``task_terms`` output of a TaskSpace at ``state`` (the systems' input)."""
-    system = TaskSpace(plant, plant.GetFrameByName(FOOT))
+    system = TaskSpace(FrameTask(plant, plant.GetFrameByName(FOOT)))
     context = system.CreateDefaultContext()
     system.GetInputPort("plant_state").FixValue(context, state)
     return system.GetOutputPort("task_terms").Eval(context)
@@ -244,7 +247,7 @@ def _assert_terms_match(terms: TaskTerms, ref: Expected):
 def test_task_space_terms_match_plant(plant, state):
     """TaskSpace's outputs (read by three systems) against independent calls."""
     frame = plant.GetFrameByName(FOOT)
-    system = TaskSpace(plant, frame)
+    system = TaskSpace(FrameTask(plant, frame))
     context = system.CreateDefaultContext()
     system.GetInputPort("plant_state").FixValue(context, state)
     terms = system.GetOutputPort("task_terms").Eval(context)
@@ -267,9 +270,9 @@ def test_task_space_terms_match_plant(plant, state):
     # The calculator alone, on a plant context, gives the same terms.
     plant_context = plant.CreateDefaultContext()
     plant.SetPositionsAndVelocities(plant_context, state)
-    _assert_terms_match(TaskTermsCalculator(plant, frame).calc(plant_context),
+    _assert_terms_match(FrameTask(plant, frame).calc(plant_context),
                         ref)
-    _assert_terms_match(system.calculator.calc(plant_context), ref)
+    _assert_terms_match(system.task.calc(plant_context), ref)
 
 
 # --------------------------------------------------------------------------
@@ -751,7 +754,7 @@ def _controller_context(gains, terms, c: ControllerCase, posture=HOME):
 
 def _controller_tau(gains, terms, c, posture=HOME):
     system, context = _controller_context(gains, terms, c, posture)
-    return system.GetOutputPort("tau").Eval(context).copy()
+    return system.GetOutputPort("tau_commanded").Eval(context).copy()
 
 
 def _physical_task_acceleration(continuous_plant, state, tau, wrench):
@@ -871,27 +874,35 @@ def test_controller_position_task(plant, continuous_plant, terms, state, case):
 
 
 def test_the_torque_is_held_one_control_period(plant):
-    """``tau_hold`` samples the controller every period; latching fills it at t = 0."""
+    """The controller holds its torque a period; its initialization fills the hold."""
+    from pydrake.systems.analysis import Simulator
+
     from trajadv_drake.runs.closed_loop import build_closed_loop
     from trajadv_drake.runs.scenario import Scenario
 
     loop = build_closed_loop(Scenario(duration=1.0))
-    method = loop.method
-    hold = method.tau_hold
-    assert not hold.HasAnyDirectFeedthrough()
-    assert hold.period() == 0.01
-    assert method.controller.HasDirectFeedthrough(
-        method.controller.GetInputPort("task_terms").get_index(),
-        method.controller.GetOutputPort("tau").get_index())
-    context = loop.diagram.CreateDefaultContext()
-    hold_context = hold.GetMyContextFromRoot(context)
-    np.testing.assert_array_equal(hold.get_output_port().Eval(hold_context),
-                                  np.zeros(6))  # the hold's default
-    loop.set_initial_state(context, seed=0)  # sets the state, then latches
-    tau = method.controller.GetOutputPort("tau").Eval(
-        method.controller.GetMyContextFromRoot(context))
+    controller = loop.method.controller
+    held = controller.GetOutputPort("tau")
+    commanded = controller.GetOutputPort("tau_commanded")
+    for i in range(controller.num_input_ports()):
+        assert not controller.HasDirectFeedthrough(i, held.get_index())
+    assert controller.HasDirectFeedthrough(
+        controller.GetInputPort("task_terms").get_index(), commanded.get_index())
+    simulator = Simulator(loop.diagram)
+    context = simulator.get_mutable_context()
+    own = controller.GetMyContextFromRoot(context)
+    np.testing.assert_array_equal(held.Eval(own), np.zeros(6))  # before initialization
+    loop.start(context, Scenario(duration=1.0))
+    simulator.Initialize()  # the initialization event latches the torque
+    tau = commanded.Eval(own).copy()
     assert np.abs(tau).max() > 1.0  # gravity is held up
-    np.testing.assert_array_equal(hold.get_output_port().Eval(hold_context), tau)
+    np.testing.assert_array_equal(held.Eval(own), tau)
+    # Over the plant's steps within a control period the held torque stays.
+    simulator.AdvanceTo(0.005)
+    np.testing.assert_array_equal(held.Eval(own), tau)
+    assert np.abs(commanded.Eval(own) - tau).max() > 0.0  # the state moved on
+    simulator.AdvanceTo(0.0101)  # the next sample
+    assert np.abs(held.Eval(own) - tau).max() > 0.0
 
 
 def test_gains_assemble_drake_order_from_halves():

@@ -92,6 +92,7 @@ class Advancement(LeafSystem):
         self._terms = self.DeclareAbstractInputPort(
             "task_terms", AbstractValue.Make(TaskTerms()))
         self._x_d = self.DeclareVectorInputPort("x_d", 7)
+        self._ports = _Ports(self)
         self._parameters = self.DeclareNumericParameter(BasicVector(
             self._vector(psi_dot_upper, psi_dot_lower, regularization, own)))
         self._psi = self.DeclareDiscreteState([0.0])
@@ -137,12 +138,9 @@ class Advancement(LeafSystem):
         discrete_state.set_value(self._psi_dot, [psi_dot])
 
     def _step(self, context, parameters, lower: float, upper: float) -> Step:
-        return Step(
-            xdot=self._xdot.Eval(context), d_psi_x_d=self._tangent.Eval(context),
-            lower=lower, upper=upper, regularization=parameters[REGULARIZATION],
-            own=parameters[OWN:], omega_f=lambda: self._omega_f.Eval(context),
-            terms=lambda: self._terms.Eval(context),
-            x_d=lambda: self._x_d.Eval(context))
+        return Step(self._ports, context, lower=lower, upper=upper,
+                    regularization=parameters[REGULARIZATION],
+                    own=parameters[OWN:])
 
     def _rate(self, context, parameters) -> float | None:
         """The law's psi_dot (the psi_ddot law's target); None if the gate is closed."""
@@ -160,3 +158,16 @@ class Advancement(LeafSystem):
         if correction @ tangent < 0.0:
             return law.hindering(self._step(context, parameters, lower, 1.0))
         return law.rate(self._step(context, parameters, 1.0, upper))
+
+
+class _Ports:
+    """The inputs a law's ``Step`` evaluates, by name."""
+
+    __slots__ = ("xdot", "d_psi_x_d", "omega_f", "terms", "x_d")
+
+    def __init__(self, system: Advancement):
+        self.xdot = system.GetInputPort("xdot").Eval
+        self.d_psi_x_d = system.GetInputPort("d_psi_x_d").Eval
+        self.omega_f = system.GetInputPort("omega_f").Eval
+        self.terms = system.GetInputPort("task_terms").Eval
+        self.x_d = system.GetInputPort("x_d").Eval

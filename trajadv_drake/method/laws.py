@@ -38,7 +38,6 @@ x_d||^2 <= reg``, where it gives 1.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import ClassVar
 
 import numpy as np
@@ -169,26 +168,41 @@ def phase_stopping_rate(error, *, gain: float) -> float:
     return 1.0 / (1.0 + gain * float(error @ error))
 
 
-@dataclass(slots=True)
 class Step:
     """What a law reads at one control step.
 
-    ``xdot`` and ``d_psi_x_d`` (6, ``[angular; linear]``); ``lower`` and
-    ``upper`` the clamp in effect; ``regularization`` eq. update-rule's;
-    ``own`` the law's own settings, in the order of ``Law.settings``;
-    ``omega_f``, ``terms`` and ``x_d`` evaluate, when called, the inputs
-    that only some laws read (``Law.reads``).
+    ``lower`` and ``upper``: the clamp in effect; ``regularization``: eq.
+    update-rule's; ``own``: the law's own settings, in the order of
+    ``Law.settings``. ``xdot`` and ``d_psi_x_d`` (6, ``[angular; linear]``)
+    and ``omega_f()``, ``terms()`` and ``x_d()`` are the inputs, each
+    evaluated when read (``ports`` has their ``Eval``s), so a law reads
+    only what it uses.
     """
 
-    xdot: np.ndarray
-    d_psi_x_d: np.ndarray
-    lower: float
-    upper: float
-    regularization: float
-    own: np.ndarray
-    omega_f: object
-    terms: object
-    x_d: object
+    __slots__ = ("_ports", "_context", "lower", "upper", "regularization", "own")
+
+    def __init__(self, ports, context, *, lower: float, upper: float,
+                 regularization: float, own: np.ndarray):
+        self._ports, self._context = ports, context
+        self.lower, self.upper = lower, upper
+        self.regularization, self.own = regularization, own
+
+    @property
+    def xdot(self) -> np.ndarray:
+        return self._ports.xdot(self._context)
+
+    @property
+    def d_psi_x_d(self) -> np.ndarray:
+        return self._ports.d_psi_x_d(self._context)
+
+    def omega_f(self) -> np.ndarray:
+        return self._ports.omega_f(self._context)
+
+    def terms(self):
+        return self._ports.terms(self._context)
+
+    def x_d(self) -> np.ndarray:
+        return self._ports.x_d(self._context)
 
 
 class Law:

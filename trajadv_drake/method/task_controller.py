@@ -27,6 +27,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import BasicVector, LeafSystem
 
 from ..common.errors import InputError
+from .classifier import NOT_CONNECTED
 from .rotations import rotation_log, rotation_of
 from .task import TaskTerms
 
@@ -145,8 +146,8 @@ class TaskController(LeafSystem):
     def latch(self, context) -> None:
         """Fills the hold with the commanded torque at ``context`` (what the
         initialization event does)."""
-        context.SetDiscreteState(self._held.get_index(),
-                                 self.GetOutputPort("tau_commanded").Eval(context))
+        context.get_mutable_discrete_state(self._held).SetFromVector(
+            self.GetOutputPort("tau_commanded").Eval(context))
 
     def torques(self, context, terms: TaskTerms, gains: np.ndarray,
                 posture: np.ndarray) -> np.ndarray:
@@ -173,6 +174,8 @@ class TaskController(LeafSystem):
             context, self.posture(context)))
 
     def _initialize(self, context, discrete_state):
+        if not self._wrench.HasValue(context):
+            raise InputError(NOT_CONNECTED)
         terms: TaskTerms = self._terms.Eval(context)
         message = start_violation(terms, self._x_d.Eval(context),
                                   task_name=self._task_name, pose=self._pose_task)

@@ -39,8 +39,8 @@ from pydrake.systems.primitives import ConstantVectorSource
 from trajadv_drake.method.advancement import advancement_rate
 from trajadv_drake.method.classifier import classify
 from trajadv_drake.method.controller import control_torques, desired_acceleration
-from trajadv_drake.method.reference import acceleration, pose_vector, velocity
 from trajadv_drake.method.frame_task import FrameTask
+from trajadv_drake.method.reference import acceleration, pose_vector, velocity
 from trajadv_drake.robots.icub_leg import add_leg_plant
 from trajadv_drake.runs.closed_loop import build_closed_loop
 from trajadv_drake.runs.scenario import Scenario, WrenchPulse, method_config, reference_path

@@ -23,11 +23,11 @@ from trajadv_drake.method.advancement import Advancement
 from trajadv_drake.method.classifier import Classifier
 from trajadv_drake.method.config import Gains, ImpedanceGains
 from trajadv_drake.method.controller import Controller
+from trajadv_drake.method.frame_task import FrameTask
 from trajadv_drake.method.impedance import ImpedanceController
 from trajadv_drake.method.laws import authors_rate, psi_ddot_rate
 from trajadv_drake.method.path import Sinusoid
 from trajadv_drake.method.reference import Reference
-from trajadv_drake.method.frame_task import FrameTask
 from trajadv_drake.robots.icub_leg import FOOT, HOME, make_leg_plant
 from trajadv_drake.runs.closed_loop import build_closed_loop
 from trajadv_drake.runs.scenario import dump_scenario, load_scenario
@@ -335,7 +335,7 @@ def test_impedance_torques(plant, continuous_plant, state):
 # --------------------------------------------------------------------------
 
 SPRING = Spring(stiffness=500.0, damping=20.0, speed=1.5, start=1.0,
-                duration=2.0)
+                duration=2.0, offset=(0.0, 0.0, 0.0), offset_time=1.0)
 
 
 def test_spring_human_wrench(plant, state):

@@ -191,7 +191,6 @@ def _hand_path(plant, offset=(0.0, 0.0, 0.0), rotation=np.eye(3)):
 def test_misuse_is_an_input_error_where_it_is_made():
     """A floating base, a frame of another plant, a path that starts away
     from the frame: InputError at AddTrajectoryAdvancement, naming the argument."""
-    from pydrake.math import RotationMatrix
 
     builder = DiagramBuilder()
     floating = _arm_plant(builder, weld=False)

@@ -39,13 +39,13 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import DiscreteDerivative
 
 from trajadv_drake.method.advancement import Advancement
-from trajadv_drake.method.laws import advancement_rate
 from trajadv_drake.method.classifier import Classifier
 from trajadv_drake.method.config import Gains
 from trajadv_drake.method.controller import Controller
+from trajadv_drake.method.frame_task import FrameTask
+from trajadv_drake.method.laws import advancement_rate
 from trajadv_drake.method.path import Sinusoid
 from trajadv_drake.method.reference import Reference
-from trajadv_drake.method.frame_task import FrameTask
 from trajadv_drake.method.task import TaskTerms
 from trajadv_drake.method.task_space import TaskSpace
 from trajadv_drake.method.trajectory_advancement import _add_low_pass
@@ -576,7 +576,7 @@ def test_path_derivatives_by_finite_differences():
 # --------------------------------------------------------------------------
 
 def _classify_context(terms, wrench, xdot_d, **kwargs):
-    system = Classifier(**kwargs)
+    system = Classifier(**{"alpha_min": 0.0, **kwargs})  # the paper's: no dead band
     context = system.CreateDefaultContext()
     system.GetInputPort("task_terms").FixValue(context,
                                                AbstractValue.Make(terms))

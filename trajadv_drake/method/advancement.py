@@ -34,9 +34,11 @@ from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import BasicVector, LeafSystem
 
 from ..common.errors import InputError
+from .config import MethodSettings
 from .laws import LAWS, Law, Step
 from .task import TaskTerms
 
+DEFAULTS = MethodSettings()
 # The numeric parameter's layout: the bounds and the regularization, then
 # the law's own settings in the order of ``Law.settings``.
 UPPER, LOWER, REGULARIZATION, OWN = 0, 1, 2, 3
@@ -75,10 +77,11 @@ class Advancement(LeafSystem):
     """
 
     def __init__(self, *, period: float, psi_dot_upper: float,
-                 regularization: float, gate: bool = True, law: str = "paper",
-                 psi_dot_lower: float = 1.0, **own: float):
+                 regularization: float, psi_dot_lower: float = DEFAULTS.psi_dot_lower,
+                 gate: bool = DEFAULTS.advance_only_when_assistive,
+                 law: str = DEFAULTS.law, **own: float):
         """``own`` are the law's own settings by name (``law.settings``);
-        an omitted one takes its declared default."""
+        an omitted setting takes its declared default (``config``'s)."""
         super().__init__()
         if law not in LAWS:
             raise InputError(f"law must be one of {tuple(LAWS)}, got {law!r}")

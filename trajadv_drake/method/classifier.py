@@ -49,6 +49,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
 
 from ..common.errors import InputError
+from .config import MethodSettings
 from .task import TaskTerms
 
 NOT_CONNECTED = ("wrench_measured_input is not connected: connect the measured "
@@ -131,7 +132,8 @@ class Classifier(LeafSystem):
         - omega_f
     """
 
-    def __init__(self, *, alpha_min: float = 0.0, two_sided: bool = False,
+    def __init__(self, *, alpha_min: float = MethodSettings().alpha_min,
+                 two_sided: bool = False,
                  noise_std=None, wrench_size: int = 6):
         super().__init__()
         self._size = wrench_size

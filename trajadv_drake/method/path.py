@@ -66,8 +66,8 @@ class Sinusoid(ReferencePath):
     closed loop starts the foot on the reference velocity (no step at t = 0).
     """
 
-    def __init__(self, center, rotation, *, axis: str = "x",
-                 amplitude: float = 0.05, frequency: float = 0.1):
+    def __init__(self, center, rotation, *, axis: str, amplitude: float,
+                 frequency: float):
         """``center`` (3, m) and ``rotation`` (R_WD: a 3x3 array or a
         RotationMatrix) give the pose at psi = 0."""
         if axis not in AXES:

@@ -51,6 +51,7 @@ from pydrake.systems.analysis import Simulator
 from ..common import processes
 from .closed_loop import LOOPS, ClosedLoop, advance, branch, closed_loop_for, simulate
 from .logger import LogPrefix
+from .reachability import scenario_psi_end
 from .run_log import RunLog
 from .scenario import HumanConfig, Scenario, dump_scenario
 
@@ -112,7 +113,11 @@ def plan(cases: dict[str, Scenario], jobs: int) -> list[Chunk]:
         size = math.ceil(len(members) / min(len(members), jobs * CHUNKS_PER_JOB))
         chunks += [Chunk(tuple(members[i:i + size]), shared=True)
                    for i in range(0, len(members), size)]
-    return sorted(chunks, key=Chunk.cost, reverse=True)
+    # The costliest first; among equals, the one that reaches the furthest
+    # psi first, so that a worker's reference check (kept per diagram,
+    # ``ClosedLoop.check_reference``) covers the cases after it.
+    return sorted(chunks, key=lambda chunk: (chunk.cost(), max(
+        scenario_psi_end(s) for _, s in chunk.cases)), reverse=True)
 
 
 def run_chunk(chunk: Chunk, finish: Callable) -> list:

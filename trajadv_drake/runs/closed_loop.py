@@ -30,6 +30,7 @@ from pydrake.systems.analysis import InitializeParams, Simulator
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
 from ..common.errors import InputError
+from ..method.config import numeric_settings, structural_gains
 from ..method.path import ReferencePath
 from ..method.trajectory_advancement import AddTrajectoryAdvancement, TrajectoryAdvancement
 from ..world.spring_human import SpringHuman
@@ -43,7 +44,6 @@ from .logger import (
 )
 from .reachability import check_scenario_reference, scenario_psi_end
 from .run_log import RunLog
-from ..method.config import numeric_settings, structural_gains
 from .scenario import HumanConfig, Scenario, dump_scenario, method_config, path_span
 from .station import AddStation, Station, pushes, spring_plan
 

@@ -15,11 +15,12 @@ starts (``build_closed_loop`` refuses a singular home). A periodic path
 comes to rest (``ReferencePath.end``) up to its end.
 
 ``psi_end`` for a scenario (``scenario_psi_end``) is the run's duration
-plus the bound on psi_dot in effect (``psi_dot_upper``; 1 for the
-baselines, whose controller does not advance, ``ControllerChoice.advances``) times the time the human acts within the run (the pushes, or
-the spring human's hold): psi_dot is 1 without a push (the law's gate). With
-the literal law (``advance_only_when_assistive: false``) psi_dot may exceed
-1 at any time: the bound times the duration.
+plus the bound on psi_dot in effect (``psi_dot_upper``; 1 for the baselines,
+whose controller does not advance: ``ControllerChoice.advances``) times the
+time the human acts within the run (the pushes, or the spring human's hold):
+psi_dot is 1 without a push (the law's gate). With the literal law
+(``advance_only_when_assistive: false``) psi_dot may exceed 1 at any time:
+the bound times the duration.
 """
 
 from __future__ import annotations

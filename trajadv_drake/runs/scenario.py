@@ -33,7 +33,7 @@ from ..world.wrench_estimation import COMPENSATIONS
 from .scenario_yaml import ScenarioError, check_types, load_typed, parse_yaml, read_text
 
 REFERENCE_KINDS = ("sinusoid", "via_points")
-ROBOTS = ("leg", "arm", "urdf")
+ROBOTS = (*registry.ICUB, "urdf")  # iCub's robots, or the user's URDF
 SENSOR_KINDS = ("ft", "ideal")
 HUMAN_MODELS = ("scripted", "spring")
 

@@ -46,8 +46,8 @@ class Spring:
     speed: float
     start: float
     duration: float
-    offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    offset_time: float = 1.0
+    offset: tuple[float, float, float]
+    offset_time: float
 
 
 def minimum_jerk(tau: float) -> tuple[float, float]:

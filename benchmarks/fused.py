@@ -36,10 +36,10 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import ConstantVectorSource
 
-from trajadv_drake.method.advancement import advancement_rate
 from trajadv_drake.method.classifier import classify
 from trajadv_drake.method.controller import control_torques, desired_acceleration
 from trajadv_drake.method.frame_task import FrameTask
+from trajadv_drake.method.laws import advancement_rate
 from trajadv_drake.method.reference import acceleration, pose_vector, velocity
 from trajadv_drake.robots.icub_leg import add_leg_plant
 from trajadv_drake.runs.closed_loop import build_closed_loop

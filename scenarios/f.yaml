@@ -4,8 +4,8 @@ psi_dot_lower: 1.0
 law: paper
 regularization: 0.0001
 authors_regularization: 0.0001
-phase_stopping_gain: 100000.0
 psi_ddot_time_constant: 0.05
+phase_stopping_gain: 100000.0
 advance_only_when_assistive: true
 alpha_min: 0.1
 psi_ddot_cutoff: 0.0

@@ -3,12 +3,14 @@
 import dataclasses
 import io
 import json
+import os
 
 import numpy as np
 import pytest
 
 from trajadv_drake.apps.cli import main
 from trajadv_drake.common import processes
+from trajadv_drake.method.config import Gains
 from trajadv_drake.runs import branching, closed_loop
 from trajadv_drake.runs.closed_loop import build_closed_loop, run_on, simulate
 from trajadv_drake.runs.scenario import HumanConfig, Scenario, WrenchPulse, load_scenario
@@ -24,7 +26,7 @@ def pushed(start: float, fx: float, **changes) -> Scenario:
         start=start, duration=0.4, wrench=[fx, 0, 0, 0, 0, 0])], **changes)
 
 
-# Cases of one trunk pushing at two times, another seed, another structure.
+# Cases of one trunk pushing at two times, another seed, another psi_dot_upper.
 CASES = {
     "early_help": pushed(0.3, 10.0),
     "early_against": pushed(0.3, -10.0),
@@ -94,31 +96,51 @@ def test_a_branched_case_is_the_case_run_alone(alone, jobs):
 
 
 def test_a_diagram_serves_every_scenario_of_its_structure(alone):
-    first = closed_loop.closed_loop_for(CASES["none"])
-    built = closed_loop._built
-    for name in ("late_help", "none", "seed", "early_help", "late_help"):
+    loops = closed_loop.LOOPS
+    first = loops.get(CASES["none"])
+    built = loops.built
+    for name in ("late_help", "none", "seed", "early_help", "late_help", "upper"):
         assert_same_logs(simulate(CASES[name]), alone[name], name)
-    assert closed_loop._built == built  # pushes and seeds are the Context's
-    assert closed_loop.closed_loop_for(CASES["seed"]) is first
-    assert closed_loop.closed_loop_for(CASES["upper"]) is not first
+    # Pushes, seeds and the method's numbers (psi_dot_upper) are the Context's.
+    assert loops.built == built
+    assert loops.get(CASES["seed"]) is first
+    assert loops.get(CASES["upper"]) is first
+    # Gains too: a run with other gains on the shared diagram is the run on
+    # a diagram built for it, bit for bit.
+    gains = dataclasses.replace(CASES["early_help"], controller=Gains(
+        kp_linear=[300.0] * 3, kd_linear=[35.0] * 3, posture_kp=30.0,
+        torque_limit=15.0))
+    assert_same_logs(simulate(gains), run_on(build_closed_loop(gains), gains), "gains")
+    assert loops.get(gains) is first and loops.built == built
+    # What changes the diagram does not share it.
+    assert loops.get(dataclasses.replace(CASES["none"], law="authors")) is not first
     # The spring person's plan is the Context's too.
-    spring = closed_loop.closed_loop_for(CASES["spring"])
-    built = closed_loop._built
+    spring = loops.get(CASES["spring"])
+    built = loops.built
     for name in ("spring_slow_aside", "spring", "spring_slow_aside"):
         assert_same_logs(simulate(CASES[name]), alone[name], name)
-    assert closed_loop._built == built
-    assert closed_loop.closed_loop_for(CASES["spring_slow_aside"]) is spring
+    assert loops.built == built
+    assert loops.get(CASES["spring_slow_aside"]) is spring
 
 
 def test_past_its_diagrams_a_worker_runs_a_chunk_in_a_child(alone, monkeypatch):
-    monkeypatch.setattr(closed_loop, "MAX_LOOPS", 0)
-    built = closed_loop._built
+    monkeypatch.setattr(closed_loop.LOOPS, "capacity", 0)
+    built = closed_loop.LOOPS.built
     chunk = next(c for c in branching.plan(CASES, jobs=1) if c.shared)
     results = branching.run_chunk(chunk, keep)
-    assert closed_loop._built == built  # the child built it, and is gone
+    assert closed_loop.LOOPS.built == built  # the child built it, and is gone
     for name, log, error in results:
         assert error is None
         assert_same_logs(log, alone[name], name)
+
+
+def test_where_no_process_may_fork_the_work_runs_here(monkeypatch):
+    """macOS: ``in_child`` and the local workers run in this process."""
+    monkeypatch.setattr(processes, "CAN_FORK", False)
+    pid = os.getpid()
+    assert processes.in_child(os.getpid) == pid
+    assert sorted(processes.map_unordered(pow, [(2, 3), (3, 2)], jobs=2)) == [8, 9]
+    assert list(processes.map_unordered(os.getpid, [()], jobs=2)) == [pid]
 
 
 def test_a_child_raises_its_error_here():

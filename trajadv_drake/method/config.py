@@ -142,9 +142,14 @@ MAX_CONTROL_PERIOD = 0.02
 
 
 def _with_law_settings(cls):
-    """Adds every registered law's own settings (``laws.Law.settings``) to ``cls``'s fields."""
-    for name, declared in law_settings().items():
-        cls.__annotations__[name] = float
+    """Adds every registered law's own settings (``laws.Law.settings``) to
+    ``cls``'s fields, after ``regularization``."""
+    fields = list(cls.__annotations__.items())
+    at = [name for name, _ in fields].index("regularization") + 1
+    own = law_settings()
+    cls.__annotations__ = dict(fields[:at] + [(name, float) for name in own]
+                               + fields[at:])
+    for name, declared in own.items():
         setattr(cls, name, declared)
     return dataclass(cls)
 

@@ -273,7 +273,7 @@ def test_gaussian_noise_is_a_function_of_the_seed_and_the_sample_index():
 
 
 def test_gaussian_noise_in_a_simulation_reads_its_block_from_its_state():
-    """Initialized, the noise's state holds the current block, drawn again
+    """Initialized, the noise's state holds the current block's index, set again
     every BLOCK periods: the same samples as drawn on demand."""
     from pydrake.systems.analysis import Simulator
 
@@ -288,9 +288,9 @@ def test_gaussian_noise_in_a_simulation_reads_its_block_from_its_state():
     port = noise.get_output_port()
     first_block = np.random.default_rng([7, 0]).standard_normal((BLOCK, 6))
     second_block = np.random.default_rng([7, 1]).standard_normal((BLOCK, 6))
-    assert context.get_discrete_state(0).GetAtIndex(0) == 0.0  # block 0 held
+    assert context.get_discrete_state(0).GetAtIndex(0) == 0.0  # block 0
     simulator.AdvanceTo(5 * h)
     np.testing.assert_array_equal(port.Eval(context), first_block[5])
     simulator.AdvanceTo((BLOCK + 2) * h)
-    assert context.get_discrete_state(0).GetAtIndex(0) == 1.0  # drawn anew
+    assert context.get_discrete_state(0).GetAtIndex(0) == 1.0  # the next block
     np.testing.assert_array_equal(port.Eval(context), second_block[2])

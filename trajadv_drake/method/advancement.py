@@ -134,9 +134,10 @@ class Advancement(LeafSystem):
         psi_dot = self._rate(context, parameters)
         if psi_dot is None:  # the gate is closed
             psi_dot = 1.0
-        previous = context.get_discrete_state(self._psi_dot).GetAtIndex(0)
-        psi_dot = self._law.next_psi_dot(previous, psi_dot, self._period,
-                                         parameters[OWN:])
+        if self._law.integrates_psi_ddot:
+            previous = context.get_discrete_state(self._psi_dot).GetAtIndex(0)
+            psi_dot = self._law.next_psi_dot(previous, psi_dot, self._period,
+                                             parameters[OWN:])
         discrete_state.set_value(self._psi, [psi + self._period * psi_dot])
         discrete_state.set_value(self._psi_dot, [psi_dot])
 

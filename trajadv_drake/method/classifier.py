@@ -161,12 +161,14 @@ class Classifier(LeafSystem):
         self.DeclareInitializationPublishEvent(self._check_connected)
 
     def _vector(self, alpha_min: float, two_sided: bool, noise_std) -> np.ndarray:
+        """``[alpha_min; two_sided; any noise; noise_std]``."""
         noise = (np.zeros(self._size) if noise_std is None
                  else np.asarray(noise_std, dtype=float))
         if noise.shape != (self._size,):
             raise InputError(f"classifier: noise_std must have {self._size} "
                              f"values, got {noise.shape[0] if noise.ndim else 1}")
-        return np.concatenate([[alpha_min, float(two_sided)], noise])
+        return np.concatenate([[alpha_min, float(two_sided), float(noise.any())],
+                               noise])
 
     def set_parameters(self, context, *, alpha_min: float, two_sided: bool,
                        noise_std=None) -> None:
@@ -182,13 +184,11 @@ class Classifier(LeafSystem):
 
     def _calc_classification(self, context, value):
         terms: TaskTerms = self._terms.Eval(context)
-        parameters = context.get_numeric_parameter(
-            self._parameters).get_value()
-        noise_std = parameters[2:]
+        p = context.get_numeric_parameter(self._parameters).get_value()
         value.set_value(classify(
             terms.Omega @ self._wrench.Eval(context), self._xdot_d.Eval(context),
-            parameters[0], bool(parameters[1]), Omega=terms.Omega,
-            noise_std=noise_std if noise_std.any() else None))
+            float(p[0]), p[1] != 0.0, Omega=terms.Omega,
+            noise_std=p[3:] if p[2] != 0.0 else None))
 
     def _calc_alpha(self, context, output):
         output.SetAtIndex(0, self._classification.Eval(context)[0])

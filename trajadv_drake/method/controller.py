@@ -116,6 +116,8 @@ class Controller(TaskController):
         correction to ``xddot*``; ``num_positions`` defaults to the posture's
         size, else ``actuation``'s rows."""
         self._rows = gains.rows()
+        # A square task (6 rows, 6 actuators) has no null space to hold a posture in.
+        self._square = len(range(*self._rows.indices(6))) == actuation.shape[1]
         self._corrects = (gains.mode == "advancement" if corrects is None
                           else corrects)
         self._zero = np.zeros(6)
@@ -136,6 +138,8 @@ class Controller(TaskController):
         self.set_gains(context, gains_vector(gains))
 
     def torques(self, context, terms, gains, posture):
+        if posture is None and not self._square:
+            posture = self.posture(context)
         xddot_star = desired_acceleration(
             terms, gains[KP], gains[KD], self._x_d.Eval(context),
             self._xdot_d.Eval(context), self._xddot_d.Eval(context),

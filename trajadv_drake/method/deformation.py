@@ -139,6 +139,11 @@ class Deformation(LeafSystem):
             period_sec=period, offset_sec=0.0, update=self._update)
 
     @property
+    def offset_state(self):
+        """The index of the ``offset`` state group, ``[d; ddot; dddot]``."""
+        return self._offset
+
+    @property
     def num_waypoints(self) -> int:
         return self._n
 

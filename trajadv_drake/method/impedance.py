@@ -90,6 +90,8 @@ class ImpedanceController(TaskController):
                  num_positions: int | None = None, period: float = 0.01,
                  task_name: str = "the task", wrench_size: int = 6):
         self._rows = gains.rows()
+        # As many task rows as joints: no null space to hold a posture in.
+        self._square = len(range(*self._rows.indices(6))) >= actuation.shape[0]
         super().__init__(
             actuation=actuation, period=period, gains=gains_vector(gains),
             num_positions=num_positions or (len(posture) if posture is not None
@@ -105,6 +107,8 @@ class ImpedanceController(TaskController):
         self.set_gains(context, gains_vector(gains))
 
     def torques(self, context, terms, gains, posture):
+        if posture is None and not self._square:
+            posture = self.posture(context)
         tau = impedance_torques(
             terms, self._rows, self._x_d.Eval(context), self._xdot_d.Eval(context),
             posture, stiffness=gains[STIFFNESS], damping=gains[DAMPING],

@@ -216,6 +216,7 @@ class Law:
     active. ``hindering_too``: it needs the classifier to let a push against
     the path through, whatever ``psi_dot_lower``. ``feeds_forward``: the
     reference's ``xddot_d`` includes ``d_psi x_d psi_ddot``.
+    ``integrates_psi_ddot``: its ``next_psi_dot`` reads the previous psi_dot.
     """
 
     name: ClassVar[str]
@@ -224,6 +225,7 @@ class Law:
     gated: ClassVar[bool] = True
     hindering_too: ClassVar[bool] = False
     feeds_forward: ClassVar[bool] = True
+    integrates_psi_ddot: ClassVar[bool] = False  # next_psi_dot reads the previous
 
     def rate(self, step: Step) -> float:
         """The law's psi_dot (or its target), clamped to ``[lower, upper]``."""
@@ -303,6 +305,7 @@ class PsiDdotLaw(PaperLaw):
         0.05, unit="s", doc="the psi_ddot law's time constant, see "
         "laws.psi_ddot_rate", low=0.0, low_open=True)}
     feeds_forward = False
+    integrates_psi_ddot = True
 
     def next_psi_dot(self, previous: float, rate: float, period: float,
                      own: np.ndarray) -> float:

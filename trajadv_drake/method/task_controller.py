@@ -150,8 +150,9 @@ class TaskController(LeafSystem):
             self.GetOutputPort("tau_commanded").Eval(context))
 
     def torques(self, context, terms: TaskTerms, gains: np.ndarray,
-                posture: np.ndarray) -> np.ndarray:
-        """The saturated joint torques at the current inputs."""
+                posture: np.ndarray | None) -> np.ndarray:
+        """The saturated joint torques at the current inputs; ``posture``
+        None: the state's (``posture(context)``), read only if needed."""
         raise NotImplementedError
 
     def lyapunov_value(self, context, terms: TaskTerms,
@@ -163,15 +164,14 @@ class TaskController(LeafSystem):
                             self.gains(context), posture)
 
     def _calc_tau(self, context, output):
-        output.SetFromVector(self._commanded(context, self.posture(context)))
+        output.SetFromVector(self._commanded(context, None))
 
     def _calc_lyapunov(self, context, output):
         output.SetAtIndex(0, self.lyapunov_value(
             context, self._terms.Eval(context), self.gains(context)))
 
     def _hold(self, context, discrete_state):
-        discrete_state.set_value(self._held, self._commanded(
-            context, self.posture(context)))
+        discrete_state.set_value(self._held, self._commanded(context, None))
 
     def _initialize(self, context, discrete_state):
         if not self._wrench.HasValue(context):

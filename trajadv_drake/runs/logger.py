@@ -1,21 +1,22 @@
 """The run's logger, and ``log.npz``'s arrays: what the method computed, read back.
 
-The logger records, every control period, the values the method's systems
-computed at that period's step: the plant's ``[q; v]``, ``psi``,
-``psi_dot``, ``psi_ddot``, the held torques, the classifier's ``alpha``
-and ``correction``, the reference the controller tracked (``x_d``,
-``xdot_d``, the deformed one under ``mode: deformation``), the measured
+The logger records only state, which Drake's C++ systems output without a
+Python call: the plant's ``[q; v]``, ``psi``, ``psi_dot``, ``psi_ddot``, the
+held torques, the deformation's offset (``mode: deformation``), the measured
 wrench and the human's held wrench. One Multiplexer stacks them into one
-VectorLogSink. Those are the outputs the method's own updates read at the
-same step, so recording them costs no computation of its own (Drake caches
-them) and the log is what the method computed, in every mode.
+VectorLogSink, sampled every control period at the values that period's
+updates see.
 
-What no update reads is computed after the run by the method's own systems
-on a Context of their own, with the recorded inputs and the run's
-parameters: the task's position and twist (``task_space``), the undeformed
-path at psi (``reference``), V (the controller's ``lyapunov`` port) and the
-saturation flags (the controller's torque limit in the run's Context).
-``run_log.RunLog`` is the saved artifact.
+Every other column is computed after the run by the method's own systems,
+each on a Context of its own with the run's parameters (copied from the
+run's Context) and the inputs it saw, rebuilt from the record: the task's
+position and twist (``task_space``), the reference and the undeformed path
+at psi (``reference``), the trajectory the controller tracked
+(``deformation``'s outputs at the recorded offset), ``alpha`` and the
+correction (``classifier``, on the reference it reads), V (the controller's
+``lyapunov``) and the saturation flags (the controller's torque limit). So
+the log is what the method computed, in every mode, and the loop runs no
+Python for it. ``run_log.RunLog`` is the saved artifact.
 """
 
 from __future__ import annotations
@@ -62,7 +63,7 @@ def AddRunLogger(builder: DiagramBuilder, recorded: dict[str, OutputPort], *,
 def recorded_ports(plant_state: OutputPort, method: TrajectoryAdvancement,
                    wrench_measured: OutputPort, wrench_applied: OutputPort
                    ) -> dict[str, OutputPort]:
-    """The ports the logger records, by log name.
+    """The state outputs the logger records, by log name.
 
     ``plant_state`` is the plant's ``[q; v]``. ``wrench_applied`` is the
     human's held wrench (``human_hold``), the one acting on the plant.
@@ -73,10 +74,6 @@ def recorded_ports(plant_state: OutputPort, method: TrajectoryAdvancement,
         "psi_dot": method.psi_dot_output,
         "psi_ddot": method.psi_ddot_output,
         "tau": method.tau_output,
-        "alpha": method.diagram.GetOutputPort("alpha"),
-        "correction": method.correction_output,
-        "x_d": method.x_d_output,
-        "xdot_d": method.xdot_d_output,
         "wrench_measured": wrench_measured,
         "wrench_applied": wrench_applied,
     }
@@ -132,7 +129,6 @@ def collect_logs(run_logger: RunLogger, root_context, *,
     nq = method.task.plant.num_positions()
     state = arrays.pop("state")
     arrays["q"], arrays["v"] = state[:, :nq], state[:, nq:]
-    arrays["x_d"] = arrays["x_d"][:, 4:]
     for name in SIX_VECTORS:
         arrays[name] = drake_to_paper(arrays[name])
     return arrays
@@ -168,28 +164,49 @@ class _Evaluator:
 
 def _computed(arrays, root_context, *, method: TrajectoryAdvancement,
               prefix: LogPrefix | None = None) -> dict[str, np.ndarray]:
-    """x, xdot, x_path and V at each sample, by the method's own systems.
+    """The columns the method's systems compute from the record, per sample.
 
-    ``x_path`` is the path at psi, undeformed (the ``reference`` block's);
-    for the samples ``prefix`` shares, its values.
+    ``x_d`` and ``xdot_d`` are the trajectory the controller tracked (the
+    deformed one under ``mode: deformation``), ``x_path`` the path at psi,
+    undeformed; for the samples ``prefix`` shares, its values.
     """
     n = len(arrays["t"])
     task_space = _Evaluator(method.task_space, root_context)
     reference = _Evaluator(method.reference, root_context)
+    classifier = _Evaluator(method.classifier, root_context)
     controller = _Evaluator(method.controller, root_context)
-    out = {"x": np.empty((n, 3)), "x_path": np.empty((n, 3)),
-           "xdot": np.empty((n, 6)), "lyapunov": np.empty(n)}
+    deformation = (None if method.deformation is None
+                   else _Evaluator(method.deformation, root_context))
+    out = {"x": np.empty((n, 3)), "x_d": np.empty((n, 3)),
+           "x_path": np.empty((n, 3)), "xdot": np.empty((n, 6)),
+           "xdot_d": np.empty((n, 6)), "alpha": np.empty(n),
+           "correction": np.empty((n, 6)), "lyapunov": np.empty(n)}
     shared = _shared_rows(arrays, prefix)
     if shared:
         for name, values in out.items():
             values[:shared] = prefix.computed[name][:shared]
     for k in range(shared, n):
         terms = task_space("task_terms", plant_state=arrays["state"][k])
+        terms_value = AbstractValue.Make(terms)
+        psi = dict(psi=[arrays["psi"][k]], psi_dot=[arrays["psi_dot"][k]],
+                   psi_ddot=[arrays["psi_ddot"][k]])
+        path = {name: reference(name, **psi).copy()
+                for name in ("x_d", "xdot_d", "xddot_d")}
+        wrench = arrays["wrench_measured"][k]
+        out["alpha"][k] = classifier("alpha", task_terms=terms_value,
+                                     wrench_measured=wrench,
+                                     xdot_d=path["xdot_d"])[0]
+        out["correction"][k] = classifier("correction")
+        tracked = path
+        if deformation is not None:
+            deformation.context.get_mutable_discrete_state(
+                method.deformation.offset_state).SetFromVector(arrays["deformation"][k])
+            deformation("x_d", **path)
+            tracked = {name: deformation(name).copy() for name in ("x_d", "xdot_d")}
         out["x"][k], out["xdot"][k] = terms.position, terms.twist
-        out["x_path"][k] = reference(
-            "x_d", psi=[arrays["psi"][k]], psi_dot=[arrays["psi_dot"][k]],
-            psi_ddot=[arrays["psi_ddot"][k]])[4:]
+        out["x_path"][k] = path["x_d"][4:]
+        out["x_d"][k], out["xdot_d"][k] = tracked["x_d"][4:], tracked["xdot_d"]
         out["lyapunov"][k] = controller(
-            "lyapunov", task_terms=AbstractValue.Make(terms),
-            x_d=arrays["x_d"][k], xdot_d=arrays["xdot_d"][k])[0]
+            "lyapunov", task_terms=terms_value, x_d=tracked["x_d"],
+            xdot_d=tracked["xdot_d"])[0]
     return out

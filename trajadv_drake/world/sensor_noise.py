@@ -3,11 +3,12 @@
 Sample ``k``, held over ``[k h, (k + 1) h)``, is a pure function of the seed
 (a numeric parameter of the Context, ``set_seed``) and ``k``: blocks of
 ``BLOCK`` samples are drawn with numpy's ``default_rng([seed, block])``. The
-current block is the system's discrete state, drawn at initialization and
-again each ``BLOCK`` periods (a discrete update: no Python call between), so
-a copy of the Context continues the same sequence and the output reads one
-row of the state. At the update's own instant, or in a Context that was not
-initialized, the output draws the sample's block itself (the same numbers).
+current block's index is the system's discrete state, set at initialization
+and again every ``BLOCK`` periods; the block itself is a Drake cache entry
+of the seed and that index, drawn when either changes. So a copy of the
+Context continues the same sequence, and a sample costs a row's read. At
+the update's own instant, or in a Context that was not initialized, the
+output draws the sample's block itself (the same numbers).
 
 Why not Drake's ``RandomSource``: it keeps its generator in abstract state,
 which takes a periodic unrestricted update, after which the Simulator
@@ -20,7 +21,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from pydrake.systems.framework import BasicVector, LeafSystem
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
 
 BLOCK = 1024  # samples drawn at once
 
@@ -33,7 +35,7 @@ def block_of(seed: int, block: int, size: int) -> np.ndarray:
 class GaussianNoise(LeafSystem):
     """``output`` (``size``): unit Gaussian samples, a fresh one each ``period``.
 
-    State: ``[block index; the block's samples, row by row]``.
+    State: the current block's index (-1 before initialization).
 
     .. pydrake_system::
 
@@ -46,16 +48,22 @@ class GaussianNoise(LeafSystem):
         super().__init__()
         self._size, self._period = size, period
         self._seed = self.DeclareNumericParameter(BasicVector([0.0]))
-        self._block = self.DeclareDiscreteState(
-            np.concatenate([[-1.0], np.zeros(BLOCK * size)]))
+        self._index_state = self.DeclareDiscreteState([-1.0])
+        self._block = self.DeclareCacheEntry(
+            "block", ValueProducer(
+                allocate=AbstractValue.Make(np.zeros((BLOCK, size))).Clone,
+                calc=self._calc_block),
+            prerequisites_of_calc={self.all_parameters_ticket(),
+                                   self.discrete_state_ticket(self._index_state)})
         self.DeclareVectorOutputPort(
             "output", size, self._calc,
             prerequisites_of_calc={self.time_ticket(),
                                    self.all_parameters_ticket(),
                                    self.all_state_ticket()})
-        self.DeclareInitializationDiscreteUpdateEvent(self._draw)
+        self.DeclareInitializationDiscreteUpdateEvent(self._set_index)
         self.DeclarePeriodicDiscreteUpdateEvent(
-            period_sec=BLOCK * period, offset_sec=BLOCK * period, update=self._draw)
+            period_sec=BLOCK * period, offset_sec=BLOCK * period,
+            update=self._set_index)
 
     def set_seed(self, context, seed: int) -> None:
         context.get_mutable_numeric_parameter(self._seed).SetAtIndex(
@@ -73,18 +81,17 @@ class GaussianNoise(LeafSystem):
     def _seed_of(self, context) -> int:
         return int(context.get_numeric_parameter(self._seed).GetAtIndex(0))
 
-    def _draw(self, context, discrete_state):
-        block = self._index(context) // BLOCK
-        discrete_state.set_value(self._block, np.concatenate([
-            [float(block)],
-            block_of(self._seed_of(context), block, self._size).reshape(-1)]))
+    def _set_index(self, context, discrete_state):
+        discrete_state.set_value(self._index_state,
+                                 [float(self._index(context) // BLOCK)])
+
+    def _calc_block(self, context, value):
+        block = int(context.get_discrete_state(self._index_state).GetAtIndex(0))
+        value.set_value(block_of(self._seed_of(context), max(block, 0), self._size))
 
     def _calc(self, context, output):
         block, row = divmod(self._index(context), BLOCK)
-        state = context.get_discrete_state(self._block).get_value()
-        if state[0] == block:
-            start = 1 + row * self._size
-            output.SetFromVector(state[start:start + self._size])
+        if context.get_discrete_state(self._index_state).GetAtIndex(0) == block:
+            output.SetFromVector(self._block.Eval(context)[row])
         else:
-            output.SetFromVector(block_of(self._seed_of(context), block,
-                                          self._size)[row])
+            output.SetFromVector(self.sample(self._seed_of(context), self._index(context)))

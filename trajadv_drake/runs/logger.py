@@ -11,7 +11,7 @@ Every other column is computed after the run by the method's own systems,
 each on a Context of its own with the run's parameters (copied from the
 run's Context) and the inputs it saw, rebuilt from the record: the task's
 position and twist (``task_space``), the reference and the undeformed path
-at psi (``reference``), the trajectory the controller tracked
+at psi (``reference``'s ``reference_signals``), the trajectory the controller tracked
 (``deformation``'s outputs at the recorded offset), ``alpha`` and the
 correction (``classifier``, on the reference it reads), V (the controller's
 ``lyapunov``) and the saturation flags (the controller's torque limit). So
@@ -29,6 +29,7 @@ from pydrake.systems.framework import DiagramBuilder, OutputPort
 from pydrake.systems.primitives import LogVectorOutput, Multiplexer
 
 from ..common.spatial import drake_to_paper
+from ..method.reference import OUTPUTS as REFERENCE_SIGNALS
 from ..method.trajectory_advancement import TrajectoryAdvancement
 
 # The logging systems, which the diagram's pictures leave out.
@@ -148,17 +149,28 @@ def _shared_rows(arrays, prefix: LogPrefix | None) -> int:
 
 class _Evaluator:
     """One of the method's systems on a Context of its own, with the run's
-    parameters: set its inputs, evaluate an output."""
+    parameters: set its inputs, evaluate an output. Each input is fixed once
+    and then only its value is set."""
 
     def __init__(self, system, root_context):
         self.system = system
         self.context = system.CreateDefaultContext()
         self.context.get_mutable_parameters().SetFrom(
             system.GetMyContextFromRoot(root_context).get_parameters())
+        self._fixed = {}
 
     def __call__(self, output: str, **inputs):
         for name, value in inputs.items():
-            self.system.GetInputPort(name).FixValue(self.context, value)
+            fixed = self._fixed.get(name)
+            if fixed is not None and isinstance(value, np.ndarray):
+                # A vector port's value is a BasicVector: set in place.
+                fixed.GetMutableData().get_mutable_value().SetFromVector(value)
+            elif fixed is not None:  # an abstract port's: the object itself
+                fixed.GetMutableData().set_value(value)
+            else:
+                self._fixed[name] = self.system.GetInputPort(name).FixValue(
+                    self.context, AbstractValue.Make(value)
+                    if not isinstance(value, np.ndarray) else value)
         return self.system.GetOutputPort(output).Eval(self.context)
 
 
@@ -172,7 +184,10 @@ def _computed(arrays, root_context, *, method: TrajectoryAdvancement,
     """
     n = len(arrays["t"])
     task_space = _Evaluator(method.task_space, root_context)
-    reference = _Evaluator(method.reference, root_context)
+    # The reference's leaf, whose one output stacks the reference's four.
+    reference = _Evaluator(method.reference.GetSubsystemByName("reference_signals"),
+                           root_context)
+    stacked = np.cumsum([0] + [size for _, size in REFERENCE_SIGNALS])
     classifier = _Evaluator(method.classifier, root_context)
     controller = _Evaluator(method.controller, root_context)
     deformation = (None if method.deformation is None
@@ -187,13 +202,12 @@ def _computed(arrays, root_context, *, method: TrajectoryAdvancement,
             values[:shared] = prefix.computed[name][:shared]
     for k in range(shared, n):
         terms = task_space("task_terms", plant_state=arrays["state"][k])
-        terms_value = AbstractValue.Make(terms)
-        psi = dict(psi=[arrays["psi"][k]], psi_dot=[arrays["psi_dot"][k]],
-                   psi_ddot=[arrays["psi_ddot"][k]])
-        path = {name: reference(name, **psi).copy()
-                for name in ("x_d", "xdot_d", "xddot_d")}
+        psi = {name: arrays[name][k:k + 1] for name in ("psi", "psi_dot", "psi_ddot")}
+        signals = reference("signals", **psi)
+        path = {name: signals[stacked[i]:stacked[i + 1]].copy()
+                for i, (name, _) in enumerate(REFERENCE_SIGNALS[:3])}
         wrench = arrays["wrench_measured"][k]
-        out["alpha"][k] = classifier("alpha", task_terms=terms_value,
+        out["alpha"][k] = classifier("alpha", task_terms=terms,
                                      wrench_measured=wrench,
                                      xdot_d=path["xdot_d"])[0]
         out["correction"][k] = classifier("correction")
@@ -207,6 +221,6 @@ def _computed(arrays, root_context, *, method: TrajectoryAdvancement,
         out["x_path"][k] = path["x_d"][4:]
         out["x_d"][k], out["xdot_d"][k] = tracked["x_d"][4:], tracked["xdot_d"]
         out["lyapunov"][k] = controller(
-            "lyapunov", task_terms=terms_value, x_d=tracked["x_d"],
+            "lyapunov", task_terms=terms, x_d=tracked["x_d"],
             xdot_d=tracked["xdot_d"])[0]
     return out

@@ -148,7 +148,7 @@ def run(benchmarks: list[Benchmark], settings: dict) -> dict:
     measures = _merged(benchmarks, "measures")
     derived = _merged(benchmarks, "derived")
     rounds, notes = [], {}
-    for i in range(settings["rounds"]):
+    for i in range(settings["rounds"] if measures else 0):
         values = {}
         for key, measure in measures.items():
             gc.collect()
@@ -165,9 +165,10 @@ def run(benchmarks: list[Benchmark], settings: dict) -> dict:
         shown = [k for k, v in values.items() if isinstance(v, float)][:6]
         print(f"round {i + 1}/{settings['rounds']}: " + ", ".join(
             f"{k} {values[k]:.3g}" for k in shown), file=sys.stderr, flush=True)
-    results = {key: median_tree([r[key] for r in rounds]) for key in rounds[0]}
-    runs = {key: [r[key] for r in rounds] for key in rounds[0]
-            if not isinstance(rounds[0][key], dict)}
+    keys = rounds[0] if rounds else {}
+    results = {key: median_tree([r[key] for r in rounds]) for key in keys}
+    runs = {key: [r[key] for r in rounds] for key in keys
+            if not isinstance(keys[key], dict)}
     for benchmark in benchmarks:
         if benchmark.once is not None:
             got = benchmark.once(settings)

@@ -10,12 +10,14 @@
 3. The classifier's dead-band alpha_min against the cross-coupling of a
    sideways push (Table I e) and the advancement of the weakest assistive
    push (c).
-Runs go in parallel over the cores; each prints one line.
+Runs go in parallel over the cores; each prints one line. ``--quick``:
+the first value of each study, each run cut to 1 s after the push.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import multiprocessing
 import os
@@ -79,11 +81,25 @@ def measure(case):
     return result
 
 
+def quick(work: list) -> list:
+    """The first case of each study and run, cut to 1 s after the push."""
+    first = {}
+    for study, params, scenario in work:
+        key = (study, params["run"])
+        if key not in first:
+            first[key] = (study, params, dataclasses.replace(
+                scenario, duration=min(scenario.duration, PUSH_START + 1.0)))
+    return list(first.values())
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", required=True)
+    parser.add_argument("--quick", action="store_true",
+                        help="one value per study, short runs (a smoke test)")
     args = parser.parse_args()
-    work = sorted(cases(), key=lambda c: -c[2].duration)
+    work = quick(cases()) if args.quick else cases()
+    work = sorted(work, key=lambda c: -c[2].duration)
     with multiprocessing.get_context("fork").Pool(os.cpu_count()) as pool:
         results = pool.map(measure, work, chunksize=1)
     with open(args.out, "w") as f:

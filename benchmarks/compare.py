@@ -11,7 +11,8 @@ paper's push (a), held for the whole run, advancing in alternate 0.25 s
 chunks, at the default control period or ``--control-period`` (0.001: every
 block at 1 kHz). It prints each version's microseconds per 1 ms step (min
 and median over the chunks) and the median of the chunk-by-chunk ratios,
-new over base: the figure to quote.
+new over base: the figure to quote. ``--out`` writes them as JSON, with the
+machine (``harness.machine``) and its load average before and after.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import json
+import os
 import statistics
 import subprocess
 import sys
@@ -27,6 +29,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from harness import machine
 from pydrake.systems.analysis import Simulator
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -73,7 +76,7 @@ def main(argv: list[str] | None = None) -> int:
                       help="s (default: the scenario's)")
     args.add_argument("--out", help="JSON file to write")
     args = args.parse_args(argv)
-
+    load_before = os.getloadavg()
     with tempfile.TemporaryDirectory(prefix="trajadv-compare-") as tmp:
         sys.path.insert(0, tmp)
         sys.path.insert(0, str(ROOT))
@@ -89,7 +92,9 @@ def main(argv: list[str] | None = None) -> int:
     ratios = [new / base for new, base in zip(us["new"], us["base"])]
     result = {"base": args.base, "chunk_s": CHUNK, "rounds": args.rounds,
               "control_period_s": args.control_period,
-              "us_per_step": us, "new_over_base_median": statistics.median(ratios)}
+              "us_per_step": us, "new_over_base_median": statistics.median(ratios),
+              "machine": machine() | {"load_average_before": load_before,
+                                      "load_average_after": os.getloadavg()}}
     for key, values in us.items():
         print(f"{key:<5} min {min(values):7.1f}  median "
               f"{statistics.median(values):7.1f} us per step")

@@ -211,8 +211,7 @@ def table(results: dict, keys) -> str:
         lines.append(f"{verdict:<7} {goal['goal']} (got {value})")
     missed = unmet(results)
     if missed:
-        lines.append(f"{len(missed)} of {len(results['goals'])} goals not met "
-                     "(docs/performance.md, The speed goals, says why)")
+        lines.append(f"{len(missed)} of {len(results['goals'])} goals not met")
     return "\n".join(lines)
 
 

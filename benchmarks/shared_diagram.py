@@ -8,10 +8,12 @@ Three sweeps of ``--cases`` cases (default 32), ``--duration`` s each
 - ``psi_dot_upper``: only in ``psi_dot_upper``.
 
 Each sweep runs in a fresh process through ``runs.branching.run_cases``
-with one local job, so its time includes every diagram it builds; the
-three alternate over ``--rounds`` rounds (the shared machine drifts) and
-the figure to quote is the median over rounds of each sweep's time over
-the seeds sweep's time in the same round.
+with one local job, so its time includes every diagram it builds
+(``seeds_s``, ``gains_s``, ``psi_dot_upper_s``); the three alternate over
+``--rounds`` rounds (``harness``; the shared machine drifts) and the
+figures to quote, ``gains_over_seeds`` and ``psi_dot_upper_over_seeds``,
+are the median over rounds of each sweep's time over the seeds sweep's time
+in the same round. ``--quick``: one round of 4 cases of 0.2 s.
 
     .venv/bin/python benchmarks/shared_diagram.py --out shared_diagram.json
 """
@@ -19,12 +21,12 @@ the seeds sweep's time in the same round.
 from __future__ import annotations
 
 import argparse
-import json
-import statistics
+import dataclasses
 import subprocess
 import sys
 import time
-from pathlib import Path
+
+from harness import Benchmark, Goal, main, ratio
 
 GOAL = 1.1
 VARIANTS = ("seeds", "gains", "psi_dot_upper")
@@ -65,39 +67,54 @@ def run_one(variant: str, n: int, duration: float) -> float:
     return seconds
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--cases", type=int, default=32)
-    parser.add_argument("--duration", type=float, default=0.5)
-    parser.add_argument("--rounds", type=int, default=3)
-    parser.add_argument("--out", help="JSON file to write")
-    parser.add_argument("--variant", choices=VARIANTS, help=argparse.SUPPRESS)
+def sweep_seconds(variant: str):
+    """A measure: the seconds of ``variant``'s sweep in a fresh process."""
+    def measure(settings: dict) -> float:
+        out = subprocess.run(
+            [sys.executable, __file__, "--variant", variant,
+             "--cases", str(settings["cases"]), "--duration", str(settings["duration_s"])],
+            check=True, capture_output=True, text=True).stdout
+        return float(out.split()[-1])
+    return measure
+
+
+SETTINGS = {"rounds": 3, "cases": 32, "duration_s": 0.5}
+QUICK = {"rounds": 1, "cases": 4, "duration_s": 0.2}
+BENCHMARK = Benchmark(
+    name="shared_diagram", settings=SETTINGS, quick=QUICK,
+    measures={f"{v}_s": sweep_seconds(v) for v in VARIANTS},
+    derived={f"{v}_over_seeds": ratio(f"{v}_s", "seeds_s") for v in VARIANTS[1:]},
+    goals={f"{v}_over_seeds": Goal("<=", GOAL, f"{v} sweep <= {GOAL} x the seeds sweep")
+           for v in VARIANTS[1:]},
+    table=(*(f"{v}_s" for v in VARIANTS), *(f"{v}_over_seeds" for v in VARIANTS[1:])))
+
+
+def options(parser_or_args, benchmarks=None):
+    """``--cases``, ``--duration``: the sweeps' size (default: the settings')."""
+    if benchmarks is None:
+        parser_or_args.add_argument("--cases", type=int, help="cases per sweep")
+        parser_or_args.add_argument("--duration", type=float, help="s per case")
+        return None
+    given = {key: value for key, value in (("cases", parser_or_args.cases),
+                                           ("duration_s", parser_or_args.duration))
+             if value is not None}
+    return [dataclasses.replace(b, settings=b.settings | given, quick=b.quick | given)
+            for b in benchmarks]
+
+
+def child(argv: list[str]) -> int:
+    """One sweep, in this process: prints its seconds."""
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--variant", choices=VARIANTS, required=True)
+    parser.add_argument("--cases", type=int, required=True)
+    parser.add_argument("--duration", type=float, required=True)
     args = parser.parse_args(argv)
-    if args.variant:  # a child: one sweep
-        print(run_one(args.variant, args.cases, args.duration))
-        return 0
-    seconds = {v: [] for v in VARIANTS}
-    for _ in range(args.rounds):
-        for variant in VARIANTS:
-            out = subprocess.run(
-                [sys.executable, __file__, "--variant", variant,
-                 "--cases", str(args.cases), "--duration", str(args.duration)],
-                check=True, capture_output=True, text=True).stdout
-            seconds[variant].append(float(out.split()[-1]))
-    ratios = {v: statistics.median(s / b for s, b in zip(seconds[v], seconds["seeds"]))
-              for v in VARIANTS[1:]}
-    result = {"cases": args.cases, "duration_s": args.duration, "rounds": args.rounds,
-              "seconds": seconds, "over_seeds_median": ratios, "goal": GOAL}
-    for variant in VARIANTS:
-        print(f"{variant:<14} median {statistics.median(seconds[variant]):6.2f} s")
-    met = all(r <= GOAL for r in ratios.values())
-    for variant, ratio in ratios.items():
-        print(f"{variant} / seeds: {ratio:.3f} (goal <= {GOAL}: "
-              f"{'met' if ratio <= GOAL else 'NOT MET'})")
-    if args.out:
-        Path(args.out).write_text(json.dumps(result, indent=2) + "\n")
-    return 0 if met else 1
+    print(run_one(args.variant, args.cases, args.duration))
+    return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    argv = sys.argv[1:]
+    if "--variant" in argv:
+        sys.exit(child(argv))
+    sys.exit(main([BENCHMARK], __doc__.splitlines()[0], extra=options))

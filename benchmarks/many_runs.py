@@ -26,6 +26,9 @@ in one run of this script, on ``--jobs`` local workers:
   alone in this process: the longest (``*_longest_run_s``) and their sum
   over the jobs (``*_runs_over_jobs_s``).
 
+Prints each goal as met or NOT MET (``harness.Goal``) and exits 1 when one
+is not met; the JSON has them and the machine.
+
     .venv/bin/python benchmarks/many_runs.py --out many_runs.json
 """
 
@@ -38,12 +41,14 @@ import io
 import json
 import os
 import resource
+import sys
 import tempfile
 import time
 from collections import Counter
 from pathlib import Path
 
 import numpy as np
+from harness import Goal, machine
 
 from trajadv_drake.common.processes import map_unordered
 from trajadv_drake.runs.branching import prefix_key, run_cases
@@ -227,7 +232,7 @@ def commands(args) -> dict:
 PARTS = {"memory": memory, "stability": stability, "push": push, "commands": commands}
 
 
-def main() -> None:
+def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--parts", nargs="+", choices=PARTS, default=list(PARTS))
     ap.add_argument("--jobs", type=int, default=2)
@@ -242,20 +247,24 @@ def main() -> None:
     for part in args.parts:
         results[part] = PARTS[part](args)
         print(part, json.dumps(results[part], indent=1), flush=True)
-    goals = [("memory", "sweep_rss_mb_per_case", 0.05),
-             ("memory", "dask_rss_mb_per_case", 0.05),
-             ("stability", "shared_over_alone", 0.3),
-             ("push", "shared_over_alone", 0.45),
-             ("commands", "reproduce_wall_s", 5.0),
-             ("commands", "compare_wall_s", 5.0)]
-    for part, key, goal in goals:
-        if key in results.get(part, {}):
-            value = results[part][key]
-            print(f"{part}.{key} = {value:.4g} (goal <= {goal}: "
-                  f"{'met' if value <= goal else 'not met'})")
+    goals = {("memory", "sweep_rss_mb_per_case"): 0.05,
+             ("memory", "dask_rss_mb_per_case"): 0.05,
+             ("stability", "shared_over_alone"): 0.3,
+             ("push", "shared_over_alone"): 0.45,
+             ("commands", "reproduce_wall_s"): 5.0,
+             ("commands", "compare_wall_s"): 5.0}
+    checked = {f"{part}.{key}": Goal("<=", goal, f"{part}.{key} <= {goal}").check(
+        results[part][key]) for (part, key), goal in goals.items()
+        if key in results.get(part, {})}
+    for name, goal in checked.items():
+        verdict = "met" if goal["pass"] else "NOT MET"
+        print(f"{verdict:<7} {name} = {goal['value']:.4g} (goal <= {goal['threshold']})")
+    results["goals"] = checked
+    results["machine"] = machine() | {"load_average_after": os.getloadavg()}
     if args.out:
         args.out.write_text(json.dumps(results, indent=1) + "\n")
+    return 1 if any(goal["pass"] is False for goal in checked.values()) else 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

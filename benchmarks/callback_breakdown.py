@@ -20,10 +20,14 @@ the ports it evaluates that are not Python (e.g. the plant's reaction forces
 for the sensor). The profiler adds a fraction of a microsecond to every
 Python call (``profiler_us_per_call``, measured on an empty function each
 round): that times the Python calls under each callback is taken off its
-time and off the step's ``wall``, and what the profiler adds to the C calls
-is left in. ``rest`` is the step's wall time less all callbacks: the plant
-and the framework between them. ``calls_per_step``: the callbacks' calls per
-step; ``python_calls_per_step``: all the Python calls under them.
+time and off the step's ``wall``. What it adds to the C calls is left in,
+and so is the slower path CPython 3.11 runs every bytecode on while a
+profile hook is set (unspecialized), so the profiled step may be slower
+than the loop it describes: ``unprofiled_wall`` is the loop's step over the
+same windows on a fresh Simulator, unprofiled, in the same round. ``rest``
+is the step's wall time less all callbacks: the plant and the framework
+between them. ``calls_per_step``: the callbacks' calls per step;
+``python_calls_per_step``: all the Python calls under them.
 """
 
 from __future__ import annotations
@@ -119,6 +123,15 @@ def breakdown_once(settings: dict) -> Measured:
                         wrenches=[COUNT_PUSH])
     callbacks = called_from_cpp(scenario, (COUNT_PUSH.start - 0.1, PUSH_WINDOW[0]))
     calls_of = {label: 0 for label in callbacks.values()}
+    unprofiled = {}
+    simulator, _ = loop_simulator(scenario)
+    for name, window in WINDOWS:
+        simulator.AdvanceTo(window[0])
+        gc.collect()
+        start = time.perf_counter_ns()
+        simulator.AdvanceTo(window[1])
+        unprofiled[name] = (time.perf_counter_ns() - start) / 1e3 / round(
+            (window[1] - window[0]) / KHZ)
     simulator, _ = loop_simulator(scenario)
     overhead = profiler_s_per_call()
     out = {}
@@ -145,6 +158,7 @@ def breakdown_once(settings: dict) -> Measured:
         wall -= python * overhead * 1e6
         out[name] = {"per_callback": per, "callbacks_total": total,
                      "rest": wall - total, "wall": wall,
+                     "unprofiled_wall": unprofiled[name],
                      "calls_per_step": sum(calls.values()) / steps,
                      "python_calls_per_step": python,
                      "profiler_us_per_call": overhead * 1e6,
@@ -164,7 +178,8 @@ def report(results: dict) -> str:
     parts = results["breakdown_us_per_control_step"]
     labels = list(parts["push"]["per_callback"])
     lines.append(f"  {'callback':<40} {'push':>8} {'no push':>8}")
-    for label in [*labels, "callbacks_total", "rest", "wall", "calls_per_step",
+    for label in [*labels, "callbacks_total", "rest", "wall", "unprofiled_wall",
+                  "calls_per_step",
                   "python_calls_per_step", "profiler_us_per_call"]:
         row = [parts[name]["per_callback"].get(label, parts[name].get(label, 0.0))
                for name in ("push", "no_push")]

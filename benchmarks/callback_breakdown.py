@@ -17,10 +17,10 @@ calls, less the callbacks nested in it (reached through port ``Eval``s): a
 helper called under several callbacks is shared among them in proportion to
 its time under each caller. So a callback's time includes the Drake work of
 the ports it evaluates that are not Python (e.g. the plant's reaction forces
-for the sensor). The profiler adds a fraction of a microsecond to every
-Python call (``profiler_us_per_call``, measured on an empty function each
-round): that times the Python calls under each callback is taken off its
-time and off the step's ``wall``. What it adds to the C calls is left in,
+for the sensor). The profiler adds its own time to every Python call
+(``profiler_us_per_call``, measured on an empty function each round): that
+times the Python calls under each callback is taken off its time and off
+the step's ``wall``. What it adds to the C calls is left in,
 and so is the slower path CPython 3.11 runs every bytecode on while a
 profile hook is set (unspecialized), so the profiled step may be slower
 than the loop it describes: ``unprofiled_wall`` is the loop's step over the

@@ -295,7 +295,7 @@ def closed_loop_rtf(scenario: Scenario) -> float:
 
 
 def leaf_systems(diagram: Diagram):
-    """Every leaf system of ``diagram``, depth first, with its path of names."""
+    """Every leaf system of ``diagram``, depth first."""
     for system in diagram.GetSystems():
         if isinstance(system, Diagram):
             yield from leaf_systems(system)

@@ -22,11 +22,15 @@ def test_the_shared_diagram_table_is_the_stored_benchmark():
     new, base = stored("shared_diagram.json"), stored("shared_diagram_base.json")
     assert base["revision"] == "010ff1e"
     rows = {row[0]: row[1:] for row in table(page, "shared")}
-    for label, key in (("32 gains", "gains"), ("32 psi_dot_upper", "psi_dot_upper")):
-        assert rows[label] == [f"{new['over_seeds_median'][key]:.2f}",
-                               f"{base['over_seeds_median'][key]:.2f}"], label
-        assert new["over_seeds_median"][key] <= new["goal"]  # the goal is met
-    assert new["cases"] == 32 and new["duration_s"] == 0.5
+    for label, key in (("32 gains", "gains_over_seeds"),
+                       ("32 psi_dot_upper", "psi_dot_upper_over_seeds")):
+        assert rows[label] == [f"{new[key]:.2f}", f"{base[key]:.2f}"], label
+        assert new["goals"][key]["pass"]  # at most 1.1
+        assert not base["goals"][key]["pass"]  # a diagram per case was not
+    for result in (new, base):
+        assert result["settings"]["cases"] == 32
+        assert result["settings"]["duration_s"] == 0.5
+        assert result["settings"]["rounds"] == 3 and not result["settings"]["quick"]
 
 
 def test_the_step_table_is_the_stored_comparison():

@@ -50,17 +50,13 @@ class FrameTask:
         self._B_is_identity = bool(np.array_equal(self._B, np.eye(*self._B.shape)))
         self._same_frame = self.interaction_frame is frame
 
-    def _jacobian(self, plant_context, frame: Frame) -> np.ndarray:
-        return self.plant.CalcJacobianSpatialVelocity(
-            plant_context, JacobianWrtVariable.kV, frame, self._origin,
-            self._world, self._world)
-
     def calc(self, plant_context) -> TaskTerms:
         """The terms at the state in ``plant_context``."""
         plant, frame, world = self.plant, self.frame, self._world
         state = plant.GetPositionsAndVelocities(plant_context)
         pose = frame.CalcPoseInWorld(plant_context).GetAsMatrix34()
-        J = self._jacobian(plant_context, frame)
+        J = plant.CalcJacobianSpatialVelocity(
+            plant_context, JacobianWrtVariable.kV, frame, self._origin, world, world)
         Jdot_v = plant.CalcBiasSpatialAcceleration(
             plant_context, JacobianWrtVariable.kV, frame, self._origin, world,
             world).get_coeffs()
@@ -71,8 +67,9 @@ class FrameTask:
                                       self._forces)
         M = plant.CalcMassMatrix(plant_context)
         J_Minv = J @ inv(M)  # Drake's inverse of the small SPD M
-        J_c = J if self._same_frame else self._jacobian(
-            plant_context, self.interaction_frame)
+        J_c = J if self._same_frame else plant.CalcJacobianSpatialVelocity(
+            plant_context, JacobianWrtVariable.kV, self.interaction_frame,
+            self._origin, world, world)
         v = state[self._nq:]
         return TaskTerms(
             q=state[:self._nq], v=v, position=pose[:, 3], rotation=pose[:, :3],

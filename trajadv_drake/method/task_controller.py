@@ -171,7 +171,10 @@ class TaskController(LeafSystem):
             context, self._terms.Eval(context), self.gains(context)))
 
     def _hold(self, context, discrete_state):
-        discrete_state.set_value(self._held, self._commanded(context, None))
+        # _commanded inlined: this runs every control period.
+        discrete_state.set_value(self._held, self.torques(
+            context, self._terms.Eval(context),
+            context.get_numeric_parameter(self._gains).get_value(), None))
 
     def _initialize(self, context, discrete_state):
         if not self._wrench.HasValue(context):

@@ -25,9 +25,8 @@ class AppliedForce(LeafSystem):
 
     def __init__(self, body_index: BodyIndex, p_BoBq_B=np.zeros(3)):
         super().__init__()
-        self._force = ExternallyAppliedSpatialForce()
-        self._force.body_index = body_index
-        self._force.p_BoBq_B = np.asarray(p_BoBq_B, dtype=float)
+        self._body_index = body_index
+        self._p_BoBq_B = np.asarray(p_BoBq_B, dtype=float)
         self._wrench = self.DeclareVectorInputPort("wrench", 6)
         self.DeclareAbstractOutputPort(
             "applied_spatial_force",
@@ -35,6 +34,10 @@ class AppliedForce(LeafSystem):
             self._calc, prerequisites_of_calc={self._wrench.ticket()})
 
     def _calc(self, context, output):
+        # A new force each time: the system keeps nothing that a calc changes.
         wrench = self._wrench.Eval(context)
-        self._force.F_Bq_W = SpatialForce(tau=wrench[:3], f=wrench[3:])
-        output.set_value([self._force])
+        force = ExternallyAppliedSpatialForce()
+        force.body_index = self._body_index
+        force.p_BoBq_B = self._p_BoBq_B
+        force.F_Bq_W = SpatialForce(tau=wrench[:3], f=wrench[3:])
+        output.set_value([force])

@@ -90,8 +90,9 @@ class GaussianNoise(LeafSystem):
         value.set_value(block_of(self._seed_of(context), max(block, 0), self._size))
 
     def _calc(self, context, output):
-        block, row = divmod(self._index(context), BLOCK)
+        k = math.floor(context.get_time() / self._period + 1e-6)  # _index, inlined
+        block, row = divmod(k, BLOCK)
         if context.get_discrete_state(self._index_state).GetAtIndex(0) == block:
             output.SetFromVector(self._block.Eval(context)[row])
         else:
-            output.SetFromVector(self.sample(self._seed_of(context), self._index(context)))
+            output.SetFromVector(self.sample(self._seed_of(context), k))

@@ -24,9 +24,9 @@ from trajadv_drake.studies.comparison import (
     SPRING_HUMANS,
     VARIANTS,
     compare,
-    comparison_figures,
     run_name,
 )
+from trajadv_drake.studies.comparison_figures import comparison_figures
 from trajadv_drake.studies.figures import plt
 from trajadv_drake.studies.paper import PUSH_START, REALISTIC_SENSOR
 

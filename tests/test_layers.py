@@ -1,5 +1,6 @@
 """The package's folders are layers: a module imports only its own layer and
-those below it, and no module is over 450 lines."""
+those below it, no two modules import each other (directly or round a
+longer cycle), and no module is over 450 lines."""
 
 import ast
 from pathlib import Path
@@ -54,3 +55,119 @@ def test_the_check_catches_an_import_upwards(tmp_path):
     bad = method / "bad.py"
     bad.write_text("from ..runs.scenario import Scenario\n")
     assert imported_layers(bad) == {"runs"}
+
+
+def module_name(path: Path, root: Path) -> str:
+    """``layer.module`` under ``root``; a folder's ``__init__.py`` is the
+    folder's name (``layer``, or ``root``'s own name for the package)."""
+    parts = path.relative_to(root).with_suffix("").parts
+    if parts[-1] == "__init__":
+        parts = parts[:-1]
+    return ".".join(parts) or root.name
+
+
+def import_graph(root: Path) -> dict[str, set[str]]:
+    """Which of ``root``'s modules each of them imports, from their AST.
+
+    Every import counts, also those inside functions: ``from .x import y``
+    and ``from ..layer.x import y`` import ``x``; ``from . import x`` imports
+    the module ``x`` if there is one, else the folder's ``__init__``;
+    ``import root.layer.x`` and ``from root.layer.x import y`` likewise.
+    """
+    paths = sorted(root.rglob("*.py"))
+    modules = {module_name(p, root) for p in paths}
+
+    def targets(package: list[str], names: list[str]) -> set[str]:
+        """What ``from package import names`` imports of ``modules``."""
+        base = ".".join(package) or root.name
+        subs = {f"{'.'.join(package)}.{n}".lstrip(".") for n in names}
+        found = subs & modules
+        if base in modules and (not names or subs - modules):
+            found.add(base)  # a name that is no module comes from base
+        return found
+
+    graph = {}
+    for path in paths:
+        name = module_name(path, root)
+        folder = list(path.parent.relative_to(root).parts)
+        found = set()
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom):
+                module = node.module.split(".") if node.module else []
+                if node.level:
+                    package = folder[:len(folder) - node.level + 1] + module
+                elif module[:1] == [root.name]:
+                    package = module[1:]
+                else:
+                    continue  # outside the package
+                found |= targets(package, [a.name for a in node.names])
+            elif isinstance(node, ast.Import):
+                for alias in node.names:
+                    parts = alias.name.split(".")
+                    if parts[0] == root.name:
+                        found |= targets(parts[1:], [])
+        found.discard(name)
+        graph[name] = found
+    return graph
+
+
+def import_cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected components of more than one module (Tarjan's)."""
+    index, low, stack, on_stack, cycles = {}, {}, [], set(), []
+
+    def visit(node):
+        index[node] = low[node] = len(index)
+        stack.append(node)
+        on_stack.add(node)
+        for other in sorted(graph.get(node, ())):
+            if other not in index:
+                visit(other)
+                low[node] = min(low[node], low[other])
+            elif other in on_stack:
+                low[node] = min(low[node], index[other])
+        if low[node] == index[node]:
+            component = []
+            while True:
+                member = stack.pop()
+                on_stack.discard(member)
+                component.append(member)
+                if member == node:
+                    break
+            if len(component) > 1:
+                cycles.append(sorted(component))
+
+    for node in sorted(graph):
+        if node not in index:
+            visit(node)
+    return cycles
+
+
+def test_no_import_cycles():
+    graph = import_graph(PACKAGE)
+    # The graph sees the package's real edges, lazy ones too.
+    assert "studies.comparison_figures" in graph["studies.comparison"]
+    assert "common.interrupts" in graph["apps.cli"]
+    assert import_cycles(graph) == []
+
+
+def test_the_check_catches_a_planted_cycle(tmp_path):
+    root = tmp_path / "trajadv_drake"
+    (root / "studies").mkdir(parents=True)
+    (root / "runs").mkdir()
+    for folder in (root, root / "studies", root / "runs"):
+        (folder / "__init__.py").write_text("")
+    # a -> b by `from . import b`, b -> c by `from .c import y` (inside a
+    # function), c -> a by an absolute import; d imports a but is no part
+    # of the cycle; runs.e is imported by `from ..runs import e`.
+    (root / "studies" / "a.py").write_text("from . import b\n")
+    (root / "studies" / "b.py").write_text("def f():\n    from .c import y\n")
+    (root / "studies" / "c.py").write_text(
+        "import trajadv_drake.studies.a\nfrom ..runs import e\ny = 1\n")
+    (root / "studies" / "d.py").write_text("from trajadv_drake.studies.a import z\n")
+    (root / "runs" / "e.py").write_text("")
+    graph = import_graph(root)
+    assert graph["studies.a"] == {"studies.b"}
+    assert graph["studies.c"] == {"studies.a", "runs.e"}
+    assert import_cycles(graph) == [["studies.a", "studies.b", "studies.c"]]
+    (root / "studies" / "c.py").write_text("y = 1\n")
+    assert import_cycles(import_graph(root)) == []

@@ -1,20 +1,4 @@
-"""``trajadv compare``: the field's answers to a person at the robot, on one bench.
-
-Eight controllers (``VARIANTS``): the paper's law, the same law two-sided
-(``psi_dot_lower`` = ``TWO_SIDED_LOWER``: a person holding the robot back
-slows it), the authors' law, the Remark's psi_ddot law, phase stopping (the
-dynamical-movement-primitive answer, which only slows), all with the
-paper's controller; and on the time-parametrized reference
-(``controller.mode``) trajectory deformation (Losey and O'Malley's: the
-force deforms the next second of the trajectory, tracked by the impedance),
-``time`` (the feedback linearization, which rejects the push) and
-``impedance`` (which yields to it). Each meets four people (``HUMANS``):
-Table I's push (a), 10 N along +x for 0.75 s from t = 8 s, whose force is
-fixed in advance, and three spring humans (``human.model: spring``) who from
-t = 8 s for 2 s pull the foot towards the path run 1.5 times faster
-(``faster``), run at half speed (``slower``) or displaced 2 cm sideways
-(``offset``), so that their force depends on how the robot responds. Every
-run has the reproduction's sensor noise (``batch.run_all``).
+"""``trajadv compare``: its runs (``comparison_bench``), table and figures.
 
 ``compare.csv`` and ``compare.md`` have one row per (controller, person):
 
@@ -37,7 +21,6 @@ person, the RMS force they need under each controller, the least in bold.
 
 from __future__ import annotations
 
-import dataclasses
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -47,61 +30,29 @@ import numpy as np
 from ..common.output import staged_dir
 from ..runs.metrics import work_steps
 from ..runs.run_log import RunLog
-from ..runs.scenario import HumanConfig, Scenario, WrenchPulse
+from ..runs.scenario import Scenario
 from ..runs.verdict import push_windows
 from .batch import run_all
-from .paper import PUSH_START, REALISTIC_SENSOR, TABLE_DURATION, TABLE_I
+from .comparison_bench import (
+    HUMANS,
+    OFFSET,
+    SLOWER,
+    SPRING,
+    SPRING_HUMANS,
+    TWO_SIDED_LOWER,
+    VARIANTS,
+    WANTS,
+    compare_scenarios,
+    run_name,
+)
+from .paper import TABLE_DURATION
 from .tables import Column, csv_text, markdown
 
-# name: (law, controller.mode); a mode other than advancement has no law in
-# effect (psi = t).
-VARIANTS = {
-    "paper": ("paper", "advancement"),
-    "paper_two_sided": ("paper", "advancement"),
-    "authors": ("authors", "advancement"),
-    "psi_ddot": ("psi_ddot", "advancement"),
-    "phase_stopping": ("phase_stopping", "advancement"),
-    "deformation": ("paper", "deformation"),
-    "time": ("paper", "time"),
-    "impedance": ("paper", "impedance"),
-}
-# The two-sided law's psi_dot_lower: room below the slower person's 0.5.
-TWO_SIDED_LOWER = 0.25
-LOWER = {"paper_two_sided": TWO_SIDED_LOWER}
-HUMANS = ("a", "faster", "slower", "offset")
-SPRING = HumanConfig(model="spring", start=PUSH_START, duration=2.0)
-SLOWER = HumanConfig(model="spring", start=PUSH_START, duration=2.0, speed=0.5)
-OFFSET = HumanConfig(model="spring", start=PUSH_START, duration=2.0, speed=1.0,
-                     offset=[0.0, 0.02, 0.0], offset_time=0.5)
-SPRING_HUMANS = {"faster": SPRING, "slower": SLOWER, "offset": OFFSET}
-
-
-def run_name(variant: str, human: str) -> str:
-    return f"{variant}_{human}"
-
-
-def compare_scenarios(base: Scenario | None = None,
-                      duration: float = TABLE_DURATION) -> dict[str, Scenario]:
-    """Every variant with every human, ``duration`` s each.
-
-    ``base`` gives the other settings; by default the paper's (the
-    assumed realistic sensor noise).
-    """
-    base = base or Scenario(sensor=REALISTIC_SENSOR)
-    push_a = [WrenchPulse(start=PUSH_START, duration=0.75,
-                          wrench=[float(f) for f in TABLE_I["a"][0]])]
-    humans = {"a": dict(wrenches=push_a, human=HumanConfig())} | {
-        name: dict(wrenches=[], human=person)
-        for name, person in SPRING_HUMANS.items()}
-    runs = {}
-    for human, pushes in humans.items():
-        for variant, (law, mode) in VARIANTS.items():
-            runs[run_name(variant, human)] = dataclasses.replace(
-                base, duration=duration, law=law,
-                psi_dot_lower=LOWER.get(variant, base.psi_dot_lower),
-                controller=dataclasses.replace(base.controller, mode=mode),
-                **pushes)
-    return runs
+# The bench's names, for ``from .comparison import ...``.
+__all__ = ["HUMANS", "OFFSET", "SLOWER", "SPRING", "SPRING_HUMANS",
+           "TWO_SIDED_LOWER", "VARIANTS", "WANTS", "Row", "compare",
+           "compare_scenarios", "comparison_row", "human_work", "run_name",
+           "serves_markdown", "table_csv", "table_markdown"]
 
 
 @dataclass
@@ -186,11 +137,6 @@ def table_markdown(rows: list[Row]) -> str:
     return markdown(rows, MARKDOWN)
 
 
-WANTS = {"faster": f"the path {SPRING.speed:g} times as fast",
-         "slower": f"the path at {SLOWER.speed:g} times its speed",
-         "offset": f"the path {OFFSET.offset[1] * 100:g} cm to the side (y)"}
-
-
 def serves_markdown(rows: list[Row]) -> str:
     """Which controller serves whom: each spring person's RMS force, N, under each.
 
@@ -209,26 +155,11 @@ def serves_markdown(rows: list[Row]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def comparison_figures(logs: dict[str, RunLog]) -> dict:
-    """The figures of ``compare``, by file stem."""
-    from .comparison_figures import compare_figure, lyapunov_figure, psi_ddot_drift_figure
-
-    titles = {"a": "Table I's push (a)"} | {
-        human: f"the spring human who wants {wants}"
-        for human, wants in WANTS.items()}
-    figures = {f"compare_{human}": compare_figure(
-        {v: logs[run_name(v, human)] for v in VARIANTS}, title)
-        for human, title in titles.items()}
-    figures["lyapunov_a"] = lyapunov_figure(logs[run_name("paper", "a")])
-    figures["psi_ddot_drift"] = psi_ddot_drift_figure(
-        {v: logs[run_name(v, "a")] for v in ("paper", "psi_ddot")})
-    return figures
-
-
 def compare(out_dir: Path, *, jobs: int | None = None,
             base: Scenario | None = None, duration: float = TABLE_DURATION,
             progress=sys.stderr) -> list[Row]:
     """Runs the comparison and writes its runs, table and figures into ``out_dir``."""
+    from .comparison_figures import comparison_figures
     from .figures import save
 
     scenarios = compare_scenarios(base, duration)

@@ -7,6 +7,7 @@
   for one run, the samples where the Proposition's premises hold shaded.
 - ``psi_ddot_drift_figure``: psi_dot and psi - t of the paper's law and the
   Remark's psi_ddot law, and how much psi - t moves once the push is over.
+- ``comparison_figures``: all of them for ``compare``'s runs, by file stem.
 
 Panel titles carry no letters: they would read as Table I's runs a to f
 (push (a) is in the titles).
@@ -20,7 +21,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..runs.run_log import RunLog
-from .comparison import TWO_SIDED_LOWER
+from .comparison_bench import TWO_SIDED_LOWER, VARIANTS, WANTS, run_name
 from .figures import plt  # figures selects matplotlib's Agg backend
 
 # One colour per controller; the baselines are dashed, their dashes offset by
@@ -204,3 +205,17 @@ def psi_ddot_drift_figure(runs: Mapping[str, RunLog]) -> Figure:
                  "integration, with sensor noise")
     _outside_legend(fig, axes[1:2], rows=1)
     return fig
+
+
+def comparison_figures(logs: dict[str, RunLog]) -> dict:
+    """The figures of ``compare``, by file stem."""
+    titles = {"a": "Table I's push (a)"} | {
+        human: f"the spring human who wants {wants}"
+        for human, wants in WANTS.items()}
+    figures = {f"compare_{human}": compare_figure(
+        {v: logs[run_name(v, human)] for v in VARIANTS}, title)
+        for human, title in titles.items()}
+    figures["lyapunov_a"] = lyapunov_figure(logs[run_name("paper", "a")])
+    figures["psi_ddot_drift"] = psi_ddot_drift_figure(
+        {v: logs[run_name(v, "a")] for v in ("paper", "psi_ddot")})
+    return figures

@@ -1,8 +1,8 @@
-"""``trajadv compare``, shortened to 11 s runs: the table, the figures, and what they claim.
+"""``trajadv compare``: the table, the figures, and what they claim.
 
-Push (a) is at t = 8 s for 0.75 s and the spring humans hold the foot from
-t = 8 s for 2 s, as in the full command; the runs stop 1 s after the spring
-lets go instead of at 20 s. ``faster`` is the spring human who wants the
+The runs are the command's (``conftest.compare_study``, shared with
+test_docs): push (a) is at t = 8 s for 0.75 s and the spring humans hold
+the foot from t = 8 s for 2 s. ``faster`` is the spring human who wants the
 path run 1.5 times faster (``SPRING``).
 """
 
@@ -23,22 +23,19 @@ from trajadv_drake.studies.comparison import (
     SPRING,
     SPRING_HUMANS,
     VARIANTS,
-    compare,
     run_name,
 )
 from trajadv_drake.studies.comparison_figures import comparison_figures
 from trajadv_drake.studies.figures import plt
 from trajadv_drake.studies.paper import PUSH_START, REALISTIC_SENSOR
 
-DURATION = 11.0
 LAWS = ("paper", "authors", "psi_ddot")
 BASELINES = ("time", "impedance", "deformation")
 
 
 @pytest.fixture(scope="module")
-def compared(tmp_path_factory):
-    out = tmp_path_factory.mktemp("compare") / "out"
-    rows = compare(out, duration=DURATION)
+def compared(compare_study):
+    out, rows = compare_study
     logs = {row.run: RunLog.load(out / "runs" / row.run) for row in rows}
     return out, {row.run: row for row in rows}, logs
 

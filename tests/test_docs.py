@@ -3,7 +3,6 @@ the ones the code, the stored data or a run give (README.md's own in test_readme
 
 import csv
 import dataclasses
-import io
 import json
 import math
 import re
@@ -25,16 +24,12 @@ from trajadv_drake.runs.scenario import (
     dump_scenario,
     load_scenario,
 )
-from trajadv_drake.studies.batch import run_all
 from trajadv_drake.studies.comparison import (
     OFFSET,
     SLOWER,
     SPRING,
     TWO_SIDED_LOWER,
     compare_scenarios,
-    comparison_row,
-    serves_markdown,
-    table_markdown,
 )
 from trajadv_drake.studies.paper import (
     CONTINUOUS_FORCE,
@@ -382,12 +377,11 @@ def test_the_results_page_states_the_reproductions_settings_and_rows():
 
 
 @pytest.fixture(scope="module")
-def compared(tmp_path_factory):
-    """`trajadv compare`'s runs, as the command makes them (about 20 s on 2 cores)."""
-    out = tmp_path_factory.mktemp("compare")
-    logs = run_all(compare_scenarios(), out, progress=io.StringIO())
-    rows = [comparison_row(name, log) for name, log in logs.items()]
-    return {row.run: row for row in rows}, table_markdown(rows), serves_markdown(rows)
+def compared(compare_study):
+    """`trajadv compare`'s rows, compare.md and serves.md (``conftest``)."""
+    out, rows = compare_study
+    return ({row.run: row for row in rows}, (out / "compare.md").read_text(),
+            (out / "serves.md").read_text())
 
 
 def test_the_compare_table_is_the_comparisons(compared):

@@ -197,6 +197,30 @@ def _alive(pid: int) -> bool:
         return False
 
 
+def _catches(pid: int, signum: int) -> bool:
+    """Whether process ``pid`` has a handler for ``signum`` (its SigCgt mask)."""
+    try:
+        status = Path(f"/proc/{pid}/status").read_text()
+    except OSError:
+        return False
+    caught = int(re.search(r"^SigCgt:\s*([0-9a-f]+)$", status, re.M).group(1), 16)
+    return bool(caught >> (signum - 1) & 1)
+
+
+def _has_loaded_drake(pid: int) -> bool:
+    try:
+        return "libdrake" in Path(f"/proc/{pid}/maps").read_text()
+    except OSError:
+        return False
+
+
+def _wait_until(condition, what: str, timeout: float = 60.0) -> None:
+    deadline = time.monotonic() + timeout
+    while not condition():
+        assert time.monotonic() < deadline, f"timed out waiting for {what}"
+        time.sleep(0.02)
+
+
 def _interrupt(argv, cwd: Path, signum: int, *, ready, to_group: bool,
                timeout: float = 60.0):
     """Starts ``argv``, waits until ``ready(process)``, sends ``signum``.
@@ -211,7 +235,7 @@ def _interrupt(argv, cwd: Path, signum: int, *, ready, to_group: bool,
     while not ready(process, children):
         assert process.poll() is None, process.communicate()
         assert time.monotonic() < deadline, "never got ready"
-        time.sleep(0.05)
+        time.sleep(0.02)
         children = _children(process.pid)
     (os.killpg if to_group else os.kill)(process.pid, signum)
     _, err = process.communicate(timeout=timeout)
@@ -235,22 +259,79 @@ def test_interrupted_reproduce_leaves_nothing(signum, to_group, tmp_path):
                          "half-written"), err
     assert not [line for line in lines if "Traceback" in line], err
     assert len(lines) <= 3, err
-    time.sleep(0.2)  # the workers' exit is reaped by the pool's parent
-    assert workers and not [pid for pid in workers if _alive(pid)]
+    assert workers
+    # The workers' exit is reaped by the pool's parent, as it ends.
+    _wait_until(lambda: not [pid for pid in workers if _alive(pid)],
+                "the workers to end")
     _only(tmp_path, [])  # neither results/ nor a hidden .results.* folder
 
 
-def test_interrupted_run_leaves_nothing(tmp_path):
+@pytest.mark.parametrize("ready", [
+    # As soon as the handler is in: the package's imports are still to come.
+    lambda pid: _catches(pid, signal.SIGTERM),
+    # Drake is loaded: the imports, the closed loop's build or its run.
+    lambda pid: _catches(pid, signal.SIGTERM) and _has_loaded_drake(pid),
+], ids=["during_imports", "drake_loaded"])
+def test_interrupted_run_leaves_nothing(ready, tmp_path):
     (tmp_path / "s.yaml").write_text("duration: 600\n")
-    started = time.monotonic()
     code, err, _ = _interrupt(
         [sys.executable, "-m", "trajadv_drake.apps.cli", "run", "s.yaml", "--out",
          "out"], tmp_path, signal.SIGTERM, to_group=False,
-        ready=lambda process, children: time.monotonic() - started > 3.0)
-    assert code == 143
+        ready=lambda process, children: ready(process.pid))
+    assert code == 143, err
     assert err.strip().splitlines() == [
-        "trajadv run: interrupted by SIGTERM; nothing left half-written"]
+        "trajadv run: interrupted by SIGTERM; nothing left half-written"], err
     _only(tmp_path, ["s.yaml"])
+
+
+def test_the_command_line_loads_no_drake_before_its_handlers():
+    """``trajadv`` imports its module, whose ``main`` sets the handlers
+    first: a signal from then on is reported. Before them nothing of Drake
+    (the package's seconds of imports) may load."""
+    check = subprocess.run(
+        [sys.executable, "-c", "import sys; import trajadv_drake.apps.cli; "
+         "print(sorted({m.split('.')[0] for m in sys.modules} & "
+         "{'pydrake', 'numpy', 'matplotlib', 'yaml'}))"],
+        capture_output=True, text=True, check=True)
+    assert check.stdout.strip() == "[]", check
+
+
+def test_a_signal_that_drake_converts_is_still_the_interrupt(tmp_path, monkeypatch,
+                                                              capsys):
+    """An ``Interrupted`` raised while pybind11 converts a Drake call's
+    arguments comes out as ``TypeError`` (it tries the next overload): the
+    CLI still says it was interrupted, with the signal's exit code."""
+    from pydrake.systems.framework import BasicVector
+
+    import trajadv_drake.runs.closed_loop as closed_loop
+
+    class SignalsWhenRead:
+        def __float__(self):
+            os.kill(os.getpid(), signal.SIGTERM)
+            return 1.0
+
+    def simulate(scenario, monitor=None):
+        with pytest.raises(TypeError, match="incompatible"):
+            BasicVector([SignalsWhenRead()])
+        raise TypeError("as Drake raises it")
+
+    monkeypatch.setattr(closed_loop, "simulate", simulate)
+    assert main(["run", "--out", str(tmp_path / "out")]) == 143
+    assert capsys.readouterr().err.strip().splitlines() == [
+        "trajadv run: interrupted by SIGTERM; nothing left half-written"]
+    _only(tmp_path, [])
+    assert signal.getsignal(signal.SIGTERM) is signal.SIG_DFL
+
+
+def test_an_error_without_a_signal_is_still_an_error(tmp_path, monkeypatch):
+    import trajadv_drake.runs.closed_loop as closed_loop
+
+    def simulate(scenario, monitor=None):
+        raise TypeError("a bug")
+
+    monkeypatch.setattr(closed_loop, "simulate", simulate)
+    with pytest.raises(TypeError, match="a bug"):
+        main(["run", "--out", str(tmp_path / "out")])
 
 
 def test_a_signal_during_the_final_moves_waits_for_them(tmp_path, monkeypatch):

@@ -19,23 +19,38 @@ experiment's blocks), ``robots`` (iCub), ``runs`` (a scenario to its log),
 
 __version__ = "0.2.0"
 
-from .method.advancement import Advancement, advancement_rate
-from .method.classifier import Classifier, classify
-from .method.config import Config, Gains
-from .method.controller import Controller
-from .method.path import PathPoint, ReferencePath, Sinusoid, ViaPoints
-from .method.reference import Reference
-from .method.task_space import TaskSpace, TaskTerms
-from .method.trajectory_advancement import AddTrajectoryAdvancement, TrajectoryAdvancement
-from .runs.closed_loop import build_closed_loop, simulate
-from .runs.run_log import RunLog
-from .runs.scenario import Scenario, ScenarioError, load_scenario
-from .world.human import AddHuman, Push
+# Each name's module, imported on first use (``ta.simulate`` or ``from
+# trajadv_drake import simulate``): ``import trajadv_drake.apps.cli`` loads
+# no Drake, so that the command line sets its signal handlers at once.
+_EXPORTS = {
+    "AddHuman": "world.human", "Push": "world.human",
+    "AddTrajectoryAdvancement": "method.trajectory_advancement",
+    "TrajectoryAdvancement": "method.trajectory_advancement",
+    "Advancement": "method.advancement", "advancement_rate": "method.advancement",
+    "Classifier": "method.classifier", "classify": "method.classifier",
+    "Config": "method.config", "Gains": "method.config",
+    "Controller": "method.controller",
+    "PathPoint": "method.path", "ReferencePath": "method.path",
+    "Sinusoid": "method.path", "ViaPoints": "method.path",
+    "Reference": "method.reference",
+    "TaskSpace": "method.task_space", "TaskTerms": "method.task_space",
+    "build_closed_loop": "runs.closed_loop", "simulate": "runs.closed_loop",
+    "RunLog": "runs.run_log",
+    "Scenario": "runs.scenario", "ScenarioError": "runs.scenario",
+    "load_scenario": "runs.scenario",
+}
+__all__ = sorted(_EXPORTS)
 
-__all__ = [
-    "AddHuman", "AddTrajectoryAdvancement", "Advancement", "Classifier", "Config",
-    "Controller", "Gains", "PathPoint", "Push", "Reference", "ReferencePath", "RunLog",
-    "Scenario", "ScenarioError", "Sinusoid", "TaskSpace", "TaskTerms",
-    "TrajectoryAdvancement", "ViaPoints", "advancement_rate", "build_closed_loop",
-    "classify", "load_scenario", "simulate",
-]
+
+def __getattr__(name: str):
+    if name not in _EXPORTS:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(f".{_EXPORTS[name]}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_EXPORTS))

@@ -282,21 +282,49 @@ def _check_options(args) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ..common.errors import InputError
-    from ..common.interrupts import Interrupted, interrupts_raise
+    # The handlers first: a signal during the imports and the build below
+    # ends the command as one at any later time does.
+    from ..common.interrupts import Interrupted, interrupts_raise, received
 
     with interrupts_raise():
-        args = parser().parse_args(argv)
         try:
-            _check_options(args)
-            return args.func(args) or 0
-        except (InputError, OSError) as e:
-            print(f"trajadv {args.command}: error: {e}", file=sys.stderr)
-            return 2
+            return _main(argv)
         except Interrupted as e:
-            print(f"trajadv {args.command}: interrupted by {e}; nothing left "
-                  "half-written", file=sys.stderr)
-            return e.exit_code
+            return _interrupted(argv, e)
+        except Exception:
+            interrupt = received()  # the signal's exception, converted on its way
+            if interrupt is None:
+                raise
+            return _interrupted(argv, interrupt)
+
+
+def _main(argv: list[str] | None) -> int:
+    from ..common.errors import InputError
+    from ..common.interrupts import deferred_interrupts, received
+
+    args = parser().parse_args(argv)
+    with deferred_interrupts():
+        # Drake's first module reports an exception in its C++ initialization
+        # on stderr (a traceback) before passing it on: a signal waits for it.
+        import pydrake.common  # noqa: F401
+    try:
+        _check_options(args)
+        return args.func(args) or 0
+    except (InputError, OSError) as e:
+        if received() is not None:
+            raise
+        print(f"trajadv {args.command}: error: {e}", file=sys.stderr)
+        return 2
+
+
+def _interrupted(argv: list[str] | None, e) -> int:
+    """The one line of an interrupted command; its exit code, 128 + signal."""
+    words = [a for a in (sys.argv[1:] if argv is None else argv)
+             if not a.startswith("-")]
+    command = f"trajadv {words[0]}" if words else "trajadv"
+    print(f"{command}: interrupted by {e}; nothing left half-written",
+          file=sys.stderr)
+    return e.exit_code
 
 
 if __name__ == "__main__":

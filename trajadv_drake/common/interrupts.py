@@ -4,7 +4,11 @@ Inside ``interrupts_raise()`` (the CLI's every command) both signals raise
 ``Interrupted`` in the main thread, as Python's SIGINT handler raises
 ``KeyboardInterrupt``: ``finally`` blocks and context managers (the staged
 output folder, the process pool) undo what was half done, and the CLI prints
-one line and exits with ``128 + signal`` (130, 143). Inside
+one line and exits with ``128 + signal`` (130, 143). ``received()`` is the
+signal that came in the block, if any: an ``Interrupted`` raised inside a
+Drake call's argument conversion comes out of it as another exception
+(pybind11 tries the next overload and raises ``TypeError``), and the CLI
+still reports the signal. Inside
 ``deferred_interrupts()`` a signal waits until the block ends, for work
 that must not stop halfway (moving a finished output folder into place).
 A process pool is made inside ``signals_blocked()`` and its workers call
@@ -35,10 +39,12 @@ class Interrupted(KeyboardInterrupt):
 
 _deferring = 0
 _pending: int | None = None
+_received: int | None = None
 
 
 def _handler(signum, frame):
-    global _pending
+    global _pending, _received
+    _received = signum
     if _deferring:
         _pending = signum
         return
@@ -51,12 +57,19 @@ def interrupts_raise() -> Iterator[None]:
 
     The previous handlers come back when the block ends.
     """
+    global _received
+    _received = None
     previous = {signum: signal.signal(signum, _handler) for signum in SIGNALS}
     try:
         yield
     finally:
         for signum, handler in previous.items():
             signal.signal(signum, handler)
+
+
+def received() -> Interrupted | None:
+    """The signal received in the current ``interrupts_raise`` block, if any."""
+    return None if _received is None else Interrupted(_received)
 
 
 def worker_handlers() -> None:

@@ -2,15 +2,17 @@
 
 Skipped only where Debian's ``chromium`` and ``chromedriver`` are not
 installed (``.ci/run`` installs them). Screenshots go to the test's
-temporary folder.
+temporary folder. Nothing here races the page against the clock: the
+pushes test steps its session's simulated time itself (real-time rate 0),
+and every look at the page is polled until it holds or a minute passes.
 """
 
+import io
 import re
 import shutil
 import signal
 import subprocess
 import sys
-import threading
 import time
 
 import numpy as np
@@ -23,14 +25,22 @@ pytestmark = pytest.mark.skipif(
     reason="chromium and chromedriver not found (apt-get install chromium chromium-driver)")
 
 from trajadv_drake.apps.cli import main  # noqa: E402
-from trajadv_drake.apps.live import LEAD_DISPLAY, PUSH_BUTTON, PUSH_DURATION, LiveSession  # noqa: E402
+from trajadv_drake.apps.live import (  # noqa: E402
+    LEAD_DISPLAY,
+    PUSH_BUTTON,
+    PUSH_DURATION,
+    LiveSession,
+)
 from trajadv_drake.robots.icub_leg import make_leg_plant  # noqa: E402
 from trajadv_drake.runs.run_log import RunLog  # noqa: E402
 from trajadv_drake.runs.scenario import ReferenceConfig, Scenario  # noqa: E402
 from trajadv_drake.studies.reproduction import ADVANCES_S, PSI_EQUALS_T  # noqa: E402
 from trajadv_drake.world.scene import new_meshcat  # noqa: E402
 
-WAIT_S = 60.0  # wall-clock limit of any wait on the page (a loaded machine)
+# Wall-clock limits only, never a race: of any wait on the page, and of one
+# command to it (a loaded machine's software renderer keeps the page busy).
+WAIT_S = 180.0
+COMMAND_S = 600.0
 SETTLE_S = 0.3  # s of simulated time after a push ends before psi is read
 INTERACTION = ("force", "correction", "x_d_psi", "x_d_t")
 
@@ -58,6 +68,7 @@ def browser():
                      "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE localhost"):
         options.add_argument(argument)
     driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
+    driver.command_executor.client_config.timeout = COMMAND_S
     driver.set_script_timeout(WAIT_S)
     yield driver
     driver.quit()
@@ -83,22 +94,37 @@ def scene_children(driver, *path) -> set[str]:
         "return Object.keys(node.children);", *path))
 
 
+def red_fraction(png_path) -> float:
+    """The fraction of iCub's red (r > 0.4, g and b < 0.25) in a screenshot."""
+    from matplotlib.image import imread
+
+    image = imread(png_path)[..., :3]
+    red = (image[..., 0] > 0.4) & (image[..., 1] < 0.25) & (image[..., 2] < 0.25)
+    return float(red.mean())
+
+
 def assert_shows_the_leg(driver, png_path):
-    """The scene holds every link and the interaction; a screenshot shows red."""
+    """The scene holds every link and the interaction; a frame shows red.
+
+    The frame is polled: the page draws the meshes some frames after they
+    reach its scene tree, later on a loaded machine.
+    """
     links = leg_links()
     wait_for(lambda: scene_children(driver, "drake", "illustration",
                                     "icub_right_leg") >= links, "the leg's links")
     wait_for(lambda: scene_children(driver, "trajadv") >= set(INTERACTION),
              "the arrows and markers")
-    driver.save_screenshot(str(png_path))
+
+    def drawn():
+        driver.save_screenshot(str(png_path))
+        return red_fraction(png_path) > 0.005
+
+    # The background's gradient alone has no red; iCub's shells cover part
+    # of the frame.
+    wait_for(drawn, f"the leg's red shells in a frame ({png_path})")
     from matplotlib.image import imread
 
-    image = imread(png_path)[..., :3]
-    # Not blank: the background's gradient alone has a small spread of
-    # colours; iCub's red shells (r > 0.4, g and b < 0.25) cover part of it.
-    red = (image[..., 0] > 0.4) & (image[..., 1] < 0.25) & (image[..., 2] < 0.25)
-    assert red.mean() > 0.005, f"{png_path}: {red.mean():.4f} of it is red"
-    assert image.std() > 0.05
+    assert imread(png_path)[..., :3].std() > 0.05  # not blank
 
 
 def start_cli_live():
@@ -118,44 +144,16 @@ def test_live_serves_the_leg_and_stops_on_ctrl_c(browser, tmp_path):
         assert_shows_the_leg(browser, tmp_path / "live.png")
     finally:
         live.send_signal(signal.SIGINT)
-        out, err = live.communicate(timeout=60)
-    assert live.returncode == 130
-    (line,) = err.strip().splitlines()
+        out, err = live.communicate(timeout=WAIT_S)
+    assert live.returncode == 130, err
+    # At real-time rate 1 a loaded machine falls behind, and says so: any
+    # number of those lines, then the stop's.
+    *behind, line = err.strip().splitlines()
+    for warning in behind:
+        assert re.fullmatch(r"trajadv live: behind real time: rate \d\.\d\d over "
+                            r"the last \d+\.\d s \(t = \d+\.\d s\)", warning), err
     assert re.fullmatch(r"trajadv live: stopped at t = \d+\.\d\d s, "
-                        r"psi - t = [+-]0\.000 s", line), line
-
-
-class LiveThread:
-    """A ``LiveSession`` built and run in its own thread (Meshcat's rule).
-
-    It waits for ``go`` before it runs, so that the page has loaded when the
-    simulated time starts.
-    """
-
-    def __init__(self, scenario: Scenario, until: float):
-        self.ready, self.go, self.stop = (threading.Event() for _ in range(3))
-        self.session = self.error = None
-        self._thread = threading.Thread(target=self._main, args=(scenario, until))
-        self._thread.start()
-        assert self.ready.wait(WAIT_S) and self.error is None, self.error
-
-    def _main(self, scenario, until):
-        try:
-            meshcat = new_meshcat(0)
-            self.url = meshcat.web_url()
-            self.session = LiveSession(scenario, meshcat)
-            self.ready.set()
-            self.go.wait()
-            self.session.run(until=until, stop=self.stop)
-        except Exception as e:  # reported to the test's thread
-            self.error = e
-            self.ready.set()
-
-    def close(self):
-        self.stop.set()
-        self.go.set()
-        self._thread.join(WAIT_S)
-        assert self.error is None, self.error
+                        r"psi - t = [+-]0\.000 s", line), err
 
 
 def page_control(driver, label: str, kind: str):
@@ -173,63 +171,63 @@ def set_page_slider(driver, label: str, value: float):
         label, value)
 
 
-def click_push(driver, live: LiveThread):
-    """Clicks Push in the page; returns the push's start time and force."""
-    count = len(live.session.page_pushes)
+def click_push(driver, session: LiveSession, report):
+    """Clicks Push in the page and takes it at the session's time, which
+    stands still until the click arrives; returns its start and force."""
+    count = len(session.page_pushes)
     page_control(driver, PUSH_BUTTON, "function").click()
-    wait_for(lambda: len(live.session.page_pushes) > count, "the push to land")
-    return live.session.page_pushes[-1]
-
-
-def lead_after(live: LiveThread, time: float) -> float:
-    wait_for(lambda: live.session.latest[0] >= time, f"simulated t = {time}")
-    t, psi = live.session.latest
-    return psi - t
+    wait_for(lambda: session.read_page(report=report), "the push to reach the loop")
+    assert len(session.page_pushes) == count + 1  # one click, one push
+    return session.page_pushes[-1]
 
 
 def test_push_from_the_page_advances_psi_only_when_helpful(browser, tmp_path):
     from selenium.webdriver.common.by import By
 
     # x_d = c + A sin(2 pi f psi) moves in +x while psi < 1 / (4 f) = 10 s
-    # at f = 0.025 Hz: the pushes land there, within seconds of the start.
-    live = LiveThread(Scenario(reference=ReferenceConfig(frequency=0.025)),
-                      until=60.0)
-    try:
-        browser.get(live.url)
-        wait_for(lambda: scene_children(browser, "drake", "illustration"),
-                 "the leg")
-        # The leg's 170k triangles, drawn by a software renderer 30 times a
-        # second on a busy machine, delay every command to the page by
-        # seconds; this test is about the controls, so the leg is hidden.
-        browser.execute_script(
-            "viewer.scene_tree.find(['drake']).set_property('visible', false)")
-        browser.find_element(By.CSS_SELECTOR, ".dg.main .close-button").click()
-        set_page_slider(browser, "fx (N)", -10.0)
-        live.go.set()
+    # at f = 0.025 Hz. The session is stepped here, in the thread that made
+    # its Meshcat, by given simulated times: the pushes start at 1 s and at
+    # 2.05 s whatever the page's delay.
+    session = LiveSession(Scenario(reference=ReferenceConfig(frequency=0.025)),
+                          new_meshcat(0), realtime_rate=0.0)
+    report = io.StringIO()
+    browser.get(session.meshcat.web_url())
+    wait_for(lambda: scene_children(browser, "drake", "illustration"), "the leg")
+    # The leg's 170k triangles, drawn by a software renderer 30 times a
+    # second, delay every command to the page; this test is about the
+    # controls, so the leg is hidden.
+    browser.execute_script(
+        "viewer.scene_tree.find(['drake']).set_property('visible', false)")
+    browser.find_element(By.CSS_SELECTOR, ".dg.main .close-button").click()
+    set_page_slider(browser, "fx (N)", -10.0)
+    session.advance(1.0, report=report)
+    assert session.latest[0] == 1.0
 
-        start, force = click_push(browser, live)
-        assert force == [-10.0, 0.0, 0.0]  # the page's slider reached the loop
-        set_page_slider(browser, "fx (N)", +10.0)  # for the next click
-        # Against the motion: agnostic, rejected, psi = t (a float sum of h's).
-        assert abs(lead_after(live, start + PUSH_DURATION + SETTLE_S)) < PSI_EQUALS_T
+    start, force = click_push(browser, session, report)
+    assert (start, force) == (1.0, [-10.0, 0.0, 0.0])  # the page's slider
+    session.advance(PUSH_DURATION + SETTLE_S, report=report)
+    t, psi = session.latest
+    # Against the motion: agnostic, rejected, psi = t (a float sum of h's).
+    assert t == pytest.approx(start + PUSH_DURATION + SETTLE_S, abs=1e-12)
+    assert abs(psi - t) < PSI_EQUALS_T
 
-        start, force = click_push(browser, live)
-        assert force == [10.0, 0.0, 0.0]
-        browser.save_screenshot(str(tmp_path / "live_push.png"))
-        lead = lead_after(live, start + PUSH_DURATION + SETTLE_S)
-        # The push came while the reference moved in +x, fast enough for an
-        # advancement above the bound below: the same scripted push starting
-        # at t = 7 s advances psi by 0.18 s, at 3 s by 0.69 s. If the page
-        # was too slow for that, this fails rather than test the wrong claim.
-        assert start < 7.0, f"the page was slow: the push came at t = {start} s"
-        # Along the motion: assistive; the reproduction's bound for "advances".
-        assert lead > ADVANCES_S
-        # The page shows the lead (psi_dot = 1 after the push: it stays).
-        wait_for(lambda: abs(float(browser.execute_script(
-            "return viewer.gui_controllers[arguments[0]].getValue()",
-            LEAD_DISPLAY)) - lead) < 1.5e-3, "the page's psi - t")
-    finally:
-        live.close()
+    set_page_slider(browser, "fx (N)", +10.0)
+    start, force = click_push(browser, session, report)
+    assert (start, force) == (t, [10.0, 0.0, 0.0])
+    session.advance(PUSH_DURATION + SETTLE_S, report=report)
+    browser.save_screenshot(str(tmp_path / "live_push.png"))
+    t, psi = session.latest
+    lead = psi - t
+    # Along the motion (+x at t = 2 s): assistive; the reproduction's bound
+    # for "advances".
+    assert lead > ADVANCES_S
+    # The page shows the lead (psi_dot = 1 after the push: it stays).
+    wait_for(lambda: abs(float(browser.execute_script(
+        "return viewer.gui_controllers[arguments[0]].getValue()",
+        LEAD_DISPLAY)) - lead) < 1.5e-3, "the page's psi - t")
+    assert report.getvalue().splitlines() == [
+        "trajadv live: push [-10, 0, 0] N from t = 1.00 s",
+        f"trajadv live: push [10, 0, 0] N from t = {start:.2f} s"]
 
 
 def test_recording_opens_from_a_file_with_the_leg_and_the_push(browser, tmp_path):

@@ -1,9 +1,11 @@
 """``trajadv live``: the closed loop in real time in Meshcat, pushed from the page.
 
 ``LiveSession`` builds the scenario's closed loop with the interaction drawn
-(``visualization``) on a Meshcat, adds the page's controls and runs the
-Simulator at real-time rate 1 until it is stopped (the scenario's
-``duration`` is not used; its scripted pushes still happen):
+(``world.scene``) on a Meshcat, adds the page's controls and either ``run``s
+the Simulator at its real-time rate (1 for ``trajadv live``) until it is
+stopped (the scenario's ``duration`` is not used; its scripted pushes still
+happen), or, at rate 0, ``advance``s by a given simulated time when asked
+(the browser tests), ``read_page`` taking the page's clicks in between:
 
 - sliders ``fx (N)``, ``fy (N)``, ``fz (N)`` and a ``Push`` button: each
   click adds a ``PUSH_DURATION`` s ``sin^2`` push of that force at the task frame
@@ -60,10 +62,12 @@ class LiveSession:
 
     ``latest`` is ``(t, psi)`` after the last step and ``page_pushes`` the
     ``(start, force)`` of each push from the page: plain values that another
-    thread may read.
+    thread may read. ``realtime_rate`` is the Simulator's target (0: as fast
+    as it can, for a caller that paces it with ``advance``).
     """
 
-    def __init__(self, scenario: Scenario, meshcat: Meshcat):
+    def __init__(self, scenario: Scenario, meshcat: Meshcat, *,
+                 realtime_rate: float = 1.0):
         if scenario.human.model != "scripted":
             raise InputError("human.model must be scripted for trajadv live "
                              f"(the page pushes), got {scenario.human.model!r}")
@@ -83,7 +87,8 @@ class LiveSession:
         self.simulator = Simulator(self.loop.diagram)
         self.context = self.simulator.get_mutable_context()
         self.loop.set_initial_state(self.context, scenario.seed)
-        self.simulator.set_target_realtime_rate(1.0)
+        self.realtime_rate = realtime_rate
+        self.simulator.set_target_realtime_rate(realtime_rate)
         self.simulator.Initialize()
         self._human = self.loop.station.human
         self._human_context = self._human.GetMyMutableContextFromRoot(self.context)
@@ -110,34 +115,46 @@ class LiveSession:
 
     def run(self, *, until: float = math.inf, stop: threading.Event | None = None,
             report=sys.stdout, warn=sys.stderr) -> None:
-        """Runs in real time until ``until`` (s) or until ``stop`` is set.
+        """Runs at the real-time rate until ``until`` (s) or until ``stop`` is set.
 
-        Each page push is reported on ``report``.
+        Each page push is reported on ``report``; falling behind real time
+        on ``warn`` (only at a rate above 0).
         """
         stop = stop or threading.Event()
         self.simulator.ResetStatistics()  # real time starts now
         since = (time.monotonic(), self.context.get_time())
-        k = round(self.context.get_time() / self._period)
         while not stop.is_set() and self.context.get_time() < until:
-            k += self._steps_per_look
-            self.simulator.AdvanceTo(min(k * self._period, until))
-            self._read_page(report)
-            self._show()
+            self._look_after_steps(until, report)
             wall, sim = time.monotonic(), self.context.get_time()
-            if wall - since[0] >= PACE_WINDOW:
+            if self.realtime_rate > 0 and wall - since[0] >= PACE_WINDOW:
                 message = pace_warning(wall, sim, since=since)
                 if message:
                     print(message, file=warn, flush=True)
                 since = (wall, sim)
 
-    def _read_page(self, report) -> None:
+    def advance(self, duration: float, *, report=sys.stdout) -> None:
+        """Simulates ``duration`` s more, looking at the page as ``run`` does."""
+        end = self.context.get_time() + duration
+        while self.context.get_time() < end:
+            self._look_after_steps(end, report)
+
+    def read_page(self, *, report=sys.stdout) -> int:
+        """Takes the page's new Push clicks as pushes from now; how many."""
         clicks = self.meshcat.GetButtonClicks(PUSH_BUTTON)
         for _ in range(clicks - self._clicks):
             self.push([self.meshcat.GetSliderValue(n) for n in FORCE_SLIDERS])
             start, force = self.page_pushes[-1]
             print(f"trajadv live: push [{force[0]:g}, {force[1]:g}, {force[2]:g}]"
                   f" N from t = {start:.2f} s", file=report, flush=True)
-        self._clicks = clicks
+        new, self._clicks = clicks - self._clicks, clicks
+        return new
+
+    def _look_after_steps(self, end: float, report) -> None:
+        """Simulates to the next look (or ``end``), then reads and updates the page."""
+        k = math.floor(self.context.get_time() / self._period + 1e-9)
+        self.simulator.AdvanceTo(min((k + self._steps_per_look) * self._period, end))
+        self.read_page(report=report)
+        self._show()
 
     def _show(self) -> None:
         t, psi = self.context.get_time(), self.psi()

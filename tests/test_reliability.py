@@ -169,7 +169,7 @@ def test_jobs_below_one(jobs, tmp_path, capsys):
 # --- interrupts ---------------------------------------------------------
 
 # `trajadv` as installed, with the reproduction's first push moved to 0.5 s:
-# its shared prefix is short, so the process pool starts within seconds and
+# its shared prefix is short, so the process pool starts early and
 # the 20 s branches keep it busy while the signal arrives (the run with an
 # ideal sensor, which shares no prefix, runs alone in a side process).
 REPRODUCE_SOON = ("import sys; import trajadv_drake.studies.paper as p; "

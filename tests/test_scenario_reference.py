@@ -38,6 +38,17 @@ def test_committed_reference_is_the_generated_one():
         f"{PATH} is stale: run `trajadv scenario-reference --out {PATH}`")
 
 
+def test_the_reference_names_the_files_it_is_made_from():
+    import re
+
+    (comment,) = re.findall(r"<!--(.*?)-->", markdown(), re.S)
+    named = re.findall(r"trajadv_drake/[\w/]+\.py", comment)
+    assert "trajadv_drake/runs/scenario.py" in named
+    assert "trajadv_drake/method/config.py" in named  # Gains, Config
+    for path in named:
+        assert (ROOT / path).is_file(), path
+
+
 def test_every_key_has_a_unit_a_meaning_a_range_and_a_row():
     committed = (ROOT / PATH).read_text()
     # One row per key, and no row for a key that is not there.

@@ -26,7 +26,7 @@ from trajadv_drake.sweeps.sweep import run_sweep
 from trajadv_drake.sweeps.sweep_file import Stability, build_sweep, load_sweep
 from trajadv_drake.sweeps.sweep_progress import SweepProgress
 
-# 8 cases of 1 s (about 0.1 s each): a push from t = 0.2 s, while the
+# 8 cases of 1 s: a push from t = 0.2 s, while the
 # reference moves in +x, along +x (assistive) or +y (agnostic).
 TINY = """\
 base:

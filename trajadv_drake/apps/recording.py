@@ -3,7 +3,7 @@
 The recording is made from the run's log after the run, so the run itself
 draws nothing and a pool of processes can record its runs: a Meshcat of its
 own (on an ephemeral localhost port, which nothing connects to) records the
-robot at the logged ``q`` and the interaction (``visualization``) at the
+robot at the logged ``q`` and the interaction (``world.scene``) at the
 logged force, correction and reference, every ``PUBLISH_PERIOD`` or so.
 ``StaticHtml`` saves the scene, the meshes, the animation and Meshcat's
 script in one file that opens from disk with no network.

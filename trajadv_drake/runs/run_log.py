@@ -52,7 +52,7 @@ class RunLog:
     def summary(self) -> dict:
         """The ``summary.json`` contents of docs/design.md (a new dict each call).
 
-        Computed once (the YAML dump of the scenario alone takes ~15 ms).
+        Computed once and kept: it dumps the scenario to YAML.
         """
         if "_summary" not in self.__dict__:
             self.__dict__["_summary"] = self._summary()

@@ -84,7 +84,7 @@ class ReferenceConfig:
 
 @dataclass
 class WrenchPulse:
-    """One scripted human push, applied at the foot origin in world orientation.
+    """One scripted human push, applied at the task frame's origin in world orientation.
 
     The magnitude follows ``sin^2`` from ``start`` to ``start + duration``: smooth
     at both ends, as the paper's Gazebo plugin wrench (Wrench Classification).
@@ -209,8 +209,8 @@ class ModelConfig:
         rule="one angle per joint, within the joints' limits")
 
 
-# s: an hour of simulated time is minutes of wall time; longer runs go
-# through benchmarks/soak.py, which advances the simulator in chunks.
+# s: the longest run of one simulate call; longer runs go through
+# benchmarks/soak.py, which advances the simulator in chunks.
 MAX_DURATION = 3600.0
 
 

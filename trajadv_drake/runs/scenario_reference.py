@@ -1,14 +1,18 @@
 """``docs/scenario.md``: every scenario key, its unit, default and range, from the dataclasses.
 
 ``trajadv scenario-reference --out docs/scenario.md`` writes it; a test fails
-when the committed file and the dataclasses of ``scenario.py`` and
-``config.py`` (their ``settings`` metadata) drift apart.
+when the committed file and the dataclasses (``Scenario`` in
+``runs.scenario`` and the sections it nests, some from ``method.config``;
+their ``settings`` metadata) drift apart. The page's header
+names the files they come from.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import sys
 import typing
+from pathlib import Path
 
 from ..common.settings import Range
 from ..robots import registry
@@ -25,9 +29,18 @@ def _robot_defaults() -> str:
     return "; ".join(parts) + " (a path within its reach)"
 
 
-HEADER = f"""# Scenario reference
+def _sources() -> str:
+    """The files of the dataclasses the page is made from, package-relative."""
+    package = Path(sys.modules[Scenario.__module__.split(".")[0]].__file__).parent
+    files = sorted({Path(sys.modules[schema.__module__].__file__).relative_to(
+        package.parent).as_posix() for _, schema, _, _ in _sections(Scenario)})
+    return ", ".join(files[:-1]) + " and " + files[-1] if len(files) > 1 else files[0]
 
-<!-- Generated from trajadv_drake/scenario.py and trajadv_drake/config.py by
+
+def _header() -> str:
+    return f"""# Scenario reference
+
+<!-- Generated from the dataclasses in {_sources()} by
 `trajadv scenario-reference --out {PATH}`; do not edit. -->
 
 A scenario is a YAML mapping with the keys below (`trajadv run SCENARIO.yaml`;
@@ -126,7 +139,7 @@ def _sections(schema, prefix: str = ""):
 
 def markdown() -> str:
     """The scenario reference, as committed in ``docs/scenario.md``."""
-    parts = [HEADER]
+    parts = [_header()]
     for title, schema, prefix, note in _sections(Scenario):
         parts.append(f"## {title}\n\n{_summary(schema)}"
                      + (f" {note}" if note else "") + "\n\n" + _table(schema, prefix))

@@ -590,7 +590,9 @@ def test_the_many_runs_table_is_the_stored_benchmark():
     longest = max(s.duration for s in scenarios.values())
     runs, controllers = len(VARIANTS) * len(HUMANS), len(VARIANTS)
     left = (controllers * PUSH_START + runs * (TABLE_DURATION - PUSH_START)) / 2
-    assert many["commands"]["reproduce_longest_run_s"] > 5.0
+    reproduce_goal = json.loads(text_of("docs/performance/bench.json"))[
+        "goals"]["reproduce_wall_s"]["threshold"]
+    assert many["commands"]["reproduce_wall_s"] > reproduce_goal
     assert many["memory"]["sweep_rss_mb_per_case"] <= 0.05 >= many["memory"][
         "dask_rss_mb_per_case"]
     assert_stated(block(page, "many-text"), [
@@ -601,8 +603,15 @@ def test_the_many_runs_table_is_the_stored_benchmark():
         f"their first {PUSH_START:g} s",
         f"{left:g} s of simulated time",
         f"by {many['memory']['alone_rss_mb_per_case']:.0f} MB a case", "(its goal: 0.3)",
-        "(goal: 0.45)", "The 5 s goals", "longer than 5 s", "for each of the 2 cores",
+        "(goal: 0.45)", "for each of the 2 cores",
+        # reproduce's one goal is bench.py's, as the speed goals' table has it.
+        f"`reproduce` takes {many['commands']['reproduce_wall_s']:.1f} s against its "
+        f"{reproduce_goal:g} s goal",
+        f"alone over the 2 workers ({many['commands']['reproduce_runs_over_jobs_s']:.1f} s)",
+        f"alone takes {many['commands']['reproduce_longest_run_s']:.1f} s",
+        "`compare`'s 5 s goal",
     ])
+    assert page.count(" s goal") == 2  # one for each command
 
 
 def test_the_speed_goals_argument_holds_for_the_stored_benchmarks():

@@ -15,7 +15,13 @@ from trajadv_drake.runs.closed_loop import simulate
 from trajadv_drake.runs.scenario import HumanConfig, Scenario, WrenchPulse
 from trajadv_drake.runs.verdict import classify_run
 from trajadv_drake.studies.comparison import VARIANTS
-from trajadv_drake.studies.comparison_figures import LABELS, compare_figure
+from trajadv_drake.studies.comparison_figures import (
+    LABELS,
+    SHORT,
+    coinciding,
+    compare_figure,
+    lyapunov_figure,
+)
 from trajadv_drake.studies.figures import advancement_figure, plt, run_figure
 
 DURATION = 2.5
@@ -139,6 +145,40 @@ def test_forces_that_differ_are_drawn_per_controller(spring):
     (key,) = legend_texts(fig)
     assert key == [LABELS[name] for name in spring]
     plt.close(fig)
+
+
+def test_runs_that_coincide_are_drawn_once_named_together(runs):
+    """With no push the paper's law keeps psi = t: its run is the rejecting
+    controller's, sample for sample; the impedance's is not."""
+    quiet = {"paper": runs["none"], "time": simulate(scenario(variant="time")),
+             "impedance": simulate(scenario(variant="impedance"))}
+    assert coinciding(quiet) == [["paper", "time"], ["impedance"]]
+    fig = compare_figure(quiet, "no push")
+    both = f"{SHORT['paper']} = {SHORT['time']}"
+    for ax in (fig.axes[0], fig.axes[2]):
+        assert [line.get_label() for line in ax.get_lines()] == \
+            [both, LABELS["impedance"]]
+    (key,) = legend_texts(fig)
+    assert key[:2] == [both, LABELS["impedance"]]
+    assert legend_overlaps(fig) == []
+    plt.close(fig)
+
+
+def test_runs_apart_by_more_than_the_tolerance_are_not_merged(scripted):
+    # The same push under the paper's law and the rejecting controller: the
+    # same force, psi and tracking error apart.
+    assert coinciding(scripted) == [[name] for name in scripted]
+
+
+def test_the_figures_cite_the_paper_s_equation_numbers(runs, scripted):
+    """Not its LaTeX labels (eq. update-rule): the printed paper's (9), (11)."""
+    assert "eq. (9)" in LABELS["paper"] and "eq. (9)" in SHORT["paper"]
+    figures = [compare_figure(scripted, "push"), lyapunov_figure(runs["a"])]
+    assert "(eq. (11))" in figures[1].axes[0].get_title()
+    for fig in figures:
+        for text in all_texts(fig):
+            assert not re.search(r"eq\. [a-z]", text), text
+        plt.close(fig)
 
 
 def test_no_legend_covers_data(runs, scripted, spring):

@@ -2,9 +2,10 @@
 
 - ``compare_figure``: psi - t, the human's force and the tracking error of
   every law and mode against one human; a force that is the same under every
-  controller (a scripted push) is drawn once, as such.
-- ``lyapunov_figure``: V of eq. lyapunov-function and its finite difference
-  for one run, the samples where the Proposition's premises hold shaded.
+  controller (a scripted push) is drawn once, as such, and controllers whose
+  runs coincide (``coinciding``) are drawn once, labelled ``X = Y``.
+- ``lyapunov_figure``: V of eq. (11) and its finite difference for one run,
+  the samples where the Proposition's premises hold shaded.
 - ``psi_ddot_drift_figure``: psi_dot and psi - t of the paper's law and the
   Remark's psi_ddot law, and how much psi - t moves once the push is over.
 - ``comparison_figures``: all of them for ``compare``'s runs, by file stem.
@@ -41,8 +42,13 @@ SAME_FORCE = dict(color="k", ls="-", lw=1.3)  # one force for every controller
 # Curves closer than this fraction of their peak are one line to the eye
 # (a panel is some 200 px tall).
 COINCIDE = 1e-3
+# The paper's equation numbers. IEEEtran numbers the equation environments
+# (1), (2), ... in order through the paper, skipping those marked \notag or
+# \nonumber; counted so in its LaTeX source, \label{eq:update-rule} is the
+# 9th, eq:lyapunov-function the 11th and eq:sdot-condition the 12th.
+EQ_UPDATE_RULE, EQ_LYAPUNOV = 9, 11
 LABELS = {
-    "paper": "paper's law (eq. update-rule)",
+    "paper": f"paper's law (eq. ({EQ_UPDATE_RULE}))",
     "authors": "authors' law ($\\Omega f$ projection)",
     "paper_two_sided": "paper's law, two-sided ($\\dot\\psi \\geq "
                        f"{TWO_SIDED_LOWER:g}$)",
@@ -52,16 +58,43 @@ LABELS = {
     "time": "baseline: feedback linearization, $\\psi = t$",
     "impedance": "baseline: impedance, $\\psi = t$",
 }
+# In a legend entry of runs that coincide ("X = Y"): each controller in short.
+SHORT = {
+    "paper": f"paper's law (eq. ({EQ_UPDATE_RULE}))",
+    "authors": "authors' law",
+    "paper_two_sided": "two-sided",
+    "psi_ddot": "Remark's $\\ddot\\psi$ law",
+    "phase_stopping": "phase stopping",
+    "deformation": "trajectory deformation",
+    "time": "feedback linearization",
+    "impedance": "impedance",
+}
+
+
+def group_label(group: list[str]) -> str:
+    """A controller's label, or ``X = Y = ...`` of the short names of coinciding ones."""
+    if len(group) == 1:
+        return LABELS[group[0]]
+    return " = ".join(SHORT[name] for name in group)
 
 
 def _outside_legend(fig, axes, rows: int = 2) -> None:
-    """One legend under the panels, off the data: the labelled lines of ``axes``."""
+    """One legend under the panels, off the data: the labelled lines of ``axes``.
+
+    In ``rows`` rows, or more where the entries would be wider than the figure.
+    """
     entries = {}
     for ax in axes:
         for handle, label in zip(*ax.get_legend_handles_labels(), strict=True):
             entries.setdefault(label, handle)
-    fig.legend(list(entries.values()), list(entries), loc="lower center",
-               ncol=-(-len(entries) // rows), fontsize=9, frameon=False)
+    renderer = fig.canvas.get_renderer()
+    for ncol in range(-(-len(entries) // rows), 0, -1):
+        legend = fig.legend(list(entries.values()), list(entries), loc="lower center",
+                            ncol=ncol, fontsize=9, frameon=False)
+        if ncol == 1 or legend.get_window_extent(renderer).width <= fig.bbox.width:
+            break
+        legend.remove()
+    rows = -(-len(entries) // ncol)
     fig.tight_layout(rect=(0, 0.035 * (rows + 1), 1, 0.97))
 
 
@@ -88,18 +121,54 @@ def same_force(runs: Mapping[str, RunLog]) -> bool:
                for log in logs[1:])
 
 
+def _close(a: np.ndarray, b: np.ndarray) -> bool:
+    """Within ``COINCIDE`` of the larger peak of the two (equal if both are 0)."""
+    scale = max(float(np.abs(a).max()), float(np.abs(b).max()))
+    return bool(np.abs(a - b).max() <= COINCIDE * scale)
+
+
+def _curves(log: RunLog) -> tuple[np.ndarray, ...]:
+    """What ``compare_figure`` draws of a run: psi - t, ||f||, ||x - x_d||."""
+    return log["psi"] - log["t"], _human_force(log), log.tracking_error()
+
+
+def coinciding(runs: Mapping[str, RunLog]) -> list[list[str]]:
+    """The runs in groups whose curves would hide each other, in ``runs``' order.
+
+    Two runs coincide when they have the same sample times and each of
+    their drawn curves is within ``COINCIDE`` of its peak of the other's (the
+    paper's law and the two-sided one under an assistive push, which never
+    asks for psi_dot below 1).
+    """
+    groups: list[list[str]] = []
+    for name, log in runs.items():
+        for group in groups:
+            first = runs[group[0]]
+            if np.array_equal(first["t"], log["t"]) and all(
+                    _close(a, b) for a, b in zip(_curves(first), _curves(log),
+                                                 strict=True)):
+                group.append(name)
+                break
+        else:
+            groups.append([name])
+    return groups
+
+
 def compare_figure(runs: Mapping[str, RunLog], title: str) -> Figure:
     """psi - t, ||f|| and ||x - x_d|| of each run (keys of ``STYLES``).
 
     A force that is the same under every run is drawn once, labelled so;
-    otherwise one curve per run.
+    otherwise one curve per run. Runs that coincide (``coinciding``) are
+    one curve in the first's style, labelled ``X = Y``.
     """
     fig, axes = plt.subplots(3, 1, figsize=(11, 8), sharex=True)
     one_force = len(runs) > 1 and same_force(runs)
-    for name, log in runs.items():
+    groups = coinciding(runs)
+    for group in groups:
+        name, log = group[0], runs[group[0]]
         color, style = STYLES[name]
         t = log["t"]
-        kw = dict(color=color, ls=style, lw=1.3, label=LABELS[name])
+        kw = dict(color=color, ls=style, lw=1.3, label=group_label(group))
         axes[0].plot(t, log["psi"] - t, **kw)
         if not one_force:
             axes[1].plot(t, _human_force(log), **kw)
@@ -124,7 +193,7 @@ def compare_figure(runs: Mapping[str, RunLog], title: str) -> Figure:
         ax.grid(alpha=0.3)
     fig.suptitle(f"Every controller: {title}")
     # Three entries a row at most: the labels are long.
-    _outside_legend(fig, axes[:2], rows=-(-len(runs) // 3) + one_force)
+    _outside_legend(fig, axes[:2], rows=-(-len(groups) // 3) + one_force)
     return fig
 
 
@@ -132,7 +201,7 @@ def premises(log: RunLog) -> np.ndarray:
     """Samples where the Proposition's premises hold.
 
     ``alpha > 0`` (the correction is active: alpha above the classifier's
-    dead-band) and eq. sdot-condition, which is
+    dead-band) and eq. (12) (eq:sdot-condition), which is
     ``(xdot - xdot_d)^T xdot_d <= 0`` (the proof's step before it).
     """
     error = log["xdot"] - log["xdot_d"]
@@ -160,7 +229,7 @@ def lyapunov_figure(log: RunLog) -> Figure:
     axes[0].set_ylabel("$V$ (m$^2$/s$^2$)")
     axes[0].set_title("$V = \\frac{1}{2}\\|\\dot{\\tilde x}\\|^2 + "
                       "\\frac{1}{2}\\int\\dot{\\tilde x}^T K_P "
-                      "\\int\\dot{\\tilde x}$ (eq. lyapunov-function)")
+                      f"\\int\\dot{{\\tilde x}}$ (eq. ({EQ_LYAPUNOV})))")
     steps = window[:-1]
     axes[1].step(t[:-1][steps], dV[steps], where="post", color="#1f4e9c",
                  label="$(V_{k+1} - V_k)/h$, $h$ = 10 ms")

@@ -70,9 +70,11 @@ WRENCH = ["fx", "fy", "fz", "tx", "ty", "tz"]
 TWIST = ["vx", "vy", "vz", "wx", "wy", "wz"]
 # The issue's column names: the 6-vectors' components in the paper's order
 # [linear; angular], positions by axis, the joints by index.
-PARTS = {"x": ["x", "y", "z"], "x_d": ["x", "y", "z"], "xdot": TWIST, "xdot_d": TWIST,
+PARTS = {"x": ["x", "y", "z"], "x_d": ["x", "y", "z"], "x_path": ["x", "y", "z"],
+         "xdot": TWIST, "xdot_d": TWIST,
          "wrench_applied": WRENCH, "wrench_measured": WRENCH,
-         "correction": ["ax", "ay", "az", "alphax", "alphay", "alphaz"]}
+         "correction": ["ax", "ay", "az", "alphax", "alphay", "alphaz"],
+         "deformation": ["x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az"]}
 
 
 def assert_csv_is_the_log(csv_file: Path, folder: Path) -> None:
@@ -111,7 +113,8 @@ def test_the_csv_is_the_log_npz_with_named_columns(run_dir, tmp_path):
     header = out.read_text().splitlines()[0].split(",")
     assert header[0] == "t"
     for column in ("wrench_measured_fx", "wrench_measured_tz", "wrench_applied_fy",
-                   "xdot_vx", "xdot_d_wz", "x_d_z", "correction_ax", "q_0", "q_5",
+                   "xdot_vx", "xdot_d_wz", "x_d_z", "x_path_x", "x_path_z",
+                   "correction_ax", "q_0", "q_5",
                    "tau_saturated_5", "sensor_valid"):
         assert column in header, column
     assert "NaN" in out.read_text()  # a lost reading, as MATLAB reads it
@@ -232,3 +235,51 @@ def test_csv_cells_read_back_in_python_and_as_matlab_spells_them():
     assert [row[1] for row in rows][2:5] == ["NaN", "Inf", "-Inf"]
     np.testing.assert_array_equal([float(row[1]) for row in rows], values)
     assert [row[2] for row in rows] == ["1", "0", "1", "0", "1", "0", "1"]
+
+
+JOINT_FIELDS = ("tau", "tau_saturated", "q", "v")
+
+
+def documented_columns(name: str, array: np.ndarray) -> str:
+    """The columns cell of docs/design.md's log.csv table for a log field."""
+    if array.ndim == 1:
+        return f"`{name}`"
+    if name in JOINT_FIELDS:
+        return f"`{name}_0`, `{name}_1`, ... (one per joint)"
+    first, *rest = PARTS[name]
+    cell = ", ".join([f"`{name}_{first}`", *(f"`_{p}`" for p in rest)])
+    return cell + (" (`controller.mode: deformation` only)"
+                   if name == "deformation" else "")
+
+
+def test_design_md_lists_every_csv_column(run_dir):
+    """The table names each field's columns as the export writes them, in
+    the file's order, with a unit; a deformation run's file has one more."""
+    from trajadv_drake.apps.export import columns
+
+    text = (Path(__file__).resolve().parents[1] / "docs/design.md").read_text()
+    table = text.split("<!-- csv-columns:begin -->")[1].split("<!-- csv-columns:end -->")[0]
+    rows = [[cell.strip() for cell in line.strip("|").split("|")]
+            for line in table.strip().splitlines()[2:]]
+    deformed = simulate(load_scenario(data="duration: 0.2\ncontroller: {mode: deformation}\n"))
+    logs = [npz(run_dir), deformed.arrays]
+    assert "deformation" in logs[1] and "deformation" not in logs[0]
+    fields = logs[1]
+    assert [name for name in fields if name != "deformation"] == list(logs[0])
+    assert [row[0] for row in rows] == [f"`{name}`" for name in fields]
+    for (_, cell, unit), (name, array) in zip(rows, fields.items(), strict=True):
+        assert cell == documented_columns(name, array), name
+        assert unit, name
+    # What the export writes is what the table says: the named components,
+    # and the joints by index from 0.
+    for log in logs:
+        headers = [header for header, _ in columns(log)]
+        expected = []
+        for name, array in log.items():
+            if array.ndim == 1:
+                expected.append(name)
+            elif name in JOINT_FIELDS:
+                expected += [f"{name}_{i}" for i in range(array.shape[1])]
+            else:
+                expected += [f"{name}_{p}" for p in PARTS[name]]
+        assert headers == expected

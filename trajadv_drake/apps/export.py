@@ -14,6 +14,7 @@ resampled or converted.
   sample is one column of its name; a field of n is n columns
   ``<field>_<component>`` (``COMPONENTS``; by index from 0, the plant's
   order, for the joints' ``q``, ``v``, ``tau`` and ``tau_saturated``).
+  docs/design.md's table lists every column.
   Booleans are 1 and 0; a lost reading is ``NaN``; each number is written
   with as many digits as read back to the same double.
 """
@@ -37,13 +38,16 @@ RUN_FILES = ("log.npz", "summary.json", "scenario.yaml")
 
 _WRENCH = ("fx", "fy", "fz", "tx", "ty", "tz")
 _TWIST = ("vx", "vy", "vz", "wx", "wy", "wz")
+_POSITION = ("x", "y", "z")
 # The log's named components; the 6-vectors are in the paper's order
-# [linear; angular]. The correction is the classifier's task acceleration.
+# [linear; angular]. The correction is the classifier's task acceleration;
+# the deformation is the displacement, its rate and its acceleration.
 COMPONENTS = {
-    "x": ("x", "y", "z"), "x_d": ("x", "y", "z"),
+    "x": _POSITION, "x_d": _POSITION, "x_path": _POSITION,
     "xdot": _TWIST, "xdot_d": _TWIST,
     "wrench_applied": _WRENCH, "wrench_measured": _WRENCH,
     "correction": ("ax", "ay", "az", "alphax", "alphay", "alphaz"),
+    "deformation": (*_POSITION, "vx", "vy", "vz", "ax", "ay", "az"),
 }
 
 

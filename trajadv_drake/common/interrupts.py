@@ -8,9 +8,9 @@ one line and exits with ``128 + signal`` (130, 143). ``received()`` is the
 signal that came in the block, if any: an ``Interrupted`` raised inside a
 Drake call's argument conversion comes out of it as another exception
 (pybind11 tries the next overload and raises ``TypeError``), and the CLI
-still reports the signal. Inside
-``deferred_interrupts()`` a signal waits until the block ends, for work
-that must not stop halfway (moving a finished output folder into place).
+still reports the signal. Inside ``deferred_interrupts()`` a signal waits
+until the block ends, for work that must not stop halfway (moving a
+finished output folder into place, Drake's first import).
 A process pool is made inside ``signals_blocked()`` and its workers call
 ``worker_handlers``: they ignore SIGINT (a Ctrl-C reaches the whole process
 group; the parent ends them) and die on SIGTERM.

@@ -48,6 +48,7 @@ from collections import Counter
 from pathlib import Path
 
 import numpy as np
+import reproduce_time
 from harness import Goal, machine
 
 from trajadv_drake.common.processes import map_unordered
@@ -251,7 +252,9 @@ def main() -> int:
              ("memory", "dask_rss_mb_per_case"): 0.05,
              ("stability", "shared_over_alone"): 0.3,
              ("push", "shared_over_alone"): 0.45,
-             ("commands", "reproduce_wall_s"): 5.0,
+             # reproduce's goal is reproduce_time.py's, declared there.
+             ("commands", "reproduce_wall_s"): reproduce_time.BENCHMARK.goals[
+                 "reproduce_wall_s"].threshold,
              ("commands", "compare_wall_s"): 5.0}
     checked = {f"{part}.{key}": Goal("<=", goal, f"{part}.{key} <= {goal}").check(
         results[part][key]) for (part, key), goal in goals.items()

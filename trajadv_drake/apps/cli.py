@@ -133,10 +133,17 @@ def _diagram(args) -> None:
 
 
 def _model(args) -> None:
-    from ..robots.icub_model import generate
+    if args.robot == "icub":  # the whole body, not a scenario's robot
+        from ..robots import icub_whole_body
+
+        print(icub_whole_body.generate(
+            Path(args.out), args.source or icub_whole_body.SOURCE_ROBOT))
+        return
+    from ..robots.icub_model import SOURCE_ROBOT, generate
     from ..robots.registry import icub
 
-    print(generate(Path(args.out), icub(args.robot).limb, args.source))
+    print(generate(Path(args.out), icub(args.robot).limb,
+                   args.source or SOURCE_ROBOT))
 
 
 def _scenario_reference(args) -> None:
@@ -235,12 +242,14 @@ def parser() -> argparse.ArgumentParser:
     dia.add_argument("--out", default="diagrams", help="output folder")
     dia.set_defaults(func=_diagram)
 
-    mod = sub.add_parser("model", help="regenerate a limb's model in models/ "
+    mod = sub.add_parser("model", help="regenerate a robot's model in models/ "
                                        "from icub-models")
     mod.add_argument("--out", default="models", help="output folder")
-    mod.add_argument("--robot", default="leg", help="leg or arm (default: leg)")
-    mod.add_argument("--source", default="iCubGazeboV2_5",
-                     help="the icub-models robot it is taken from")
+    mod.add_argument("--robot", default="leg",
+                     help="leg, arm or icub (the whole body; default: leg)")
+    mod.add_argument("--source", default=None,
+                     help="the icub-models robot it is taken from (default: "
+                          "iCubGazeboV2_5 for leg and arm, iCubGenova04 for icub)")
     mod.set_defaults(func=_model)
 
     ref = sub.add_parser("scenario-reference",

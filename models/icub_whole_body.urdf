@@ -206,7 +206,7 @@
       </material>
     </visual>
     <collision name="r_thigh_0">
-      <origin xyz="-0.041999999999999996 -0.02 0.035" rpy="0 1.5707963267948966 0" />
+      <origin xyz="-0.041999999999999996 -0.02 0.045" rpy="0 1.5707963267948966 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>
@@ -217,7 +217,7 @@
       </drake:proximity_properties>
     </collision>
     <collision name="r_thigh_1">
-      <origin xyz="-0.041999999999999996 0.02 0.035" rpy="0 1.5707963267948966 0" />
+      <origin xyz="-0.041999999999999996 0.02 0.045" rpy="0 1.5707963267948966 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>
@@ -228,7 +228,7 @@
       </drake:proximity_properties>
     </collision>
     <collision name="r_thigh_2">
-      <origin xyz="-0.041999999999999996 -0.02 -0.04" rpy="0 1.5707963267948966 0" />
+      <origin xyz="-0.041999999999999996 -0.02 0" rpy="0 1.5707963267948966 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>
@@ -239,7 +239,7 @@
       </drake:proximity_properties>
     </collision>
     <collision name="r_thigh_3">
-      <origin xyz="-0.041999999999999996 0.02 -0.04" rpy="0 1.5707963267948966 0" />
+      <origin xyz="-0.041999999999999996 0.02 0" rpy="0 1.5707963267948966 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>
@@ -298,7 +298,7 @@
       </material>
     </visual>
     <collision name="l_thigh_0">
-      <origin xyz="-0.041999999999999996 -0.02 0.035" rpy="0 1.5707963267948966 0" />
+      <origin xyz="-0.041999999999999996 -0.02 0.045" rpy="0 1.5707963267948966 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>
@@ -309,7 +309,7 @@
       </drake:proximity_properties>
     </collision>
     <collision name="l_thigh_1">
-      <origin xyz="-0.041999999999999996 0.02 0.035" rpy="0 1.5707963267948966 0" />
+      <origin xyz="-0.041999999999999996 0.02 0.045" rpy="0 1.5707963267948966 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>
@@ -320,7 +320,7 @@
       </drake:proximity_properties>
     </collision>
     <collision name="l_thigh_2">
-      <origin xyz="-0.041999999999999996 -0.02 -0.04" rpy="0 1.5707963267948966 0" />
+      <origin xyz="-0.041999999999999996 -0.02 0" rpy="0 1.5707963267948966 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>
@@ -331,7 +331,7 @@
       </drake:proximity_properties>
     </collision>
     <collision name="l_thigh_3">
-      <origin xyz="-0.041999999999999996 0.02 -0.04" rpy="0 1.5707963267948966 0" />
+      <origin xyz="-0.041999999999999996 0.02 0" rpy="0 1.5707963267948966 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>

@@ -33,9 +33,9 @@ from pathlib import Path
 
 import icub_models
 import numpy as np
+from pydrake.common.eigen_geometry import AngleAxis
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 from pydrake.multibody.tree import RotationalInertia, SpatialInertia
-from pydrake.common.eigen_geometry import AngleAxis
 
 from ..common.errors import InputError
 from ..common.output import staged_dir
@@ -62,10 +62,11 @@ SOLE_DROP = 0.0105
 SOLE_X = (-0.066, 0.129)
 SOLE_Y_RIGHT = (-0.0515, 0.0435)
 SOLE_RADIUS = 0.005
-# The thigh's underside near the hip: 0.052 m from the thigh axis on its -x
-# side; the frame's z points into the thigh, its x along it to the knee.
+# The thigh's underside near the hip (0.04 to 0.09 m from it along the thigh)
+# is 0.052 m from the thigh axis, on its -x side; the frame's z points into
+# the thigh, its x along it to the knee. THIGH_X: the two rows of spheres.
 THIGH_OFFSET = 0.052
-THIGH_X = (-0.035, 0.04)
+THIGH_X = (-0.045, 0.0)
 THIGH_Y = (-0.02, 0.02)
 THIGH_RADIUS = 0.01
 # name -> (link it is attached to, xyz, rpy)
@@ -251,10 +252,10 @@ def _lumped(inertials: list, body_of: dict) -> ET.Element:
     for name, inertial in inertials:
         X_BI = body_of[name][1] @ _pose(inertial)
         a = inertial.find("inertia").attrib
-        I = RotationalInertia(*(float(a[k]) for k in ("ixx", "iyy", "izz", "ixy",
+        I_C = RotationalInertia(*(float(a[k]) for k in ("ixx", "iyy", "izz", "ixy",
                                                       "ixz", "iyz")))
         m = float(inertial.find("mass").get("value"))
-        M = SpatialInertia.MakeFromCentralInertia(m, np.zeros(3), I)
+        M = SpatialInertia.MakeFromCentralInertia(m, np.zeros(3), I_C)
         M = M.ReExpress(X_BI.rotation()).Shift(-X_BI.translation())
         total += M
     com = total.get_com()

@@ -47,6 +47,9 @@ SEATED_FIXED = {"torso_pitch": 0.0, "torso_roll": 0.0, "torso_yaw": 0.0} | {
 SEATED_NOMINAL = {f"{s}_{j}": v for s in "lr" for j, v in
                   (("hip_pitch", np.pi / 2), ("knee", -np.pi / 2),
                    ("ankle_pitch", 0.0))}
+# The seat heights seated_posture solves, found by bisection (m): below, the
+# joint limits of hips, knees and ankles; above, shanks vertical and thighs level.
+REACH = (0.07, 0.223)
 SEAT_MARGIN = 0.03  # m, the rear thigh spheres at least this behind the seat's front
 X_WROOT_YAW = np.pi  # iCub's root_link has x backward: turned to face +x
 
@@ -141,5 +144,6 @@ def seated_posture(plant: MultibodyPlant, seat_height: float = DEFAULT_SEAT_HEIG
     result = Solve(prog, nominal)
     if not result.is_success():
         raise InputError(f"{KEY} {seat.height} m: the legs cannot reach the ground "
-                         "with the thighs on the seat (try 0.16 to 0.22 m)")
+                         f"with the thighs on the seat (reachable: {REACH[0]} to "
+                         f"{REACH[1]} m)")
     return result.GetSolution(q)

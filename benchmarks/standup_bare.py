@@ -1,7 +1,7 @@
 """The bare whole-body iCub seated on the chair: its speed and its rest.
 
     python benchmarks/standup_bare.py --out standup_bare.json [--duration 5]
-                                      [--seat-height 0.20]
+                                      [--seat-height 0.20] [--repeats 3]
 
 The robot of ``robots.icub_seated`` (1 ms, SAP, point contact) starts at rest
 in ``seated_posture`` and is held there by the plant's own PD-controlled
@@ -11,8 +11,9 @@ input, zero feed-forward actuation): no Python in the loop. Written:
 ``bare_rtf``
     simulated seconds over the wall seconds of ``Simulator.AdvanceTo``
     alone (the diagram built and the simulator initialized before the clock
-    starts): the denominator of "the closed loop at least 0.3x the bare
-    humanoid".
+    starts), the median of ``--repeats`` runs (the machine is shared; each
+    run's value is in ``bare_rtf_runs``): the denominator of "the closed loop
+    at least 0.3x the bare humanoid".
 ``seat_normal_N``, ``feet_normal_N``, ``weight_N``, ``force_balance``
     the vertical contact forces on the seat and on the ground at the end,
     m g, and their sum over m g (1 at rest).
@@ -143,8 +144,12 @@ def main(argv=None) -> int:
     parser.add_argument("--duration", type=float, default=5.0, help="simulated s")
     parser.add_argument("--seat-height", type=float,
                         default=icub_seated.DEFAULT_SEAT_HEIGHT, help="m")
+    parser.add_argument("--repeats", type=int, default=3, help="runs, median RTF")
     args = parser.parse_args(argv)
-    result = measure(args.seat_height, args.duration)
+    runs = [measure(args.seat_height, args.duration)
+            for _ in range(max(1, args.repeats))]
+    result = runs[0] | {"bare_rtf": float(np.median([r["bare_rtf"] for r in runs])),
+                        "bare_rtf_runs": [r["bare_rtf"] for r in runs]}
     Path(args.out).write_text(json.dumps(result, indent=2) + "\n")
     print(json.dumps(result, indent=2))
     return 0

@@ -139,9 +139,13 @@ def _model(args) -> None:
         print(icub_whole_body.generate(
             Path(args.out), args.source or icub_whole_body.SOURCE_ROBOT))
         return
+    from ..common.errors import InputError
     from ..robots.icub_model import SOURCE_ROBOT, generate
-    from ..robots.registry import icub
+    from ..robots.registry import ICUB, icub
 
+    if args.robot not in ICUB:
+        raise InputError(f"--robot must be one of {', '.join(ICUB)}, icub, "
+                         f"got {args.robot!r}")
     print(generate(Path(args.out), icub(args.robot).limb,
                    args.source or SOURCE_ROBOT))
 

@@ -105,20 +105,20 @@ def test_mass_properties_equal_the_source_at_the_welded_posture():
     for name, angle in q.items():
         model.GetJointByName(name).set_angle(mc, angle)
         source.GetJointByName(name).set_angle(sc, angle)
-    assert model.CalcTotalMass(mc) == pytest.approx(source.CalcTotalMass(sc), abs=1e-12)
+    assert model.CalcTotalMass(mc) == pytest.approx(source.CalcTotalMass(sc), abs=1e-9)
     np.testing.assert_allclose(model.CalcCenterOfMassPositionInWorld(mc),
-                               source.CalcCenterOfMassPositionInWorld(sc), atol=1e-12)
+                               source.CalcCenterOfMassPositionInWorld(sc), atol=1e-9)
     M = model.CalcSpatialInertia(mc, model.world_frame(),
                                  model.GetBodyIndices(model.GetModelInstanceByName("icub")))
     S = source.CalcSpatialInertia(sc, source.world_frame(), source.GetBodyIndices(
         source.GetModelInstanceByName("iCub")))
-    np.testing.assert_allclose(M.CopyToFullMatrix6(), S.CopyToFullMatrix6(), atol=1e-12)
+    np.testing.assert_allclose(M.CopyToFullMatrix6(), S.CopyToFullMatrix6(), atol=1e-9)
     # The welded links are frames, where the source has them.
     for name in ("r_sole", "l_sole", "r_foot", "r_hand_dh_frame", "l_hand", "head"):
         assert not model.HasBodyNamed(name)
         X_m = model.GetFrameByName(name).CalcPoseInWorld(mc)
         X_s = source.GetFrameByName(name).CalcPoseInWorld(sc)
-        assert X_m.IsNearlyEqualTo(X_s, 1e-12), name
+        assert X_m.IsNearlyEqualTo(X_s, 1e-9), name
     assert model.num_bodies() == 25  # the world and 24 bodies
 
 

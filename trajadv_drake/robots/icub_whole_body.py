@@ -137,8 +137,10 @@ def _pose(elem: ET.Element | None) -> RigidTransform:
 
 
 def _num(x: float) -> str:
+    """A computed number, to 12 significant digits: the last bits of a sum or
+    an atan2 may differ between platforms, the written file may not."""
     x = float(x)
-    return "0" if abs(x) < 1e-15 else repr(x)
+    return "0" if abs(x) < 1e-13 else format(x, ".12g")
 
 
 def _origin(X: RigidTransform) -> ET.Element:

@@ -1,0 +1,179 @@
+"""Speed of the momentum-based controller per 10 ms step, and its QP solvers compared.
+
+    python benchmarks/momentum_qp.py --out F [--steps N]
+
+The plant is the raw whole-body ``iCubGazeboV2_5`` of the icub-models package
+with a floating base (:func:`floating_icub`, also the fixture of
+``tests/test_momentum_qp.py``), standing on both feet at a bent-knee posture;
+the contacts are the two soles (and an inactive seat contact under the
+pelvis). Each step perturbs the state a little (velocities, CoM reference), so
+the solver does not see one problem twice. Per solver it reports the medians of
+``control_ms`` (the whole step: dynamics terms, QP update and solve) and
+``qp_ms`` (the solver calls), and the accuracy against Clarabel's optimum.
+The JSON file holds the numbers; medians and ratios come from one run, on a
+shared machine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+import xml.etree.ElementTree as ET
+
+import icub_models
+import numpy as np
+from pydrake.geometry import HalfSpace, ProximityProperties, Sphere
+from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.multibody.parsing import Parser
+from pydrake.multibody.plant import (
+    AddMultibodyPlant,
+    CoulombFriction,
+    MultibodyPlantConfig,
+)
+from pydrake.multibody.tree import FixedOffsetFrame
+from pydrake.systems.framework import DiagramBuilder
+
+from trajadv_drake.method.contacts import Contact
+from trajadv_drake.method.momentum_controller import MomentumController
+
+SOLE = dict(x_range=(-0.04, 0.09), y_range=(-0.02, 0.02))  # CoP rectangle, inside the spheres
+SPHERE_X, SPHERE_Y, RADIUS = (-0.05, 0.10), (-0.03, 0.03), 0.002  # point contacts per sole
+TORQUE_LIMIT = 60.0  # Nm, the authors' Sat.torque (the URDF's 50000 are placeholders)
+# A bent-knee standing posture, both legs alike (hip pitch, knee; ankle levels the sole).
+STANCE = {"hip_pitch": 0.3, "knee": -0.6, "shoulder_pitch": -0.3, "shoulder_roll": 0.3,
+          "elbow": 0.5}
+
+
+def _urdf_text() -> str:
+    """The source URDF without Gazebo tags, visuals and collisions, with actuators.
+
+    The neck and wrist joints are welded: the authors control 23 joints (torso,
+    arms to the elbow, legs; ``ROBOT_DOF = 23`` in their ``configRobot.m``), and
+    the wrists' tiny inertias would need a faster loop than 10 ms.
+    """
+    root = ET.parse(icub_models.get_model_file("iCubGazeboV2_5")).getroot()
+    for parent in list(root.iter()):
+        for child in list(parent):
+            if child.tag in ("gazebo", "visual", "collision"):
+                parent.remove(child)
+    for joint in root.findall("joint"):
+        if joint.get("type") != "revolute":
+            continue
+        if any(part in joint.get("name") for part in ("neck", "wrist")):
+            joint.set("type", "fixed")  # the authors' 23 controlled joints, as their model
+            continue
+        limit = joint.find("limit")
+        limit.set("effort", str(min(float(limit.get("effort")), TORQUE_LIMIT)))
+        name = joint.get("name")
+        trans = ET.SubElement(root, "transmission", {"name": f"{name}_tr"})
+        ET.SubElement(trans, "type").text = "transmission_interface/SimpleTransmission"
+        ET.SubElement(ET.SubElement(trans, "joint", {"name": name}), "hardwareInterface").text = (
+            "hardware_interface/EffortJointInterface")
+        ET.SubElement(ET.SubElement(trans, "actuator", {"name": f"{name}_motor"}),
+                      "mechanicalReduction").text = "1"
+    return ET.tostring(root, encoding="unicode")
+
+
+def floating_icub(time_step: float = 0.0, ground: bool = False):
+    """``(builder, plant, q0)``: the floating-base iCub standing with soles at z = 0.
+
+    Frames ``l_contact``/``r_contact`` are on the soles' ground plane (below
+    the point-contact spheres); ``seat_contact`` is under the pelvis. With
+    ``ground`` the soles get four spheres each and the world a half space.
+    """
+    builder = DiagramBuilder()
+    config = MultibodyPlantConfig(time_step=time_step, discrete_contact_approximation="sap",
+                                  contact_model="point")
+    plant, scene = AddMultibodyPlant(config, builder)
+    Parser(plant).AddModelsFromString(_urdf_text(), "urdf")
+    friction = ProximityProperties()
+    friction.AddProperty("material", "coulomb_friction", CoulombFriction(1.0, 1.0))
+    for side in "lr":
+        sole = plant.GetFrameByName(f"{side}_sole")
+        plant.AddFrame(FixedOffsetFrame(f"{side}_contact", sole,
+                                        RigidTransform([0.0, 0.0, -2 * RADIUS])))
+        if ground:
+            for x in SPHERE_X:
+                for y in SPHERE_Y:
+                    X = sole.GetFixedPoseInBodyFrame() @ RigidTransform([x, y, -RADIUS])
+                    plant.RegisterCollisionGeometry(sole.body(), X, Sphere(RADIUS),
+                                                    f"{side}_{x}_{y}", friction)
+    plant.AddFrame(FixedOffsetFrame("seat_contact", plant.GetFrameByName("root_link"),
+                                    RigidTransform([0.0, 0.0, -0.1])))
+    if ground:
+        plant.RegisterCollisionGeometry(plant.world_body(), RigidTransform(), HalfSpace(),
+                                        "ground", friction)
+    plant.Finalize()
+    ctx = plant.CreateDefaultContext()
+    for side in "lr":
+        for joint, angle in STANCE.items():
+            plant.GetJointByName(f"{side}_{joint}").set_angle(ctx, angle)
+        # The ankle pitch axis is the hip's and knee's, reversed: this levels the sole.
+        plant.GetJointByName(f"{side}_ankle_pitch").set_angle(
+            ctx, STANCE["hip_pitch"] + STANCE["knee"])
+    base = plant.GetBodyByName("root_link")
+    X_WS = plant.GetFrameByName("l_contact").CalcPoseInWorld(ctx)
+    X_WB = plant.EvalBodyPoseInWorld(ctx, base)
+    # Rotate and shift the base so that the left contact frame is the world's
+    # xy plane, z up (the right one follows, the legs being symmetric).
+    X_target = RigidTransform(RotationMatrix.MakeZRotation(0.0),
+                              [X_WS.translation()[0], X_WS.translation()[1], 0.0])
+    plant.SetFreeBodyPose(ctx, base, X_target @ X_WS.inverse() @ X_WB)
+    return builder, plant, plant.GetPositions(ctx)
+
+
+def contacts(mu: float = 1.0 / 3.0):
+    """The two soles and the seat contact (under the pelvis), generic Contacts."""
+    return [Contact("l_contact", mu=mu, **SOLE), Contact("r_contact", mu=mu, **SOLE),
+            Contact("seat_contact", x_range=(-0.025, 0.05), y_range=(-0.025, 0.025), mu=mu)]
+
+
+def _run(solver: str, steps: int, seed: int = 0):
+    builder, plant, q0 = floating_icub()
+    ctrl = MomentumController(plant, contacts(), solver=solver)
+    ctx = plant.CreateDefaultContext()
+    dyn = ctrl.dynamics
+    rng = np.random.default_rng(seed)
+    plant.SetPositions(ctx, q0)
+    com0 = plant.CalcCenterOfMassPositionInWorld(ctx)
+    posture = q0[dyn.act_q]
+    active = np.array([True, True, False])
+    control_ms, qp_ms, wrenches, ok = [], [], [], 0
+    for _ in range(steps):
+        plant.SetPositions(ctx, q0)
+        plant.SetVelocities(ctx, 0.05 * rng.standard_normal(plant.num_velocities()))
+        ref = np.concatenate([com0 + 0.01 * rng.standard_normal(3), np.zeros(6)])
+        start = time.perf_counter()
+        _, sol, _, _ = ctrl.compute(ctx, ref, active, posture, np.zeros(3))
+        control_ms.append(1e3 * (time.perf_counter() - start))
+        qp_ms.append(1e3 * sol.solve_time_s)
+        wrenches.append(sol.wrenches)
+        ok += sol.success
+    return dict(control_ms_median=float(np.median(control_ms)),
+                qp_ms_median=float(np.median(qp_ms)),
+                control_ms_p90=float(np.percentile(control_ms, 90)),
+                qp_ms_p90=float(np.percentile(qp_ms, 90)),
+                successes=ok, steps=steps), np.array(wrenches)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", required=True, help="the JSON file to write")
+    parser.add_argument("--steps", type=int, default=300)
+    args = parser.parse_args(argv)
+    report, solutions = {"steps": args.steps}, {}
+    for solver in ("clarabel", "osqp"):
+        report[solver], solutions[solver] = _run(solver, args.steps)
+    # Accuracy: the largest wrench difference from Clarabel's (interior-point) optimum.
+    report["osqp"]["max_wrench_diff_vs_clarabel_N"] = float(
+        np.max(np.abs(solutions["osqp"] - solutions["clarabel"])))
+    report["qp_ms_ratio_osqp_over_clarabel"] = (report["osqp"]["qp_ms_median"]
+                                                / report["clarabel"]["qp_ms_median"])
+    with open(args.out, "w") as f:
+        json.dump(report, f, indent=2)
+    print(json.dumps(report, indent=2))
+
+
+if __name__ == "__main__":
+    main()

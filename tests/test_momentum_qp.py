@@ -1,0 +1,222 @@
+"""The momentum-based QP controller checked against the equations, recomputed with Drake.
+
+The fixture is the raw whole-body iCub of icub-models with a floating base
+(``benchmarks/momentum_qp.py``: ``floating_icub``), soles at z = 0. After a
+solve, the test recomputes independently of the controller's algebra:
+``vdot = M^-1 (B tau + sum J_c^T w_c - h)`` from Drake's mass matrix and bias
+terms, the rate of centroidal momentum by central differences of Drake's
+``CalcSpatialMomentumInWorldAboutPoint`` along ``(v, vdot)``, the contact
+accelerations ``J_c vdot + Jdot_c v``, and each wrench in its contact frame
+against the circular friction cone, the CoP rectangle and ``f_z >= f_min``.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import pathlib
+
+import numpy as np
+import pytest
+from pydrake.multibody.tree import JacobianWrtVariable
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.primitives import ConstantVectorSource
+
+from trajadv_drake.common.errors import InputError
+from trajadv_drake.method.contacts import Contact, centre_of_pressure, wrench_in_frame
+from trajadv_drake.method.momentum_controller import MomentumController, MomentumGains
+from trajadv_drake.method.momentum_qp import MomentumQP
+
+_spec = importlib.util.spec_from_file_location(
+    "momentum_qp_bench", pathlib.Path(__file__).parents[1] / "benchmarks" / "momentum_qp.py")
+bench = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(bench)
+
+TOL_N = 1e-3 * 9.81 * 33.0  # 1e-3 of the robot's weight, N (and Nm)
+
+
+@pytest.fixture(scope="module")
+def icub():
+    _, plant, q0 = bench.floating_icub()
+    return plant, q0
+
+
+def _state(plant, q0, seed=1, speed=0.02):
+    ctx = plant.CreateDefaultContext()
+    plant.SetPositions(ctx, q0)
+    plant.SetVelocities(ctx, speed * np.random.default_rng(seed).standard_normal(
+        plant.num_velocities()))
+    return ctx
+
+
+def _momentum(plant, q, v):
+    ctx = plant.CreateDefaultContext()
+    q = q.copy()
+    q[:4] /= np.linalg.norm(q[:4])  # the base quaternion (the first 4 positions)
+    plant.SetPositions(ctx, q)
+    plant.SetVelocities(ctx, v)
+    L = plant.CalcSpatialMomentumInWorldAboutPoint(
+        ctx, plant.CalcCenterOfMassPositionInWorld(ctx))
+    return np.concatenate([L.rotational(), L.translational()])
+
+
+def _recompute(plant, ctx, contacts, tau, wrenches):
+    """vdot, Hdot (finite differences) and contact accelerations, by Drake alone."""
+    kV, W = JacobianWrtVariable.kV, plant.world_frame()
+    M = plant.CalcMassMatrix(ctx)
+    h = plant.CalcBiasTerm(ctx) - plant.CalcGravityGeneralizedForces(ctx)
+    gen = plant.MakeActuationMatrix() @ tau
+    jac, bias = [], []
+    for i, c in enumerate(contacts):
+        frame = plant.GetFrameByName(c.frame)
+        J = plant.CalcJacobianSpatialVelocity(ctx, kV, frame, np.zeros(3), W, W)
+        gen = gen + J.T @ wrenches[6 * i:6 * i + 6]
+        jac.append(J)
+        bias.append(plant.CalcBiasSpatialAcceleration(ctx, kV, frame, np.zeros(3), W, W)
+                    .get_coeffs())
+    vdot = np.linalg.solve(M, gen - h)
+    q, v = plant.GetPositions(ctx), plant.GetVelocities(ctx)
+    qdot, eps = plant.MapVelocityToQDot(ctx, v), 1e-6
+    Hdot = (_momentum(plant, q + eps * qdot, v + eps * vdot)
+            - _momentum(plant, q - eps * qdot, v - eps * vdot)) / (2 * eps)
+    contact_acc = [J @ vdot + a for J, a in zip(jac, bias)]
+    return vdot, Hdot, contact_acc
+
+
+def _check_wrenches(plant, ctx, contacts, wrenches, active):
+    for i, c in enumerate(contacts):
+        w_W = wrenches[6 * i:6 * i + 6]
+        if not active[i]:
+            assert np.all(w_W == 0.0), f"inactive contact {c.frame} carries {w_W}"
+            continue
+        R_WC = plant.GetFrameByName(c.frame).CalcPoseInWorld(ctx).rotation().matrix()
+        w_C = wrench_in_frame(w_W, R_WC)
+        fz = w_C[5]
+        assert fz >= c.f_min - 1e-4
+        assert np.hypot(w_C[3], w_C[4]) <= c.mu * fz + 1e-4  # inside the true cone
+        x, y = centre_of_pressure(w_C)
+        assert c.x_range[0] - 1e-6 <= x <= c.x_range[1] + 1e-6
+        assert c.y_range[0] - 1e-6 <= y <= c.y_range[1] + 1e-6
+        assert abs(w_C[2]) <= c.mu_torsion * fz + 1e-4
+
+
+def _solve(plant, q0, com_acc, active, seed=1, **kwargs):
+    contacts = bench.contacts()
+    ctrl = MomentumController(plant, contacts, **kwargs)
+    ctx = _state(plant, q0, seed)
+    ref = np.concatenate([plant.CalcCenterOfMassPositionInWorld(ctx), np.zeros(3), com_acc])
+    tau, sol, terms, target = ctrl.compute(ctx, ref, np.asarray(active, bool),
+                                           q0[ctrl.dynamics.act_q], np.zeros(3))
+    return ctrl, ctx, contacts, tau, sol, target
+
+
+def test_feasible_demand_is_met_and_constraints_hold(icub):
+    plant, q0 = icub
+    active = [True, True, False]
+    ctrl, ctx, contacts, tau, sol, target = _solve(plant, q0, np.array([0.3, -0.2, 0.5]),
+                                                   active)
+    assert sol.success and not sol.torque_limits_relaxed
+    vdot, Hdot, contact_acc = _recompute(plant, ctx, contacts, tau, sol.wrenches)
+    assert np.max(np.abs(Hdot - target)) < TOL_N, (Hdot, target)
+    for i in (0, 1):  # the rigid contacts do not accelerate (Nava eq. 6)
+        assert np.max(np.abs(contact_acc[i])) < 1e-3, contact_acc[i]
+    _check_wrenches(plant, ctx, contacts, sol.wrenches, active)
+    assert np.all(np.abs(tau) <= bench.TORQUE_LIMIT + 1e-9)
+    # The QP's own constraint on the torques: tau is not clipped.
+    terms = ctrl.dynamics.calc(ctx, np.asarray(active), np.zeros(23))
+    assert terms.A.shape == (6, 18)
+
+
+def test_infeasible_pull_degrades_gracefully(icub):
+    plant, q0 = icub
+    active = [True, True, False]
+    # Falling faster than gravity would need the ground to pull the feet.
+    ctrl, ctx, contacts, tau, sol, target = _solve(plant, q0, np.array([0.0, 0.0, -15.0]),
+                                                   active)
+    assert sol.success
+    _check_wrenches(plant, ctx, contacts, sol.wrenches, active)
+    w = sol.wrenches.reshape(3, 6)
+    assert np.allclose(w[:2, 5], contacts[0].f_min, atol=1e-3)  # the least push
+    vdot, Hdot, _ = _recompute(plant, ctx, contacts, tau, sol.wrenches)
+    # The achieved rate is what the wrenches and gravity make, not the demand.
+    achieved = np.concatenate([np.zeros(3), w[:2, 3:].sum(0)]) + np.array(
+        [0, 0, 0, 0, 0, -9.81 * plant.CalcTotalMass(ctx)])
+    assert np.max(np.abs(Hdot[3:] - achieved[3:])) < TOL_N
+    assert abs(Hdot[5] - target[5]) > 100.0
+    assert np.all(np.abs(tau) <= bench.TORQUE_LIMIT + 1e-9)
+
+
+def test_friction_limited_push_and_three_contacts(icub):
+    plant, q0 = icub
+    # A sideways acceleration beyond mu g, with the (rotated) seat contact active too.
+    active = [True, True, True]
+    ctrl, ctx, contacts, tau, sol, target = _solve(plant, q0, np.array([6.0, 0.0, 0.0]),
+                                                   active, seed=3)
+    assert sol.success
+    _check_wrenches(plant, ctx, contacts, sol.wrenches, active)
+    _, _, contact_acc = _recompute(plant, ctx, contacts, tau, sol.wrenches)
+    assert max(np.max(np.abs(a)) for a in contact_acc) < 1e-3
+
+
+def test_the_program_is_built_once(icub):
+    plant, q0 = icub
+    ctrl = MomentumController(plant, bench.contacts(), solver="osqp")
+    prog = ctrl.qp.program
+    counts = (len(prog.GetAllCosts()), len(prog.GetAllConstraints()), prog.num_vars())
+    ctx = _state(plant, q0)
+    ref = np.concatenate([plant.CalcCenterOfMassPositionInWorld(ctx), np.zeros(6)])
+    for active in ([1, 1, 0], [1, 0, 1], [1, 1, 1]):
+        _, sol, _, _ = ctrl.compute(ctx, ref, np.asarray(active, bool),
+                                    q0[ctrl.dynamics.act_q], np.zeros(3))
+        assert sol.success
+        _check_wrenches(plant, ctx, bench.contacts(), sol.wrenches, active)
+    assert ctrl.qp.program is prog
+    assert (len(prog.GetAllCosts()), len(prog.GetAllConstraints()), prog.num_vars()) == counts
+
+
+def test_bad_arguments_are_one_line_input_errors(icub):
+    plant, _ = icub
+    with pytest.raises(InputError, match="x_range"):
+        Contact("l_contact", x_range=(0.1, -0.1), y_range=(-0.02, 0.02))
+    with pytest.raises(InputError, match="mu"):
+        Contact("l_contact", x_range=(-0.1, 0.1), y_range=(-0.02, 0.02), mu=0.0)
+    with pytest.raises(InputError, match="no frame named 'nowhere'"):
+        MomentumController(plant, [Contact("nowhere", (-0.1, 0.1), (-0.1, 0.1))])
+    with pytest.raises(InputError, match="gains.kp_posture"):
+        MomentumController(plant, bench.contacts(), gains=MomentumGains(kp_posture=[1.0, 2.0]))
+    with pytest.raises(InputError, match="solver"):
+        MomentumQP(bench.contacts(), 23, solver="qpoases")
+    with pytest.raises(InputError, match="period"):
+        MomentumController(plant, bench.contacts(), period=0.0)
+
+
+def test_standing_closed_loop_holds_the_com():
+    """The SAP plant at 1 ms on flat ground under the 10 ms controller, 1.5 s."""
+    builder, plant, q0 = bench.floating_icub(time_step=1e-3, ground=True)
+    ctrl = builder.AddSystem(MomentumController(plant, bench.contacts()))
+    ctx0 = plant.CreateDefaultContext()
+    plant.SetPositions(ctx0, q0)
+    com0 = plant.CalcCenterOfMassPositionInWorld(ctx0)
+    sources = {"com_reference": np.concatenate([com0, np.zeros(6)]),
+               "contacts_active": [1.0, 1.0, 0.0],
+               "posture_reference": q0[ctrl.dynamics.act_q]}
+    for port, value in sources.items():
+        src = builder.AddSystem(ConstantVectorSource(np.asarray(value, dtype=float)))
+        builder.Connect(src.get_output_port(), ctrl.GetInputPort(port))
+    builder.Connect(plant.get_state_output_port(), ctrl.GetInputPort("plant_state"))
+    builder.Connect(ctrl.GetOutputPort("tau"), plant.get_actuation_input_port())
+    diagram = builder.Build()
+    sim = Simulator(diagram)
+    context = sim.get_mutable_context()
+    plant_ctx = plant.GetMyMutableContextFromRoot(context)
+    plant.SetPositions(plant_ctx, q0)
+    worst, failures = 0.0, 0
+    for k in range(1, 16):
+        sim.AdvanceTo(0.1 * k)
+        com = plant.CalcCenterOfMassPositionInWorld(plant_ctx)
+        worst = max(worst, float(np.linalg.norm(com - com0)))
+        info = ctrl.GetOutputPort("qp_info").Eval(ctrl.GetMyContextFromRoot(context))
+        failures += info[0] < 0.5
+    assert worst < 0.01, worst
+    assert failures == 0
+    wrenches = ctrl.GetOutputPort("contact_wrenches").Eval(ctrl.GetMyContextFromRoot(context))
+    assert abs(wrenches[5] + wrenches[11] - 9.81 * plant.CalcTotalMass(plant_ctx)) < 20.0

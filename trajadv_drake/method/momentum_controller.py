@@ -1,0 +1,302 @@
+"""The momentum-based whole-body torque controller (Nava et al. IROS 2016).
+
+The authors' standup controller (``balancingControllerStandup.m`` of
+Yeshasvitvs/whole-body-controllers, branch ``andy_standup``) and balancing
+controller (``momentumBasedController.m`` of robotology/whole-body-controllers)
+in Drake terms, for any floating-base plant with 6 unactuated velocities:
+
+* the desired rate of centroidal momentum about the CoM, Drake order
+  ``[angular; linear]``: ``Hdot*_lin = m (xddot_d - K_P (x - x_d) - K_D
+  (xdot - xdot_d))``, ``Hdot*_ang = -K_D,ang H_ang - K_I,ang int H_ang``
+  (their ``HDotDes``/``LDot_star``);
+* the momentum equation ``Hdot = A f + W_g``, ``A_i = [I skew(p_i - x); 0 I]``
+  for a wrench ``[tau_i; f_i]`` at contact point ``p_i`` (their ``A``);
+* the torques as an affine map of the wrenches, from ``M vdot + h = B tau +
+  J_c^T f`` and the rigid contacts ``J_c vdot + Jdot_c v = 0`` (Nava eq. 6-7,
+  their ``Sigma`` and ``tauModel``)::
+
+      Lambda = J_c M^-1 B,  N = I - Lambda^+ Lambda,  Mbar = M_s - M_sb M_b^-1 M_bs
+      tau = Lambda^+ (J_c M^-1 (h - J_c^T f) - Jdot_c v) + N tau_0
+      tau_0 = h_s - M_sb M_b^-1 h_b - (J_s^T - M_sb M_b^-1 J_b^T) f + u_0
+
+  (``b`` the 6 base velocities, ``s`` the actuated ones), with the postural
+  task ``u_0 = -K_P,post (q_s - q_s,ref) - K_D,post qdot_s`` in the null space
+  of ``Lambda`` (the authors' ``tau_0``; their gain map ``impedances *
+  pinv(N Mbar) * N Mbar`` is this joint stiffness projected, so the stiffness
+  is applied directly and the projection is ``N``);
+* the QP of :class:`~.momentum_qp.MomentumQP` over the wrenches (momentum
+  task, then the torques' norm, the authors' cost; friction cones, CoP
+  rectangles, unilateral normals, torque limits).
+
+Every dynamics term is a MultibodyPlant call (mass matrix, bias term, gravity,
+CoM and its Jacobian, spatial momentum, frame Jacobians and bias
+accelerations).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.multibody.tree import JacobianWrtVariable
+from pydrake.systems.framework import LeafSystem, ValueProducer
+
+from ..common.errors import InputError
+from .contacts import Contact
+from .momentum_qp import MomentumQP
+
+PERIOD = 0.01  # the method's control period (the authors' Config.Ts)
+
+
+def _skew(r: np.ndarray) -> np.ndarray:
+    return np.array([[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]])
+
+
+def _vector(value, size: int, name: str) -> np.ndarray:
+    out = np.broadcast_to(np.asarray(value, dtype=float), (size,)).copy() \
+        if np.ndim(value) == 0 or np.size(value) == size else None
+    if out is None or not np.all(np.isfinite(out)):
+        raise InputError(f"{name} must be a finite scalar or {size} values, got {value!r}")
+    return out
+
+
+@dataclass(frozen=True)
+class MomentumGains:
+    """Gains; scalars broadcast. Defaults: critically damped CoM, the authors' angular gains."""
+
+    kp_com: object = 50.0  # 1/s^2 (the authors: 50-280, KD_COM = 2 sqrt(KP)/10)
+    kd_com: object = 2.0 * np.sqrt(50.0)  # 1/s
+    kd_angular: object = 2.0  # 1/s on H_ang (the authors' KD_AngularMomentum)
+    ki_angular: object = 1.0  # 1/s^2 on int H_ang (the authors' KP_AngularMomentum)
+    kp_posture: object = 20.0  # Nm/rad per actuated joint (the authors' impedances: 10-60)
+    kd_posture: object = 2.0  # Nm s/rad (the authors: 0, with Gazebo's joint damping)
+
+
+@dataclass
+class MomentumTerms:
+    """The dynamics terms of one step (world frame, Drake's [angular; linear])."""
+
+    mass: float
+    com: np.ndarray  # x (3)
+    com_velocity: np.ndarray  # xdot (3)
+    momentum: np.ndarray  # H about the CoM (6)
+    gravity_wrench: np.ndarray  # W_g (6)
+    A: np.ndarray  # 6 x 6n
+    Sigma: np.ndarray  # nu x 6n (zero columns for inactive contacts)
+    tau_model: np.ndarray  # nu
+    rotations: list  # R_WC per contact
+
+
+class MomentumDynamics:
+    """Computes :class:`MomentumTerms` from a plant context (no state of its own)."""
+
+    def __init__(self, plant: MultibodyPlant, contacts: Sequence[Contact],
+                 pinv_damping: float = 1e-3):
+        if not isinstance(plant, MultibodyPlant) or not plant.is_finalized():
+            raise InputError("plant must be a finalized MultibodyPlant")
+        if not (np.isfinite(pinv_damping) and pinv_damping >= 0.0):
+            raise InputError(f"pinv_damping must be >= 0, got {pinv_damping!r}")
+        self.plant = plant
+        self.contacts = tuple(contacts)
+        self._frames = []
+        for c in self.contacts:
+            if not plant.HasFrameNamed(c.frame):
+                raise InputError(f"contacts: the plant has no frame named {c.frame!r}")
+            self._frames.append(plant.GetFrameByName(c.frame))
+        nv, nu = plant.num_velocities(), plant.num_actuated_dofs()
+        self.act_v, self.act_q = [], []
+        for a in plant.GetJointActuatorIndices():
+            joint = plant.get_joint_actuator(a).joint()
+            if joint.num_velocities() != 1 or joint.num_positions() != 1:
+                raise InputError(f"plant: actuated joint {joint.name()!r} is not 1-dof")
+            self.act_v.append(joint.velocity_start())
+            self.act_q.append(joint.position_start())
+        self.base_v = [i for i in range(nv) if i not in set(self.act_v)]
+        if len(self.base_v) != 6 or nu + 6 != nv:
+            raise InputError(f"plant must have exactly 6 unactuated velocities (a floating "
+                             f"base), has {len(self.base_v)}")
+        self.damping2 = float(pinv_damping) ** 2
+        self._zero = np.zeros(3)
+        g = plant.gravity_field().gravity_vector()
+        self._g = np.asarray(g, dtype=float)
+
+    def calc(self, ctx, active: Sequence[bool], u0: np.ndarray) -> MomentumTerms:
+        plant, W = self.plant, self.plant.world_frame()
+        kV = JacobianWrtVariable.kV
+        v = plant.GetVelocities(ctx)
+        M = plant.CalcMassMatrix(ctx)
+        h = plant.CalcBiasTerm(ctx) - plant.CalcGravityGeneralizedForces(ctx)
+        mass = plant.CalcTotalMass(ctx)
+        com = plant.CalcCenterOfMassPositionInWorld(ctx)
+        com_dot = plant.CalcJacobianCenterOfMassTranslationalVelocity(ctx, kV, W, W) @ v
+        L = plant.CalcSpatialMomentumInWorldAboutPoint(ctx, com)
+        momentum = np.concatenate([L.rotational(), L.translational()])
+        n = len(self.contacts)
+        A = np.zeros((6, 6 * n))
+        rotations, jac, bias, cols = [], [], [], []
+        for i, frame in enumerate(self._frames):
+            X_WC = frame.CalcPoseInWorld(ctx)
+            rotations.append(X_WC.rotation().matrix())
+            A[:3, 6 * i:6 * i + 3] = A[3:, 6 * i + 3:6 * i + 6] = np.eye(3)
+            A[:3, 6 * i + 3:6 * i + 6] = _skew(X_WC.translation() - com)
+            if active[i]:
+                jac.append(plant.CalcJacobianSpatialVelocity(ctx, kV, frame, self._zero, W, W))
+                bias.append(plant.CalcBiasSpatialAcceleration(
+                    ctx, kV, frame, self._zero, W, W).get_coeffs())
+                cols.extend(range(6 * i, 6 * i + 6))
+        s, b = self.act_v, self.base_v
+        Mb_inv_Mbs = np.linalg.solve(M[np.ix_(b, b)], np.column_stack([M[np.ix_(b, s)], h[b]]))
+        M_sb_Mb_inv_hb = M[np.ix_(s, b)] @ Mb_inv_Mbs[:, -1]
+        nu = len(s)
+        Sigma = np.zeros((nu, 6 * n))
+        if jac:
+            Jc, Jdv = np.vstack(jac), np.concatenate(bias)
+            Minv_rhs = np.linalg.solve(M, np.column_stack([Jc.T, h]))  # M^-1 [Jc^T, h]
+            Jc_Minv_JcT, Jc_Minv_h = Jc @ Minv_rhs[:, :-1], Jc @ Minv_rhs[:, -1]
+            Lam = Minv_rhs[s, :-1].T  # J_c M^-1 B (M symmetric)
+            Lam_pinv = Lam.T @ np.linalg.inv(Lam @ Lam.T + self.damping2 * np.eye(len(Lam)))
+            N = np.eye(nu) - Lam_pinv @ Lam
+            # J_s^T - M_sb M_b^-1 J_b^T, the wrench's map in the joint dynamics (Jbar).
+            Jbar_T = Jc[:, s].T - Mb_inv_Mbs[:, :-1].T @ Jc[:, b].T
+            Sigma[:, cols] = -(Lam_pinv @ Jc_Minv_JcT + N @ Jbar_T)
+            tau_model = Lam_pinv @ (Jc_Minv_h - Jdv) + N @ (h[s] - M_sb_Mb_inv_hb + u0)
+        else:
+            tau_model = h[s] - M_sb_Mb_inv_hb + u0
+        gravity_wrench = np.concatenate([np.zeros(3), mass * self._g])
+        return MomentumTerms(mass=mass, com=com, com_velocity=com_dot, momentum=momentum,
+                             gravity_wrench=gravity_wrench, A=A, Sigma=Sigma,
+                             tau_model=tau_model, rotations=rotations)
+
+
+def desired_momentum_rate(terms: MomentumTerms, gains: MomentumGains, com_reference,
+                          angular_integral) -> np.ndarray:
+    """``Hdot*`` (Nava eq. 12; the authors' ``HDotDes``), ``[angular; linear]``."""
+    x_d, xdot_d, xddot_d = com_reference[:3], com_reference[3:6], com_reference[6:9]
+    lin = terms.mass * (xddot_d - np.asarray(gains.kp_com) * (terms.com - x_d)
+                        - np.asarray(gains.kd_com) * (terms.com_velocity - xdot_d))
+    ang = (-np.asarray(gains.kd_angular) * terms.momentum[:3]
+           - np.asarray(gains.ki_angular) * angular_integral)
+    return np.concatenate([ang, lin])
+
+
+class MomentumController(LeafSystem):
+    """Joint torques from the momentum-based QP, a periodic discrete update.
+
+    Inputs: ``plant_state`` ``[q; v]``; ``com_reference`` ``[x_d; xdot_d;
+    xddot_d]`` (9, world); ``contacts_active`` (one 0/1 flag per contact, in
+    the order of ``contacts``; > 0.5 is active); ``posture_reference`` (the
+    actuated joints' positions, actuator order). Outputs (all held in the
+    discrete state, so no direct feedthrough and no algebraic loop with the
+    plant): ``tau`` (nu); ``contact_wrenches`` (6 per contact, ``[tau; f]`` in
+    the world at the contact frame's origin); ``momentum_rate`` (``A f + W_g``,
+    what the wrenches make) and ``momentum_rate_desired`` (``Hdot*``), both
+    ``[angular; linear]`` about the CoM; ``qp_info`` ``[success,
+    solve_time_ms, torque_limits_relaxed]``.
+
+    .. pydrake_system::
+
+        name: momentum_controller
+        input_ports:
+        - plant_state
+        - com_reference
+        - contacts_active
+        - posture_reference
+        output_ports:
+        - tau
+        - contact_wrenches
+        - momentum_rate
+        - momentum_rate_desired
+        - qp_info
+    """
+
+    def __init__(self, plant: MultibodyPlant, contacts: Sequence[Contact], *,
+                 gains: MomentumGains = MomentumGains(), period: float = PERIOD,
+                 torque_limits=None, solver: str = "clarabel",
+                 momentum_weight: float = 1.0, torque_weight: float = 1e-3,
+                 wrench_regularization: float = 1e-6, pinv_damping: float = 1e-3):
+        super().__init__()
+        if not isinstance(gains, MomentumGains):
+            raise InputError(f"gains must be a MomentumGains, got {type(gains).__name__}")
+        if not (np.isfinite(period) and period > 0.0):
+            raise InputError(f"period must be a positive number of seconds, got {period!r}")
+        self._dyn = MomentumDynamics(plant, contacts, pinv_damping)
+        nu, n = plant.num_actuated_dofs(), len(self._dyn.contacts)
+        if torque_limits is None:
+            torque_limits = [plant.get_joint_actuator(a).effort_limit()
+                             for a in plant.GetJointActuatorIndices()]
+        self._tau_max = _vector(torque_limits, nu, "torque_limits")
+        if np.any(self._tau_max <= 0.0):
+            raise InputError("torque_limits must be positive")
+        self._gains = MomentumGains(
+            *(_vector(getattr(gains, k), size, f"gains.{k}") for k, size in (
+                ("kp_com", 3), ("kd_com", 3), ("kd_angular", 3), ("ki_angular", 3),
+                ("kp_posture", nu), ("kd_posture", nu))))
+        self._qp = MomentumQP(contacts, nu, solver=solver, momentum_weight=momentum_weight,
+                              torque_weight=torque_weight,
+                              wrench_regularization=wrench_regularization)
+        self._period = float(period)
+        self._state = self.DeclareVectorInputPort("plant_state", plant.num_multibody_states())
+        self._com_ref = self.DeclareVectorInputPort("com_reference", 9)
+        self._active = self.DeclareVectorInputPort("contacts_active", n)
+        self._posture = self.DeclareVectorInputPort("posture_reference", nu)
+        # The plant context for the dynamics calls, one per Context.
+        self._plant_context = self.DeclareCacheEntry(
+            "plant_context", ValueProducer(
+                allocate=AbstractValue.Make(plant.CreateDefaultContext()).Clone,
+                calc=self._set_plant_state),
+            prerequisites_of_calc={self._state.ticket()})
+        sizes = {"tau": nu, "contact_wrenches": 6 * n, "momentum_rate": 6,
+                 "momentum_rate_desired": 6, "qp_info": 3}
+        self._groups = {}
+        for name, size in sizes.items():
+            self._groups[name] = self.DeclareDiscreteState(num_state_variables=size)
+            self.DeclareStateOutputPort(name=name, state_index=self._groups[name])
+        self._integral = self.DeclareDiscreteState(num_state_variables=3)  # int H_ang dt
+        self.DeclarePeriodicDiscreteUpdateEvent(period_sec=self._period, offset_sec=0.0,
+                                                update=self._update)
+
+    @property
+    def qp(self) -> MomentumQP:
+        return self._qp
+
+    @property
+    def dynamics(self) -> MomentumDynamics:
+        return self._dyn
+
+    def _set_plant_state(self, context, value):
+        self._dyn.plant.SetPositionsAndVelocities(value.get_mutable_value(),
+                                                  self._state.Eval(context))
+
+    def compute(self, plant_context, com_reference, active, posture, integral):
+        """One step: ``(tau, QPSolution, terms, Hdot*)`` at ``plant_context``."""
+        dyn, gains = self._dyn, self._gains
+        q, v = dyn.plant.GetPositions(plant_context), dyn.plant.GetVelocities(plant_context)
+        u0 = (-gains.kp_posture * (q[dyn.act_q] - posture) - gains.kd_posture * v[dyn.act_v])
+        terms = dyn.calc(plant_context, active, u0)
+        target = desired_momentum_rate(terms, gains, com_reference, integral)
+        self._qp.update(terms.A, target - terms.gravity_wrench, terms.Sigma, terms.tau_model,
+                        terms.rotations, active, -self._tau_max, self._tau_max)
+        solution = self._qp.solve()
+        tau = np.clip(terms.tau_model + terms.Sigma @ solution.wrenches,
+                      -self._tau_max, self._tau_max)
+        return tau, solution, terms, target
+
+    def _update(self, context, discrete_state):
+        active = self._active.Eval(context) > 0.5
+        integral = context.get_discrete_state(self._integral).get_value()
+        tau, sol, terms, target = self.compute(
+            self._plant_context.Eval(context), self._com_ref.Eval(context), active,
+            self._posture.Eval(context), integral)
+        g = self._groups
+        discrete_state.set_value(g["tau"], tau)
+        discrete_state.set_value(g["contact_wrenches"], sol.wrenches)
+        discrete_state.set_value(g["momentum_rate"],
+                                 terms.A @ sol.wrenches + terms.gravity_wrench)
+        discrete_state.set_value(g["momentum_rate_desired"], target)
+        discrete_state.set_value(g["qp_info"], [float(sol.success), 1e3 * sol.solve_time_s,
+                                                float(sol.torque_limits_relaxed)])
+        discrete_state.set_value(self._integral,
+                                 integral + self._period * terms.momentum[:3])

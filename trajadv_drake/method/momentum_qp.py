@@ -1,0 +1,179 @@
+"""The momentum-based controller's QP over the contact wrenches (built once).
+
+Decision variables: the stacked contact wrenches ``f = [w_1; ...; w_n]``,
+each ``w_i = [tau_i; f_i]`` expressed in the world at its contact frame's
+origin (6 per contact, fixed at construction). The joint torques are affine
+in them, ``tau = tau_model + Sigma f`` (Nava et al. 2016 eq. 6-7; the
+``Sigma``/``tauModel`` of ``momentumBasedController.m`` and
+``balancingControllerStandup.m``), so ``vdot`` is eliminated analytically
+and the QP stays small, as in the authors' controller.
+
+Cost (one quadratic, the authors' two QPs of ``momentumBasedController.m``
+merged into one weighted problem)::
+
+    w_H |A f - (Hdot* - W_g)|^2 + w_tau |tau_model + Sigma f|^2 + w_f |f|^2
+
+``A f + W_g`` is the rate of centroidal momentum about the CoM (Drake order
+``[angular; linear]``) for the wrenches ``f`` and the gravity wrench ``W_g``;
+the authors' two-feet QP imposes it exactly (``f = pinv(A) (Hdot* - W_g) +
+N_A f_0``) and minimizes the torques' norm, their one-foot QP minimizes the
+momentum error. A heavy ``w_H`` over a light ``w_tau`` gives the first when
+the demand is feasible and the second's graceful least-squares answer when it
+is not (a CoM acceleration that would need a pull on the ground), with every
+constraint still holding. ``w_f`` is the authors' ``Reg.HessianQP``.
+
+Constraints: each active contact's wrench inside its friction cone and CoP
+rectangle with ``f_z >= f_min`` (:mod:`.contacts`); an inactive contact's
+wrench bounded to zero (its inequality rows relaxed to +-inf); the torques
+within their limits, ``tau_min - tau_model <= Sigma f <= tau_max - tau_model``.
+If the torque limits make the problem infeasible, they are relaxed for that
+step (the caller clips the torques) and the result says so.
+
+Every step only updates coefficients of the bindings made at construction
+(``UpdateCoefficients``, ``set_bounds``); the program is never rebuilt.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from pydrake.solvers import (
+    ClarabelSolver,
+    MathematicalProgram,
+    OsqpSolver,
+    SolverOptions,
+)
+
+from ..common.errors import InputError
+from .contacts import Contact, world_constraints
+
+SOLVERS = ("clarabel", "osqp")
+
+
+@dataclass
+class QPSolution:
+    """One solve: the wrenches, whether they are the solver's optimum, and its cost."""
+
+    wrenches: np.ndarray = field(default_factory=lambda: np.zeros(0))  # (6 n,)
+    success: bool = False
+    torque_limits_relaxed: bool = False
+    solve_time_s: float = 0.0  # the solver calls of this step, wall clock
+    status: str = "not solved"
+
+
+class MomentumQP:
+    """The wrench QP: fixed-size variables, coefficients updated every step."""
+
+    def __init__(self, contacts: Sequence[Contact], num_torques: int, *,
+                 solver: str = "clarabel", momentum_weight: float = 1.0,
+                 torque_weight: float = 1e-3, wrench_regularization: float = 1e-6):
+        if not contacts or not all(isinstance(c, Contact) for c in contacts):
+            raise InputError("contacts must be a non-empty sequence of Contact")
+        if not (isinstance(num_torques, int) and num_torques > 0):
+            raise InputError(f"num_torques must be a positive integer, got {num_torques!r}")
+        if solver not in SOLVERS:
+            raise InputError(f"solver must be one of {SOLVERS}, got {solver!r}")
+        for name, value in (("momentum_weight", momentum_weight),
+                            ("torque_weight", torque_weight),
+                            ("wrench_regularization", wrench_regularization)):
+            if not (np.isfinite(value) and value >= 0.0):
+                raise InputError(f"{name} must be a finite number >= 0, got {value!r}")
+        if momentum_weight == 0.0 and wrench_regularization == 0.0 and torque_weight == 0.0:
+            raise InputError("momentum_weight, torque_weight, wrench_regularization are all 0")
+        self.contacts = tuple(contacts)
+        self.num_torques = num_torques
+        self.weights = (float(momentum_weight), float(torque_weight),
+                        float(wrench_regularization))
+        n = 6 * len(self.contacts)
+        self._local = [c.local_constraints() for c in self.contacts]
+        self._prog = prog = MathematicalProgram()
+        self._f = f = prog.NewContinuousVariables(n, "f")
+        self._cost = prog.AddQuadraticCost(np.eye(n), np.zeros(n), f, is_convex=True)
+        self._contact_rows = []
+        for i, (G, g) in enumerate(self._local):
+            self._contact_rows.append(prog.AddLinearConstraint(
+                G, np.full(len(g), -np.inf), g, f[6 * i:6 * i + 6]))
+        self._torque_rows = prog.AddLinearConstraint(
+            np.ones((num_torques, n)), np.full(num_torques, -np.inf),
+            np.full(num_torques, np.inf), f)
+        self._bounds = prog.AddBoundingBoxConstraint(
+            np.full(n, -np.inf), np.full(n, np.inf), f)
+        self._solver = ClarabelSolver() if solver == "clarabel" else OsqpSolver()
+        self._options = SolverOptions()
+        if solver == "osqp":
+            # Tight tolerances and solution polishing: the wrenches feed the
+            # torques directly, so the default 1e-3-level accuracy is too coarse.
+            for key, value in (("eps_abs", 1e-6), ("eps_rel", 1e-6),
+                               ("polishing", 1), ("max_iter", 20000)):
+                self._options.SetOption(OsqpSolver.id(), key, value)
+        self._tau_limits = (np.full(num_torques, -np.inf), np.full(num_torques, np.inf))
+        self._guess = np.zeros(n)
+        self._inactive = np.zeros(n, dtype=bool)
+
+    @property
+    def num_wrenches(self) -> int:
+        return 6 * len(self.contacts)
+
+    @property
+    def program(self) -> MathematicalProgram:
+        """The program made at construction (the same object every step)."""
+        return self._prog
+
+    def update(self, A: np.ndarray, momentum_target: np.ndarray, Sigma: np.ndarray,
+               tau_model: np.ndarray, rotations: Sequence[np.ndarray],
+               active: Sequence[bool], tau_min: np.ndarray, tau_max: np.ndarray) -> None:
+        """Set this step's coefficients.
+
+        ``A`` (6 x 6n) maps the wrenches to the rate of centroidal momentum,
+        ``momentum_target = Hdot* - W_g``; ``Sigma`` (nu x 6n) and
+        ``tau_model`` (nu) give ``tau``; ``rotations[i]`` is ``R_WC`` of
+        contact i; ``active[i]`` whether it carries a wrench.
+        """
+        n, nu = self.num_wrenches, self.num_torques
+        w_H, w_tau, w_f = self.weights
+        # 0.5 f^T Q f + b^T f equals half the cost above (constant dropped).
+        Q = 2.0 * (w_H * A.T @ A + w_tau * Sigma.T @ Sigma + w_f * np.eye(n))
+        b = 2.0 * (-w_H * A.T @ momentum_target + w_tau * Sigma.T @ tau_model)
+        self._cost.evaluator().UpdateCoefficients(0.5 * (Q + Q.T), b, 0.0, True)
+        lower, upper = np.full(n, -np.inf), np.full(n, np.inf)
+        for i, ((G, g), binding) in enumerate(zip(self._local, self._contact_rows)):
+            rows = world_constraints(G, rotations[i])
+            if active[i]:
+                binding.evaluator().UpdateCoefficients(rows, np.full(len(g), -np.inf), g)
+            else:
+                binding.evaluator().UpdateCoefficients(
+                    rows, np.full(len(g), -np.inf), np.full(len(g), np.inf))
+                lower[6 * i:6 * i + 6] = upper[6 * i:6 * i + 6] = 0.0
+        self._bounds.evaluator().set_bounds(lower, upper)
+        self._inactive = upper == 0.0
+        self._tau_limits = (np.asarray(tau_min) - tau_model, np.asarray(tau_max) - tau_model)
+        self._torque_rows.evaluator().UpdateCoefficients(Sigma, *self._tau_limits)
+        assert Sigma.shape == (nu, n)
+
+    def solve(self) -> QPSolution:
+        """Solve with this step's coefficients (torque limits relaxed if infeasible)."""
+        start = time.perf_counter()
+        result = self._solver.Solve(self._prog, self._guess, self._options)
+        relaxed = False
+        if not result.is_success():
+            relaxed = True
+            nu = self.num_torques
+            self._torque_rows.evaluator().UpdateLowerBound(np.full(nu, -np.inf))
+            self._torque_rows.evaluator().UpdateUpperBound(np.full(nu, np.inf))
+            result = self._solver.Solve(self._prog, self._guess, self._options)
+            self._torque_rows.evaluator().UpdateLowerBound(self._tau_limits[0])
+            self._torque_rows.evaluator().UpdateUpperBound(self._tau_limits[1])
+        elapsed = time.perf_counter() - start
+        success = result.is_success()
+        # A failed solve keeps the last optimum (reported as not a success).
+        wrenches = result.GetSolution(self._f) if success else self._guess.copy()
+        wrenches = np.array(wrenches, dtype=float)
+        wrenches[self._inactive] = 0.0  # exactly, not to the solver's tolerance
+        if success:
+            self._guess = wrenches
+        return QPSolution(wrenches=wrenches.copy(), success=success,
+                          torque_limits_relaxed=relaxed, solve_time_s=elapsed,
+                          status=str(result.get_solution_result()))

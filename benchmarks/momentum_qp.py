@@ -18,8 +18,11 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
+import platform
 import time
 import xml.etree.ElementTree as ET
+from importlib.metadata import version
 
 import icub_models
 import numpy as np
@@ -139,22 +142,53 @@ def _run(solver: str, steps: int, seed: int = 0):
     com0 = plant.CalcCenterOfMassPositionInWorld(ctx)
     posture = q0[dyn.act_q]
     active = np.array([True, True, False])
-    control_ms, qp_ms, wrenches, ok = [], [], [], 0
+    control_ms, qp_ms, taus, residuals, ok = [], [], [], [], 0
     for _ in range(steps):
         plant.SetPositions(ctx, q0)
-        plant.SetVelocities(ctx, 0.05 * rng.standard_normal(plant.num_velocities()))
+        plant.SetVelocities(ctx, 0.02 * rng.standard_normal(plant.num_velocities()))
         ref = np.concatenate([com0 + 0.01 * rng.standard_normal(3), np.zeros(6)])
         start = time.perf_counter()
-        _, sol, _, _ = ctrl.compute(ctx, ref, active, posture, np.zeros(3))
+        tau, sol, terms, target = ctrl.compute(ctx, ref, active, posture, np.zeros(3))
         control_ms.append(1e3 * (time.perf_counter() - start))
         qp_ms.append(1e3 * sol.solve_time_s)
-        wrenches.append(sol.wrenches)
+        taus.append(tau)
+        residuals.append(np.linalg.norm(terms.A @ sol.wrenches + terms.gravity_wrench - target))
         ok += sol.success
     return dict(control_ms_median=float(np.median(control_ms)),
                 qp_ms_median=float(np.median(qp_ms)),
                 control_ms_p90=float(np.percentile(control_ms, 90)),
                 qp_ms_p90=float(np.percentile(qp_ms, 90)),
-                successes=ok, steps=steps), np.array(wrenches)
+                momentum_residual_median=float(np.median(residuals)),
+                successes=ok, steps=steps), np.array(taus), np.array(residuals)
+
+
+def _closed_loop(seconds: float = 1.0):
+    """Wall time of the standing loop (SAP at 1 ms, the controller at 10 ms)."""
+    from pydrake.systems.analysis import Simulator
+    from pydrake.systems.primitives import ConstantVectorSource
+
+    builder, plant, q0 = floating_icub(time_step=1e-3, ground=True)
+    ctrl = builder.AddSystem(MomentumController(plant, contacts()))
+    ctx = plant.CreateDefaultContext()
+    plant.SetPositions(ctx, q0)
+    com0 = plant.CalcCenterOfMassPositionInWorld(ctx)
+    for port, value in (("com_reference", np.concatenate([com0, np.zeros(6)])),
+                        ("contacts_active", [1.0, 1.0, 0.0]),
+                        ("posture_reference", q0[ctrl.dynamics.act_q])):
+        src = builder.AddSystem(ConstantVectorSource(np.asarray(value, dtype=float)))
+        builder.Connect(src.get_output_port(), ctrl.GetInputPort(port))
+    builder.Connect(plant.get_state_output_port(), ctrl.GetInputPort("plant_state"))
+    builder.Connect(ctrl.GetOutputPort("tau"), plant.get_actuation_input_port())
+    sim = Simulator(builder.Build())
+    plant.SetPositions(plant.GetMyMutableContextFromRoot(sim.get_mutable_context()), q0)
+    sim.Initialize()
+    start = time.perf_counter()
+    sim.AdvanceTo(seconds)
+    wall = time.perf_counter() - start
+    com = plant.CalcCenterOfMassPositionInWorld(
+        plant.GetMyContextFromRoot(sim.get_context()))
+    return dict(simulated_s=seconds, wall_s=wall, realtime_factor=seconds / wall,
+                com_drift_m=float(np.linalg.norm(com - com0)))
 
 
 def main(argv=None):
@@ -162,14 +196,23 @@ def main(argv=None):
     parser.add_argument("--out", required=True, help="the JSON file to write")
     parser.add_argument("--steps", type=int, default=300)
     args = parser.parse_args(argv)
-    report, solutions = {"steps": args.steps}, {}
+    report = {"machine": {"cores": os.cpu_count(), "python": platform.python_version(),
+                          "drake": version("drake"),
+                          "load_average_before": list(os.getloadavg())},
+              "steps": args.steps}
+    taus, residuals = {}, {}
     for solver in ("clarabel", "osqp"):
-        report[solver], solutions[solver] = _run(solver, args.steps)
-    # Accuracy: the largest wrench difference from Clarabel's (interior-point) optimum.
-    report["osqp"]["max_wrench_diff_vs_clarabel_N"] = float(
-        np.max(np.abs(solutions["osqp"] - solutions["clarabel"])))
+        report[solver], taus[solver], residuals[solver] = _run(solver, args.steps)
+    # Accuracy against Clarabel's (interior-point) optimum: the torques and the
+    # momentum residual |A f + W_g - Hdot*| the solutions give.
+    report["osqp"]["max_tau_diff_vs_clarabel_Nm"] = float(
+        np.max(np.abs(taus["osqp"] - taus["clarabel"])))
+    report["osqp"]["max_momentum_residual_diff_vs_clarabel"] = float(
+        np.max(np.abs(residuals["osqp"] - residuals["clarabel"])))
     report["qp_ms_ratio_osqp_over_clarabel"] = (report["osqp"]["qp_ms_median"]
                                                 / report["clarabel"]["qp_ms_median"])
+    report["closed_loop_standing"] = _closed_loop()
+    report["machine"]["load_average_after"] = list(os.getloadavg())
     with open(args.out, "w") as f:
         json.dump(report, f, indent=2)
     print(json.dumps(report, indent=2))

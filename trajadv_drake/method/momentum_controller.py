@@ -119,6 +119,7 @@ class MomentumDynamics:
             raise InputError(f"plant must have exactly 6 unactuated velocities (a floating "
                              f"base), has {len(self.base_v)}")
         self.damping2 = float(pinv_damping) ** 2
+        self._bb, self._bs = np.ix_(self.base_v, self.base_v), np.ix_(self.base_v, self.act_v)
         self._zero = np.zeros(3)
         g = plant.gravity_field().gravity_vector()
         self._g = np.asarray(g, dtype=float)
@@ -126,14 +127,13 @@ class MomentumDynamics:
     def calc(self, ctx, active: Sequence[bool], u0: np.ndarray) -> MomentumTerms:
         plant, W = self.plant, self.plant.world_frame()
         kV = JacobianWrtVariable.kV
-        v = plant.GetVelocities(ctx)
         M = plant.CalcMassMatrix(ctx)
         h = plant.CalcBiasTerm(ctx) - plant.CalcGravityGeneralizedForces(ctx)
         mass = plant.CalcTotalMass(ctx)
         com = plant.CalcCenterOfMassPositionInWorld(ctx)
-        com_dot = plant.CalcJacobianCenterOfMassTranslationalVelocity(ctx, kV, W, W) @ v
         L = plant.CalcSpatialMomentumInWorldAboutPoint(ctx, com)
         momentum = np.concatenate([L.rotational(), L.translational()])
+        com_dot = momentum[3:] / mass  # the CoM velocity is the linear momentum over m
         n = len(self.contacts)
         A = np.zeros((6, 6 * n))
         rotations, jac, bias, cols = [], [], [], []
@@ -148,8 +148,8 @@ class MomentumDynamics:
                     ctx, kV, frame, self._zero, W, W).get_coeffs())
                 cols.extend(range(6 * i, 6 * i + 6))
         s, b = self.act_v, self.base_v
-        Mb_inv_Mbs = np.linalg.solve(M[np.ix_(b, b)], np.column_stack([M[np.ix_(b, s)], h[b]]))
-        M_sb_Mb_inv_hb = M[np.ix_(s, b)] @ Mb_inv_Mbs[:, -1]
+        Mb_inv_Mbs = np.linalg.solve(M[self._bb], np.column_stack([M[self._bs], h[b]]))
+        M_sb_Mb_inv_hb = M[self._bs].T @ Mb_inv_Mbs[:, -1]
         nu = len(s)
         Sigma = np.zeros((nu, 6 * n))
         if jac:

@@ -92,24 +92,29 @@ class MomentumQP:
         self._prog = prog = MathematicalProgram()
         self._f = f = prog.NewContinuousVariables(n, "f")
         self._cost = prog.AddQuadraticCost(np.eye(n), np.zeros(n), f, is_convex=True)
-        self._contact_rows = []
-        for i, (G, g) in enumerate(self._local):
-            self._contact_rows.append(prog.AddLinearConstraint(
-                G, np.full(len(g), -np.inf), g, f[6 * i:6 * i + 6]))
-        self._torque_rows = prog.AddLinearConstraint(
-            np.ones((num_torques, n)), np.full(num_torques, -np.inf),
-            np.full(num_torques, np.inf), f)
+        # One binding for all the inequality rows: the contacts' (stacked) and
+        # the torques', so each step updates one coefficient matrix.
+        self._rows = [len(g) for _, g in self._local]
+        m = sum(self._rows)
+        self._A_rows = np.zeros((m + num_torques, n))
+        self._ub_contacts = np.concatenate([g for _, g in self._local])
+        self._inequalities = prog.AddLinearConstraint(
+            self._A_rows, np.full(m + num_torques, -np.inf),
+            np.full(m + num_torques, np.inf), f)
         self._bounds = prog.AddBoundingBoxConstraint(
             np.full(n, -np.inf), np.full(n, np.inf), f)
         self._solver = ClarabelSolver() if solver == "clarabel" else OsqpSolver()
         self._options = SolverOptions()
+        if solver == "clarabel":
+            # The rows are already of unit scale (cone, CoP, torque rows), and
+            # Clarabel's equilibration costs more than it saves at this size.
+            self._options.SetOption(ClarabelSolver.id(), "equilibrate_enable", False)
         if solver == "osqp":
             # Tight tolerances and solution polishing: the wrenches feed the
             # torques directly, so the default 1e-3-level accuracy is too coarse.
             for key, value in (("eps_abs", 1e-6), ("eps_rel", 1e-6),
                                ("polishing", 1), ("max_iter", 20000)):
                 self._options.SetOption(OsqpSolver.id(), key, value)
-        self._tau_limits = (np.full(num_torques, -np.inf), np.full(num_torques, np.inf))
         self._guess = np.zeros(n)
         self._inactive = np.zeros(n, dtype=bool)
 
@@ -139,19 +144,24 @@ class MomentumQP:
         b = 2.0 * (-w_H * A.T @ momentum_target + w_tau * Sigma.T @ tau_model)
         self._cost.evaluator().UpdateCoefficients(0.5 * (Q + Q.T), b, 0.0, True)
         lower, upper = np.full(n, -np.inf), np.full(n, np.inf)
-        for i, ((G, g), binding) in enumerate(zip(self._local, self._contact_rows)):
-            rows = world_constraints(G, rotations[i])
+        A_rows, m = self._A_rows, len(self._ub_contacts)
+        ub = np.full(m + nu, np.inf)
+        row = 0
+        for i, (G, _) in enumerate(self._local):
+            k = self._rows[i]
+            A_rows[row:row + k, 6 * i:6 * i + 6] = world_constraints(G, rotations[i])
             if active[i]:
-                binding.evaluator().UpdateCoefficients(rows, np.full(len(g), -np.inf), g)
-            else:
-                binding.evaluator().UpdateCoefficients(
-                    rows, np.full(len(g), -np.inf), np.full(len(g), np.inf))
+                ub[row:row + k] = self._ub_contacts[row:row + k]
+            else:  # its rows relaxed, its wrench bounded to zero
                 lower[6 * i:6 * i + 6] = upper[6 * i:6 * i + 6] = 0.0
+            row += k
+        A_rows[m:] = Sigma
+        lb = np.full(m + nu, -np.inf)
+        lb[m:], ub[m:] = np.asarray(tau_min) - tau_model, np.asarray(tau_max) - tau_model
+        self._lb, self._ub = lb, ub
+        self._inequalities.evaluator().UpdateCoefficients(A_rows, lb, ub)
         self._bounds.evaluator().set_bounds(lower, upper)
         self._inactive = upper == 0.0
-        self._tau_limits = (np.asarray(tau_min) - tau_model, np.asarray(tau_max) - tau_model)
-        self._torque_rows.evaluator().UpdateCoefficients(Sigma, *self._tau_limits)
-        assert Sigma.shape == (nu, n)
 
     def solve(self) -> QPSolution:
         """Solve with this step's coefficients (torque limits relaxed if infeasible)."""
@@ -160,12 +170,11 @@ class MomentumQP:
         relaxed = False
         if not result.is_success():
             relaxed = True
-            nu = self.num_torques
-            self._torque_rows.evaluator().UpdateLowerBound(np.full(nu, -np.inf))
-            self._torque_rows.evaluator().UpdateUpperBound(np.full(nu, np.inf))
+            m, lb, ub = len(self._ub_contacts), self._lb.copy(), self._ub.copy()
+            lb[m:], ub[m:] = -np.inf, np.inf
+            self._inequalities.evaluator().UpdateLowerBound(lb)
+            self._inequalities.evaluator().UpdateUpperBound(ub)
             result = self._solver.Solve(self._prog, self._guess, self._options)
-            self._torque_rows.evaluator().UpdateLowerBound(self._tau_limits[0])
-            self._torque_rows.evaluator().UpdateUpperBound(self._tau_limits[1])
         elapsed = time.perf_counter() - start
         success = result.is_success()
         # A failed solve keeps the last optimum (reported as not a success).

@@ -19,7 +19,8 @@ import numpy as np
 import pytest
 from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.systems.analysis import Simulator
-from pydrake.systems.primitives import ConstantVectorSource
+from pydrake.systems.primitives import ConstantVectorSource, TrajectorySource
+from pydrake.trajectories import PiecewisePolynomial
 
 from trajadv_drake.common.errors import InputError
 from trajadv_drake.method.contacts import Contact, centre_of_pressure, wrench_in_frame
@@ -64,6 +65,12 @@ def _recompute(plant, ctx, contacts, tau, wrenches):
     kV, W = JacobianWrtVariable.kV, plant.world_frame()
     M = plant.CalcMassMatrix(ctx)
     h = plant.CalcBiasTerm(ctx) - plant.CalcGravityGeneralizedForces(ctx)
+    # The plant's joint damping, a generalized force -D v of its dynamics.
+    for index in plant.GetJointIndices():
+        joint = plant.get_joint(index)
+        if joint.num_velocities() == 1:
+            h[joint.velocity_start()] += (joint.GetDampingVector(ctx)[0]
+                                          * plant.GetVelocities(ctx)[joint.velocity_start()])
     gen = plant.MakeActuationMatrix() @ tau
     jac, bias = [], []
     for i, c in enumerate(contacts):
@@ -189,34 +196,69 @@ def test_bad_arguments_are_one_line_input_errors(icub):
         MomentumController(plant, bench.contacts(), period=0.0)
 
 
-def test_standing_closed_loop_holds_the_com():
-    """The SAP plant at 1 ms on flat ground under the 10 ms controller, 1.5 s."""
+def _standing_loop(com_reference=None):
+    """The SAP plant at 1 ms on flat ground under the 10 ms controller."""
     builder, plant, q0 = bench.floating_icub(time_step=1e-3, ground=True)
     ctrl = builder.AddSystem(MomentumController(plant, bench.contacts()))
     ctx0 = plant.CreateDefaultContext()
     plant.SetPositions(ctx0, q0)
     com0 = plant.CalcCenterOfMassPositionInWorld(ctx0)
-    sources = {"com_reference": np.concatenate([com0, np.zeros(6)]),
-               "contacts_active": [1.0, 1.0, 0.0],
-               "posture_reference": q0[ctrl.dynamics.act_q]}
-    for port, value in sources.items():
+    reference = com_reference(com0) if com_reference else PiecewisePolynomial(
+        np.concatenate([com0, np.zeros(6)]))
+    builder.Connect(builder.AddSystem(TrajectorySource(reference)).get_output_port(),
+                    ctrl.GetInputPort("com_reference"))
+    for port, value in (("contacts_active", [1.0, 1.0, 0.0]),
+                        ("posture_reference", q0[ctrl.dynamics.act_q])):
         src = builder.AddSystem(ConstantVectorSource(np.asarray(value, dtype=float)))
         builder.Connect(src.get_output_port(), ctrl.GetInputPort(port))
     builder.Connect(plant.get_state_output_port(), ctrl.GetInputPort("plant_state"))
     builder.Connect(ctrl.GetOutputPort("tau"), plant.get_actuation_input_port())
-    diagram = builder.Build()
-    sim = Simulator(diagram)
+    sim = Simulator(builder.Build())
+    plant.SetPositions(plant.GetMyMutableContextFromRoot(sim.get_mutable_context()), q0)
+    return sim, plant, ctrl, reference
+
+
+def _com_errors(sim, plant, ctrl, reference, seconds):
+    """Largest CoM error from the reference (sampled at 50 ms) and QP failures."""
     context = sim.get_mutable_context()
-    plant_ctx = plant.GetMyMutableContextFromRoot(context)
-    plant.SetPositions(plant_ctx, q0)
+    plant_ctx = plant.GetMyContextFromRoot(context)
     worst, failures = 0.0, 0
-    for k in range(1, 16):
-        sim.AdvanceTo(0.1 * k)
+    for k in range(1, round(seconds / 0.05) + 1):
+        sim.AdvanceTo(0.05 * k)
         com = plant.CalcCenterOfMassPositionInWorld(plant_ctx)
-        worst = max(worst, float(np.linalg.norm(com - com0)))
+        x_d = reference.value(min(0.05 * k, reference.end_time())).ravel()[:3]
+        worst = max(worst, float(np.linalg.norm(com - x_d)))
         info = ctrl.GetOutputPort("qp_info").Eval(ctrl.GetMyContextFromRoot(context))
         failures += info[0] < 0.5
+    return worst, failures
+
+
+def test_standing_closed_loop_holds_the_com():
+    sim, plant, ctrl, reference = _standing_loop()
+    worst, failures = _com_errors(sim, plant, ctrl, reference, 1.5)
     assert worst < 0.01, worst
     assert failures == 0
+    context = sim.get_context()
     wrenches = ctrl.GetOutputPort("contact_wrenches").Eval(ctrl.GetMyContextFromRoot(context))
-    assert abs(wrenches[5] + wrenches[11] - 9.81 * plant.CalcTotalMass(plant_ctx)) < 20.0
+    weight = 9.81 * plant.CalcTotalMass(plant.GetMyContextFromRoot(context))
+    assert abs(wrenches[5] + wrenches[11] - weight) < 0.05 * weight
+    assert np.all(wrenches[12:] == 0.0)
+
+
+def test_standing_closed_loop_tracks_a_com_move():
+    """A minimum-jerk move of the CoM 3 cm forward and 3 cm down in 1.5 s."""
+    delta, T = np.array([0.03, 0.0, -0.03]), 1.5
+
+    def move(com0):
+        times = np.linspace(0.0, T, 31)
+        s = times / T
+        pos, vel = 10 * s**3 - 15 * s**4 + 6 * s**5, (30 * s**2 - 60 * s**3 + 30 * s**4) / T
+        acc = (60 * s - 180 * s**2 + 120 * s**3) / T**2
+        return PiecewisePolynomial.FirstOrderHold(times, np.array(
+            [np.concatenate([com0 + a * delta, b * delta, c * delta])
+             for a, b, c in zip(pos, vel, acc)]).T)
+
+    sim, plant, ctrl, reference = _standing_loop(move)
+    worst, failures = _com_errors(sim, plant, ctrl, reference, 2.0)
+    assert worst < 0.005, worst
+    assert failures == 0

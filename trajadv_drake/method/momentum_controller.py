@@ -107,9 +107,10 @@ class MomentumDynamics:
                 raise InputError(f"contacts: the plant has no frame named {c.frame!r}")
             self._frames.append(plant.GetFrameByName(c.frame))
         nv, nu = plant.num_velocities(), plant.num_actuated_dofs()
-        self.act_v, self.act_q = [], []
+        self.act_v, self.act_q, self._joints = [], [], []
         for a in plant.GetJointActuatorIndices():
             joint = plant.get_joint_actuator(a).joint()
+            self._joints.append(joint)
             if joint.num_velocities() != 1 or joint.num_positions() != 1:
                 raise InputError(f"plant: actuated joint {joint.name()!r} is not 1-dof")
             self.act_v.append(joint.velocity_start())
@@ -124,11 +125,17 @@ class MomentumDynamics:
         g = plant.gravity_field().gravity_vector()
         self._g = np.asarray(g, dtype=float)
 
+    def _damping(self, ctx) -> np.ndarray:
+        return np.array([j.GetDampingVector(ctx)[0] for j in self._joints])
+
     def calc(self, ctx, active: Sequence[bool], u0: np.ndarray) -> MomentumTerms:
         plant, W = self.plant, self.plant.world_frame()
         kV = JacobianWrtVariable.kV
         M = plant.CalcMassMatrix(ctx)
         h = plant.CalcBiasTerm(ctx) - plant.CalcGravityGeneralizedForces(ctx)
+        # The plant's joint damping is a generalized force -D v on the actuated
+        # joints (Drake applies it apart from the bias term): part of h here.
+        h[self.act_v] += self._damping(ctx) * plant.GetVelocities(ctx)[self.act_v]
         mass = plant.CalcTotalMass(ctx)
         com = plant.CalcCenterOfMassPositionInWorld(ctx)
         L = plant.CalcSpatialMomentumInWorldAboutPoint(ctx, com)

@@ -56,11 +56,15 @@ def _skew(r: np.ndarray) -> np.ndarray:
 
 
 def _vector(value, size: int, name: str) -> np.ndarray:
-    out = np.broadcast_to(np.asarray(value, dtype=float), (size,)).copy() \
-        if np.ndim(value) == 0 or np.size(value) == size else None
-    if out is None or not np.all(np.isfinite(out)):
+    """``value`` as ``size`` finite floats (a scalar broadcasts)."""
+    try:
+        out = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        out = None
+    if out is None or out.ndim > 1 or (out.ndim == 1 and out.size != size) \
+            or not np.all(np.isfinite(out)):
         raise InputError(f"{name} must be a finite scalar or {size} values, got {value!r}")
-    return out
+    return np.broadcast_to(out, (size,)).copy()
 
 
 @dataclass(frozen=True)
@@ -203,6 +207,23 @@ class MomentumController(LeafSystem):
     ``[angular; linear]`` about the CoM; ``qp_info`` ``[success,
     solve_time_ms, torque_limits_relaxed]``.
 
+    Why a periodic discrete update holding ``tau`` (not a ZeroOrderHold after
+    a feedthrough system): the QP runs once per 10 ms period (the authors'
+    ``Ts``) whatever the plant's step, the wrenches, momentum rates and QP
+    status shown are those of the torques applied, and the output depends on
+    the state only, so the diagram has no algebraic loop. The update at
+    ``t_k`` is simultaneous with the plant's step there, which sees it on its
+    next step (one plant step of computation delay); an initialization update
+    gives the initial state's torques for the plant's first step.
+
+    The postural task is the authors' ``tau_0`` in the null space of
+    ``Lambda`` rather than a low-weight QP task: it then cannot move the
+    contacts or trade against the momentum task, and the QP keeps 6
+    variables per contact. The cost minimizes the torques' norm after the
+    momentum error, the authors' choice (``momentumBasedController.m``, the
+    two-feet QP). The QP object is shared by the system's contexts; it holds
+    no state between steps but its warm start.
+
     .. pydrake_system::
 
         name: momentum_controller
@@ -264,6 +285,10 @@ class MomentumController(LeafSystem):
         self._integral = self.DeclareDiscreteState(num_state_variables=3)  # int H_ang dt
         self.DeclarePeriodicDiscreteUpdateEvent(period_sec=self._period, offset_sec=0.0,
                                                 update=self._update)
+        # The torques of the initial state, for the plant's first step (the
+        # periodic update at t = 0 is simultaneous with it, so seen one step on).
+        self.DeclareInitializationDiscreteUpdateEvent(
+            update=lambda context, state: self._update(context, state, integrate=False))
 
     @property
     def qp(self) -> MomentumQP:
@@ -291,7 +316,7 @@ class MomentumController(LeafSystem):
                       -self._tau_max, self._tau_max)
         return tau, solution, terms, target
 
-    def _update(self, context, discrete_state):
+    def _update(self, context, discrete_state, integrate=True):
         active = self._active.Eval(context) > 0.5
         integral = context.get_discrete_state(self._integral).get_value()
         tau, sol, terms, target = self.compute(
@@ -305,5 +330,6 @@ class MomentumController(LeafSystem):
         discrete_state.set_value(g["momentum_rate_desired"], target)
         discrete_state.set_value(g["qp_info"], [float(sol.success), 1e3 * sol.solve_time_s,
                                                 float(sol.torque_limits_relaxed)])
-        discrete_state.set_value(self._integral,
-                                 integral + self._period * terms.momentum[:3])
+        if integrate:  # int H_ang dt, the angular task's integral term
+            discrete_state.set_value(self._integral,
+                                     integral + self._period * terms.momentum[:3])

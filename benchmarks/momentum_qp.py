@@ -132,34 +132,45 @@ def contacts(mu: float = 1.0 / 3.0):
             Contact("seat_contact", x_range=(-0.025, 0.05), y_range=(-0.025, 0.025), mu=mu)]
 
 
-def _run(solver: str, steps: int, seed: int = 0):
-    builder, plant, q0 = floating_icub()
-    ctrl = MomentumController(plant, contacts(), solver=solver)
+def _run(solvers, steps: int, seed: int = 0):
+    """Per solver: timings and per-step torques and momentum residuals.
+
+    The solvers take turns on the same perturbed states, so the machine's
+    load falls on them alike and their answers are to the same problems.
+    """
+    _, plant, q0 = floating_icub()
+    ctrls = {s: MomentumController(plant, contacts(), solver=s) for s in solvers}
     ctx = plant.CreateDefaultContext()
-    dyn = ctrl.dynamics
     rng = np.random.default_rng(seed)
     plant.SetPositions(ctx, q0)
     com0 = plant.CalcCenterOfMassPositionInWorld(ctx)
-    posture = q0[dyn.act_q]
+    posture = q0[ctrls[solvers[0]].dynamics.act_q]
     active = np.array([True, True, False])
-    control_ms, qp_ms, taus, residuals, ok = [], [], [], [], 0
-    for _ in range(steps):
-        plant.SetPositions(ctx, q0)
-        plant.SetVelocities(ctx, 0.02 * rng.standard_normal(plant.num_velocities()))
+    logs = {s: {"control": [], "qp": [], "tau": [], "residual": [], "ok": 0} for s in solvers}
+    for k in range(steps):
+        v = 0.02 * rng.standard_normal(plant.num_velocities())
         ref = np.concatenate([com0 + 0.01 * rng.standard_normal(3), np.zeros(6)])
-        start = time.perf_counter()
-        tau, sol, terms, target = ctrl.compute(ctx, ref, active, posture, np.zeros(3))
-        control_ms.append(1e3 * (time.perf_counter() - start))
-        qp_ms.append(1e3 * sol.solve_time_s)
-        taus.append(tau)
-        residuals.append(np.linalg.norm(terms.A @ sol.wrenches + terms.gravity_wrench - target))
-        ok += sol.success
-    return dict(control_ms_median=float(np.median(control_ms)),
-                qp_ms_median=float(np.median(qp_ms)),
-                control_ms_p90=float(np.percentile(control_ms, 90)),
-                qp_ms_p90=float(np.percentile(qp_ms, 90)),
-                momentum_residual_median=float(np.median(residuals)),
-                successes=ok, steps=steps), np.array(taus), np.array(residuals)
+        for solver in solvers[k % 2:] + solvers[:k % 2]:
+            plant.SetPositions(ctx, q0)
+            plant.SetVelocities(ctx, v)  # new values: the plant's caches recompute
+            start = time.perf_counter()
+            tau, sol, terms, target = ctrls[solver].compute(ctx, ref, active, posture,
+                                                            np.zeros(3))
+            log = logs[solver]
+            log["control"].append(1e3 * (time.perf_counter() - start))
+            log["qp"].append(1e3 * sol.solve_time_s)
+            log["tau"].append(tau)
+            log["residual"].append(np.linalg.norm(
+                terms.A @ sol.wrenches + terms.gravity_wrench - target))
+            log["ok"] += sol.success
+    report = {s: dict(control_ms_median=float(np.median(log["control"])),
+                      qp_ms_median=float(np.median(log["qp"])),
+                      control_ms_p90=float(np.percentile(log["control"], 90)),
+                      qp_ms_p90=float(np.percentile(log["qp"], 90)),
+                      momentum_residual_median=float(np.median(log["residual"])),
+                      successes=log["ok"], steps=steps) for s, log in logs.items()}
+    return report, {s: np.array(log["tau"]) for s, log in logs.items()}, \
+        {s: np.array(log["residual"]) for s, log in logs.items()}
 
 
 def _closed_loop(seconds: float = 1.0):
@@ -200,9 +211,8 @@ def main(argv=None):
                           "drake": version("drake"),
                           "load_average_before": list(os.getloadavg())},
               "steps": args.steps}
-    taus, residuals = {}, {}
-    for solver in ("clarabel", "osqp"):
-        report[solver], taus[solver], residuals[solver] = _run(solver, args.steps)
+    timings, taus, residuals = _run(("clarabel", "osqp"), args.steps)
+    report.update(timings)
     # Accuracy against Clarabel's (interior-point) optimum: the torques and the
     # momentum residual |A f + W_g - Hdot*| the solutions give.
     report["osqp"]["max_tau_diff_vs_clarabel_Nm"] = float(

@@ -243,6 +243,10 @@ def test_standing_closed_loop_holds_the_com():
     weight = 9.81 * plant.CalcTotalMass(plant.GetMyContextFromRoot(context))
     assert abs(wrenches[5] + wrenches[11] - weight) < 0.05 * weight
     assert np.all(wrenches[12:] == 0.0)
+    ctrl_ctx = ctrl.GetMyContextFromRoot(context)
+    achieved = ctrl.GetOutputPort("momentum_rate").Eval(ctrl_ctx)
+    desired = ctrl.GetOutputPort("momentum_rate_desired").Eval(ctrl_ctx)
+    assert np.max(np.abs(achieved - desired)) < TOL_N
 
 
 def test_standing_closed_loop_tracks_a_com_move():

@@ -103,6 +103,8 @@ class MomentumDynamics:
             raise InputError("plant must be a finalized MultibodyPlant")
         if not (np.isfinite(pinv_damping) and pinv_damping >= 0.0):
             raise InputError(f"pinv_damping must be >= 0, got {pinv_damping!r}")
+        if not contacts or not all(isinstance(c, Contact) for c in contacts):
+            raise InputError("contacts must be a non-empty sequence of Contact")
         self.plant = plant
         self.contacts = tuple(contacts)
         self._frames = []

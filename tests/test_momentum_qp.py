@@ -164,6 +164,16 @@ def test_friction_limited_push_and_three_contacts(icub):
     assert max(np.max(np.abs(a)) for a in contact_acc) < 1e-3
 
 
+def test_unreachable_torque_limits_are_relaxed_and_the_torques_clipped(icub):
+    plant, q0 = icub
+    active = [True, True, False]
+    ctrl, ctx, contacts, tau, sol, target = _solve(plant, q0, np.zeros(3), active,
+                                                   torque_limits=0.5)
+    assert sol.success and sol.torque_limits_relaxed
+    assert np.all(np.abs(tau) <= 0.5)
+    _check_wrenches(plant, ctx, contacts, sol.wrenches, active)
+
+
 def test_the_program_is_built_once(icub):
     plant, q0 = icub
     ctrl = MomentumController(plant, bench.contacts(), solver="osqp")
@@ -196,7 +206,18 @@ def test_bad_arguments_are_one_line_input_errors(icub):
         MomentumController(plant, bench.contacts(), period=0.0)
 
 
-def _standing_loop(com_reference=None):
+def _min_jerk(x0, delta, T, pieces=30):
+    """``[x; xdot; xddot]`` of a minimum-jerk move by ``delta`` in ``T`` (first-order hold)."""
+    times = np.linspace(0.0, T, pieces + 1)
+    s = times / T
+    pos, vel = 10 * s**3 - 15 * s**4 + 6 * s**5, (30 * s**2 - 60 * s**3 + 30 * s**4) / T
+    acc = (60 * s - 180 * s**2 + 120 * s**3) / T**2
+    return PiecewisePolynomial.FirstOrderHold(times, np.array(
+        [np.concatenate([x0 + a * delta, b * delta, c * delta])
+         for a, b, c in zip(pos, vel, acc)]).T)
+
+
+def _standing_loop(com_reference=None, flags=None):
     """The SAP plant at 1 ms on flat ground under the 10 ms controller."""
     builder, plant, q0 = bench.floating_icub(time_step=1e-3, ground=True)
     ctrl = builder.AddSystem(MomentumController(plant, bench.contacts()))
@@ -207,10 +228,11 @@ def _standing_loop(com_reference=None):
         np.concatenate([com0, np.zeros(6)]))
     builder.Connect(builder.AddSystem(TrajectorySource(reference)).get_output_port(),
                     ctrl.GetInputPort("com_reference"))
-    for port, value in (("contacts_active", [1.0, 1.0, 0.0]),
-                        ("posture_reference", q0[ctrl.dynamics.act_q])):
-        src = builder.AddSystem(ConstantVectorSource(np.asarray(value, dtype=float)))
-        builder.Connect(src.get_output_port(), ctrl.GetInputPort(port))
+    flags = flags or PiecewisePolynomial(np.array([1.0, 1.0, 0.0]))
+    builder.Connect(builder.AddSystem(TrajectorySource(flags)).get_output_port(),
+                    ctrl.GetInputPort("contacts_active"))
+    src = builder.AddSystem(ConstantVectorSource(q0[ctrl.dynamics.act_q]))
+    builder.Connect(src.get_output_port(), ctrl.GetInputPort("posture_reference"))
     builder.Connect(plant.get_state_output_port(), ctrl.GetInputPort("plant_state"))
     builder.Connect(ctrl.GetOutputPort("tau"), plant.get_actuation_input_port())
     sim = Simulator(builder.Build())
@@ -251,18 +273,31 @@ def test_standing_closed_loop_holds_the_com():
 
 def test_standing_closed_loop_tracks_a_com_move():
     """A minimum-jerk move of the CoM 3 cm forward and 3 cm down in 1.5 s."""
-    delta, T = np.array([0.03, 0.0, -0.03]), 1.5
-
-    def move(com0):
-        times = np.linspace(0.0, T, 31)
-        s = times / T
-        pos, vel = 10 * s**3 - 15 * s**4 + 6 * s**5, (30 * s**2 - 60 * s**3 + 30 * s**4) / T
-        acc = (60 * s - 180 * s**2 + 120 * s**3) / T**2
-        return PiecewisePolynomial.FirstOrderHold(times, np.array(
-            [np.concatenate([com0 + a * delta, b * delta, c * delta])
-             for a, b, c in zip(pos, vel, acc)]).T)
-
-    sim, plant, ctrl, reference = _standing_loop(move)
+    sim, plant, ctrl, reference = _standing_loop(
+        lambda com0: _min_jerk(com0, np.array([0.03, 0.0, -0.03]), 1.5))
     worst, failures = _com_errors(sim, plant, ctrl, reference, 2.0)
     assert worst < 0.005, worst
     assert failures == 0
+
+
+def test_standing_closed_loop_moves_onto_one_foot_and_drops_the_other():
+    """The CoM over the left sole in 1.5 s, then the right contact set inactive."""
+    def over_left_foot(com0):
+        _, plant, q0 = bench.floating_icub()
+        ctx = plant.CreateDefaultContext()
+        plant.SetPositions(ctx, q0)
+        foot = plant.GetFrameByName("l_contact").CalcPoseInWorld(ctx).translation()
+        return _min_jerk(com0, np.array([foot[0] + 0.02 - com0[0], foot[1] - com0[1], 0.0]),
+                         1.5)
+
+    flags = PiecewisePolynomial.ZeroOrderHold(
+        [0.0, 1.8, 9.0], np.array([[1.0, 1.0, 0.0], [1.0, 0.0, 0.0], [1.0, 0.0, 0.0]]).T)
+    sim, plant, ctrl, reference = _standing_loop(over_left_foot, flags)
+    worst, failures = _com_errors(sim, plant, ctrl, reference, 2.6)
+    assert worst < 0.005, worst
+    assert failures == 0
+    context = ctrl.GetMyContextFromRoot(sim.get_context())
+    wrenches = ctrl.GetOutputPort("contact_wrenches").Eval(context)
+    weight = 9.81 * plant.CalcTotalMass(plant.GetMyContextFromRoot(sim.get_context()))
+    assert np.all(wrenches[6:] == 0.0)
+    assert abs(wrenches[5] - weight) < 0.05 * weight

@@ -124,7 +124,7 @@ def test_feasible_demand_is_met_and_constraints_hold(icub):
     assert sol.success and not sol.torque_limits_relaxed
     vdot, Hdot, contact_acc = _recompute(plant, ctx, contacts, tau, sol.wrenches)
     assert np.max(np.abs(Hdot - target)) < TOL_N, (Hdot, target)
-    for i in (0, 1):  # the rigid contacts do not accelerate (Nava eq. 6)
+    for i in (0, 1):  # the rigid contacts do not accelerate (eq. 6 of momentumBasedController.m)
         assert np.max(np.abs(contact_acc[i])) < 1e-3, contact_acc[i]
     _check_wrenches(plant, ctx, contacts, sol.wrenches, active)
     assert np.all(np.abs(tau) <= bench.TORQUE_LIMIT + 1e-9)

@@ -7,7 +7,7 @@ The wrench is Drake's spatial-force order ``[tau; f]`` (moment about C's
 origin, then force). The linear inequalities ``G w_C <= g`` on the wrench in
 the contact frame are those of the authors' WBC library (``constraints.m``,
 used by ``balancingControllerStandup.m`` and ``momentumBasedController.m`` of
-robotology/whole-body-controllers; Nava et al. 2016 Sec. IV):
+robotology/whole-body-controllers, after Nava et al. 2016):
 
 * a linearized friction cone of ``facets`` planes inscribed in the circular
   cone ``|f_t| <= mu f_z``: ``n_k . f_t <= mu cos(pi / facets) f_z``;

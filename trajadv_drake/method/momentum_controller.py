@@ -12,8 +12,9 @@ in Drake terms, for any floating-base plant with 6 unactuated velocities:
 * the momentum equation ``Hdot = A f + W_g``, ``A_i = [I skew(p_i - x); 0 I]``
   for a wrench ``[tau_i; f_i]`` at contact point ``p_i`` (their ``A``);
 * the torques as an affine map of the wrenches, from ``M vdot + h = B tau +
-  J_c^T f`` and the rigid contacts ``J_c vdot + Jdot_c v = 0`` (Nava eq. 6-7,
-  their ``Sigma`` and ``tauModel``)::
+  J_c^T f`` and the rigid contacts ``J_c vdot + Jdot_c v = 0`` (eqs. 6-7 of
+  ``momentumBasedController.m``, after Nava et al. 2016; their ``Sigma`` and
+  ``tauModel``)::
 
       Lambda = J_c M^-1 B,  N = I - Lambda^+ Lambda,  Mbar = M_s - M_sb M_b^-1 M_bs
       tau = Lambda^+ (J_c M^-1 (h - J_c^T f) - Jdot_c v) + N tau_0
@@ -186,7 +187,11 @@ class MomentumDynamics:
 
 def desired_momentum_rate(terms: MomentumTerms, gains: MomentumGains, com_reference,
                           angular_integral) -> np.ndarray:
-    """``Hdot*`` (Nava eq. 12; the authors' ``HDotDes``), ``[angular; linear]``."""
+    """``Hdot*``, ``[angular; linear]`` about the CoM.
+
+    The ``LDot_star`` of ``momentumBasedController.m``, ``HDotDes`` of
+    ``balancingControllerStandup.m``.
+    """
     x_d, xdot_d, xddot_d = com_reference[:3], com_reference[3:6], com_reference[6:9]
     lin = terms.mass * (xddot_d - np.asarray(gains.kp_com) * (terms.com - x_d)
                         - np.asarray(gains.kd_com) * (terms.com_velocity - xdot_d))

@@ -3,9 +3,9 @@
 Decision variables: the stacked contact wrenches ``f = [w_1; ...; w_n]``,
 each ``w_i = [tau_i; f_i]`` expressed in the world at its contact frame's
 origin (6 per contact, fixed at construction). The joint torques are affine
-in them, ``tau = tau_model + Sigma f`` (Nava et al. 2016 eq. 6-7; the
-``Sigma``/``tauModel`` of ``momentumBasedController.m`` and
-``balancingControllerStandup.m``), so ``vdot`` is eliminated analytically
+in them, ``tau = tau_model + Sigma f`` (eqs. 6-7 of
+``momentumBasedController.m``, after Nava et al. 2016; the ``Sigma`` and
+``tauModel`` of it and of ``balancingControllerStandup.m``), so ``vdot`` is eliminated analytically
 and the QP stays small, as in the authors' controller.
 
 Cost (one quadratic, the authors' two QPs of ``momentumBasedController.m``
@@ -117,6 +117,8 @@ class MomentumQP:
                 self._options.SetOption(OsqpSolver.id(), key, value)
         self._guess = np.zeros(n)
         self._inactive = np.zeros(n, dtype=bool)
+        self._lb = np.full(m + num_torques, -np.inf)
+        self._ub = np.full(m + num_torques, np.inf)
 
     @property
     def num_wrenches(self) -> int:
@@ -139,7 +141,7 @@ class MomentumQP:
         """
         n, nu = self.num_wrenches, self.num_torques
         w_H, w_tau, w_f = self.weights
-        # 0.5 f^T Q f + b^T f equals half the cost above (constant dropped).
+        # 0.5 f^T Q f + b^T f is the cost above less its constant.
         Q = 2.0 * (w_H * A.T @ A + w_tau * Sigma.T @ Sigma + w_f * np.eye(n))
         b = 2.0 * (-w_H * A.T @ momentum_target + w_tau * Sigma.T @ tau_model)
         self._cost.evaluator().UpdateCoefficients(0.5 * (Q + Q.T), b, 0.0, True)

@@ -26,7 +26,7 @@ from importlib.metadata import version
 
 import icub_models
 import numpy as np
-from pydrake.geometry import HalfSpace, ProximityProperties, Sphere
+from pydrake.geometry import Box, HalfSpace, ProximityProperties, Sphere
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import (
@@ -46,6 +46,10 @@ TORQUE_LIMIT = 60.0  # Nm, the authors' Sat.torque (the URDF's 50000 are placeho
 # A bent-knee standing posture, both legs alike (hip pitch, knee; ankle levels the sole).
 STANCE = {"hip_pitch": 0.3, "knee": -0.6, "shoulder_pitch": -0.3, "shoulder_roll": 0.3,
           "elbow": 0.5}
+SEATED = {"hip_pitch": 1.4, "knee": -1.4, "shoulder_pitch": -0.3, "shoulder_roll": 0.3,
+          "elbow": 0.5}
+# The pelvis's contact plane below root_link, and its spheres (root_link x points backward).
+SEAT_DEPTH, SEAT_SPHERE_X, SEAT_SPHERE_Y = 0.1, (-0.04, 0.06), (-0.03, 0.03)
 
 
 def _urdf_text() -> str:
@@ -78,13 +82,26 @@ def _urdf_text() -> str:
     return ET.tostring(root, encoding="unicode")
 
 
-def floating_icub(time_step: float = 0.0, ground: bool = False):
-    """``(builder, plant, q0)``: the floating-base iCub standing with soles at z = 0.
+def floating_icub(time_step: float = 0.0, ground: bool = False, seated: bool = False):
+    """``(builder, plant, q0)``: the floating-base iCub with soles at z = 0.
 
-    Frames ``l_contact``/``r_contact`` are on the soles' ground plane (below
-    the point-contact spheres); ``seat_contact`` is under the pelvis. With
-    ``ground`` the soles get four spheres each and the world a half space.
+    Standing at a bent-knee posture, or ``seated`` (thighs about horizontal)
+    with its pelvis on a stool. Frames ``l_contact``/``r_contact`` are on the
+    soles' ground plane (below the point-contact spheres); ``seat_contact``
+    is under the pelvis (below its spheres). With ``ground`` the soles and
+    the pelvis get four spheres each, the world a half space and, seated, a
+    stool whose top is at ``seat_contact``.
     """
+    stool = None
+    if seated and ground:  # where the pelvis is at the seated posture
+        _, plant, q0 = _build(time_step, False, True, None)
+        ctx = plant.CreateDefaultContext()
+        plant.SetPositions(ctx, q0)
+        stool = plant.GetFrameByName("seat_contact").CalcPoseInWorld(ctx).translation()
+    return _build(time_step, ground, seated, stool)
+
+
+def _build(time_step, ground, seated, stool):
     builder = DiagramBuilder()
     config = MultibodyPlantConfig(time_step=time_step, discrete_contact_approximation="sap",
                                   contact_model="point")
@@ -102,19 +119,30 @@ def floating_icub(time_step: float = 0.0, ground: bool = False):
                     X = sole.GetFixedPoseInBodyFrame() @ RigidTransform([x, y, -RADIUS])
                     plant.RegisterCollisionGeometry(sole.body(), X, Sphere(RADIUS),
                                                     f"{side}_{x}_{y}", friction)
-    plant.AddFrame(FixedOffsetFrame("seat_contact", plant.GetFrameByName("root_link"),
-                                    RigidTransform([0.0, 0.0, -0.1])))
+    pelvis = plant.GetBodyByName("root_link")
+    plant.AddFrame(FixedOffsetFrame("seat_contact", pelvis.body_frame(),
+                                    RigidTransform([0.0, 0.0, -SEAT_DEPTH])))
     if ground:
         plant.RegisterCollisionGeometry(plant.world_body(), RigidTransform(), HalfSpace(),
                                         "ground", friction)
+        for x in SEAT_SPHERE_X:
+            for y in SEAT_SPHERE_Y:
+                plant.RegisterCollisionGeometry(
+                    pelvis, RigidTransform([x, y, -SEAT_DEPTH + RADIUS]), Sphere(RADIUS),
+                    f"seat_{x}_{y}", friction)
+    if stool is not None:  # a 0.2 m box whose top is the seated pelvis's contact plane
+        plant.RegisterCollisionGeometry(
+            plant.world_body(), RigidTransform([stool[0], stool[1], stool[2] - 0.1]),
+            Box(0.2, 0.2, 0.2), "stool", friction)
     plant.Finalize()
     ctx = plant.CreateDefaultContext()
+    posture = SEATED if seated else STANCE
     for side in "lr":
-        for joint, angle in STANCE.items():
+        for joint, angle in posture.items():
             plant.GetJointByName(f"{side}_{joint}").set_angle(ctx, angle)
         # The ankle pitch axis is the hip's and knee's, reversed: this levels the sole.
         plant.GetJointByName(f"{side}_ankle_pitch").set_angle(
-            ctx, STANCE["hip_pitch"] + STANCE["knee"])
+            ctx, posture["hip_pitch"] + posture["knee"])
     base = plant.GetBodyByName("root_link")
     X_WS = plant.GetFrameByName("l_contact").CalcPoseInWorld(ctx)
     X_WB = plant.EvalBodyPoseInWorld(ctx, base)

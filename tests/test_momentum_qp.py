@@ -8,6 +8,10 @@ terms, the rate of centroidal momentum by central differences of Drake's
 ``CalcSpatialMomentumInWorldAboutPoint`` along ``(v, vdot)``, the contact
 accelerations ``J_c vdot + Jdot_c v``, and each wrench in its contact frame
 against the circular friction cone, the CoP rectangle and ``f_z >= f_min``.
+The closed-loop tests run the controller (10 ms) on the discrete SAP plant
+(1 ms, point contacts of spheres under the soles and the pelvis): standing,
+a CoM move, a move onto one foot that drops the other contact, and seated on
+a stool with three contacts.
 """
 
 from __future__ import annotations
@@ -217,9 +221,9 @@ def _min_jerk(x0, delta, T, pieces=30):
          for a, b, c in zip(pos, vel, acc)]).T)
 
 
-def _standing_loop(com_reference=None, flags=None):
+def _standing_loop(com_reference=None, flags=None, seated=False):
     """The SAP plant at 1 ms on flat ground under the 10 ms controller."""
-    builder, plant, q0 = bench.floating_icub(time_step=1e-3, ground=True)
+    builder, plant, q0 = bench.floating_icub(time_step=1e-3, ground=True, seated=seated)
     ctrl = builder.AddSystem(MomentumController(plant, bench.contacts()))
     ctx0 = plant.CreateDefaultContext()
     plant.SetPositions(ctx0, q0)
@@ -301,3 +305,18 @@ def test_standing_closed_loop_moves_onto_one_foot_and_drops_the_other():
     weight = 9.81 * plant.CalcTotalMass(plant.GetMyContextFromRoot(sim.get_context()))
     assert np.all(wrenches[6:] == 0.0)
     assert abs(wrenches[5] - weight) < 0.05 * weight
+
+
+def test_seated_closed_loop_on_three_contacts_moves_the_com():
+    """Seated on a stool (pelvis) with both feet down: the CoM 2 cm forward in 1.5 s."""
+    sim, plant, ctrl, reference = _standing_loop(
+        lambda com0: _min_jerk(com0, np.array([0.02, 0.0, 0.0]), 1.5),
+        PiecewisePolynomial(np.ones(3)), seated=True)
+    worst, failures = _com_errors(sim, plant, ctrl, reference, 2.0)
+    assert worst < 0.01, worst
+    assert failures == 0
+    context = ctrl.GetMyContextFromRoot(sim.get_context())
+    w = ctrl.GetOutputPort("contact_wrenches").Eval(context).reshape(3, 6)
+    weight = 9.81 * plant.CalcTotalMass(plant.GetMyContextFromRoot(sim.get_context()))
+    assert abs(w[:, 5].sum() - weight) < 0.05 * weight
+    assert w[2, 5] > 0.5 * weight  # the seat carries most of it

@@ -110,6 +110,27 @@ def _check_wrenches(plant, ctx, contacts, wrenches, active):
         assert abs(w_C[2]) <= c.mu_torsion * fz + 1e-4
 
 
+def test_contact_rows_are_the_inscribed_cone_and_the_cop_rectangle():
+    c = Contact("sole", x_range=(-0.05, 0.10), y_range=(-0.025, 0.025), mu=0.5, f_min=10.0)
+    G, g = c.local_constraints()
+    assert G.shape == (19, 6)  # the authors' 19 rows for one foot (12 facets)
+    fz = 100.0
+
+    def inside(f_t=(0.0, 0.0), cop=(0.0, 0.0), tau_z=0.0, fz=fz):
+        w = np.array([cop[1] * fz, -cop[0] * fz, tau_z, *f_t, fz])  # pressure at the CoP
+        return bool(np.all(G @ w <= g + 1e-9))
+
+    for k in range(12):  # the polygon's vertices are on the circle |f_t| = mu f_z
+        a, b = 2 * np.pi * k / 12, 2 * np.pi * (k + 0.5) / 12
+        assert inside(0.5 * fz * np.array([np.cos(a), np.sin(a)]))
+        assert not inside(0.5 * fz * np.array([np.cos(b), np.sin(b)]))
+        assert inside(0.48 * fz * np.array([np.cos(b), np.sin(b)]))
+    assert inside(cop=(0.10, 0.025)) and inside(cop=(-0.05, -0.025))
+    assert not inside(cop=(0.101, 0.0)) and not inside(cop=(0.0, -0.026))
+    assert inside(tau_z=0.99 * c.mu_torsion * fz) and not inside(tau_z=1.01 * c.mu_torsion * fz)
+    assert inside(fz=10.0) and not inside(fz=9.9)
+
+
 def _solve(plant, q0, com_acc, active, seed=1, **kwargs):
     contacts = bench.contacts()
     ctrl = MomentumController(plant, contacts, **kwargs)

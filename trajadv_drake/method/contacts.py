@@ -5,12 +5,17 @@ is applied and whose +z axis is the contact normal (into the robot), with a
 rectangle of the frame's xy plane that the centre of pressure must stay in.
 The wrench is Drake's spatial-force order ``[tau; f]`` (moment about C's
 origin, then force). The linear inequalities ``G w_C <= g`` on the wrench in
-the contact frame are those of the authors' WBC library (``constraints.m``,
-used by ``balancingControllerStandup.m`` and ``momentumBasedController.m`` of
+the contact frame are those of the authors' library (``library/matlab/
+constraints.m`` of Yeshasvitvs/whole-body-controllers, used by
+``balancingControllerStandup.m``; ``computeRigidContactConstraints.m`` of
 robotology/whole-body-controllers, after Nava et al. 2016):
 
-* a linearized friction cone of ``facets`` planes inscribed in the circular
-  cone ``|f_t| <= mu f_z``: ``n_k . f_t <= mu cos(pi / facets) f_z``;
+* a linearized friction cone: the polygon inscribed in the circle
+  ``|f_t| = mu f_z`` with vertices at angles ``2 pi k / facets`` (the
+  authors' chords between points on the circle; their ``numberOfPoints = 4``
+  per quadrant makes 12 facets, the default here), i.e. the planes
+  ``n_k . f_t <= mu cos(pi / facets) f_z`` with normals ``n_k`` at the
+  angles ``(2 k + 1) pi / facets``;
 * the unilateral normal force ``f_z >= f_min`` (``fZmin``);
 * the centre of pressure inside the rectangle: the pressure at ``p`` gives
   ``tau = p x f_z e_z``, so ``x_cop = -tau_y / f_z`` and ``y_cop = tau_x / f_z``,
@@ -43,7 +48,7 @@ class Contact:
     mu: float = 1.0 / 3.0  # Coulomb friction coefficient (the authors' Gazebo value)
     mu_torsion: float = 1.0 / 75.0  # torsional friction, m (|tau_z| <= mu_torsion f_z)
     f_min: float = 10.0  # least normal force while active, N (the authors' fZmin)
-    facets: int = 4  # planes of the linearized friction cone
+    facets: int = 12  # planes of the linearized friction cone (the authors' 12)
 
     def __post_init__(self):
         if not isinstance(self.frame, str) or not self.frame:
@@ -77,7 +82,7 @@ class Contact:
         TX, TY, TZ, FX, FY, FZ = range(6)
         mu_in = self.mu * math.cos(math.pi / self.facets)  # the inscribed polygon
         for k in range(self.facets):
-            theta = 2.0 * math.pi * k / self.facets
+            theta = (2 * k + 1) * math.pi / self.facets  # the facet's normal
             G[k, FX], G[k, FY], G[k, FZ] = math.cos(theta), math.sin(theta), -mu_in
         r = self.facets
         G[r, FZ], g[r] = -1.0, -self.f_min  # f_z >= f_min

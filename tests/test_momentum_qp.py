@@ -242,10 +242,10 @@ def _min_jerk(x0, delta, T, pieces=30):
          for a, b, c in zip(pos, vel, acc)]).T)
 
 
-def _standing_loop(com_reference=None, flags=None, seated=False):
+def _standing_loop(com_reference=None, flags=None, seated=False, solver="clarabel"):
     """The SAP plant at 1 ms on flat ground under the 10 ms controller."""
     builder, plant, q0 = bench.floating_icub(time_step=1e-3, ground=True, seated=seated)
-    ctrl = builder.AddSystem(MomentumController(plant, bench.contacts()))
+    ctrl = builder.AddSystem(MomentumController(plant, bench.contacts(), solver=solver))
     ctx0 = plant.CreateDefaultContext()
     plant.SetPositions(ctx0, q0)
     com0 = plant.CalcCenterOfMassPositionInWorld(ctx0)
@@ -296,10 +296,11 @@ def test_standing_closed_loop_holds_the_com():
     assert np.max(np.abs(achieved - desired)) < TOL_N
 
 
-def test_standing_closed_loop_tracks_a_com_move():
+@pytest.mark.parametrize("solver", ["clarabel", "osqp"])
+def test_standing_closed_loop_tracks_a_com_move(solver):
     """A minimum-jerk move of the CoM 3 cm forward and 3 cm down in 1.5 s."""
     sim, plant, ctrl, reference = _standing_loop(
-        lambda com0: _min_jerk(com0, np.array([0.03, 0.0, -0.03]), 1.5))
+        lambda com0: _min_jerk(com0, np.array([0.03, 0.0, -0.03]), 1.5), solver=solver)
     worst, failures = _com_errors(sim, plant, ctrl, reference, 2.0)
     assert worst < 0.005, worst
     assert failures == 0

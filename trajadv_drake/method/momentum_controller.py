@@ -29,9 +29,10 @@ in Drake terms, for any floating-base plant with 6 unactuated velocities:
   task, then the torques' norm, the authors' cost; friction cones, CoP
   rectangles, unilateral normals, torque limits).
 
-Every dynamics term is a MultibodyPlant call (mass matrix, bias term, gravity,
-CoM and its Jacobian, spatial momentum, frame Jacobians and bias
-accelerations).
+Every dynamics term is a MultibodyPlant call: the mass matrix, bias term,
+gravity forces and joint damping (in ``h``), the total mass, CoM and spatial
+momentum about it (the CoM velocity is its linear part over ``m``), and the
+contact frames' poses, Jacobians and bias accelerations.
 """
 
 from __future__ import annotations

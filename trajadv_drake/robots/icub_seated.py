@@ -97,10 +97,14 @@ def _thigh_points(side: str) -> list[tuple[np.ndarray, bool]]:
 
 
 def seated_posture(plant: MultibodyPlant, seat_height: float = DEFAULT_SEAT_HEIGHT,
-                   seat: Seat | None = None) -> np.ndarray:
+                   seat: Seat | None = None, *, feet_x: float | None = None
+                   ) -> np.ndarray:
     """The generalized positions q of the robot seated on the seat.
 
     ``plant`` is finalized and holds the robot (e.g. ``make_standup_plant``).
+    ``feet_x`` (m), if given, is the most forward world x of the soles'
+    contact frames: the feet drawn back under the knees, as one sits before
+    rising.
     Raises InputError, one line naming ``standup.seat_height``, when the legs
     cannot reach the ground and the seat at once.
     """
@@ -113,6 +117,8 @@ def seated_posture(plant: MultibodyPlant, seat_height: float = DEFAULT_SEAT_HEIG
     quat = RollPitchYaw(0.0, 0.0, X_WROOT_YAW).ToQuaternion().wxyz()
     prog.AddBoundingBoxConstraint(quat, quat, q[start:start + 4])
     prog.AddBoundingBoxConstraint(0.0, 0.0, q[start + 5])  # root y
+    if feet_x is not None:  # the pelvis stays where it sits; the shanks tilt back
+        prog.AddBoundingBoxConstraint(0.0, 0.0, q[start + 4])
     for name, value in SEATED_FIXED.items():
         index = plant.GetJointByName(name).position_start()
         prog.AddBoundingBoxConstraint(value, value, q[index])
@@ -120,7 +126,7 @@ def seated_posture(plant: MultibodyPlant, seat_height: float = DEFAULT_SEAT_HEIG
     for s in "lr":
         sole = plant.GetFrameByName(f"{s}_sole_contact")
         ik.AddPositionConstraint(sole, np.zeros(3), world, [-inf, -inf, 0.0],
-                                 [inf, inf, 0.0])
+                                 [inf if feet_x is None else feet_x, inf, 0.0])
         ik.AddOrientationConstraint(sole, RigidTransform().rotation(), world,
                                     RigidTransform().rotation(), 0.0)
         thigh = plant.GetFrameByName(f"{s}_upper_leg_contact")

@@ -1,0 +1,179 @@
+"""The stand-up's parts: the CoM task against Drake's dynamics, the minimum-jerk
+plan, the seat-off rule, and the method on a floating base with a CoM task.
+
+The CoM task is checked on a continuous (time_step = 0) plant of the floating
+iCub alone (no ground, no seat): with no contact, Newton's law fixes the CoM's
+acceleration, ``J vdot + Jdot v = g + sum f / m``, which checks ``J`` and
+``Jdot v`` together; a wrench pushed at the hands by
+``ExternallyAppliedSpatialForce`` must change ``J vdot + Jdot v`` by ``Omega f``
+(``vdot`` from ``EvalTimeDerivatives``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from pydrake.multibody.math import SpatialForce
+from pydrake.multibody.parsing import Parser
+from pydrake.multibody.plant import ExternallyAppliedSpatialForce, MultibodyPlant
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import ConstantVectorSource
+
+from trajadv_drake.common.errors import InputError
+from trajadv_drake.method.classifier import classify
+from trajadv_drake.method.com_task import CoMTask
+from trajadv_drake.method.config import Config
+from trajadv_drake.method.minimum_jerk import MinimumJerk, MinimumJerkProfile
+from trajadv_drake.method.trajectory_advancement import AddTrajectoryAdvancement
+from trajadv_drake.robots import icub_seated, icub_standup
+from trajadv_drake.runs.standup import SeatOff
+
+G = np.array([0.0, 0.0, -9.81])
+
+
+@pytest.fixture(scope="module")
+def free_icub():
+    """A continuous plant of the floating iCub, a seated q and a random v."""
+    plant = MultibodyPlant(0.0)
+    Parser(plant).AddModels(str(icub_seated.MODEL_FILE))
+    plant.Finalize()
+    q = icub_standup.seated_start(icub_seated.make_standup_plant(), 0.20)
+    v = 0.3 * np.random.default_rng(7).standard_normal(plant.num_velocities())
+    return plant, q, v
+
+
+def _vdot(plant, q, v, wrenches=()):
+    """vdot of the plant (zero actuation) under ``(frame, [tau; f])`` pushes."""
+    context = plant.CreateDefaultContext()
+    plant.SetPositions(context, q)
+    plant.SetVelocities(context, v)
+    plant.get_actuation_input_port().FixValue(context, np.zeros(plant.num_actuators()))
+    forces = []
+    for frame, w in wrenches:
+        force = ExternallyAppliedSpatialForce()
+        force.body_index = frame.body().index()
+        force.p_BoBq_B = frame.GetFixedPoseInBodyFrame().translation()
+        force.F_Bq_W = SpatialForce(w[:3], w[3:])
+        forces.append(force)
+    plant.get_applied_spatial_force_input_port().FixValue(context, forces)
+    return plant.EvalTimeDerivatives(context).CopyToVector()[plant.num_positions():], context
+
+
+def test_com_task_terms_obey_newton_and_omega_is_the_push(free_icub):
+    plant, q, v = free_icub
+    hands = [plant.GetFrameByName(n) for n in icub_standup.HANDS]
+    task = CoMTask(plant, hands)
+    assert task.interaction_size == 12
+    vdot0, context = _vdot(plant, q, v)
+    terms = task.calc(context)
+    mass = plant.CalcTotalMass(context)
+    assert terms.J.shape == (6, plant.num_velocities()) and terms.Omega.shape == (6, 12)
+    assert np.all(terms.J[:3] == 0.0) and np.all(terms.Jdot_v[:3] == 0.0)
+    assert np.allclose(terms.position, plant.CalcCenterOfMassPositionInWorld(context))
+    # The CoM velocity from the momentum (independent of J): L / m.
+    L = plant.CalcSpatialMomentumInWorldAboutPoint(context, terms.position)
+    assert np.allclose(terms.twist[3:], L.translational() / mass, atol=1e-12)
+    # No contact: the CoM falls at g whatever the joints do (J and Jdot v together;
+    # 1e-9 m/s^2 is round-off on terms of order |v|^2 ~ 10 m/s^2).
+    assert np.allclose(terms.J[3:] @ vdot0 + terms.Jdot_v[3:], G, atol=1e-9)
+    f = np.array([0.3, -0.5, 0.2, 12.0, -4.0, 30.0, -0.2, 0.1, 0.4, 8.0, 5.0, 25.0])
+    vdot_f, _ = _vdot(plant, q, v, [(hands[0], f[:6]), (hands[1], f[6:])])
+    change = terms.J @ (vdot_f - vdot0)
+    assert np.allclose(change, terms.Omega @ f, atol=1e-9)
+    assert np.allclose(change[3:], (f[3:6] + f[9:]) / mass, atol=1e-9)  # Newton
+    assert np.allclose(terms.Delta, terms.J @ np.linalg.solve(terms.M, terms.B))
+
+
+def test_the_classifier_reads_the_com_task(free_icub):
+    plant, q, v = free_icub
+    task = CoMTask(plant, [plant.GetFrameByName(n) for n in icub_standup.HANDS])
+    _, context = _vdot(plant, q, v)
+    terms = task.calc(context)
+    up = np.array([0, 0, 0, 0, 0, 0.1])
+    lift = np.zeros(12)
+    lift[5] = lift[11] = 40.0  # both hands lift 40 N: helps a rising CoM
+    alpha, correction = classify(terms.Omega @ lift, up, 0.1)
+    mass = plant.CalcTotalMass(context)
+    assert alpha == pytest.approx(80.0 / mass, rel=1e-9)
+    assert correction[5] == pytest.approx(80.0 / mass - 0.1, rel=1e-9)
+    alpha, correction = classify(terms.Omega @ -lift, up, 0.1)  # pushing down: agnostic
+    assert alpha < 0 and not correction.any()
+
+
+def test_bad_com_task_arguments_are_input_errors(free_icub):
+    plant, _, _ = free_icub
+    with pytest.raises(InputError, match="interaction_frames"):
+        CoMTask(plant, [])
+    other = icub_seated.make_standup_plant()
+    with pytest.raises(InputError, match="not a frame of plant"):
+        CoMTask(plant, [other.GetFrameByName("r_hand_dh_frame")])
+
+
+def test_minimum_jerk_rests_at_waypoints_and_matches_its_derivatives():
+    path = MinimumJerk([0, 0, 0.3], np.eye(3), [[0.1, 0, 0.3], [0.1, 0, 0.5]], [2.0, 5.0])
+    assert path.end == 5.0
+    for psi, x in ((0.0, [0, 0, 0.3]), (2.0, [0.1, 0, 0.3]), (5.0, [0.1, 0, 0.5]),
+                   (9.0, [0.1, 0, 0.5])):
+        point = path.evaluate(psi)
+        assert np.allclose(point.position, x) and not point.d_psi.any()
+    assert np.allclose(path.evaluate(1.0).position, [0.05, 0, 0.3])  # the midpoint
+    h = 1e-6  # central differences: errors ~h^2 x''' ~ 1e-12
+    for psi in (0.3, 1.7, 3.1, 4.6):
+        p = path.evaluate(psi)
+        ahead, behind = path.evaluate(psi + h), path.evaluate(psi - h)
+        assert np.allclose(p.d_psi[3:], (ahead.position - behind.position) / (2 * h),
+                           atol=1e-7)
+        assert np.allclose(p.d_psi2[3:], (ahead.d_psi[3:] - behind.d_psi[3:]) / (2 * h),
+                           atol=1e-6)
+        assert np.allclose(p.quaternion, [1, 0, 0, 0]) and not p.d_psi[:3].any()
+    with pytest.raises(InputError, match="minimum jerk"):
+        MinimumJerk([0, 0, 0], np.eye(3), [[1, 0, 0], [2, 0, 0]], [2.0, 1.0])
+    with pytest.raises(InputError, match="posture"):
+        MinimumJerkProfile([0.0, 1.0], np.zeros((3, 2)), name="posture")
+
+
+def _seat_off(load_per_foot, psi, steps=3):
+    builder = DiagramBuilder()
+    system = builder.AddSystem(SeatOff(load=200.0, psi_off=4.5, period=0.01))
+    source = builder.AddSystem(ConstantVectorSource([0, 0, load_per_foot] * 2))
+    clock = builder.AddSystem(ConstantVectorSource([psi]))
+    builder.Connect(source.get_output_port(), system.GetInputPort("foot_force"))
+    builder.Connect(clock.get_output_port(), system.GetInputPort("psi"))
+    sim = Simulator(builder.Build())
+    sim.AdvanceTo(0.01 * steps)
+    context = system.GetMyContextFromRoot(sim.get_context())
+    return (system.GetOutputPort("contacts_active").Eval(context),
+            system.GetOutputPort("seat_off_time").Eval(context)[0])
+
+
+def test_seat_off_on_the_feet_load_or_psi():
+    active, when = _seat_off(90.0, 1.0)  # 180 N on the feet, psi before the seat-off
+    assert when == -1.0 and active[2] == active[3] == 1.0
+    active, when = _seat_off(110.0, 1.0)  # 220 N > 200 N: released at the first update
+    assert when == 0.0 and active[2] == active[3] == 0.0 and active[0] == 1.0
+    active, when = _seat_off(0.0, 4.5)  # psi at the seat-off: released whatever the load
+    assert when == 0.0 and active[2] == 0.0
+
+
+def test_the_method_adds_a_com_task_on_a_floating_base():
+    builder = DiagramBuilder()
+    plant = icub_seated.add_standup_plant(builder, 0.20)
+    plant.Finalize()
+    task = CoMTask(plant, [plant.GetFrameByName(n) for n in icub_standup.HANDS])
+    path = MinimumJerk([0.05, 0, 0.36], np.eye(3), [[0.1, 0, 0.36]], [1.0])
+    method = AddTrajectoryAdvancement(builder, plant=plant, path=path, task=task,
+                                      config=Config(psi_dot_upper=1.0), controller=None)
+    wrench = builder.AddSystem(ConstantVectorSource(np.zeros(12)))
+    builder.Connect(wrench.get_output_port(), method.wrench_measured_input)
+    sim = Simulator(builder.Build())
+    sim.AdvanceTo(0.5)
+    context = method.diagram.GetMyContextFromRoot(sim.get_context())
+    assert method.psi_output.Eval(context)[0] == pytest.approx(0.5, abs=0.011)
+    assert np.allclose(method.x_d_output.Eval(context)[4:],
+                       path.evaluate(method.psi_output.Eval(context)[0]).position)
+    # The floating-base refusal is the frame's only.
+    with pytest.raises(InputError, match="floating base"):
+        AddTrajectoryAdvancement(DiagramBuilder(), plant=plant, path=path,
+                                 frame=plant.GetFrameByName("r_hand_dh_frame"),
+                                 controller=None)

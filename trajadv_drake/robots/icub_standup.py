@@ -1,0 +1,149 @@
+"""The whole-body iCub's stand-up: its frames, contacts, phases and postures.
+
+Everything the stand-up names of iCub lives here; ``runs.standup`` wires it.
+
+The start: seated on the seat with the feet drawn back (``FEET_X``), the
+pelvis where ``icub_seated.seated_posture`` puts it. The authors' Gazebo
+start has the same tuck (knee -1.8176, ankle -0.2142 rad); this posture's is
+about -1.90 and -0.24 at ``FEET_X`` = 0.18 m, which puts the heels 14 mm in
+front of the seat's edge.
+
+The plan (psi in seconds at ``psi_dot = 1``), the authors' four states
+(``stateMachineStandup.m``) as psi intervals of a ``MinimumJerk`` path and
+``MinimumJerkProfile`` postures:
+
+1. balance seated: the CoM and posture held, ``[0, BALANCE]``;
+2. CoM forward over the heels by leaning the torso and pelvis (hips), arms
+   forward (the authors' ``joints_standUpPositions(2,:)`` torso 0.44, shoulder
+   pitch -1.36): the thighs and feet both contacts, so the legs hold still;
+3. weight transfer: the CoM on to ``TRANSFER_X`` in front of the heels; the
+   seat is released (``SeatOff``) once the feet carry ``SEAT_OFF_LOAD`` of
+   the weight or psi passes ``seat_off`` (the end of this phase);
+4. rise: CoM and posture to the standing ones (``standing_posture``) on the
+   feet alone;
+5. stand: held.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.multibody.inverse_kinematics import ComPositionConstraint, InverseKinematics
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.solvers import Solve
+
+from ..common.errors import InputError
+from ..method.contacts import Contact
+from . import icub_seated
+from . import icub_whole_body as wb
+
+FEET_X = 0.18  # m, world x of the soles' contact frames when seated
+HANDS = ("l_hand_dh_frame", "r_hand_dh_frame")  # the interaction frames
+SOLES = ("l_sole_contact", "r_sole_contact")
+THIGHS = ("l_upper_leg_contact", "r_upper_leg_contact")
+FOOT_BODIES = ("l_ankle_2", "r_ankle_2")  # the bodies the soles are on
+SEAT_OFF_LOAD = 0.8  # of the weight on the feet: the seat is released
+# The controller's CoP rectangles: the sole's sphere polygon less 15 mm at the
+# heel and toe and 10 mm at the sides (the authors' feet_size is narrower
+# still); the thighs' the rows of spheres that touch the seat.
+SOLE_RECT = ((wb.SOLE_X[0] + 0.015, wb.SOLE_X[1] - 0.015), (-0.035, 0.035))
+THIGH_RECT = (wb.THIGH_X, wb.THIGH_Y)
+MU = 1.0 / 3.0  # the controller's friction (the authors'); the scene has 1
+
+
+@dataclass(frozen=True)
+class Phases:
+    """Psi (s) at the end of each phase; see the module docstring."""
+
+    balance: float = 1.0
+    forward: float = 3.5
+    seat_off: float = 4.5
+    rise: float = 7.5
+
+    def __post_init__(self):
+        times = (self.balance, self.forward, self.seat_off, self.rise)
+        if not (times[0] > 0.0 and all(a < b for a, b in zip(times, times[1:]))):
+            raise InputError(f"standup phases must increase from > 0 s, got {times}")
+
+
+# CoM offsets from the seated CoM at the end of phases 2 and 3 (m, world), and
+# the joints' offsets from the seated posture at the end of phase 2 (rad).
+FORWARD_COM = np.array([0.075, 0.0, -0.03])
+TRANSFER_X = 0.035  # m, the CoM in front of the heels at seat-off
+LEAN = {"torso_pitch": 0.7, "l_hip_pitch": 0.25, "r_hip_pitch": 0.25,
+        "l_shoulder_pitch": -0.65, "r_shoulder_pitch": -0.65}
+# The standing posture the rise ends in, near the authors' state 4
+# (hip 0.2094, knee -0.1745, ankle -0.0349, shoulder pitch -0.35).
+STANDING_NOMINAL = {f"{s}_{j}": v for s in "lr" for j, v in (
+    ("hip_pitch", 0.25), ("knee", -0.35), ("ankle_pitch", -0.1),
+    ("shoulder_pitch", -0.35))} | {"torso_pitch": 0.1}
+
+
+def contacts() -> list[Contact]:
+    """The controller's contacts: soles then thighs (``contacts_active`` order)."""
+    sole = [Contact(f, *SOLE_RECT, mu=MU) for f in SOLES]
+    thigh = [Contact(f, *THIGH_RECT, mu=MU) for f in THIGHS]
+    return sole + thigh
+
+
+def seated_start(plant: MultibodyPlant, seat_height: float) -> np.ndarray:
+    """The seated q the stand-up starts from (feet drawn back to ``FEET_X``)."""
+    return icub_seated.seated_posture(plant, seat_height, feet_x=FEET_X)
+
+
+def actuated(plant: MultibodyPlant, q: np.ndarray) -> np.ndarray:
+    """The actuated joints' positions of q, in actuator order."""
+    return np.array([q[plant.get_joint_actuator(a).joint().position_start()]
+                     for a in plant.GetJointActuatorIndices()])
+
+
+def _with(plant: MultibodyPlant, posture: np.ndarray, offsets: dict) -> np.ndarray:
+    out = posture.copy()
+    names = [plant.get_joint_actuator(a).joint().name()
+             for a in plant.GetJointActuatorIndices()]
+    for name, delta in offsets.items():
+        out[names.index(name)] += delta
+    return out
+
+
+def standing_posture(plant: MultibodyPlant, q_seated: np.ndarray) -> np.ndarray:
+    """The standing q on the seated feet: CoM over the soles' middle, near ``STANDING_NOMINAL``.
+
+    Drake's InverseKinematics: the soles where they are in ``q_seated``, the
+    CoM above the midpoint of their polygons' centres, the joints the seated
+    posture's but ``STANDING_NOMINAL`` (a cost).
+    """
+    ctx = plant.CreateDefaultContext()
+    plant.SetPositions(ctx, q_seated)
+    world = plant.world_frame()
+    ik = InverseKinematics(plant, with_joint_limits=True)
+    prog, q = ik.prog(), ik.q()
+    centre = np.zeros(3)
+    for name in SOLES:
+        X = plant.GetFrameByName(name).CalcPoseInWorld(ctx)
+        ik.AddPositionConstraint(plant.GetFrameByName(name), np.zeros(3), world,
+                                 X.translation(), X.translation())
+        ik.AddOrientationConstraint(plant.GetFrameByName(name), X.rotation(), world,
+                                    X.rotation(), 0.0)
+        centre += X @ np.array([0.5 * sum(wb.SOLE_X), 0.0, 0.0]) / len(SOLES)
+    com = prog.NewContinuousVariables(3, "com")
+    prog.AddConstraint(ComPositionConstraint(plant, None, world, ik.context()),
+                       np.concatenate([q, com]))
+    prog.AddBoundingBoxConstraint(centre[:2], centre[:2], com[:2])
+    nominal = q_seated.copy()
+    weights = np.zeros(plant.num_positions())
+    for index in plant.GetJointActuatorIndices():
+        joint = plant.get_joint_actuator(index).joint()
+        nominal[joint.position_start()] = STANDING_NOMINAL.get(
+            joint.name(), q_seated[joint.position_start()])
+        weights[joint.position_start()] = 1.0
+    base = plant.GetBodyByName(wb.BASE).floating_positions_start()
+    nominal[base + 6] += 0.25  # up from the seat: the solver's start
+    prog.AddQuadraticErrorCost(np.diag(weights), nominal, q)
+    prog.SetInitialGuess(q, nominal)
+    result = Solve(prog)
+    if not result.is_success():
+        raise InputError("standup: no standing posture over the seated feet")
+    return result.GetSolution(q)
+

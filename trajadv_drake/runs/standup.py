@@ -39,6 +39,11 @@ TORQUE_LIMIT = 60.0  # N m, the authors' Gazebo saturation (Sat.torque)
 # The damping of Lambda's pseudo-inverse: thighs and feet together make 24
 # contact rows for 23 joints, Lambda nearly singular (the authors' pinvDamp is 1).
 PINV_DAMPING = 0.1
+# The loop's period (s). At the authors' 10 ms (and at 5 ms) the loop goes
+# unstable as the lean starts, whatever the angular-momentum or postural
+# gains; at 2 ms it stands up. A 10 ms loop needs a faster inner loop
+# (e.g. the plant's joint PD about the QP's accelerations): not done here.
+CONTROL_PERIOD = 0.002
 STAND_TOL = 0.01  # m, the CoM from the standing CoM to count as standing
 LOADED = 20.0  # N, a foot carrying more is loaded (its CoP and slip count)
 FELL_DROP = 0.08  # m, a CoM this far below the seated one has fallen
@@ -166,7 +171,7 @@ def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
                   phases: icub_standup.Phases | None = None,
                   gains: MomentumGains | None = None,
                   solver: str = "clarabel", pinv_damping: float = PINV_DAMPING,
-                  control_period: float = 0.01) -> Standup:
+                  control_period: float = CONTROL_PERIOD) -> Standup:
     """The stand-up's diagram (see the module docstring)."""
     phases = phases or icub_standup.Phases()
     builder = DiagramBuilder()
@@ -318,11 +323,14 @@ def summarize(standup: Standup, log: StandupLog) -> dict:
     outside = np.nonzero(err > STAND_TOL)[0]
     stood_from = (None if len(outside) and outside[-1] == len(t) - 1
                   else (t[outside[-1] + 1] if len(outside) else t[0]))
-    loaded = a["foot_force"][:, :, 2] > LOADED
+    # A foot counts once it is a contact of the controller (after the seat-off)
+    # and loaded: before, the feet rest unmodelled and may rock on an edge.
+    after = (t >= log.seat_off_time) if log.seat_off_time >= 0 else np.zeros(len(t), bool)
+    loaded = (a["foot_force"][:, :, 2] > LOADED) & after[:, None]
     margins = [cop_margin(a["cop_local"][k, i], side)
                for k in range(len(t)) for i, side in enumerate("lr") if loaded[k, i]]
     slip = np.linalg.norm(a["sole_xy"] - a["sole_xy"][0], axis=2)
-    slip = np.where(loaded, slip, 0.0)
+    slip = np.where(a["foot_force"][:, :, 2] > LOADED, slip, 0.0)
     legs = [i for i, a_ in enumerate(standup.plant.GetJointActuatorIndices())
             if standup.plant.get_joint_actuator(a_).joint().name()[2:] in wb.LEG]
     if log.error:

@@ -16,7 +16,8 @@ Written:
 ``control_ms_median``, ``qp_ms_median``
     the controller's update (the dynamics terms, the QP, the torques) and
     its QP solve alone, median over the run, per update and per 10 ms of
-    simulated time (``CONTROL_PERIOD`` 2 ms: five updates);
+    simulated time (``CONTROL_PERIOD`` 2 ms: five updates; ``--variant
+    reflected``: the assumed reflected rotor inertia and a 10 ms loop, one);
 ``summary``
     ``runs.standup.summarize``: stood up, the time to stand, the seat-off,
     the least CoP margin of a loaded foot, the largest foot slip.
@@ -43,8 +44,9 @@ standup_bare = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(standup_bare)
 
 
-def measure(duration: float) -> dict:
-    built = standup.build_standup()
+def measure(duration: float, variant: str = "cad") -> dict:
+    options = standup.FAST if variant == "reflected" else {}
+    built = standup.build_standup(**options)
     ctrl = built.controller
     times = []
     compute = ctrl.compute
@@ -59,11 +61,14 @@ def measure(duration: float) -> dict:
     wall = time.perf_counter()
     log = standup.simulate(built, duration)
     wall = time.perf_counter() - wall
-    per_10ms = 0.01 / standup.CONTROL_PERIOD
+    period = options.get("control_period", standup.CONTROL_PERIOD)
+    per_10ms = 0.01 / period
     qp = np.asarray(log.qp_ms)
     return {
         "duration_s": duration,
-        "control_period_s": standup.CONTROL_PERIOD,
+        "variant": variant,
+        "control_period_s": period,
+        "reflected_inertia_kg_m2": options.get("reflected_inertia", 0.0),
         "closed_loop_rtf": duration / wall,
         "control_ms_median_per_update": float(np.median(times)),
         "qp_ms_median_per_update": float(np.median(qp)),
@@ -78,8 +83,11 @@ def main(argv=None) -> int:
     parser.add_argument("--out", required=True, help="JSON file to write")
     parser.add_argument("--duration", type=float, default=10.0, help="simulated s")
     parser.add_argument("--bare-duration", type=float, default=5.0, help="simulated s")
+    parser.add_argument("--variant", choices=("cad", "reflected"), default="cad",
+                        help="cad: the model as generated, 2 ms loop; reflected: "
+                        "with the assumed reflected rotor inertia, 10 ms loop")
     args = parser.parse_args(argv)
-    result = measure(args.duration)
+    result = measure(args.duration, args.variant)
     bare = standup_bare.measure(duration=args.bare_duration)
     result["bare_rtf"] = bare["bare_rtf"]
     result["rtf_ratio"] = result["closed_loop_rtf"] / bare["bare_rtf"]

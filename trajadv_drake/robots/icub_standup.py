@@ -80,6 +80,26 @@ STANDING_NOMINAL = {f"{s}_{j}": v for s in "lr" for j, v in (
     ("shoulder_pitch", -0.35))} | {"torso_pitch": 0.1}
 
 
+GEAR_RATIO = 100.0  # the harmonic drives' (an assumption for every joint)
+
+
+def add_reflected_inertia(plant: MultibodyPlant, inertia: float) -> None:
+    """Gives every actuator the reflected rotor inertia ``inertia`` (kg m^2).
+
+    The generated model has none (the CAD links alone). It is an assumed
+    value, not an identified one: ``rotor_inertia gear_ratio^2`` with
+    ``GEAR_RATIO``. The authors' Gazebo model's inflated 0.01 kg m^2 link
+    inertias (``standup_model.md``) played this role for their 10 ms loop.
+    Call before ``Finalize``.
+    """
+    if not inertia >= 0.0:
+        raise InputError(f"standup.reflected_inertia must be >= 0 kg m^2, got {inertia!r}")
+    for index in plant.GetJointActuatorIndices():
+        actuator = plant.get_joint_actuator(index)
+        actuator.set_default_gear_ratio(GEAR_RATIO)
+        actuator.set_default_rotor_inertia(inertia / GEAR_RATIO**2)
+
+
 def contacts() -> list[Contact]:
     """The controller's contacts: soles then thighs (``contacts_active`` order)."""
     sole = [Contact(f, *SOLE_RECT, mu=MU) for f in SOLES]

@@ -39,11 +39,12 @@ TORQUE_LIMIT = 60.0  # N m, the authors' Gazebo saturation (Sat.torque)
 # The damping of Lambda's pseudo-inverse: thighs and feet together make 24
 # contact rows for 23 joints, Lambda nearly singular (the authors' pinvDamp is 1).
 PINV_DAMPING = 0.1
-# The loop's period (s). At the authors' 10 ms (and at 5 ms) the loop goes
-# unstable as the lean starts, whatever the angular-momentum or postural
-# gains; at 2 ms it stands up. A 10 ms loop needs a faster inner loop
-# (e.g. the plant's joint PD about the QP's accelerations): not done here.
+# The loop's period (s). With the model's CAD inertias alone, at the authors'
+# 10 ms (and at 5 ms) the loop goes unstable as the lean starts, whatever the
+# angular-momentum or postural gains; at 2 ms it stands up. With the motors'
+# reflected inertia (assumed 0.01 kg m^2 a joint) the 10 ms loop stands too.
 CONTROL_PERIOD = 0.002
+FAST = {"control_period": 0.01, "reflected_inertia": 0.01}
 STAND_TOL = 0.01  # m, the CoM from the standing CoM to count as standing
 LOADED = 20.0  # N, a foot carrying more is loaded (its CoP and slip count)
 FELL_DROP = 0.08  # m, a CoM this far below the seated one has fallen
@@ -171,11 +172,18 @@ def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
                   phases: icub_standup.Phases | None = None,
                   gains: MomentumGains | None = None,
                   solver: str = "clarabel", pinv_damping: float = PINV_DAMPING,
-                  control_period: float = CONTROL_PERIOD) -> Standup:
-    """The stand-up's diagram (see the module docstring)."""
+                  control_period: float = CONTROL_PERIOD,
+                  reflected_inertia: float = 0.0) -> Standup:
+    """The stand-up's diagram (see the module docstring).
+
+    ``reflected_inertia`` (kg m^2, every joint; ``icub_standup.
+    add_reflected_inertia``) makes the 10 ms loop stable (``FAST``).
+    """
     phases = phases or icub_standup.Phases()
     builder = DiagramBuilder()
     plant = icub_seated.add_standup_plant(builder, seat_height)
+    if reflected_inertia:
+        icub_standup.add_reflected_inertia(plant, reflected_inertia)
     plant.Finalize()
     plan = make_plan(plant, seat_height, phases)
     hands = [plant.GetFrameByName(n) for n in icub_standup.HANDS]

@@ -91,7 +91,7 @@ class SeatOff(LeafSystem):
 
     def _calc_active(self, context, output):
         seated = context.get_discrete_state(self._off).GetAtIndex(0) < 0.0
-        output.SetFromVector([1.0 - seated, 1.0 - seated, float(seated), float(seated)])
+        output.SetFromVector([1.0, 1.0, float(seated), float(seated)])
 
 
 class PsiProfile(LeafSystem):

@@ -66,5 +66,10 @@ model:
   frame: ''
   ft_joint: ''
   home: []
+standup:
+  seat_height: 0.2
+  start: 1.0
+  rise_time: 6.5
+  reflected_inertia: 0.01
 seed: 0
 tracking_error_warning: 0.05

@@ -197,3 +197,47 @@ def test_the_icub_stands_up_on_a_short_rise():
     assert summary["seat_off_s"] is not None and summary["seat_off_s"] < phases.seat_off
     assert summary["min_cop_margin_m"] > 0.005
     assert summary["max_foot_slip_m"] < 0.005
+
+
+def test_the_standup_scenario_loads_and_its_errors_name_the_key():
+    from pathlib import Path
+
+    from trajadv_drake.runs.scenario import ScenarioError, load_scenario
+
+    root = Path(__file__).resolve().parents[1]
+    scenario = load_scenario(root / "scenarios" / "standup.yaml")
+    assert scenario.model.robot == "icub" and scenario.standup.seat_height == 0.20
+    assert icub_standup.Phases.of(scenario.standup.start, scenario.standup.rise_time) \
+        == icub_standup.Phases()  # the file is the default plan
+    base = "duration: 10\nmodel: {robot: icub}\n"
+    with pytest.raises(ScenarioError, match=r"^standup\.seat_height") as error:
+        load_scenario(data=base + "standup: {seat_height: 0.30}")
+    assert "\n" not in str(error.value)
+    with pytest.raises(ScenarioError, match=r"^standup\.rise_time"):
+        load_scenario(data=base + "standup: {start: 4.0, rise_time: 6.5}")
+    with pytest.raises(ScenarioError, match=r"^wrenches"):
+        load_scenario(data=base + "wrenches: [{start: 1.0}]")
+
+
+def test_trajadv_run_writes_the_standup_log_and_summary(tmp_path):
+    """A 3 s stand-up from the command line: the log's columns and the summary's keys."""
+    import json
+
+    from trajadv_drake.apps.cli import main
+
+    scenario = tmp_path / "standup.yaml"
+    scenario.write_text("duration: 3.0\npsi_dot_upper: 1.0\nmodel: {robot: icub}\n"
+                        "standup: {start: 0.3, rise_time: 2.2}\n")
+    assert main(["run", str(scenario), "--out", str(tmp_path / "out"), "--quiet"]) == 0
+    log = np.load(tmp_path / "out" / "log.npz")
+    n = len(log["time"])
+    assert n == 301 and log["com"].shape == log["com_d"].shape == (n, 3)
+    assert log["foot_cop"].shape == (n, 2, 2) and log["contact_wrenches"].shape == (n, 24)
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    for key in ("stood_up", "fell", "time_to_stand_s", "seat_off_s", "min_cop_margin_m",
+                "max_foot_slip_m", "leg_torque_rms_nm"):
+        assert key in summary
+    assert summary["stood_up"] and summary["max_foot_slip_m"] < 0.005, summary
+    # The CoM followed the method's reference all along: within 2 cm on this rise,
+    # three times the default plan's pace (1.2 cm measured; 5 mm at the default).
+    assert np.max(np.linalg.norm(log["com"] - log["com_d"], axis=1)) < 0.02

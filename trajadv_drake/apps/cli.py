@@ -23,6 +23,8 @@ def _run(args) -> None:
 
     check_own_output_dir(args.out, RUN_OUTPUTS)
     scenario = load_scenario(args.scenario)
+    if scenario.model.robot == "icub":
+        return _run_standup(args, scenario)
     progress = None
     if not args.quiet and sys.stderr.isatty():
         progress = Progress(scenario.duration, sys.stderr)
@@ -54,6 +56,29 @@ def _run(args) -> None:
           f"[{summary['min_psi_dot']:.3f}, {summary['max_psi_dot']:.3f}], max "
           f"tracking error {summary['max_tracking_error_m'] * 1e3:.3f} mm, max "
           f"|tau| {summary['max_abs_tau']:.2f} N m")
+
+
+def _run_standup(args, scenario) -> None:
+    """``trajadv run`` of a stand-up (``model.robot: icub``, ``runs.standup_run``)."""
+    from ..common.errors import InputError
+    from ..common.output import staged_dir
+    from ..runs.standup_run import run_standup
+
+    if args.html or args.plot:
+        raise InputError("--html and --plot are not made for model.robot: icub")
+    run = run_standup(scenario)
+    with staged_dir(args.out, whole=True) as tmp:
+        run.write(tmp)
+    s = run.summary
+    verdict = "stood up" if s["stood_up"] else ("fell" if s["fell"] else "did not stand")
+    stand = "" if s["time_to_stand_s"] is None else f" at {s['time_to_stand_s']:.2f} s"
+    seat = "never" if s["seat_off_s"] is None else f"{s['seat_off_s']:.2f} s"
+    margin = s["min_cop_margin_m"]
+    margin = "n/a" if margin is None else f"{margin * 1e3:.1f} mm"
+    print(f"{args.out}: {verdict}{stand}, seat-off {seat}, least CoP margin {margin}, "
+          f"max foot slip {s['max_foot_slip_m'] * 1e3:.2f} mm")
+    if s["error"]:
+        print(f"trajadv run: warning: {s['error']}", file=sys.stderr)
 
 
 def _reproduce(args) -> None:

@@ -52,6 +52,9 @@ THIGH_RECT = (wb.THIGH_X, wb.THIGH_Y)
 MU = 1.0 / 3.0  # the controller's friction (the authors'); the scene has 1
 
 
+FORWARD_SHARE, TRANSFER_SHARE = 2.5 / 6.5, 1.0 / 6.5
+
+
 @dataclass(frozen=True)
 class Phases:
     """Psi (s) at the end of each phase; see the module docstring."""
@@ -60,6 +63,17 @@ class Phases:
     forward: float = 3.5
     seat_off: float = 4.5
     rise: float = 7.5
+
+    @classmethod
+    def of(cls, start: float, rise_time: float) -> Phases:
+        """The phases that lean at ``start`` and stand at ``start + rise_time``.
+
+        The forward and transfer phases take ``FORWARD_SHARE`` and
+        ``TRANSFER_SHARE`` of ``rise_time``, the default plan's (2.5 and 1 of 6.5 s).
+        """
+        return cls(start, start + FORWARD_SHARE * rise_time,
+                   start + (FORWARD_SHARE + TRANSFER_SHARE) * rise_time,
+                   start + rise_time)
 
     def __post_init__(self):
         times = (self.balance, self.forward, self.seat_off, self.rise)

@@ -27,13 +27,14 @@ from ..method.config import (
     deformation_violation,
 )
 from ..method.path import ReferencePath, Sinusoid, ViaPoints
-from ..robots import registry
+from ..robots import icub_seated, registry
 from ..world.ft_sensor import reading_noise_std
 from ..world.wrench_estimation import COMPENSATIONS
 from .scenario_yaml import ScenarioError, check_types, load_typed, parse_yaml, read_text
 
 REFERENCE_KINDS = ("sinusoid", "via_points")
-ROBOTS = (*registry.ICUB, "urdf")  # iCub's robots, or the user's URDF
+# iCub's limbs, the whole-body iCub of the stand-up, or the user's URDF.
+ROBOTS = (*registry.ICUB, "icub", "urdf")
 SENSOR_KINDS = ("ft", "ideal")
 HUMAN_MODELS = ("scripted", "spring")
 
@@ -194,7 +195,8 @@ class ModelConfig:
     """
 
     robot: str = setting("leg", doc="iCub's right leg (the paper's), its "
-                         "right arm, or any URDF", choices=ROBOTS)
+                         "right arm, the whole body standing up from a seat "
+                         "(see standup), or any URDF", choices=ROBOTS)
     urdf: str = setting("", doc="the URDF file",
                         rule=f"an existing file; {ONLY_URDF}")
     base: str = setting("", doc="the link welded to the world, at its origin",
@@ -207,6 +209,29 @@ class ModelConfig:
         unit="rad", doc="initial and null-space posture, the plant's position "
         "order; empty: the robot's own", default_factory=list,
         rule="one angle per joint, within the joints' limits")
+
+
+@dataclass
+class StandupConfig:
+    """The whole-body iCub's stand-up (``model.robot: icub``, ``runs.standup``).
+
+    The robot sits on a seat ``seat_height`` high, balances until ``start``,
+    then leans, lets the seat go and rises along the plan's phases, standing
+    at ``start + rise_time`` (``icub_standup.Phases.of``). ``reflected_inertia``
+    is each joint's assumed motor inertia; with none the loop needs
+    ``control_period: 0.002``.
+    """
+
+    seat_height: float = setting(
+        icub_seated.DEFAULT_SEAT_HEIGHT, unit="m", doc="the seat's top above "
+        "the ground", low=icub_seated.REACH[0], high=icub_seated.REACH[1])
+    start: float = setting(1.0, unit="s", doc="when the robot starts to "
+                           "lean forward", low=0.0, low_open=True)
+    rise_time: float = setting(6.5, unit="s", doc="from start to standing",
+                               low=1.0)
+    reflected_inertia: float = setting(
+        0.01, unit="kg m^2", doc="each joint's motor inertia seen at the "
+        "joint (assumed)", low=0.0)
 
 
 # s: an hour of simulated time is minutes of wall time; longer runs go
@@ -235,6 +260,7 @@ class Scenario(MethodSettings):
     sensor: SensorConfig = field(default_factory=SensorConfig)
     controller: Gains = field(default_factory=Gains)
     model: ModelConfig = field(default_factory=ModelConfig)
+    standup: StandupConfig = field(default_factory=StandupConfig)
     seed: int = setting(0, doc="seed of the sensor noise", low=0, high=2**53)
     tracking_error_warning: float = setting(
         0.05, unit="m", doc="a tracking error (the norm of x - x_d) above it is a "
@@ -370,6 +396,14 @@ def validate(s: Scenario) -> None:
                  f"must be before the end of the run (duration {s.duration:g} s)",
                  d.start)
     _validate_model(s.model, s.sensor)
+    if s.model.robot == "icub":
+        _require(not s.wrenches and s.human.model == "scripted", "wrenches",
+                 "must be empty for model.robot: icub (no human in the stand-up)",
+                 len(s.wrenches))
+        _require(s.standup.start + s.standup.rise_time < s.duration,
+                 "standup.rise_time", f"must end before the run (duration "
+                 f"{s.duration:g} s, standup.start {s.standup.start:g} s)",
+                 s.standup.rise_time)
 
 
 def _validate_via_points(r: ReferenceConfig) -> None:

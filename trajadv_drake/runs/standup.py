@@ -18,6 +18,7 @@ loaded foot, the largest foot slip.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -173,7 +174,9 @@ def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
                   gains: MomentumGains | None = None,
                   solver: str = "clarabel", pinv_damping: float = PINV_DAMPING,
                   control_period: float = CONTROL_PERIOD,
-                  reflected_inertia: float = 0.0) -> Standup:
+                  reflected_inertia: float = 0.0,
+                  time_step: float = icub_seated.TIME_STEP,
+                  config: Config | None = None) -> Standup:
     """The stand-up's diagram (see the module docstring).
 
     ``reflected_inertia`` (kg m^2, every joint; ``icub_standup.
@@ -181,14 +184,16 @@ def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
     """
     phases = phases or icub_standup.Phases()
     builder = DiagramBuilder()
-    plant = icub_seated.add_standup_plant(builder, seat_height)
+    plant = icub_seated.add_standup_plant(builder, seat_height, time_step=time_step)
     if reflected_inertia:
         icub_standup.add_reflected_inertia(plant, reflected_inertia)
     plant.Finalize()
     plan = make_plan(plant, seat_height, phases)
     hands = [plant.GetFrameByName(n) for n in icub_standup.HANDS]
     task = CoMTask(plant, hands)
-    config = Config(psi_dot_upper=1.0, control_period=control_period)
+    # No human yet: psi_dot at most 1 (the reference in time).
+    config = dataclasses.replace(config or Config(psi_dot_upper=1.0),
+                                 control_period=control_period)
     method = AddTrajectoryAdvancement(builder, plant=plant, path=plan.path, task=task,
                                       config=config, controller=None)
     # No human yet: the hands' measured wrench is zero.

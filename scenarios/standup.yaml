@@ -1,0 +1,14 @@
+# The whole-body iCub stands up from a seat under momentum-based control
+# (issue 31; runs.standup). The CoM follows the method's reference (a CoM
+# task, no human yet): balance until standup.start, lean forward over the
+# feet, let the seat go, rise, stand at standup.start + standup.rise_time.
+duration: 10.0
+psi_dot_upper: 1.0
+control_period: 0.01
+model:
+  robot: icub
+standup:
+  seat_height: 0.20
+  start: 1.0
+  rise_time: 6.5
+  reflected_inertia: 0.01

@@ -1,0 +1,73 @@
+"""A scenario's stand-up (``model.robot: icub``): run, and its artifacts.
+
+``run_standup(scenario)`` builds ``runs.standup`` from the scenario's
+``standup`` section, ``control_period`` and ``plant_time_step``, simulates it
+for ``duration`` and returns a ``StandupRun``, whose ``write(folder)`` gives:
+
+``log.npz``
+    ``time`` (N), ``psi`` (N), ``com`` and ``com_d`` (N x 3, world, m: the
+    CoM and the method's reference), ``foot_force`` (N x 2 x 3, N: the
+    measured contact force on the left and right foot, world),
+    ``foot_cop`` (N x 2 x 2, m: each foot's centre of pressure in its sole
+    frame, NaN without contact), ``contact_wrenches`` (N x 24: the
+    controller's wrenches ``[tau; f]`` at ``l_sole``, ``r_sole``, ``l_thigh``,
+    ``r_thigh`` contact frames, world), ``tau`` (N x 23, N m, actuator order);
+``summary.json``
+    ``runs.standup.summarize``'s verdict (``stood_up``, ``fell``,
+    ``time_to_stand_s``, ``seat_off_s``, ``min_cop_margin_m``,
+    ``max_foot_slip_m``, ``leg_torque_rms_nm``, ...), and the scenario;
+``scenario.yaml``
+    the scenario as run.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..robots.icub_standup import Phases
+from . import standup
+from .scenario import Scenario, dump_scenario, method_config
+
+
+@dataclass
+class StandupRun:
+    """One stand-up's scenario, samples and verdict."""
+
+    scenario: Scenario
+    log: standup.StandupLog
+    summary: dict
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        a = self.log.arrays()
+        return {"time": a["time"], "psi": a["psi"], "com": a["com"],
+                "com_d": a["com_d"], "foot_force": a["foot_force"],
+                "foot_cop": a["cop_local"], "contact_wrenches": a["contact_wrenches"],
+                "tau": a["tau"]}
+
+    def write(self, folder: Path) -> None:
+        folder = Path(folder)
+        np.savez_compressed(folder / "log.npz", **self.arrays())
+        text = dump_scenario(self.scenario)
+        (folder / "summary.json").write_text(
+            json.dumps(self.summary | {"scenario": text}, indent=2) + "\n")
+        (folder / "scenario.yaml").write_text(text)
+
+
+def build(scenario: Scenario) -> standup.Standup:
+    s = scenario.standup
+    return standup.build_standup(
+        s.seat_height, phases=Phases.of(s.start, s.rise_time),
+        control_period=scenario.control_period,
+        reflected_inertia=s.reflected_inertia, time_step=scenario.plant_time_step,
+        config=method_config(scenario))
+
+
+def run_standup(scenario: Scenario) -> StandupRun:
+    """Simulates ``scenario`` (``model.robot: icub``); the run."""
+    built = build(scenario)
+    log = standup.simulate(built, scenario.duration)
+    return StandupRun(scenario, log, standup.summarize(built, log))

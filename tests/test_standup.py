@@ -241,3 +241,44 @@ def test_trajadv_run_writes_the_standup_log_and_summary(tmp_path):
     # The CoM followed the method's reference all along: within 2 cm on this rise,
     # three times the default plan's pace (1.2 cm measured; 5 mm at the default).
     assert np.max(np.linalg.norm(log["com"] - log["com_d"], axis=1)) < 0.02
+
+
+def test_contact_load_carries_the_weight_of_the_seated_robot():
+    """Seated and held by the plant's joint PD: the contact forces on the feet and the
+    thighs add up to m g (SAP's contact settles within 0.2 s; 1% for the residual
+    motion), and each foot's CoP lies inside its sole's sphere polygon."""
+    from pydrake.multibody.tree import PdControllerGains
+
+    from trajadv_drake.runs.standup import cop_margin
+    from trajadv_drake.world.contact_load import ContactLoad
+
+    builder = DiagramBuilder()
+    plant = icub_seated.add_standup_plant(builder, 0.20)
+    for index in plant.GetJointActuatorIndices():
+        plant.get_joint_actuator(index).set_controller_gains(PdControllerGains(p=300, d=10))
+    plant.Finalize()
+    bodies = (*icub_standup.FOOT_BODIES, "l_upper_leg", "r_upper_leg")
+    load = builder.AddSystem(ContactLoad(plant, bodies))
+    builder.Connect(plant.get_contact_results_output_port(),
+                    load.GetInputPort("contact_results"))
+    diagram = builder.Build()
+    context = diagram.CreateDefaultContext()
+    pctx = plant.GetMyMutableContextFromRoot(context)
+    q = icub_standup.seated_start(plant, 0.20)
+    plant.SetPositions(pctx, q)
+    joints = icub_standup.actuated(plant, q)
+    plant.get_desired_state_input_port(plant.GetModelInstanceByName("icub")).FixValue(
+        pctx, np.concatenate([joints, np.zeros_like(joints)]))
+    plant.get_actuation_input_port().FixValue(pctx, np.zeros(plant.num_actuators()))
+    Simulator(diagram, context).AdvanceTo(0.3)
+    lctx = load.GetMyContextFromRoot(context)
+    force = load.GetOutputPort("force").Eval(lctx).reshape(4, 3)
+    cop = load.GetOutputPort("cop").Eval(lctx).reshape(4, 3)
+    weight = 9.81 * plant.CalcTotalMass(pctx)
+    assert force[:, 2].sum() == pytest.approx(weight, rel=0.01)
+    assert np.all(force[:, 2] > 5.0)  # every one of them touches
+    for i, (side, frame) in enumerate(zip("lr", icub_standup.SOLES)):
+        local = plant.GetFrameByName(frame).CalcPoseInWorld(pctx).inverse() @ cop[i]
+        assert cop_margin(local[:2], side) > 0.0 and abs(local[2]) < 1e-3
+    with pytest.raises(InputError, match="no body named 'nowhere'"):
+        ContactLoad(plant, ["nowhere"])

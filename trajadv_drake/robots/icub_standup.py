@@ -39,6 +39,10 @@ from . import icub_seated
 from . import icub_whole_body as wb
 
 FEET_X = 0.18  # m, world x of the soles' contact frames when seated
+# The seat heights (m) it stands up from (run at 0.17, 0.20, 0.21): at 0.15 the
+# tucked knees sit 2 deg from their limit (-2.125 of -2.164 rad) and the loop
+# falls at once; above 0.215 the feet do not reach the ground at FEET_X.
+SEAT_RANGE = (0.17, 0.215)
 HANDS = ("l_hand_dh_frame", "r_hand_dh_frame")  # the interaction frames
 SOLES = ("l_sole_contact", "r_sole_contact")
 THIGHS = ("l_upper_leg_contact", "r_upper_leg_contact")

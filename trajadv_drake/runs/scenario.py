@@ -27,7 +27,7 @@ from ..method.config import (
     deformation_violation,
 )
 from ..method.path import ReferencePath, Sinusoid, ViaPoints
-from ..robots import icub_seated, registry
+from ..robots import icub_seated, icub_standup, registry
 from ..world.ft_sensor import reading_noise_std
 from ..world.wrench_estimation import COMPENSATIONS
 from .scenario_yaml import ScenarioError, check_types, load_typed, parse_yaml, read_text
@@ -224,7 +224,7 @@ class StandupConfig:
 
     seat_height: float = setting(
         icub_seated.DEFAULT_SEAT_HEIGHT, unit="m", doc="the seat's top above "
-        "the ground", low=icub_seated.REACH[0], high=icub_seated.REACH[1])
+        "the ground", low=icub_standup.SEAT_RANGE[0], high=icub_standup.SEAT_RANGE[1])
     start: float = setting(1.0, unit="s", doc="when the robot starts to "
                            "lean forward", low=0.0, low_open=True)
     rise_time: float = setting(6.5, unit="s", doc="from start to standing",

@@ -336,14 +336,11 @@ def summarize(standup: Standup, log: StandupLog) -> dict:
     outside = np.nonzero(err > STAND_TOL)[0]
     stood_from = (None if len(outside) and outside[-1] == len(t) - 1
                   else (t[outside[-1] + 1] if len(outside) else t[0]))
-    # A foot counts once it is a contact of the controller (after the seat-off)
-    # and loaded: before, the feet rest unmodelled and may rock on an edge.
-    after = (t >= log.seat_off_time) if log.seat_off_time >= 0 else np.zeros(len(t), bool)
-    loaded = (a["foot_force"][:, :, 2] > LOADED) & after[:, None]
+    loaded = a["foot_force"][:, :, 2] > LOADED
     margins = [cop_margin(a["cop_local"][k, i], side)
                for k in range(len(t)) for i, side in enumerate("lr") if loaded[k, i]]
     slip = np.linalg.norm(a["sole_xy"] - a["sole_xy"][0], axis=2)
-    slip = np.where(a["foot_force"][:, :, 2] > LOADED, slip, 0.0)
+    slip = np.where(loaded, slip, 0.0)
     legs = [i for i, a_ in enumerate(standup.plant.GetJointActuatorIndices())
             if standup.plant.get_joint_actuator(a_).joint().name()[2:] in wb.LEG]
     if log.error:

@@ -12,10 +12,11 @@ The plan (psi in seconds at ``psi_dot = 1``), the authors' four states
 (``stateMachineStandup.m``) as psi intervals of a ``MinimumJerk`` path and
 ``MinimumJerkProfile`` postures:
 
-1. balance seated: the CoM and posture held, ``[0, BALANCE]``;
-2. CoM forward over the heels by leaning the torso and pelvis (hips), arms
-   forward (the authors' ``joints_standUpPositions(2,:)`` torso 0.44, shoulder
-   pitch -1.36): the thighs and feet both contacts, so the legs hold still;
+1. balance seated: the CoM and posture held, ``[0, balance]``;
+2. CoM forward over the heels (``FORWARD_COM``) by leaning the torso and the
+   pelvis (``LEAN``: torso pitch +0.7, hips +0.25, shoulder pitch to -1.35;
+   the authors' ``joints_standUpPositions(2,:)``: torso 0.44, shoulder pitch
+   -1.36): the thighs and feet are all contacts, so the legs hold still;
 3. weight transfer: the CoM on to ``TRANSFER_X`` in front of the heels; the
    seat is released (``SeatOff``) once the feet carry ``SEAT_OFF_LOAD`` of
    the weight or psi passes ``seat_off`` (the end of this phase);
@@ -136,7 +137,8 @@ def actuated(plant: MultibodyPlant, q: np.ndarray) -> np.ndarray:
                      for a in plant.GetJointActuatorIndices()])
 
 
-def _with(plant: MultibodyPlant, posture: np.ndarray, offsets: dict) -> np.ndarray:
+def with_offsets(plant: MultibodyPlant, posture: np.ndarray, offsets: dict) -> np.ndarray:
+    """``posture`` (actuator order) with ``offsets`` (rad, by joint name) added."""
     out = posture.copy()
     names = [plant.get_joint_actuator(a).joint().name()
              for a in plant.GetJointActuatorIndices()]

@@ -5,7 +5,7 @@
     plant (icub_seated, 1 ms SAP) -> trajectory_advancement (CoMTask, no
         controller): x_d, xdot_d, xddot_d of the CoM along the plan's path
     -> com_adapter (Demultiplexers, a Multiplexer): [x_d; xdot_d; xddot_d] (9)
-    -> momentum_controller (10 ms QP) -> tau -> plant actuation
+    -> momentum_controller (the QP every control period) -> tau -> plant actuation
     psi -> posture (the plan's postures at psi) -> momentum_controller
     plant contact results -> foot_load -> seat_off (with psi) -> contacts_active
 
@@ -145,10 +145,10 @@ def make_plan(plant, seat_height: float, phases: icub_standup.Phases) -> Plan:
     transfer = forward.copy()
     transfer[0] = max(forward[0], heel + icub_standup.TRANSFER_X)
     p = phases
-    path = MinimumJerk(c0, np.eye(3), [c0, forward, transfer, c1, c1],
-                       [p.balance, p.forward, p.seat_off, p.rise, p.rise + 1.0])
+    path = MinimumJerk(c0, np.eye(3), [c0, forward, transfer, c1],
+                       [p.balance, p.forward, p.seat_off, p.rise])
     seated = icub_standup.actuated(plant, q0)
-    lean = icub_standup._with(plant, seated, icub_standup.LEAN)
+    lean = icub_standup.with_offsets(plant, seated, icub_standup.LEAN)
     posture = MinimumJerkProfile(
         [0.0, p.balance, p.forward, p.seat_off, p.rise],
         [seated, seated, lean, lean, icub_standup.actuated(plant, q1)],

@@ -16,8 +16,7 @@ Written:
 ``control_ms_median``, ``qp_ms_median``
     the controller's update (the dynamics terms, the QP, the torques) and
     its QP solve alone, median over the run, per update and per 10 ms of
-    simulated time (``CONTROL_PERIOD`` 2 ms: five updates; ``--variant
-    reflected``: the assumed reflected rotor inertia and a 10 ms loop, one);
+    simulated time (``CONTROL_PERIOD``, 10 ms: one update);
 ``summary``
     ``runs.standup.summarize``: stood up, the time to stand, the seat-off,
     the least CoP margin of a loaded foot, the largest foot slip.
@@ -44,9 +43,8 @@ standup_bare = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(standup_bare)
 
 
-def measure(duration: float, variant: str = "cad") -> dict:
-    options = standup.FAST if variant == "reflected" else {}
-    built = standup.build_standup(**options)
+def measure(duration: float, reflected_inertia: float = 0.0) -> dict:
+    built = standup.build_standup(reflected_inertia=reflected_inertia)
     ctrl = built.controller
     times = []
     compute = ctrl.compute
@@ -61,14 +59,13 @@ def measure(duration: float, variant: str = "cad") -> dict:
     wall = time.perf_counter()
     log = standup.simulate(built, duration)
     wall = time.perf_counter() - wall
-    period = options.get("control_period", standup.CONTROL_PERIOD)
+    period = standup.CONTROL_PERIOD
     per_10ms = 0.01 / period
     qp = np.asarray(log.qp_ms)
     return {
         "duration_s": duration,
-        "variant": variant,
         "control_period_s": period,
-        "reflected_inertia_kg_m2": options.get("reflected_inertia", 0.0),
+        "reflected_inertia_kg_m2": reflected_inertia,
         "closed_loop_rtf": duration / wall,
         "control_ms_median_per_update": float(np.median(times)),
         "qp_ms_median_per_update": float(np.median(qp)),
@@ -83,11 +80,10 @@ def main(argv=None) -> int:
     parser.add_argument("--out", required=True, help="JSON file to write")
     parser.add_argument("--duration", type=float, default=10.0, help="simulated s")
     parser.add_argument("--bare-duration", type=float, default=5.0, help="simulated s")
-    parser.add_argument("--variant", choices=("cad", "reflected"), default="cad",
-                        help="cad: the model as generated, 2 ms loop; reflected: "
-                        "with the assumed reflected rotor inertia, 10 ms loop")
+    parser.add_argument("--reflected-inertia", type=float, default=0.0,
+                        help="each joint's motor inertia, kg m^2 (default: none)")
     args = parser.parse_args(argv)
-    result = measure(args.duration, args.variant)
+    result = measure(args.duration, args.reflected_inertia)
     bare = standup_bare.measure(duration=args.bare_duration)
     result["bare_rtf"] = bare["bare_rtf"]
     result["rtf_ratio"] = result["closed_loop_rtf"] / bare["bare_rtf"]

@@ -70,6 +70,6 @@ standup:
   seat_height: 0.2
   start: 1.0
   rise_time: 6.5
-  reflected_inertia: 0.01
+  reflected_inertia: 0.0
 seed: 0
 tracking_error_warning: 0.05

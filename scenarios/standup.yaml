@@ -11,4 +11,4 @@ standup:
   seat_height: 0.20
   start: 1.0
   rise_time: 6.5
-  reflected_inertia: 0.01
+  reflected_inertia: 0.0

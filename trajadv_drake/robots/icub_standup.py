@@ -55,6 +55,11 @@ SEAT_OFF_LOAD = 0.8  # of the weight on the feet: the seat is released
 SOLE_RECT = ((wb.SOLE_X[0] + 0.015, wb.SOLE_X[1] - 0.015), (-0.035, 0.035))
 THIGH_RECT = (wb.THIGH_X, wb.THIGH_Y)
 MU = 1.0 / 3.0  # the controller's friction (the authors'); the scene has 1
+# The postural stiffness (N m/rad), the authors' impedances
+# (initStateMachineStandup.m, icubGazeboSim).
+POSTURE_STIFFNESS = {"torso_pitch": 10, "torso_roll": 30, "torso_yaw": 20} | {
+    f"{s}_{j}": v for s in "lr" for j, v in zip(wb.ARM, (10, 10, 10, 8))} | {
+    f"{s}_{j}": v for s in "lr" for j, v in zip(wb.LEG, (30, 50, 30, 60, 50, 50))}
 
 
 FORWARD_SHARE, TRANSFER_SHARE = 2.5 / 6.5, 1.0 / 6.5
@@ -105,11 +110,9 @@ GEAR_RATIO = 100.0  # the harmonic drives' (an assumption for every joint)
 def add_reflected_inertia(plant: MultibodyPlant, inertia: float) -> None:
     """Gives every actuator the reflected rotor inertia ``inertia`` (kg m^2).
 
-    The generated model has none (the CAD links alone). It is an assumed
-    value, not an identified one: ``rotor_inertia gear_ratio^2`` with
-    ``GEAR_RATIO``. The authors' Gazebo model's inflated 0.01 kg m^2 link
-    inertias (``standup_model.md``) played this role for their 10 ms loop.
-    Call before ``Finalize``.
+    The generated model has none (the CAD links alone); iCub's motors have
+    some, not identified here: ``inertia`` is ``rotor_inertia
+    gear_ratio^2`` with ``GEAR_RATIO``. Call before ``Finalize``.
     """
     if not inertia >= 0.0:
         raise InputError(f"standup.reflected_inertia must be >= 0 kg m^2, got {inertia!r}")

@@ -218,8 +218,7 @@ class StandupConfig:
     The robot sits on a seat ``seat_height`` high, balances until ``start``,
     then leans, lets the seat go and rises along the plan's phases, standing
     at ``start + rise_time`` (``icub_standup.Phases.of``). ``reflected_inertia``
-    is each joint's assumed motor inertia; with none the loop needs
-    ``control_period: 0.002``.
+    is each joint's motor inertia seen at the joint, none in the model.
     """
 
     seat_height: float = setting(
@@ -230,8 +229,8 @@ class StandupConfig:
     rise_time: float = setting(6.5, unit="s", doc="from start to standing",
                                low=1.0)
     reflected_inertia: float = setting(
-        0.01, unit="kg m^2", doc="each joint's motor inertia seen at the "
-        "joint (assumed)", low=0.0)
+        0.0, unit="kg m^2", doc="each joint's motor inertia seen at the "
+        "joint (none in the model)", low=0.0)
 
 
 # s: an hour of simulated time is minutes of wall time; longer runs go

@@ -40,12 +40,8 @@ TORQUE_LIMIT = 60.0  # N m, the authors' Gazebo saturation (Sat.torque)
 # The damping of Lambda's pseudo-inverse: thighs and feet together make 24
 # contact rows for 23 joints, Lambda nearly singular (the authors' pinvDamp is 1).
 PINV_DAMPING = 0.1
-# The loop's period (s). With the model's CAD inertias alone, at the authors'
-# 10 ms (and at 5 ms) the loop goes unstable as the lean starts, whatever the
-# angular-momentum or postural gains; at 2 ms it stands up. With the motors'
-# reflected inertia (assumed 0.01 kg m^2 a joint) the 10 ms loop stands too.
-CONTROL_PERIOD = 0.002
-FAST = {"control_period": 0.01, "reflected_inertia": 0.01}
+CONTROL_PERIOD = 0.01  # s, the QP's period (the authors' Ts)
+DAMPING_RATIO = 0.1  # s, postural damping over stiffness where the period allows
 STAND_TOL = 0.01  # m, the CoM from the standing CoM to count as standing
 LOADED = 20.0  # N, a foot carrying more is loaded (its CoP and slip count)
 FELL_DROP = 0.08  # m, a CoM this far below the seated one has fallen
@@ -180,7 +176,7 @@ def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
     """The stand-up's diagram (see the module docstring).
 
     ``reflected_inertia`` (kg m^2, every joint; ``icub_standup.
-    add_reflected_inertia``) makes the 10 ms loop stable (``FAST``).
+    add_reflected_inertia``): the motors' inertia, none in the model.
     """
     phases = phases or icub_standup.Phases()
     builder = DiagramBuilder()
@@ -201,7 +197,8 @@ def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
         np.zeros(task.interaction_size)))
     builder.Connect(zero.get_output_port(), method.wrench_measured_input)
     ctrl = builder.AddNamedSystem("momentum_controller", MomentumController(
-        plant, icub_standup.contacts(), gains=gains or standup_gains(plant),
+        plant, icub_standup.contacts(),
+        gains=gains or standup_gains(plant, plan.q_start, config.control_period),
         period=config.control_period, solver=solver, pinv_damping=pinv_damping,
         torque_limits=torque_limits(plant)))
     # The CoM rows of the reference: x_d[4:7], xdot_d[3:6], xddot_d[3:6].
@@ -236,16 +233,28 @@ def torque_limits(plant) -> np.ndarray:
                        for a in plant.GetJointActuatorIndices()], TORQUE_LIMIT)
 
 
-def standup_gains(plant) -> MomentumGains:
-    """The authors' postural impedances (Nm/rad) and CoM gains, with joint damping."""
-    imp = {"torso_pitch": 10, "torso_roll": 30, "torso_yaw": 20} | {
-        f"{s}_{j}": v for s in "lr" for j, v in zip(wb.ARM, (10, 10, 10, 8))} | {
-        f"{s}_{j}": v for s in "lr" for j, v in zip(wb.LEG, (30, 50, 30, 60, 50, 50))}
+def standup_gains(plant, q: np.ndarray, period: float) -> MomentumGains:
+    """The CoM gains, the authors' postural stiffness and a damping the period allows.
+
+    ``kp_posture``: ``icub_standup.POSTURE_STIFFNESS`` (N m/rad). The damping
+    is ``DAMPING_RATIO kp`` but at most ``I_i / T`` with ``I_i = 1 /
+    (M^-1)_ii`` the joint's inertia at ``q`` with the others free (Drake's
+    mass matrix) and ``T`` the period: a damping torque held over a period
+    reverses a joint's velocity once ``kd T / I > 2``, so ``I / T`` keeps a
+    factor 2. It binds on the light arm and ankle joints (the shoulder yaw's
+    ``I`` is 0.002 kg m^2: 0.2 N m s/rad at 10 ms, where 1 made the loop go
+    unstable as the lean starts).
+    """
     names = [plant.get_joint_actuator(a).joint().name()
              for a in plant.GetJointActuatorIndices()]
-    kp = np.array([imp[n] for n in names], dtype=float)
-    return MomentumGains(kp_com=50.0, kd_com=2.0 * np.sqrt(50.0),
-                         kp_posture=kp, kd_posture=0.1 * kp)
+    kp = np.array([icub_standup.POSTURE_STIFFNESS[n] for n in names], dtype=float)
+    context = plant.CreateDefaultContext()
+    plant.SetPositions(context, q)
+    inverse = np.diag(np.linalg.inv(plant.CalcMassMatrix(context)))
+    inertia = np.array([1.0 / inverse[plant.get_joint_actuator(a).joint().velocity_start()]
+                        for a in plant.GetJointActuatorIndices()])
+    return MomentumGains(kp_com=50.0, kd_com=2.0 * np.sqrt(50.0), kp_posture=kp,
+                         kd_posture=np.minimum(DAMPING_RATIO * kp, inertia / period))
 
 
 @dataclass
@@ -345,11 +354,17 @@ def summarize(standup: Standup, log: StandupLog) -> dict:
             if standup.plant.get_joint_actuator(a_).joint().name()[2:] in wb.LEG]
     if log.error:
         stood_from = None
+    weight = 9.81 * standup.plant.CalcTotalMass(standup.plant.CreateDefaultContext())
+    off = np.nonzero(t >= log.seat_off_time)[0] if log.seat_off_time >= 0 else []
+    feet_share = (float(a["foot_force"][off[0] - 1, :, 2].sum() / weight)
+                  if len(off) and off[0] > 0 else None)
     return {
         "stood_up": stood_from is not None,
         "fell": bool(com[:, 2].min() < standup.plan.com_start[2] - FELL_DROP),
         "time_to_stand_s": None if stood_from is None else float(stood_from),
         "seat_off_s": None if log.seat_off_time < 0 else log.seat_off_time,
+        # The weight's share on the feet at the last sample before the seat-off.
+        "feet_load_at_seat_off": feet_share,
         "min_cop_margin_m": float(min(margins)) if margins else None,
         "max_foot_slip_m": float(slip.max()),
         "final_com_error_m": float(err[-1]),

@@ -6,6 +6,7 @@ dynamics terms), ``classifier`` (Wrench Classification), ``laws`` and
 ``advancement`` (eq. update-rule and the psi integrator), ``rotations``
 (SO(3)), ``controller`` (eq. normal-control-torques-compact), ``impedance``
 (a baseline), ``com_task`` and ``minimum_jerk`` (a centre of mass on a
-floating base and its path), ``momentum_controller`` (whole-body balance), and ``trajectory_advancement`` (``AddTrajectoryAdvancement``,
-which wires them).
+floating base and its path), ``momentum_controller`` (whole-body balance),
+and ``trajectory_advancement`` (``AddTrajectoryAdvancement``, which wires
+them).
 """

@@ -78,7 +78,8 @@ def test_com_task_terms_obey_newton_and_omega_is_the_push(free_icub):
     # 1e-9 m/s^2 is round-off on terms of order |v|^2 ~ 10 m/s^2).
     assert np.allclose(terms.J[3:] @ vdot0 + terms.Jdot_v[3:], G, atol=1e-9)
     # Unactuated and unpushed, M vdot + h = 0: h holds gravity, the bias and the
-XX
+    # joints' damping (which alone is 0.17 N m here); |h| is 325 N m, the residual
+    # round-off (6e-14).
     assert np.allclose(terms.M @ vdot0 + terms.h, 0.0, atol=1e-8 * np.abs(terms.h).max())
     f = np.array([0.3, -0.5, 0.2, 12.0, -4.0, 30.0, -0.2, 0.1, 0.4, 8.0, 5.0, 25.0])
     vdot_f, _ = _vdot(plant, q, v, [(hands[0], f[:6]), (hands[1], f[6:])])

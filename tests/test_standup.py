@@ -39,7 +39,7 @@ def free_icub():
     Parser(plant).AddModels(str(icub_seated.MODEL_FILE))
     plant.Finalize()
     q = icub_standup.seated_start(icub_seated.make_standup_plant(), 0.20)
-    v = 0.3 * np.random.default_rng(7).standard_normal(plant.num_velocities())
+    v = np.random.default_rng(7).standard_normal(plant.num_velocities())  # ~1 rad/s
     return plant, q, v
 
 
@@ -75,11 +75,12 @@ def test_com_task_terms_obey_newton_and_omega_is_the_push(free_icub):
     L = plant.CalcSpatialMomentumInWorldAboutPoint(context, terms.position)
     assert np.allclose(terms.twist[3:], L.translational() / mass, atol=1e-12)
     # No contact: the CoM falls at g whatever the joints do (J and Jdot v together;
-    # 1e-9 m/s^2 is round-off on terms of order |v|^2 ~ 10 m/s^2).
+    # Jdot v is about 0.16 m/s^2 here, so 1e-9 m/s^2 leaves only round-off).
+    assert np.abs(terms.Jdot_v).max() > 0.05
     assert np.allclose(terms.J[3:] @ vdot0 + terms.Jdot_v[3:], G, atol=1e-9)
     # Unactuated and unpushed, M vdot + h = 0: h holds gravity, the bias and the
-    # joints' damping (which alone is 0.17 N m here); |h| is 325 N m, the residual
-    # round-off (6e-14).
+    # joints' damping (about 0.5 N m here); the residual is round-off on |h| of
+    # some 300 N m.
     assert np.allclose(terms.M @ vdot0 + terms.h, 0.0, atol=1e-8 * np.abs(terms.h).max())
     f = np.array([0.3, -0.5, 0.2, 12.0, -4.0, 30.0, -0.2, 0.1, 0.4, 8.0, 5.0, 25.0])
     vdot_f, _ = _vdot(plant, q, v, [(hands[0], f[:6]), (hands[1], f[6:])])

@@ -21,6 +21,7 @@ __version__ = "0.2.0"
 
 from .method.advancement import Advancement
 from .method.classifier import Classifier, classify
+from .method.com_task import CoMTask
 from .method.config import Config, Gains
 from .method.controller import Controller
 from .method.controllers import (
@@ -32,6 +33,7 @@ from .method.controllers import (
 )
 from .method.frame_task import FrameTask
 from .method.laws import LAWS, Law, advancement_rate, register
+from .method.minimum_jerk import MinimumJerk
 from .method.path import PathPoint, ReferencePath, Sinusoid, ViaPoints
 from .method.reference import Reference
 from .method.task import Task, TaskTerms
@@ -44,8 +46,8 @@ from .world.human import AddHuman, Push
 
 __all__ = [
     "CONTROLLERS", "LAWS", "AddHuman", "AddTrajectoryAdvancement", "Advancement",
-    "Classifier", "Config", "Controller", "ControllerChoice", "DeformationImpedance",
-    "FeedbackLinearization", "FrameTask", "Gains", "Impedance", "Law", "PathPoint",
+    "Classifier", "CoMTask", "Config", "Controller", "ControllerChoice", "DeformationImpedance",
+    "FeedbackLinearization", "FrameTask", "Gains", "Impedance", "Law", "MinimumJerk", "PathPoint",
     "Push", "Reference", "ReferencePath", "RunLog", "Scenario", "ScenarioError",
     "Sinusoid", "Task", "TaskSpace", "TaskTerms", "TrajectoryAdvancement", "ViaPoints",
     "advancement_rate", "build_closed_loop", "classify", "load_scenario", "register",

@@ -64,11 +64,15 @@ def _run_standup(args, scenario) -> None:
     from ..common.output import staged_dir
     from ..runs.standup_run import run_standup
 
-    if args.html or args.plot:
-        raise InputError("--html and --plot are not made for model.robot: icub")
+    if args.html:
+        raise InputError("--html is not made for model.robot: icub (its --plot "
+                         "writes the stand-up figure)")
     run = run_standup(scenario)
     with staged_dir(args.out, whole=True) as tmp:
         run.write(tmp)
+        if args.plot:
+            from ..studies.standup_figure import plot_standup
+            plot_standup(run.arrays(), run.summary, tmp, stem="run", svg=True)
     s = run.summary
     verdict = "stood up" if s["stood_up"] else ("fell" if s["fell"] else "did not stand")
     stand = "" if s["time_to_stand_s"] is None else f" at {s['time_to_stand_s']:.2f} s"
@@ -79,6 +83,27 @@ def _run_standup(args, scenario) -> None:
           f"max foot slip {s['max_foot_slip_m'] * 1e3:.2f} mm")
     if s["error"]:
         print(f"trajadv run: warning: {s['error']}", file=sys.stderr)
+
+
+def _standup_figure(args) -> None:
+    """``trajadv standup-figure``: a stand-up run and its figure, ``standup.png``."""
+    from ..common.errors import InputError
+    from ..common.output import staged_dir
+    from ..runs.scenario import load_scenario
+    from ..runs.standup_run import DEFAULT_SCENARIO, run_standup
+    from ..studies.standup_figure import plot_standup
+
+    if args.scenario is None:
+        scenario = load_scenario(data=DEFAULT_SCENARIO)
+    else:
+        scenario = load_scenario(args.scenario)
+        if scenario.model.robot != "icub":
+            raise InputError(f"scenario {args.scenario}: model.robot must be icub "
+                             f"for a stand-up, got {scenario.model.robot!r}")
+    run = run_standup(scenario)
+    with staged_dir(args.out) as tmp:
+        path = plot_standup(run.arrays(), run.summary, tmp)[0]
+    print(Path(args.out) / path.name)
 
 
 def _reproduce(args) -> None:
@@ -223,12 +248,20 @@ def parser() -> argparse.ArgumentParser:
                      help="scenario YAML (default: the built-in defaults, no push)")
     run.add_argument("--out", required=True, help="output folder")
     run.add_argument("--plot", action="store_true",
-                     help="also write run.png and run.svg (Fig. 5's panels)")
+                     help="also write run.png and run.svg (Fig. 5's panels; for "
+                          "model.robot: icub, the stand-up figure)")
     run.add_argument("--quiet", action="store_true",
                      help="no progress line (shown only when stderr is a terminal)")
     run.add_argument("--html", action="store_true",
                      help="also write recording.html (Meshcat, opens offline)")
     run.set_defaults(func=_run)
+
+    fig = sub.add_parser("standup-figure",
+                         help="run the whole-body stand-up, write standup.png")
+    fig.add_argument("scenario", nargs="?", default=None,
+                     help="a model.robot: icub scenario (default: scenarios/standup.yaml's)")
+    fig.add_argument("--out", default="diagrams", help="output folder (default: diagrams)")
+    fig.set_defaults(func=_standup_figure)
 
     rep = sub.add_parser("reproduce", help="the paper's experiments: figures and table")
     rep.add_argument("--out", required=True, help="output folder")

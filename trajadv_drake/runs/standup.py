@@ -8,6 +8,7 @@
     -> momentum_controller (the QP every control period) -> tau -> plant actuation
     psi -> posture (the plan's postures at psi) -> momentum_controller
     plant contact results -> foot_load -> seat_off (with psi) -> contacts_active
+    plant contact results -> seat_load (the thighs: what the seat carries, logged)
 
 ``simulate`` runs it from the seated start and samples every control
 period what the verdict reads (``StandupLog``); ``summarize`` gives the
@@ -45,6 +46,7 @@ DAMPING_RATIO = 0.1  # s, postural damping over stiffness where the period allow
 STAND_TOL = 0.01  # m, the CoM from the standing CoM to count as standing
 LOADED = 20.0  # N, a foot carrying more is loaded (its CoP and slip count)
 FELL_DROP = 0.08  # m, a CoM this far below the seated one has fallen
+THIGH_BODIES = ("l_upper_leg", "r_upper_leg")  # the bodies the thigh contacts are on
 
 
 class SeatOff(LeafSystem):
@@ -162,6 +164,7 @@ class Standup:
     controller: MomentumController
     seat_off: SeatOff
     foot_load: ContactLoad
+    seat_load: ContactLoad
     plan: Plan
 
 
@@ -215,6 +218,10 @@ def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
     builder.Connect(posture.get_output_port(), ctrl.GetInputPort("posture_reference"))
     load = builder.AddNamedSystem("foot_load", ContactLoad(plant, icub_standup.FOOT_BODIES))
     builder.Connect(plant.get_contact_results_output_port(), load.GetInputPort("contact_results"))
+    # Only the thighs touch the seat: their contact force is the seat's load.
+    seat_load = builder.AddNamedSystem("seat_load", ContactLoad(plant, THIGH_BODIES))
+    builder.Connect(plant.get_contact_results_output_port(),
+                    seat_load.GetInputPort("contact_results"))
     weight = 9.81 * plant.CalcTotalMass(plant.CreateDefaultContext())
     seat_off = builder.AddNamedSystem("seat_off", SeatOff(
         icub_standup.SEAT_OFF_LOAD * weight, phases.seat_off, config.control_period))
@@ -224,7 +231,7 @@ def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
                     ctrl.GetInputPort("contacts_active"))
     builder.Connect(plant.get_state_output_port(), ctrl.GetInputPort("plant_state"))
     builder.Connect(ctrl.GetOutputPort("tau"), plant.get_actuation_input_port())
-    return Standup(builder.Build(), plant, method, ctrl, seat_off, load, plan)
+    return Standup(builder.Build(), plant, method, ctrl, seat_off, load, seat_load, plan)
 
 
 def torque_limits(plant) -> np.ndarray:
@@ -266,6 +273,7 @@ class StandupLog:
     com_d: list = field(default_factory=list)
     psi: list = field(default_factory=list)
     foot_force: list = field(default_factory=list)  # 2 x 3 per row
+    seat_force: list = field(default_factory=list)  # 3 per row: on both thighs
     cop_local: list = field(default_factory=list)  # 2 x 2 per row, sole frames
     sole_xy: list = field(default_factory=list)  # 2 x 2 per row
     tau: list = field(default_factory=list)
@@ -297,6 +305,7 @@ def simulate(standup: Standup, duration: float, *, sample: float = 0.01,
     soles = [plant.GetFrameByName(f) for f in icub_standup.SOLES]
     cctx = ctrl.GetMyContextFromRoot(context)
     lctx = standup.foot_load.GetMyContextFromRoot(context)
+    tctx = standup.seat_load.GetMyContextFromRoot(context)
     mctx = standup.method.diagram.GetMyContextFromRoot(context)
     steps = int(round(duration / sample))
     for k in range(steps + 1):
@@ -318,6 +327,8 @@ def simulate(standup: Standup, duration: float, *, sample: float = 0.01,
             local.append((X.inverse() @ cop[i])[:2] if force[i, 2] > 0 else [np.nan] * 2)
             xy.append(X.translation()[:2])
         log.foot_force.append(force)
+        log.seat_force.append(standup.seat_load.GetOutputPort("force").Eval(tctx)
+                              .reshape(2, 3).sum(axis=0))
         log.cop_local.append(np.array(local))
         log.sole_xy.append(np.array(xy))
         log.tau.append(ctrl.GetOutputPort("tau").Eval(cctx))

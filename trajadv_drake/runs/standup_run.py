@@ -8,6 +8,8 @@ for ``duration`` and returns a ``StandupRun``, whose ``write(folder)`` gives:
     ``time`` (N), ``psi`` (N), ``com`` and ``com_d`` (N x 3, world, m: the
     CoM and the method's reference), ``foot_force`` (N x 2 x 3, N: the
     measured contact force on the left and right foot, world),
+    ``seat_force`` (N x 3, N: the measured contact force on both thighs, the
+    seat's load, world),
     ``foot_cop`` (N x 2 x 2, m: each foot's centre of pressure in its sole
     frame, NaN without contact), ``contact_wrenches`` (N x 24: the
     controller's wrenches ``[tau; f]`` at ``l_sole``, ``r_sole``, ``l_thigh``,
@@ -32,6 +34,15 @@ from ..robots.icub_standup import Phases
 from . import standup
 from .scenario import Scenario, dump_scenario, method_config
 
+# scenarios/standup.yaml's settings: the default stand-up (a test keeps them equal).
+DEFAULT_SCENARIO = """\
+duration: 10.0
+psi_dot_upper: 1.0
+control_period: 0.01
+model: {robot: icub}
+standup: {seat_height: 0.20, start: 1.0, rise_time: 6.5, reflected_inertia: 0.0}
+"""
+
 
 @dataclass
 class StandupRun:
@@ -45,6 +56,7 @@ class StandupRun:
         a = self.log.arrays()
         return {"time": a["time"], "psi": a["psi"], "com": a["com"],
                 "com_d": a["com_d"], "foot_force": a["foot_force"],
+                "seat_force": a["seat_force"],
                 "foot_cop": a["cop_local"], "contact_wrenches": a["contact_wrenches"],
                 "tau": a["tau"]}
 

@@ -1,0 +1,160 @@
+"""docs/standup.md and the "Standing up" section of docs/performance.md: every number is
+the code's constant, the plant's, or the stored benchmark's and sweep's."""
+
+import json
+
+import numpy as np
+import pytest
+from test_docs import assert_stated, block, flat, numbers, shown_as, table_rows, text_of
+
+from trajadv_drake.method.contacts import Contact
+from trajadv_drake.robots import icub_seated, icub_standup
+from trajadv_drake.robots import icub_whole_body as wb
+from trajadv_drake.runs import standup
+
+PAGE = "docs/standup.md"
+BLOCKS = ("model", "controller", "plan", "damping", "numbers", "sweep")
+
+
+def stored() -> dict:
+    return json.loads(text_of("docs/performance/standup.json"))
+
+
+@pytest.fixture(scope="module")
+def built():
+    return standup.build_standup()
+
+
+def test_the_page_has_no_number_outside_its_checked_blocks():
+    import re
+
+    text = text_of(PAGE)
+    for name in BLOCKS:
+        text = text.replace(block(text, name), " ")
+    text = re.sub(r"```.*?```", " ", text, flags=re.S)
+    # The one citation's year.
+    assert numbers(flat(text)) <= numbers("IROS 2016"), sorted(numbers(flat(text)))
+
+
+def test_the_model_block_is_the_plant(built):
+    plant = built.plant
+    mass = plant.CalcTotalMass(plant.CreateDefaultContext())
+    spheres = {"sole": 4, "thigh": 4}  # the generated URDF's, counted below
+    urdf = text_of("models/icub_whole_body.urdf")
+    assert urdf.count(f'<sphere radius="{wb.SOLE_RADIUS:g}"') == 2 * spheres["sole"]
+    assert urdf.count(f'<sphere radius="{wb.THIGH_RADIUS:g}"') == 2 * spheres["thigh"]
+    assert wb.MU == 1.0 and wb.STIFFNESS == 1e5
+    assert_stated(block(text_of(PAGE), "model"), [
+        "iCub 2.5", f"({mass:.2f} kg in all)", f"{plant.num_actuators()} actuated joints",
+        f"at a {icub_seated.TIME_STEP * 1e3:g} ms step",
+        f"{spheres['sole']} per sole, radius {wb.SOLE_RADIUS * 1e3:g} mm",
+        f"{spheres['thigh']} per thigh, radius {wb.THIGH_RADIUS * 1e3:g} mm",
+        f"friction {wb.MU:g} everywhere", "10^5 N/m"])
+
+
+def test_the_controller_block_is_the_controllers_settings(built):
+    gains = standup.standup_gains(built.plant, built.plan.q_start, standup.CONTROL_PERIOD)
+    stiffness = icub_standup.POSTURE_STIFFNESS.values()
+    contact = icub_standup.contacts()[0]
+    assert contact.mu == icub_standup.MU == 1.0 / 3.0
+    assert all(c.f_min == Contact.f_min for c in icub_standup.contacts())
+    rows = len(icub_standup.contacts()) * 6
+    assert rows == 24 and built.plant.num_actuators() == 23
+    assert np.max(standup.torque_limits(built.plant)) == standup.TORQUE_LIMIT
+    assert_stated(block(text_of(PAGE), "controller"), [
+        f"every {standup.CONTROL_PERIOD * 1e3:g} ms",
+        f"limited to {standup.TORQUE_LIMIT:g} N m",
+        f"= {float(gains.kp_com):g} 1/s^2",
+        f"({min(stiffness)} to {max(stiffness)} N m/rad",
+        "friction 1/3", f"`f_min` {Contact.f_min:g} N",
+        f"has {rows} contact rows for {built.plant.num_actuators()} joints",
+        f"damped by {standup.PINV_DAMPING:g}", "`Reg.pinvDamp` is 1"])
+
+
+def test_the_plan_block_is_the_plan_and_the_stored_run():
+    phases = icub_standup.Phases()
+    scenario = icub_standup.Phases.of(1.0, 6.5)
+    assert scenario == phases  # scenarios/standup.yaml's start and rise_time
+    summary = stored()["summary"]
+    forward = icub_standup.FORWARD_COM
+    assert forward[1] == 0.0 and forward[2] < 0.0
+    assert_stated(block(text_of(PAGE), "plan"), [
+        "1. balance", "2. lean", "3. transfer", "4. rise",
+        f"until psi = {phases.balance:g} s",
+        f"the CoM {forward[0] * 100:g} cm forward and {-forward[2] * 100:g} cm down",
+        f"until psi = {phases.forward:g} s",
+        f"at least {icub_standup.TRANSFER_X * 1e3:g} mm in front of the heels",
+        f"until psi = {phases.seat_off:g} s",
+        f"standing at psi = {phases.rise:g} s",
+        f"`standup.rise_time`, {phases.rise - phases.balance:g} s",
+        f"more than {icub_standup.SEAT_OFF_LOAD:.0%} of the weight",
+        f"with {summary['feet_load_at_seat_off']:.0%} of the weight on the feet"])
+    # "the psi rule fires": the seat went at the end of the transfer, one update on.
+    assert phases.seat_off <= summary["seat_off_s"] <= phases.seat_off + 0.0101
+    assert summary["feet_load_at_seat_off"] < icub_standup.SEAT_OFF_LOAD
+
+
+def test_the_damping_block_is_the_gains(built):
+    plant, q = built.plant, built.plan.q_start
+    T = standup.CONTROL_PERIOD
+    gains = standup.standup_gains(plant, q, T)
+    names = [plant.get_joint_actuator(a).joint().name()
+             for a in plant.GetJointActuatorIndices()]
+    kp, kd = np.asarray(gains.kp_posture), np.asarray(gains.kd_posture)
+    capped = int(np.sum(kd < standup.DAMPING_RATIO * kp))
+    i = names.index("l_shoulder_yaw")
+    inertia = kd[i] * T  # the cap binds there: kd = I / T
+    assert kd[i] < standup.DAMPING_RATIO * kp[i]
+    old = standup.DAMPING_RATIO * kp[i]
+    assert old * T / inertia > 2.0  # the held damping reversed the joint
+    assert_stated(block(text_of(PAGE), "damping"), [
+        f"At the authors' {T * 1e3:g} ms period",
+        f"{standup.DAMPING_RATIO:g} of the stiffness",
+        f"{old:g} N m s/rad on the shoulder yaw", f"is {inertia:.4f} kg m^2",
+        "`kd T / I > 2`", f"I` was {old * T / inertia:.1f}",
+        f"`min({standup.DAMPING_RATIO:g} kp, I / T)`", "keeps a factor 2",
+        f"binds on {capped} of the {len(names)} joints",
+        f"becomes {kd[i]:.2f} N m s/rad", "a 2 ms loop"])
+
+
+def test_the_numbers_block_is_the_stored_benchmark():
+    data = stored()
+    s = data["summary"]
+    assert s["stood_up"] and not s["fell"] and s["qp_failures"] == 0 and s["error"] is None
+    assert_stated(block(text_of(PAGE), "numbers"), [
+        f"for {data['duration_s']:g} s",
+        f"within {standup.STAND_TOL * 1e3:g} mm of the standing CoM",
+        f"from {s['time_to_stand_s']:.2f} s", f"goes at {s['seat_off_s']:.2f} s",
+        f"at least {s['min_cop_margin_m'] * 1e3:.1f} mm inside",
+        f"more than {s['max_foot_slip_m'] * 1e3:.2f} mm",
+        f"ends {s['final_com_error_m'] * 1e3:.1f} mm from",
+        f"RMS is {s['leg_torque_rms_nm']:.2f} N m",
+        f"at {data['closed_loop_rtf']:.2f}x real time",
+        f"bare robot's {data['bare_rtf']:.2f}x",
+        f"(a ratio of {data['rtf_ratio']:.2f})",
+        f"takes {data['control_ms_median']:.2f} ms an update",
+        f"its QP {data['qp_ms_median']:.2f} ms of it"])
+    assert data["control_period_s"] == standup.CONTROL_PERIOD
+
+
+def test_the_performance_section_is_the_stored_benchmark():
+    data = stored()
+    page = text_of("docs/performance.md")
+    rows = table_rows(block(page, "standup"))
+    assert len(rows) == 7
+    for _, key, value in rows:
+        assert shown_as(data[key.strip("`")], value) == value, key
+    goals = table_rows(block(page, "standup-goals"))
+    assert [row[1].strip("`") for row in goals] == list(data["goals"])
+    for goal, key, met in goals:
+        assert goal == key.strip("`")
+        assert met == ("yes" if data["goals"][goal] else "no"), goal
+    # "The QP is under half of the controller's update".
+    assert data["qp_ms_median"] < 0.5 * data["control_ms_median"]
+    section = page[page.index("## Standing up"):page.index("## Comparing two versions")]
+    text = section.replace(block(page, "standup"), " ").replace(
+        block(page, "standup-goals"), " ")
+    import re
+
+    text = re.sub(r"```.*?```", " ", text, flags=re.S)
+    assert numbers(flat(text)) == set(), sorted(numbers(flat(text)))

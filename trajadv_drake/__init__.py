@@ -40,6 +40,7 @@ _EXPORTS = {
     "Reference": "method.reference",
     "Task": "method.task", "TaskTerms": "method.task",
     "FrameTask": "method.frame_task", "TaskSpace": "method.task_space",
+    "CoMTask": "method.com_task", "MinimumJerk": "method.minimum_jerk",
     "build_closed_loop": "runs.closed_loop", "simulate": "runs.closed_loop",
     "RunLog": "runs.run_log",
     "Scenario": "runs.scenario", "ScenarioError": "runs.scenario",

@@ -23,6 +23,8 @@ def _run(args) -> None:
 
     check_own_output_dir(args.out, RUN_OUTPUTS)
     scenario = load_scenario(args.scenario)
+    if scenario.model.robot == "icub":
+        return _run_standup(args, scenario)
     progress = None
     if not args.quiet and sys.stderr.isatty():
         progress = Progress(scenario.duration, sys.stderr)
@@ -54,6 +56,54 @@ def _run(args) -> None:
           f"[{summary['min_psi_dot']:.3f}, {summary['max_psi_dot']:.3f}], max "
           f"tracking error {summary['max_tracking_error_m'] * 1e3:.3f} mm, max "
           f"|tau| {summary['max_abs_tau']:.2f} N m")
+
+
+def _run_standup(args, scenario) -> None:
+    """``trajadv run`` of a stand-up (``model.robot: icub``, ``runs.standup_run``)."""
+    from ..common.errors import InputError
+    from ..common.output import staged_dir
+    from ..runs.standup_run import run_standup
+
+    if args.html:
+        raise InputError("--html is not made for model.robot: icub (its --plot "
+                         "writes the stand-up figure)")
+    run = run_standup(scenario)
+    with staged_dir(args.out, whole=True) as tmp:
+        run.write(tmp)
+        if args.plot:
+            from ..studies.standup_figure import plot_standup
+            plot_standup(run.arrays(), run.summary, tmp, stem="run", svg=True)
+    s = run.summary
+    verdict = "stood up" if s["stood_up"] else ("fell" if s["fell"] else "did not stand")
+    stand = "" if s["time_to_stand_s"] is None else f" at {s['time_to_stand_s']:.2f} s"
+    seat = "never" if s["seat_off_s"] is None else f"{s['seat_off_s']:.2f} s"
+    margin = s["min_cop_margin_m"]
+    margin = "n/a" if margin is None else f"{margin * 1e3:.1f} mm"
+    print(f"{args.out}: {verdict}{stand}, seat-off {seat}, least CoP margin {margin}, "
+          f"max foot slip {s['max_foot_slip_m'] * 1e3:.2f} mm")
+    if s["error"]:
+        print(f"trajadv run: warning: {s['error']}", file=sys.stderr)
+
+
+def _standup_figure(args) -> None:
+    """``trajadv standup-figure``: a stand-up run and its figure, ``standup.png``."""
+    from ..common.errors import InputError
+    from ..common.output import staged_dir
+    from ..runs.scenario import load_scenario
+    from ..runs.standup_run import DEFAULT_SCENARIO, run_standup
+    from ..studies.standup_figure import plot_standup
+
+    if args.scenario is None:
+        scenario = load_scenario(data=DEFAULT_SCENARIO)
+    else:
+        scenario = load_scenario(args.scenario)
+        if scenario.model.robot != "icub":
+            raise InputError(f"scenario {args.scenario}: model.robot must be icub "
+                             f"for a stand-up, got {scenario.model.robot!r}")
+    run = run_standup(scenario)
+    with staged_dir(args.out) as tmp:
+        path = plot_standup(run.arrays(), run.summary, tmp)[0]
+    print(Path(args.out) / path.name)
 
 
 def _reproduce(args) -> None:
@@ -133,10 +183,21 @@ def _diagram(args) -> None:
 
 
 def _model(args) -> None:
-    from ..robots.icub_model import generate
-    from ..robots.registry import icub
+    if args.robot == "icub":  # the whole body, not a scenario's robot
+        from ..robots import icub_whole_body
 
-    print(generate(Path(args.out), icub(args.robot).limb, args.source))
+        print(icub_whole_body.generate(
+            Path(args.out), args.source or icub_whole_body.SOURCE_ROBOT))
+        return
+    from ..common.errors import InputError
+    from ..robots.icub_model import SOURCE_ROBOT, generate
+    from ..robots.registry import ICUB, icub
+
+    if args.robot not in ICUB:
+        raise InputError(f"--robot must be one of {', '.join(ICUB)}, icub, "
+                         f"got {args.robot!r}")
+    print(generate(Path(args.out), icub(args.robot).limb,
+                   args.source or SOURCE_ROBOT))
 
 
 def _scenario_reference(args) -> None:
@@ -187,12 +248,20 @@ def parser() -> argparse.ArgumentParser:
                      help="scenario YAML (default: the built-in defaults, no push)")
     run.add_argument("--out", required=True, help="output folder")
     run.add_argument("--plot", action="store_true",
-                     help="also write run.png and run.svg (Fig. 5's panels)")
+                     help="also write run.png and run.svg (Fig. 5's panels; for "
+                          "model.robot: icub, the stand-up figure)")
     run.add_argument("--quiet", action="store_true",
                      help="no progress line (shown only when stderr is a terminal)")
     run.add_argument("--html", action="store_true",
                      help="also write recording.html (Meshcat, opens offline)")
     run.set_defaults(func=_run)
+
+    fig = sub.add_parser("standup-figure",
+                         help="run the whole-body stand-up, write standup.png")
+    fig.add_argument("scenario", nargs="?", default=None,
+                     help="a model.robot: icub scenario (default: scenarios/standup.yaml's)")
+    fig.add_argument("--out", default="diagrams", help="output folder (default: diagrams)")
+    fig.set_defaults(func=_standup_figure)
 
     rep = sub.add_parser("reproduce", help="the paper's experiments: figures and table")
     rep.add_argument("--out", required=True, help="output folder")
@@ -235,12 +304,14 @@ def parser() -> argparse.ArgumentParser:
     dia.add_argument("--out", default="diagrams", help="output folder")
     dia.set_defaults(func=_diagram)
 
-    mod = sub.add_parser("model", help="regenerate a limb's model in models/ "
+    mod = sub.add_parser("model", help="regenerate a robot's model in models/ "
                                        "from icub-models")
     mod.add_argument("--out", default="models", help="output folder")
-    mod.add_argument("--robot", default="leg", help="leg or arm (default: leg)")
-    mod.add_argument("--source", default="iCubGazeboV2_5",
-                     help="the icub-models robot it is taken from")
+    mod.add_argument("--robot", default="leg",
+                     help="leg, arm or icub (the whole body; default: leg)")
+    mod.add_argument("--source", default=None,
+                     help="the icub-models robot it is taken from (default: "
+                          "iCubGazeboV2_5 for leg and arm, iCubGenova04 for icub)")
     mod.set_defaults(func=_model)
 
     ref = sub.add_parser("scenario-reference",

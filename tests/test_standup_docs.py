@@ -2,6 +2,7 @@
 the code's constant, the plant's, or the stored benchmark's and sweep's."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,6 +13,7 @@ from trajadv_drake.robots import icub_seated, icub_standup
 from trajadv_drake.robots import icub_whole_body as wb
 from trajadv_drake.runs import standup
 
+ROOT = Path(__file__).resolve().parents[1]
 PAGE = "docs/standup.md"
 BLOCKS = ("model", "controller", "plan", "damping", "numbers", "sweep")
 
@@ -158,3 +160,53 @@ def test_the_performance_section_is_the_stored_benchmark():
 
     text = re.sub(r"```.*?```", " ", text, flags=re.S)
     assert numbers(flat(text)) == set(), sorted(numbers(flat(text)))
+
+
+def test_the_sweep_block_is_the_stored_sweep():
+    import csv
+
+    import yaml
+
+    spec = yaml.safe_load(text_of("sweeps/standup.yaml"))
+    with open(ROOT / "docs" / "sweeps" / "standup" / "sweep.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    heights = spec["grid"]["standup.seat_height"]
+    rises = spec["grid"]["standup.rise_time"]
+    assert len(rows) == len(heights) * len(rises)
+    assert (heights[0], heights[-1]) == icub_standup.SEAT_RANGE
+    base = yaml.safe_load(text_of("scenarios/standup.yaml"))
+    default = base["standup"]["rise_time"]
+    assert rises[0] == default and all(r < default for r in rises[1:])
+    for row in rows:  # stable is stood up, and a run that did not says why
+        assert row["stable"] == row["stood_up"]
+        assert (row["why_not"] == "") == (row["stood_up"] == "True"), row
+
+    def at(rise):
+        return [r for r in rows if float(r["standup.rise_time"]) == rise]
+
+    def stood(rise):
+        return [float(r["standup.seat_height"]) for r in at(rise) if r["stood_up"] == "True"]
+
+    for rise in rises[:3]:
+        assert stood(rise) == heights
+    assert stood(rises[3]) == heights[1:]
+    assert stood(rises[4]) == heights[-1:]
+    fastest = [r for r in at(rises[4]) if r["stood_up"] == "True"][0]
+    margin = min(float(r["min_cop_margin_m"]) for r in at(default))
+    slip = max(float(r["max_foot_slip_m"]) for r in at(default))
+    edge = [r for r in rows if r["stood_up"] == "True"
+            and float(r["standup.rise_time"]) < default
+            and float(r["min_cop_margin_m"]) < 1e-4]
+    assert fastest in edge and margin > 0.01
+    assert all(r["fell"] == "True" for r in rows if r["stood_up"] == "False")
+    assert_stated(block(text_of(PAGE), "sweep"), [
+        f"at {len(heights)} seat heights, {heights[0]:g} to {heights[-1]:g} m",
+        f"default {default:g} s",
+        "faster rises of " + ", ".join(f"{r:g}" for r in rises[1:-1]) + f" and {rises[-1]:g} s",
+        f"{len(rows)} runs of {base['duration']:g} s",
+        f"at least {margin * 1e3:.1f} mm inside", f"more than {slip * 1e3:.2f} mm",
+        f"the {rises[1]:g} s and {rises[2]:g} s rises stand",
+        f"The {rises[3]:g} s rise falls from the lowest seat",
+        f"the {rises[4]:g} s rise from all but the highest",
+        f"and {float(fastest['max_foot_slip_m']) * 1e3:.2f} mm of slip",
+        "(a margin under 0.1 mm)", f"in {len(edge)} runs that stand"])

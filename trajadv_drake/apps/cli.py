@@ -74,7 +74,7 @@ def _run_standup(args, scenario) -> None:
             from ..studies.standup_figure import plot_standup
             plot_standup(run.arrays(), run.summary, tmp, stem="run", svg=True)
     s = run.summary
-    verdict = "stood up" if s["stood_up"] else ("fell" if s["fell"] else "did not stand")
+    verdict = "stood up" if s["stood_up"] else f"did not stand up: {s['why_not']}"
     stand = "" if s["time_to_stand_s"] is None else f" at {s['time_to_stand_s']:.2f} s"
     seat = "never" if s["seat_off_s"] is None else f"{s['seat_off_s']:.2f} s"
     margin = s["min_cop_margin_m"]

@@ -13,8 +13,8 @@
 ``simulate`` runs it from the seated start and samples every control
 period what the verdict reads (``StandupLog``); ``summarize`` gives the
 verdict: stood up (the CoM within ``STAND_TOL`` of the standing CoM from
-some time on to the end), the seat-off time, the least CoP margin of a
-loaded foot, the largest foot slip.
+some time on to the end), and if not why not (``why_not``, one line), the
+seat-off time, the least CoP margin of a loaded foot, the largest foot slip.
 """
 
 from __future__ import annotations
@@ -348,6 +348,19 @@ def cop_margin(cop_local: np.ndarray, side: str) -> float:
     return float(min(x - x0, x1 - x, y - y0, y1 - y))
 
 
+def _why_not(standup: Standup, log: StandupLog, err: np.ndarray, fell: bool) -> str:
+    """Why a run did not stand up, as one line."""
+    if log.error:
+        return f"the simulation stopped ({log.error})"
+    drop = standup.plan.com_start[2] - np.asarray(log.com)[:, 2].min()
+    if fell:
+        return f"fell: the CoM went {drop * 1e3:.0f} mm below the seated CoM"
+    if log.seat_off_time < 0:
+        return "the seat was never released"
+    return (f"the CoM ended {err[-1] * 1e3:.0f} mm from the standing CoM "
+            f"(at most {STAND_TOL * 1e3:g} mm counts as standing)")
+
+
 def summarize(standup: Standup, log: StandupLog) -> dict:
     """The verdict of a run (see the module docstring)."""
     a = log.arrays()
@@ -366,12 +379,14 @@ def summarize(standup: Standup, log: StandupLog) -> dict:
     if log.error:
         stood_from = None
     weight = 9.81 * standup.plant.CalcTotalMass(standup.plant.CreateDefaultContext())
+    fell = bool(com[:, 2].min() < standup.plan.com_start[2] - FELL_DROP)
     off = np.nonzero(t >= log.seat_off_time)[0] if log.seat_off_time >= 0 else []
     feet_share = (float(a["foot_force"][off[0] - 1, :, 2].sum() / weight)
                   if len(off) and off[0] > 0 else None)
     return {
         "stood_up": stood_from is not None,
-        "fell": bool(com[:, 2].min() < standup.plan.com_start[2] - FELL_DROP),
+        "fell": fell,
+        "why_not": None if stood_from is not None else _why_not(standup, log, err, fell),
         "time_to_stand_s": None if stood_from is None else float(stood_from),
         "seat_off_s": None if log.seat_off_time < 0 else log.seat_off_time,
         # The weight's share on the feet at the last sample before the seat-off.

@@ -6,7 +6,9 @@ scale) and the fraction of ``stable`` cases. A cell holds every case with its
 pair of values (all the other axes and random draws), so it shows the best
 advancement and the worst tracking error that any of them reached; a diverged
 case counts as unstable and has no numbers. Values are drawn evenly spaced,
-in the sweep file's order.
+in the sweep file's order. A stand-up sweep's panels (``STANDUP_PANELS``)
+are the latest ``time_to_stand_s``, the least ``min_cop_margin_m`` (mm) and
+the fraction that stood up.
 """
 
 from __future__ import annotations
@@ -65,19 +67,25 @@ PANELS = (
      "magma_r"),
     ("stable", np.mean, 1.0, "stable (fraction of cases)", "RdYlGn"),
 )
+# A stand-up sweep's (model.robot: icub): its ``stable`` is "stood up".
+STANDUP_PANELS = (
+    ("time_to_stand_s", np.max, 1.0, "latest time to stand (s)", "viridis_r"),
+    ("min_cop_margin_m", np.min, 1e3, "least CoP margin (mm)", "viridis"),
+    ("stable", np.mean, 1.0, "stood up (fraction of cases)", "RdYlGn"),
+)
 
 
 def heat_maps(rows: Sequence[Mapping], axes: Mapping[str, list], out_dir: Path,
-              *, title: str = "") -> list[Path]:
+              *, title: str = "", panels=PANELS) -> list[Path]:
     """Writes ``A__B.png`` and ``.svg`` for each pair of ``axes``; returns the paths."""
     out_dir.mkdir(parents=True, exist_ok=True)
     axes = {k: list(v) for k, v in axes.items()}
     paths = []
     for a, b in itertools.combinations(axes, 2):
         per_cell = len(rows) // (len(axes[a]) * len(axes[b]))
-        fig, panels = plt.subplots(1, 3, figsize=(
+        fig, axs = plt.subplots(1, len(panels), figsize=(
             6 + 1.2 * len(axes[a]), 1.8 + 0.35 * len(axes[b])), squeeze=False)
-        for ax, (field, reduce, scale, name, cmap) in zip(panels[0], PANELS):
+        for ax, (field, reduce, scale, name, cmap) in zip(axs[0], panels):
             data = _cells(rows, a, b, axes, field, reduce) * scale
             limits = dict(vmin=0.0, vmax=1.0) if field == "stable" else {}
             finite = data[np.isfinite(data)]

@@ -14,7 +14,11 @@
 - ``heatmaps/A__B.png`` and ``.svg`` for each pair of grid axes
   (``heatmap.heat_maps``).
 
-The cases run through ``runs.branching``: cases that differ only in their
+A stand-up case (``model.robot: icub``) runs alone (``sweep_case.
+standup_result``) in the same workers, and its heat maps show the time to
+stand, the least CoP margin and the fraction that stood up.
+
+The other cases run through ``runs.branching``: cases that differ only in their
 pushes share the simulation up to their first push, and each worker builds
 a diagram once per structure. A case that fails (its loop diverged, Drake
 could not take a step, any other error) is a row that says so; the sweep
@@ -31,15 +35,16 @@ from __future__ import annotations
 
 import csv
 import functools
+import itertools
 import os
 import sys
 from pathlib import Path
 
 from ..common.output import staged_dir
-from ..common.processes import check_jobs
+from ..common.processes import check_jobs, map_unordered
 from ..runs.branching import run_cases
 from ..runs.scenario import dump_scenario
-from .heatmap import heat_maps
+from .heatmap import PANELS, STANDUP_PANELS, heat_maps
 from .sweep_case import (
     case_result,
     failed,
@@ -47,6 +52,7 @@ from .sweep_case import (
     remove_partial,
     scalars,
     stable,
+    standup_result,
     write_case,
 )
 from .sweep_file import Sweep, SweepError
@@ -74,9 +80,13 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, *, jobs: int | None = None,
         processes = min(jobs or 1, len(todo))
         where = (f"the Dask cluster at {scheduler}" if scheduler else
                  f"{processes} process{'es' if processes > 1 else ''}")
-        results = run_cases({case.id: case.scenario for case in todo},
-                            functools.partial(case_result, keep_logs=keep_logs),
-                            jobs=jobs, scheduler=scheduler)
+        standups = [case for case in todo if _is_standup(case)]
+        others = {case.id: case.scenario for case in todo if not _is_standup(case)}
+        results = itertools.chain(
+            run_cases(others, functools.partial(case_result, keep_logs=keep_logs),
+                      jobs=jobs, scheduler=scheduler) if others else (),
+            map_unordered(standup_result, [(c.id, c.scenario, keep_logs) for c in standups],
+                          jobs=jobs, scheduler=scheduler) if standups else ())
         cases_dir.mkdir(parents=True, exist_ok=True)
         remove_partial(cases_dir)
         print(f"running {len(todo)} cases on {where}", file=progress)
@@ -89,13 +99,18 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, *, jobs: int | None = None,
     _write_csv(out_dir / CSV, rows)
     if len(sweep.axes) >= 2:
         with staged_dir(out_dir / "heatmaps") as tmp:
-            heat_maps(rows, sweep.axes, tmp, title=sweep.name)
+            heat_maps(rows, sweep.axes, tmp, title=sweep.name, panels=(
+                STANDUP_PANELS if all(map(_is_standup, sweep.cases)) else PANELS))
     n_stable = sum(row["stable"] for row in rows)
     n_diverged = sum(bool(row["diverged"]) for row in rows)
     n_error = sum(bool(row["error"]) for row in rows)
     print(f"{out_dir / CSV}: {total} cases, {n_stable} stable, {n_diverged} "
           f"diverged, {n_error} failed with an error", file=progress)
     return rows
+
+
+def _is_standup(case) -> bool:
+    return case.scenario.model.robot == "icub"
 
 
 def _finished(sweep: Sweep, cases_dir: Path) -> dict[str, dict]:

@@ -9,6 +9,10 @@ exactly when ``cases/<id>/summary.json`` exists. A case that failed is
 finished too: its summary holds ``diverged`` (a DivergedError's message:
 the closed loop blew up, or Drake could not take a step) or ``error`` (any
 other failure, as one line naming its type) instead of the numbers.
+
+A stand-up case (``model.robot: icub``) runs ``runs.standup_run`` instead
+(``standup_result``); its summary is the run's (``stood_up``, ``why_not``,
+``error``, ...), and it is ``stable`` when it stood up.
 """
 
 from __future__ import annotations
@@ -17,6 +21,7 @@ import json
 import math
 import shutil
 import tempfile
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -24,6 +29,7 @@ from ..common.errors import InputError
 from ..runs.closed_loop import DivergedError
 from ..runs.run_log import RunLog
 from ..runs.scenario import Scenario, dump_scenario
+from ..runs.standup_run import run_standup
 from .sweep_file import Stability
 
 SUMMARY = "summary.json"
@@ -52,6 +58,20 @@ def case_result(case_id: str, scenario: Scenario, log: RunLog | None,
     return CaseResult(case_id, log.summary(), log if keep_logs else None, seconds)
 
 
+def standup_result(case_id: str, scenario: Scenario, keep_logs: bool = False) -> CaseResult:
+    """A stand-up case run (in a worker): its summary, and the run if kept."""
+    start = time.perf_counter()
+    try:
+        run = run_standup(scenario)
+    except Exception as error:  # the case's row; Ctrl-C is not an Exception
+        return CaseResult(case_id, {"error": one_line(error),
+                                    "scenario": dump_scenario(scenario)},
+                          None, time.perf_counter() - start)
+    summary = run.summary | {"scenario": dump_scenario(scenario)}
+    return CaseResult(case_id, summary, run if keep_logs else None,
+                      time.perf_counter() - start)
+
+
 def one_line(error: Exception) -> str:
     """An error's first line; prefixed by its type unless it is an InputError."""
     lines = str(error).strip().splitlines()
@@ -62,7 +82,8 @@ def one_line(error: Exception) -> str:
 
 
 def failed(summary: dict) -> bool:
-    return "diverged" in summary or "error" in summary
+    """A case that gave no result (a stand-up's summary always has an ``error``, null)."""
+    return bool(summary.get("diverged") or summary.get("error"))
 
 
 def write_case(cases_dir: Path, result: CaseResult) -> None:
@@ -114,9 +135,12 @@ def scalars(summary: dict) -> dict:
 
 
 def stable(summary: dict, thresholds: Stability) -> bool:
-    """Finite, V bounded, never saturated, tracking error under its threshold."""
+    """Finite, V bounded, never saturated, tracking error under its threshold;
+    a stand-up: it stood up."""
     if failed(summary):
         return False
+    if "stood_up" in summary:
+        return bool(summary["stood_up"])
     numbers = [v for v in scalars(summary).values()
                if isinstance(v, (int, float))]
     return bool(all(math.isfinite(v) for v in numbers)

@@ -13,7 +13,21 @@ resampled or converted.
 - ``.csv``: a header row, then one row per sample. A field of one value per
   sample is one column of its name; a field of n is n columns
   ``<field>_<component>`` (``COMPONENTS``; by index from 0, the plant's
-  order, for the joints' ``q``, ``v``, ``tau`` and ``tau_saturated``).
+  order, for the joints' ``q``, ``v``, ``tau`` and ``tau_saturated``), a
+  field of m x n per sample m x n columns ``<field>_<row>_<component>``.
+
+A stand-up run's log (``model.robot: icub``, ``runs.standup_run``) has its
+time axis in ``time``, not ``t``, and its own fields, exported the same way:
+``com`` and ``com_d`` (``_x``, ``_y``, ``_z``: the CoM and its reference, m),
+``seat_force`` (``_fx``, ``_fy``, ``_fz``, N: on both thighs), ``foot_force``
+(``_l_fx`` ... ``_r_fz``, N: each foot's, left then right), ``foot_cop``
+(``_l_x``, ``_l_y``, ``_r_x``, ``_r_y``, m: each foot's centre of pressure in
+its sole frame, NaN without contact), ``contact_wrenches`` (``_l_sole_tx``
+... ``_r_thigh_fz``: the controller's wrench, moment then force, N m and N,
+world axes, at each contact frame: the soles, then the thighs) and ``tau``
+(``_0`` ... ``_22``, N m, in the actuators' order: torso, left arm, right
+arm, left leg, right leg). In the ``.mat`` file ``foot_force`` and
+``foot_cop`` keep their N x 2 x 3 and N x 2 x 2 shapes.
   Booleans are 1 and 0; a lost reading is ``NaN``; each number is written
   with as many digits as read back to the same double.
 """
@@ -44,7 +58,15 @@ COMPONENTS = {
     "xdot": _TWIST, "xdot_d": _TWIST,
     "wrench_applied": _WRENCH, "wrench_measured": _WRENCH,
     "correction": ("ax", "ay", "az", "alphax", "alphay", "alphaz"),
+    # A stand-up's (model.robot: icub); a 2-level tuple is rows x components.
+    "com": ("x", "y", "z"), "com_d": ("x", "y", "z"),
+    "seat_force": _WRENCH[:3],
+    "foot_force": (("l", "r"), _WRENCH[:3]),
+    "foot_cop": (("l", "r"), ("x", "y")),
+    "contact_wrenches": tuple(f"{c}_{p}" for c in ("l_sole", "r_sole", "l_thigh", "r_thigh")
+                              for p in ("tx", "ty", "tz", "fx", "fy", "fz")),
 }
+TIME_AXES = ("t", "time")  # a run's; a stand-up's
 
 
 def export_run(run_dir: str | Path, fmt: str, out: str | Path | None = None) -> Path:
@@ -84,13 +106,14 @@ def read_log(run_dir: Path) -> dict[str, np.ndarray]:
         raise InputError(f"{run_dir / 'log.npz'}: not a NumPy archive "
                          f"({str(e).splitlines()[0] if str(e) else type(e).__name__})"
                          ) from None
-    if "t" not in arrays or arrays["t"].ndim != 1:
+    axis = next((k for k in TIME_AXES if k in arrays), None)
+    if axis is None or arrays[axis].ndim != 1:
         raise InputError(f"{run_dir / 'log.npz'}: not a run's log (no time axis t)")
-    n = len(arrays["t"])
+    n = len(arrays[axis])
     for name, array in arrays.items():
-        if array.ndim not in (1, 2) or array.shape[0] != n:
+        if array.ndim not in (1, 2, 3) or array.shape[0] != n:
             raise InputError(f"{run_dir / 'log.npz'}: not a run's log ({name} has "
-                             f"shape {array.shape}, t has {n} samples)")
+                             f"shape {array.shape}, {axis} has {n} samples)")
     return arrays
 
 
@@ -125,11 +148,22 @@ def columns(arrays: dict[str, np.ndarray]) -> list[tuple[str, np.ndarray]]:
         if array.ndim == 1:
             out.append((name, array))
             continue
-        parts = COMPONENTS.get(name)
-        if parts is None or len(parts) != array.shape[1]:
-            parts = [str(i) for i in range(array.shape[1])]
-        out += [(f"{name}_{part}", array[:, i]) for i, part in enumerate(parts)]
+        parts = _parts(COMPONENTS.get(name), array.shape[1:])
+        flat = array.reshape(len(array), -1)
+        out += [(f"{name}_{part}", flat[:, i]) for i, part in enumerate(parts)]
     return out
+
+
+def _parts(names, shape: tuple) -> list[str]:
+    """The column suffixes of a field of ``shape`` per sample: its names or indices."""
+    if len(shape) == 2:
+        rows, cols = names if names is not None and len(names) == 2 else ((), ())
+        rows = rows if len(rows) == shape[0] else [str(i) for i in range(shape[0])]
+        cols = cols if len(cols) == shape[1] else [str(i) for i in range(shape[1])]
+        return [f"{r}_{c}" for r in rows for c in cols]
+    if names is None or len(names) != shape[0] or not all(isinstance(n, str) for n in names):
+        return [str(i) for i in range(shape[0])]
+    return list(names)
 
 
 def csv_text(arrays: dict[str, np.ndarray]) -> str:

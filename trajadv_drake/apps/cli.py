@@ -147,6 +147,9 @@ def _live_session(scenario, port):
         meshcat = new_meshcat(port)
     except RuntimeError as e:
         raise InputError(f"--port {port}: {str(e).splitlines()[0]}") from None
+    if scenario.model.robot == "icub":
+        from .standup_live import StandupLiveSession
+        return StandupLiveSession(scenario, meshcat)
     return LiveSession(scenario, meshcat)
 
 

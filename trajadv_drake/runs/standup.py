@@ -36,6 +36,7 @@ from ..method.trajectory_advancement import AddTrajectoryAdvancement
 from ..robots import icub_seated, icub_standup
 from ..robots import icub_whole_body as wb
 from ..world.contact_load import ContactLoad
+from ..world.standup_scene import add_standup_visualization
 
 TORQUE_LIMIT = 60.0  # N m, the authors' Gazebo saturation (Sat.torque)
 # The damping of Lambda's pseudo-inverse: thighs and feet together make 24
@@ -175,8 +176,11 @@ def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
                   control_period: float = CONTROL_PERIOD,
                   reflected_inertia: float = 0.0,
                   time_step: float = icub_seated.TIME_STEP,
-                  config: Config | None = None) -> Standup:
+                  config: Config | None = None, meshcat=None) -> Standup:
     """The stand-up's diagram (see the module docstring).
+
+    With ``meshcat``, the robot, the CoM, its reference and the contact
+    forces are drawn there (``world.standup_scene``).
 
     ``reflected_inertia`` (kg m^2, every joint; ``icub_standup.
     add_reflected_inertia``): the motors' inertia, none in the model.
@@ -231,6 +235,8 @@ def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
                     ctrl.GetInputPort("contacts_active"))
     builder.Connect(plant.get_state_output_port(), ctrl.GetInputPort("plant_state"))
     builder.Connect(ctrl.GetOutputPort("tau"), plant.get_actuation_input_port())
+    if meshcat is not None:
+        add_standup_visualization(builder, plant, meshcat, mux.get_output_port())
     return Standup(builder.Build(), plant, method, ctrl, seat_off, load, seat_load, plan)
 
 

@@ -69,13 +69,14 @@ class StandupRun:
         (folder / "scenario.yaml").write_text(text)
 
 
-def build(scenario: Scenario) -> standup.Standup:
+def build(scenario: Scenario, meshcat=None) -> standup.Standup:
+    """The scenario's stand-up (drawn on ``meshcat`` if given)."""
     s = scenario.standup
     return standup.build_standup(
         s.seat_height, phases=Phases.of(s.start, s.rise_time),
         control_period=scenario.control_period,
         reflected_inertia=s.reflected_inertia, time_step=scenario.plant_time_step,
-        config=method_config(scenario))
+        config=method_config(scenario), meshcat=meshcat)
 
 
 def run_standup(scenario: Scenario) -> StandupRun:

@@ -1,0 +1,93 @@
+"""``trajadv live`` of a stand-up (``model.robot: icub``): the robot stands up in real time.
+
+``StandupLiveSession`` builds the scenario's stand-up drawn on a Meshcat
+(``world.standup_scene``: the robot, the seat, the CoM and its reference,
+the contact forces), puts the robot on the seat and runs the Simulator at
+real-time rate 1 until it is stopped; the scenario's ``duration`` is not
+used, and after the rise the robot keeps standing. There is no human in
+the stand-up yet, so the page has no push controls. The seat-off and the
+moment the robot stands are reported; falling behind real time is reported
+as by ``live.LiveSession``.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import threading
+import time
+
+import numpy as np
+from pydrake.geometry import Meshcat
+from pydrake.systems.analysis import Simulator
+
+from ..runs import standup
+from ..runs.scenario import Scenario
+from ..runs.standup_run import build
+from .live import LOOK_PERIOD, PACE_WINDOW, pace_warning
+
+
+class StandupLiveSession:
+    """A stand-up on ``meshcat``, seated at t = 0 and ready to ``run``.
+
+    ``latest`` is ``(t, psi)`` after the last step and ``events`` the
+    ``(t, what)`` reported so far: plain values another thread may read.
+    """
+
+    def __init__(self, scenario: Scenario, meshcat: Meshcat):
+        self.meshcat = meshcat
+        self.built = build(scenario, meshcat=meshcat)
+        self._period = scenario.control_period
+        self._steps_per_look = max(1, round(LOOK_PERIOD / self._period))
+        self.simulator = Simulator(self.built.diagram)
+        self.context = self.simulator.get_mutable_context()
+        plant = self.built.plant
+        self._plant_context = plant.GetMyMutableContextFromRoot(self.context)
+        plant.SetPositions(self._plant_context, self.built.plan.q_start)
+        self.simulator.set_target_realtime_rate(1.0)
+        self.simulator.Initialize()
+        self._method_context = self.built.method.diagram.GetMyContextFromRoot(self.context)
+        self._seat_context = self.built.seat_off.GetMyContextFromRoot(self.context)
+        self.events: list[tuple[float, str]] = []
+        self._stood = False
+        self.latest = (0.0, 0.0)
+
+    def psi(self) -> float:
+        return float(self.built.method.psi_output.Eval(self._method_context)[0])
+
+    def run(self, *, until: float = math.inf, stop: threading.Event | None = None,
+            report=sys.stdout, warn=sys.stderr) -> None:
+        """Runs in real time until ``until`` (s) or until ``stop`` is set."""
+        stop = stop or threading.Event()
+        self.simulator.ResetStatistics()  # real time starts now
+        since = (time.monotonic(), self.context.get_time())
+        k = round(self.context.get_time() / self._period)
+        while not stop.is_set() and self.context.get_time() < until:
+            k += self._steps_per_look
+            self.simulator.AdvanceTo(min(k * self._period, until))
+            self.latest = (self.context.get_time(), self.psi())
+            self._report(report)
+            wall, sim = time.monotonic(), self.context.get_time()
+            if wall - since[0] >= PACE_WINDOW:
+                message = pace_warning(wall, sim, since=since)
+                if message:
+                    print(message, file=warn, flush=True)
+                since = (wall, sim)
+
+    def _report(self, report) -> None:
+        """The seat-off and the standing, each once."""
+        t = self.context.get_time()
+        off = float(self.built.seat_off.GetOutputPort("seat_off_time").Eval(
+            self._seat_context)[0])
+        if off >= 0.0 and not any(what == "seat-off" for _, what in self.events):
+            self._event(off, "seat-off", report)
+        com = self.built.plant.CalcCenterOfMassPositionInWorld(self._plant_context)
+        standing = np.linalg.norm(com - self.built.plan.com_stand) <= standup.STAND_TOL
+        if standing and not self._stood:
+            self._event(t, f"standing (the CoM within {standup.STAND_TOL * 1e3:g} mm of "
+                        "the standing CoM)", report)
+            self._stood = True
+
+    def _event(self, t: float, what: str, report) -> None:
+        self.events.append((t, what))
+        print(f"trajadv live: {what} at t = {t:.2f} s", file=report, flush=True)

@@ -1,0 +1,93 @@
+"""The stand-up drawn in Meshcat: the robot, the seat, the CoM, its reference, the contact forces.
+
+In the world frame (x forward, y left, z up; the pelvis above the origin):
+
+- the robot, the seat and the ground (``scene.AddRobotVisualizer``:
+  illustration geometry, see-through, ``illustration/``);
+- the CoM as a blue sphere and the method's reference ``x_d(psi)`` as an
+  orange one (``standup/com``, ``standup/com_reference``), and the CoM's
+  ground projection as a flat blue disc (``standup/com_ground``): over the
+  feet once the robot stands; drawn over the robot (they are inside it);
+- every point contact's force as a green arrow (Drake's
+  ``ContactVisualizer``, ``contact_forces/``), ``NEWTONS_PER_METER``.
+
+The camera looks at the robot's right side. ``add_standup_visualization``
+adds them to a stand-up's builder;
+``CoMVisualizer`` is the LeafSystem that draws the CoM and its reference at
+``PUBLISH_PERIOD``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.geometry import Cylinder, Meshcat, Rgba, Sphere
+from pydrake.math import RigidTransform
+from pydrake.multibody.meshcat import ContactVisualizer, ContactVisualizerParams
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.systems.framework import DiagramBuilder, EventStatus, LeafSystem, OutputPort
+
+from .scene import AddRobotVisualizer
+
+PUBLISH_PERIOD = 1.0 / 30.0  # s, as Meshcat's own visualizer
+PREFIX = "standup"
+COM_RADIUS = 0.025  # m
+COM_RGBA = Rgba(0.12, 0.31, 0.61, 0.9)
+REFERENCE_RGBA = Rgba(0.97, 0.5, 0.0, 0.7)
+NEWTONS_PER_METER = 600.0  # a contact force's arrow: the whole weight is about 0.5 m
+CAMERA_TARGET = np.array([0.12, 0.0, 0.35])  # m, between the seated and the standing CoM
+CAMERA_FROM_TARGET = np.array([0.35, -1.3, 0.25])  # m, in front of its right side
+
+
+class CoMVisualizer(LeafSystem):
+    """Draws the CoM (from ``plant_state``) and ``com_reference``'s first 3 entries.
+
+    .. pydrake_system::
+
+        name: com_visualizer
+        input_ports:
+        - plant_state
+        - com_reference
+    """
+
+    def __init__(self, plant: MultibodyPlant, meshcat: Meshcat):
+        super().__init__()
+        self._plant, self._meshcat = plant, meshcat
+        self._plant_context = plant.CreateDefaultContext()
+        self._state = self.DeclareVectorInputPort(
+            "plant_state", plant.num_positions() + plant.num_velocities())
+        self._reference = self.DeclareVectorInputPort("com_reference", 9)
+        self.DeclarePeriodicPublishEvent(PUBLISH_PERIOD, 0.0, self._publish)
+        self.DeclareForcedPublishEvent(self._publish)
+        meshcat.SetObject(f"{PREFIX}/com", Sphere(COM_RADIUS), COM_RGBA)
+        meshcat.SetObject(f"{PREFIX}/com_reference", Sphere(COM_RADIUS), REFERENCE_RGBA)
+        meshcat.SetObject(f"{PREFIX}/com_ground", Cylinder(COM_RADIUS, 0.002), COM_RGBA)
+        for name in ("com", "com_reference", "com_ground"):
+            shape = f"{PREFIX}/{name}/<object>"
+            meshcat.SetProperty(shape, "material.transparent", True)
+            meshcat.SetProperty(shape, "material.depthTest", False)
+            meshcat.SetProperty(shape, "renderOrder", 1.0)
+
+    def positions(self, context) -> dict[str, np.ndarray]:
+        """Where each of the three is drawn (world, m)."""
+        self._plant.SetPositionsAndVelocities(self._plant_context, self._state.Eval(context))
+        com = self._plant.CalcCenterOfMassPositionInWorld(self._plant_context)
+        return {"com": com, "com_reference": self._reference.Eval(context)[:3].copy(),
+                "com_ground": np.array([com[0], com[1], 0.001])}
+
+    def _publish(self, context) -> EventStatus:
+        for name, p in self.positions(context).items():
+            self._meshcat.SetTransform(f"{PREFIX}/{name}", RigidTransform(p), context.get_time())
+        return EventStatus.Succeeded()
+
+
+def add_standup_visualization(builder: DiagramBuilder, plant: MultibodyPlant,
+                              meshcat: Meshcat, com_reference: OutputPort) -> CoMVisualizer:
+    """Adds the robot's, the contact forces' and the CoM's drawing to ``builder``."""
+    AddRobotVisualizer(builder, meshcat)
+    meshcat.SetCameraPose(CAMERA_TARGET + CAMERA_FROM_TARGET, CAMERA_TARGET)
+    ContactVisualizer.AddToBuilder(builder, plant, meshcat, ContactVisualizerParams(
+        newtons_per_meter=NEWTONS_PER_METER, radius=0.004))
+    com = builder.AddNamedSystem("com_visualizer", CoMVisualizer(plant, meshcat))
+    builder.Connect(plant.get_state_output_port(), com.GetInputPort("plant_state"))
+    builder.Connect(com_reference, com.GetInputPort("com_reference"))
+    return com

@@ -16,7 +16,6 @@ resampled or converted.
   order, for the joints' ``q``, ``v``, ``tau`` and ``tau_saturated``).
   A field of m x n per sample is m x n columns ``<field>_<row>_<component>``;
   docs/design.md's table lists every column.
-
   Booleans are 1 and 0; a lost reading is ``NaN``; each number is written
   with as many digits as read back to the same double.
 

@@ -112,13 +112,24 @@ def test_the_panels_show_the_com_forces_cops_and_torques(short_run):
     plt.close(fig)
 
 
-def test_html_is_refused_for_an_icub_run_in_one_line(tmp_path, capsys):
+def test_html_records_an_icub_run_without_changing_it(tmp_path):
+    """``--html`` writes the stand-up's Meshcat recording beside the same run:
+    the visualizers only publish, so the log is bit for bit the one without."""
     scenario = tmp_path / "standup.yaml"
-    scenario.write_text("duration: 10.0\nmodel: {robot: icub}\n")
-    assert main(["run", str(scenario), "--out", str(tmp_path / "out"), "--html"]) == 2
-    err = capsys.readouterr().err
-    assert err.startswith("trajadv run: error: --html") and err.count("\n") == 1
-    assert not (tmp_path / "out").exists()
+    # A short rise: seated, leaning, seat-off, standing within 1.5 s.
+    scenario.write_text("duration: 1.5\nmodel: {robot: icub}\n"
+                        "standup: {start: 0.1, rise_time: 1.2, seat_height: 0.215}\n")
+    assert main(["run", str(scenario), "--out", str(tmp_path / "plain")]) == 0
+    assert main(["run", str(scenario), "--out", str(tmp_path / "drawn"), "--html"]) == 0
+    page = (tmp_path / "drawn" / "recording.html").read_text()
+    assert page.startswith("<!DOCTYPE html>") or "<html" in page[:200]
+    assert "animation" in page and len(page) > 100_000  # the meshes and the frames
+    assert not (tmp_path / "plain" / "recording.html").exists()
+    plain = np.load(tmp_path / "plain" / "log.npz")
+    drawn = np.load(tmp_path / "drawn" / "log.npz")
+    assert plain.files == drawn.files
+    for key in plain.files:
+        np.testing.assert_array_equal(plain[key], drawn[key], err_msg=key)
 
 
 def test_standup_figure_refuses_a_scenario_that_is_not_icub(tmp_path, capsys):

@@ -64,12 +64,17 @@ def _run_standup(args, scenario) -> None:
     from ..common.output import staged_dir
     from ..runs.standup_run import run_standup
 
+    html = None
     if args.html:
-        raise InputError("--html is not made for model.robot: icub (its --plot "
-                         "writes the stand-up figure)")
-    run = run_standup(scenario)
+        from .standup_recording import standup_with_recording
+        run, html = standup_with_recording(scenario)
+    else:
+        run = run_standup(scenario)
     with staged_dir(args.out, whole=True) as tmp:
         run.write(tmp)
+        if html is not None:
+            from .standup_recording import write_standup_recording
+            write_standup_recording(html, tmp)
         if args.plot:
             from ..studies.standup_figure import plot_standup
             plot_standup(run.arrays(), run.summary, tmp, stem="run", svg=True)

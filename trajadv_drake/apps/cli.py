@@ -60,7 +60,6 @@ def _run(args) -> None:
 
 def _run_standup(args, scenario) -> None:
     """``trajadv run`` of a stand-up (``model.robot: icub``, ``runs.standup_run``)."""
-    from ..common.errors import InputError
     from ..common.output import staged_dir
     from ..runs.standup_run import run_standup
 

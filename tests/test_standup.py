@@ -249,6 +249,13 @@ def test_trajadv_run_writes_the_standup_log_and_summary(tmp_path):
     # The CoM followed the method's reference all along: within 2 cm on this rise,
     # three times the default plan's pace (1.2 cm measured; 5 mm at the default).
     assert np.max(np.linalg.norm(log["com"] - log["com_d"], axis=1)) < 0.02
+    # The fields every run has, of this run's log: psi = t (psi_dot_upper 1).
+    tracking = np.linalg.norm(log["com"] - log["com_d"], axis=1).max()
+    assert summary["max_tracking_error_m"] == pytest.approx(tracking, rel=1e-12)
+    assert summary["max_abs_tau"] == pytest.approx(np.abs(log["tau"]).max(), rel=1e-12)
+    assert abs(summary["advancement_s"]) < 1e-9
+    assert summary["max_psi_dot"] == summary["min_psi_dot"] == 1.0
+    assert summary["versions"]["drake"] and summary["warnings"] == []
 
 
 def test_contact_load_carries_the_weight_of_the_seated_robot():

@@ -14,7 +14,7 @@ from pathlib import Path
 
 from ..runs import standup
 from ..runs.scenario import Scenario
-from ..runs.standup_run import StandupRun, build
+from ..runs.standup_run import StandupRun, build, finished
 from ..world.scene import new_meshcat
 from .recording import FILE
 
@@ -27,7 +27,7 @@ def standup_with_recording(scenario: Scenario) -> tuple[StandupRun, str]:
     log = standup.simulate(built, scenario.duration)
     meshcat.StopRecording()
     meshcat.PublishRecording()
-    return StandupRun(scenario, log, standup.summarize(built, log)), meshcat.StaticHtml()
+    return finished(scenario, built, log), meshcat.StaticHtml()
 
 
 def write_standup_recording(html: str, folder: Path) -> Path:

@@ -83,7 +83,7 @@ class RunLog:
             "warnings": run_warnings(self),
             "max_lyapunov": float(self["lyapunov"].max()),
             "scenario": dump_scenario(self.scenario),
-            "versions": _versions(),
+            "versions": package_versions(),
         }
 
     @classmethod
@@ -102,7 +102,8 @@ class RunLog:
         (folder / "scenario.yaml").write_text(self.summary()["scenario"])
 
 
-def _versions() -> dict[str, str]:
+def package_versions() -> dict[str, str]:
+    """The versions of the packages a run depends on (``PACKAGES``), by name."""
     found = {}
     for name in PACKAGES:
         try:

@@ -278,6 +278,7 @@ class StandupLog:
     com: list = field(default_factory=list)
     com_d: list = field(default_factory=list)
     psi: list = field(default_factory=list)
+    psi_dot: list = field(default_factory=list)
     foot_force: list = field(default_factory=list)  # 2 x 3 per row
     seat_force: list = field(default_factory=list)  # 3 per row: on both thighs
     cop_local: list = field(default_factory=list)  # 2 x 2 per row, sole frames
@@ -325,6 +326,7 @@ def simulate(standup: Standup, duration: float, *, sample: float = 0.01,
         log.com.append(plant.CalcCenterOfMassPositionInWorld(pctx))
         log.com_d.append(standup.method.x_d_output.Eval(mctx)[4:7])
         log.psi.append(standup.method.psi_output.Eval(mctx)[0])
+        log.psi_dot.append(standup.method.psi_dot_output.Eval(mctx)[0])
         force = standup.foot_load.GetOutputPort("force").Eval(lctx).reshape(2, 3)
         cop = standup.foot_load.GetOutputPort("cop").Eval(lctx).reshape(2, 3)
         local, xy = [], []

@@ -32,6 +32,7 @@ import numpy as np
 
 from ..robots.icub_standup import Phases
 from . import standup
+from .run_log import package_versions
 from .scenario import Scenario, dump_scenario, method_config
 
 # scenarios/standup.yaml's settings: the default stand-up (a test keeps them equal).
@@ -79,8 +80,31 @@ def build(scenario: Scenario, meshcat=None) -> standup.Standup:
         config=method_config(scenario), meshcat=meshcat)
 
 
+def every_run_fields(log: standup.StandupLog) -> dict:
+    """The ``summary.json`` fields every run has (``run_log.RunLog``'s), of a
+    stand-up: psi's lead, the CoM's tracking error, the torques, the versions."""
+    a = log.arrays()
+    t, psi = a["time"], a["psi"]
+    error = np.linalg.norm(a["com"] - a["com_d"], axis=1)
+    return {
+        "advancement_s": float(psi[-1] - t[-1]),
+        "max_psi_dot": float(a["psi_dot"].max()),
+        "min_psi_dot": float(a["psi_dot"].min()),
+        "max_tracking_error_m": float(error.max()),
+        "max_abs_tau": float(np.abs(a["tau"]).max()),
+        "warnings": [],
+        "versions": package_versions(),
+    }
+
+
 def run_standup(scenario: Scenario) -> StandupRun:
     """Simulates ``scenario`` (``model.robot: icub``); the run."""
     built = build(scenario)
     log = standup.simulate(built, scenario.duration)
-    return StandupRun(scenario, log, standup.summarize(built, log))
+    return finished(scenario, built, log)
+
+
+def finished(scenario: Scenario, built: standup.Standup,
+             log: standup.StandupLog) -> StandupRun:
+    """The run of ``scenario`` on ``built`` that ``log`` recorded, with its summary."""
+    return StandupRun(scenario, log, every_run_fields(log) | standup.summarize(built, log))

@@ -136,16 +136,25 @@ class MomentumDynamics:
     def _damping(self, ctx) -> np.ndarray:
         return np.array([j.GetDampingVector(ctx)[0] for j in self._joints])
 
-    def calc(self, ctx, active: Sequence[bool], u0: np.ndarray) -> MomentumTerms:
+    def calc(self, ctx, active: Sequence[bool], u0: np.ndarray,
+             external=()) -> MomentumTerms:
+        """The terms at ``ctx``; ``external``: ``(frame, [tau; f])`` wrenches
+        known to act (world, at the frame's origin), in ``h`` and in the
+        momentum rate the contacts need not make."""
         plant, W = self.plant, self.plant.world_frame()
         kV = JacobianWrtVariable.kV
         M = plant.CalcMassMatrix(ctx)
         h = plant.CalcBiasTerm(ctx) - plant.CalcGravityGeneralizedForces(ctx)
+        known = np.zeros(6)  # their wrench about the CoM, [angular; linear]
+        com = plant.CalcCenterOfMassPositionInWorld(ctx)
+        for frame, w in external:
+            h -= plant.CalcJacobianSpatialVelocity(ctx, kV, frame, self._zero, W, W).T @ w
+            r = frame.CalcPoseInWorld(ctx).translation() - com
+            known += np.concatenate([w[:3] + np.cross(r, w[3:]), w[3:]])
         # The plant's joint damping is a generalized force -D v on the actuated
         # joints (Drake applies it apart from the bias term): part of h here.
         h[self.act_v] += self._damping(ctx) * plant.GetVelocities(ctx)[self.act_v]
         mass = plant.CalcTotalMass(ctx)
-        com = plant.CalcCenterOfMassPositionInWorld(ctx)
         L = plant.CalcSpatialMomentumInWorldAboutPoint(ctx, com)
         momentum = np.concatenate([L.rotational(), L.translational()])
         com_dot = momentum[3:] / mass  # the CoM velocity is the linear momentum over m
@@ -180,7 +189,7 @@ class MomentumDynamics:
             tau_model = Lam_pinv @ (Jc_Minv_h - Jdv) + N @ (h[s] - M_sb_Mb_inv_hb + u0)
         else:
             tau_model = h[s] - M_sb_Mb_inv_hb + u0
-        gravity_wrench = np.concatenate([np.zeros(3), mass * self._g])
+        gravity_wrench = np.concatenate([np.zeros(3), mass * self._g]) + known
         return MomentumTerms(mass=mass, com=com, com_velocity=com_dot, momentum=momentum,
                              gravity_wrench=gravity_wrench, A=A, Sigma=Sigma,
                              tau_model=tau_model, rotations=rotations)
@@ -252,7 +261,8 @@ class MomentumController(LeafSystem):
                  gains: MomentumGains = MomentumGains(), period: float = PERIOD,
                  torque_limits=None, solver: str = "clarabel",
                  momentum_weight: float = 1.0, torque_weight: float = 1e-3,
-                 wrench_regularization: float = 1e-6, pinv_damping: float = 1e-3):
+                 wrench_regularization: float = 1e-6, pinv_damping: float = 1e-3,
+                 external_frames: Sequence[str] = ()):
         super().__init__()
         if not isinstance(gains, MomentumGains):
             raise InputError(f"gains must be a MomentumGains, got {type(gains).__name__}")
@@ -278,6 +288,10 @@ class MomentumController(LeafSystem):
         self._com_ref = self.DeclareVectorInputPort("com_reference", 9)
         self._active = self.DeclareVectorInputPort("contacts_active", n)
         self._posture = self.DeclareVectorInputPort("posture_reference", nu)
+        # A measured external wrench (6 per frame; NaN: no reading, taken as 0).
+        self._external_frames = [plant.GetFrameByName(f) for f in external_frames]
+        self._external = (self.DeclareVectorInputPort(
+            "external_wrench", 6 * len(external_frames)) if external_frames else None)
         # The plant context for the dynamics calls, one per Context.
         self._plant_context = self.DeclareCacheEntry(
             "plant_context", ValueProducer(
@@ -310,12 +324,16 @@ class MomentumController(LeafSystem):
         self._dyn.plant.SetPositionsAndVelocities(value.get_mutable_value(),
                                                   self._state.Eval(context))
 
-    def compute(self, plant_context, com_reference, active, posture, integral):
+    def compute(self, plant_context, com_reference, active, posture, integral,
+                external=None):
         """One step: ``(tau, QPSolution, terms, Hdot*)`` at ``plant_context``."""
         dyn, gains = self._dyn, self._gains
         q, v = dyn.plant.GetPositions(plant_context), dyn.plant.GetVelocities(plant_context)
         u0 = (-gains.kp_posture * (q[dyn.act_q] - posture) - gains.kd_posture * v[dyn.act_v])
-        terms = dyn.calc(plant_context, active, u0)
+        pairs = () if external is None else [
+            (f, np.nan_to_num(external[6 * i:6 * i + 6], nan=0.0))
+            for i, f in enumerate(self._external_frames)]
+        terms = dyn.calc(plant_context, active, u0, pairs)
         target = desired_momentum_rate(terms, gains, com_reference, integral)
         self._qp.update(terms.A, target - terms.gravity_wrench, terms.Sigma, terms.tau_model,
                         terms.rotations, active, -self._tau_max, self._tau_max)
@@ -329,7 +347,8 @@ class MomentumController(LeafSystem):
         integral = context.get_discrete_state(self._integral).get_value()
         tau, sol, terms, target = self.compute(
             self._plant_context.Eval(context), self._com_ref.Eval(context), active,
-            self._posture.Eval(context), integral)
+            self._posture.Eval(context), integral,
+            None if self._external is None else self._external.Eval(context))
         g = self._groups
         discrete_state.set_value(g["tau"], tau)
         discrete_state.set_value(g["contact_wrenches"], sol.wrenches)

@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import BasicVector, DiagramBuilder, LeafSystem
-from pydrake.systems.primitives import ConstantVectorSource, Demultiplexer, Multiplexer
+from pydrake.systems.primitives import Adder, ConstantVectorSource, Demultiplexer, Multiplexer
 
 from ..common.errors import InputError
 from ..method.com_task import CoMTask
@@ -37,6 +37,7 @@ from ..robots import icub_seated, icub_standup
 from ..robots import icub_whole_body as wb
 from ..world.contact_load import ContactLoad
 from ..world.standup_scene import add_standup_visualization
+from .standup_help import AddedHelp, Help, add_help, hands_power
 
 TORQUE_LIMIT = 60.0  # N m, the authors' Gazebo saturation (Sat.torque)
 # The damping of Lambda's pseudo-inverse: thighs and feet together make 24
@@ -167,6 +168,7 @@ class Standup:
     foot_load: ContactLoad
     seat_load: ContactLoad
     plan: Plan
+    help: AddedHelp | None = None
 
 
 def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
@@ -176,7 +178,8 @@ def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
                   control_period: float = CONTROL_PERIOD,
                   reflected_inertia: float = 0.0,
                   time_step: float = icub_seated.TIME_STEP,
-                  config: Config | None = None, meshcat=None) -> Standup:
+                  config: Config | None = None, help: Help | None = None,
+                  advances: bool = True, meshcat=None) -> Standup:
     """The stand-up's diagram (see the module docstring).
 
     With ``meshcat``, the robot, the CoM, its reference and the contact
@@ -184,6 +187,10 @@ def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
 
     ``reflected_inertia`` (kg m^2, every joint; ``icub_standup.
     add_reflected_inertia``): the motors' inertia, none in the model.
+    ``help``: the helper at the hands and their reading (``standup_help``);
+    none: a zero reading. The classifier's correction is added to the CoM's
+    reference acceleration, ``Hdot*_lin += m correction_lin``, unless
+    ``advances`` is False (the ``time`` baseline: psi = t, no correction).
     """
     phases = phases or icub_standup.Phases()
     builder = DiagramBuilder()
@@ -194,28 +201,46 @@ def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
     plan = make_plan(plant, seat_height, phases)
     hands = [plant.GetFrameByName(n) for n in icub_standup.HANDS]
     task = CoMTask(plant, hands)
-    # No human yet: psi_dot at most 1 (the reference in time).
+    # No config: psi_dot at most 1; the baseline holds psi = t whatever the config.
     config = dataclasses.replace(config or Config(psi_dot_upper=1.0),
                                  control_period=control_period)
+    if not advances:
+        config = dataclasses.replace(config, psi_dot_upper=1.0, psi_dot_lower=1.0)
     method = AddTrajectoryAdvancement(builder, plant=plant, path=plan.path, task=task,
                                       config=config, controller=None)
-    # No human yet: the hands' measured wrench is zero.
-    zero = builder.AddNamedSystem("hands_wrench", ConstantVectorSource(
-        np.zeros(task.interaction_size)))
-    builder.Connect(zero.get_output_port(), method.wrench_measured_input)
+    added = None
+    if help is None:  # no human: the hands' measured wrench is zero
+        zero = builder.AddNamedSystem("hands_wrench", ConstantVectorSource(
+            np.zeros(task.interaction_size)))
+        builder.Connect(zero.get_output_port(), method.wrench_measured_input)
+    else:
+        added = add_help(builder, plant, hands, plan.path, help, config.control_period)
+        builder.Connect(added.measured, method.wrench_measured_input)
     ctrl = builder.AddNamedSystem("momentum_controller", MomentumController(
         plant, icub_standup.contacts(),
         gains=gains or standup_gains(plant, plan.q_start, config.control_period),
         period=config.control_period, solver=solver, pinv_damping=pinv_damping,
-        torque_limits=torque_limits(plant)))
-    # The CoM rows of the reference: x_d[4:7], xdot_d[3:6], xddot_d[3:6].
+        torque_limits=torque_limits(plant),
+        external_frames=icub_standup.HANDS if help else ()))
+    if added is not None:  # the measured help, compensated in h and the momentum
+        builder.Connect(added.measured, ctrl.GetInputPort("external_wrench"))
+    # The CoM rows: x_d[4:7], xdot_d[3:6], xddot_d[3:6] plus the correction's
+    # linear rows where psi advances (the paper's xddot* + alpha xdot_d^par).
     mux = builder.AddNamedSystem("com_adapter", Multiplexer([3, 3, 3]))
     for k, (port, sizes) in enumerate(((method.x_d_output, [4, 3]),
                                        (method.xdot_d_output, [3, 3]),
                                        (method.xddot_d_output, [3, 3]))):
         demux = builder.AddSystem(Demultiplexer(sizes))
         builder.Connect(port, demux.get_input_port())
-        builder.Connect(demux.get_output_port(1), mux.get_input_port(k))
+        row = demux.get_output_port(1)
+        if k == 2 and advances:
+            split = builder.AddSystem(Demultiplexer([3, 3]))
+            builder.Connect(method.correction_output, split.get_input_port())
+            total = builder.AddNamedSystem("com_correction", Adder(2, 3))
+            builder.Connect(row, total.get_input_port(0))
+            builder.Connect(split.get_output_port(1), total.get_input_port(1))
+            row = total.get_output_port()
+        builder.Connect(row, mux.get_input_port(k))
     builder.Connect(mux.get_output_port(), ctrl.GetInputPort("com_reference"))
     posture = builder.AddNamedSystem("posture", PsiProfile(plan.posture))
     builder.Connect(method.psi_output, posture.get_input_port())
@@ -237,7 +262,8 @@ def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
     builder.Connect(ctrl.GetOutputPort("tau"), plant.get_actuation_input_port())
     if meshcat is not None:
         add_standup_visualization(builder, plant, meshcat, mux.get_output_port())
-    return Standup(builder.Build(), plant, method, ctrl, seat_off, load, seat_load, plan)
+    return Standup(builder.Build(), plant, method, ctrl, seat_off, load, seat_load, plan,
+                   added)
 
 
 def torque_limits(plant) -> np.ndarray:
@@ -287,6 +313,9 @@ class StandupLog:
     contact_wrenches: list = field(default_factory=list)
     qp_ms: list = field(default_factory=list)
     qp_ok: list = field(default_factory=list)
+    hands_applied: list = field(default_factory=list)  # 12 per row, [tau; f] per hand
+    hands_measured: list = field(default_factory=list)  # 12 per row, NaN: no reading
+    human_power: list = field(default_factory=list)  # W, the human's at the hands
     seat_off_time: float = -1.0
     error: str | None = None
 
@@ -298,7 +327,7 @@ class StandupLog:
 
 
 def simulate(standup: Standup, duration: float, *, sample: float = 0.01,
-             simulator: Simulator | None = None) -> StandupLog:
+             simulator: Simulator | None = None, seed: int = 0) -> StandupLog:
     """Runs ``standup`` from the seated start for ``duration`` s; the samples."""
     if not duration > 0.0:
         raise InputError(f"standup.duration must be > 0 s, got {duration!r}")
@@ -307,9 +336,13 @@ def simulate(standup: Standup, duration: float, *, sample: float = 0.01,
     plant, ctrl = standup.plant, standup.controller
     pctx = plant.GetMyMutableContextFromRoot(context)
     plant.SetPositions(pctx, standup.plan.q_start)
+    help = standup.help
+    if help is not None and help.noise is not None:
+        help.noise.set_seed(help.noise.GetMyMutableContextFromRoot(context), seed)
     sim.Initialize()
     log = StandupLog()
     soles = [plant.GetFrameByName(f) for f in icub_standup.SOLES]
+    hands = [plant.GetFrameByName(f) for f in icub_standup.HANDS]
     cctx = ctrl.GetMyContextFromRoot(context)
     lctx = standup.foot_load.GetMyContextFromRoot(context)
     tctx = standup.seat_load.GetMyContextFromRoot(context)
@@ -344,9 +377,18 @@ def simulate(standup: Standup, duration: float, *, sample: float = 0.01,
         info = ctrl.GetOutputPort("qp_info").Eval(cctx)
         log.qp_ok.append(info[0])
         log.qp_ms.append(info[1])
+        if help is not None:
+            applied = _eval(help.applied, context)
+            log.hands_applied.append(applied)
+            log.hands_measured.append(_eval(help.measured, context))
+            log.human_power.append(hands_power(plant, pctx, hands, applied))
     sctx = standup.seat_off.GetMyContextFromRoot(context)
     log.seat_off_time = float(standup.seat_off.GetOutputPort("seat_off_time").Eval(sctx)[0])
     return log
+
+
+def _eval(port, root_context) -> np.ndarray:  # a port of a subsystem
+    return port.Eval(port.get_system().GetMyContextFromRoot(root_context))
 
 
 def cop_margin(cop_local: np.ndarray, side: str) -> float:
@@ -404,5 +446,8 @@ def summarize(standup: Standup, log: StandupLog) -> dict:
         "final_com_error_m": float(err[-1]),
         "leg_torque_rms_nm": float(np.sqrt(np.mean(a["tau"][:, legs] ** 2))),
         "qp_failures": int(np.sum(a["qp_ok"] < 0.5)),
+        # The human's work at the hands (trapezoids over the samples).
+        "human_work_j": (float(np.sum(0.5 * (a["human_power"][1:] + a["human_power"][:-1])
+                                      * np.diff(t))) if len(a["human_power"]) else 0.0),
         "error": log.error,
     }

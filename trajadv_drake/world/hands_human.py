@@ -1,0 +1,184 @@
+"""A human at several frames at once (a helper holding both hands), and its reading.
+
+The wrenches are stacked per frame, Drake order ``[torque; force]`` at each
+frame's origin, world orientation (``6 k`` for ``k`` frames), as the
+method's ``wrench_measured_input`` of a task with those interaction frames.
+
+- ``split_wrench``: one wrench (6, e.g. ``human.Human``'s scripted pushes)
+  shared equally, ``1/k`` of it on each frame (Drake's ``MatrixGain``).
+- ``SpringPull``: the spring person (``spring_human``'s model) holding the
+  frames, pulling the plant's centre of mass towards where the plan would
+  have it run ``speed`` times as fast: the frames are carried with the CoM,
+  so the person's target for them is their place displaced by the CoM's
+  error, ``x_h - p_com``, and the pull ``K (x_h - p_com) + D (v_h -
+  v_com)`` (``x_h``, ``v_h`` from ``SpringHuman.target``'s formula on the
+  CoM path) is shared equally between the frames, no torque.
+- ``AddHumanAtFrames``: the wrench held each control period (the scripted
+  human's ``human_hold`` timing) and applied to the plant at the frames.
+- ``AddWrenchReading``: the robot's reading of a held wrench with the F/T
+  sensor's noise model (``ft_sensor``): white noise, bias, low-pass,
+  sampled each period; the ideal reading of the applied wrench stands in
+  for the sensor's estimate where no weld carries a sensor.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.multibody.math import SpatialForce
+from pydrake.multibody.plant import ExternallyAppliedSpatialForce, MultibodyPlant
+from pydrake.multibody.tree import Frame, JacobianWrtVariable
+from pydrake.systems.framework import DiagramBuilder, LeafSystem, OutputPort
+from pydrake.systems.primitives import AffineSystem, MatrixGain, Multiplexer, ZeroOrderHold
+
+from ..method.path import ReferencePath
+from .ft_sensor import low_pass_gain
+from .sensor_noise import GaussianNoise
+from .spring_human import Spring, minimum_jerk
+
+
+def split_wrench(builder: DiagramBuilder, wrench: OutputPort, frames: int,
+                 name: str = "human_split") -> OutputPort:
+    """``wrench`` (6) as ``frames`` equal shares, stacked (``6 frames``)."""
+    gain = builder.AddNamedSystem(name, MatrixGain(
+        np.vstack([np.eye(6) / frames] * frames)))
+    builder.Connect(wrench, gain.get_input_port())
+    return gain.get_output_port()
+
+
+class SpringPull(LeafSystem):
+    """The spring person's pull on the CoM, shared between ``frames`` frames.
+
+    ``plant_state`` ``[q; v]``; ``wrench`` (``6 frames``), each
+    ``[0; f / frames]``; zero outside ``[start, start + duration)``.
+
+    .. pydrake_system::
+
+        name: human
+        input_ports:
+        - plant_state
+        output_ports:
+        - wrench
+    """
+
+    def __init__(self, plant: MultibodyPlant, path: ReferencePath, spring: Spring,
+                 frames: int):
+        super().__init__()
+        self._plant, self._path, self._frames = plant, path, frames
+        self._spring = self.DeclareAbstractParameter(AbstractValue.Make(spring))
+        self._context = plant.CreateDefaultContext()
+        self._state = self.DeclareVectorInputPort("plant_state",
+                                                  plant.num_multibody_states())
+        self.DeclareVectorOutputPort(
+            "wrench", 6 * frames, self._calc,
+            prerequisites_of_calc={self.time_ticket(), self._state.ticket(),
+                                   self.all_parameters_ticket()})
+
+    def spring(self, context) -> Spring:
+        return context.get_abstract_parameter(self._spring).get_value()
+
+    def set_spring(self, context, spring: Spring) -> None:
+        context.get_mutable_abstract_parameter(self._spring).set_value(spring)
+
+    def pull(self, spring: Spring, state: np.ndarray, t: float) -> np.ndarray:
+        """The person's force (3, world) at ``state`` and ``t``."""
+        s = spring
+        if not s.start <= t < s.start + s.duration:
+            return np.zeros(3)
+        plant, ctx = self._plant, self._context
+        plant.SetPositionsAndVelocities(ctx, state)
+        com = plant.CalcCenterOfMassPositionInWorld(ctx)
+        v_com = plant.CalcJacobianCenterOfMassTranslationalVelocity(
+            ctx, JacobianWrtVariable.kV, plant.world_frame(),
+            plant.world_frame()) @ state[plant.num_positions():]
+        point = self._path.evaluate(s.start + s.speed * (t - s.start))
+        ramp, rate = minimum_jerk((t - s.start) / s.offset_time)
+        offset = np.asarray(s.offset, dtype=float)
+        x_h = point.position + ramp * offset
+        v_h = s.speed * point.d_psi[3:] + rate / s.offset_time * offset
+        return s.stiffness * (x_h - com) + s.damping * (v_h - v_com)
+
+    def _calc(self, context, output):
+        force = self.pull(self.spring(context), self._state.Eval(context),
+                          context.get_time()) / self._frames
+        output.SetFromVector(np.tile(np.concatenate([np.zeros(3), force]),
+                                     self._frames))
+
+
+class AppliedForces(LeafSystem):
+    """``wrench`` (``6 k``) at the origins of ``frames``, as the plant's forces.
+
+    .. pydrake_system::
+
+        name: human_force
+        input_ports:
+        - wrench
+        output_ports:
+        - applied_spatial_force
+    """
+
+    def __init__(self, frames: Sequence[Frame]):
+        super().__init__()
+        self._at = [(f.body().index(), f.GetFixedPoseInBodyFrame().translation())
+                    for f in frames]
+        self._wrench = self.DeclareVectorInputPort("wrench", 6 * len(frames))
+        self.DeclareAbstractOutputPort(
+            "applied_spatial_force",
+            lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
+            self._calc, prerequisites_of_calc={self._wrench.ticket()})
+
+    def _calc(self, context, output):
+        wrench = self._wrench.Eval(context)
+        forces = []
+        for i, (body, point) in enumerate(self._at):
+            force = ExternallyAppliedSpatialForce()
+            force.body_index, force.p_BoBq_B = body, point
+            force.F_Bq_W = SpatialForce(tau=wrench[6 * i:6 * i + 3],
+                                        f=wrench[6 * i + 3:6 * i + 6])
+            forces.append(force)
+        output.set_value(forces)
+
+
+def AddHumanAtFrames(builder: DiagramBuilder, *, plant: MultibodyPlant,
+                     frames: Sequence[Frame], wrench: OutputPort,
+                     period: float) -> OutputPort:
+    """Holds ``wrench`` (``6 k``) each ``period`` and applies it at ``frames``.
+
+    The hold (``human_hold``) samples half a plant step before each control
+    step, as ``human.AddHumanHold``'s; returns the held (applied) wrench.
+    """
+    hold = builder.AddNamedSystem("human_hold", ZeroOrderHold(
+        period, wrench.size(), offset_sec=period - 0.5 * plant.time_step()))
+    force = builder.AddNamedSystem("human_force", AppliedForces(frames))
+    builder.Connect(wrench, hold.get_input_port())
+    builder.Connect(hold.get_output_port(), force.get_input_port())
+    builder.Connect(force.get_output_port(),
+                    plant.get_applied_spatial_force_input_port())
+    return hold.get_output_port()
+
+
+def AddWrenchReading(builder: DiagramBuilder, wrench: OutputPort, *, period: float,
+                     noise_std, bias, cutoff: float) -> tuple[OutputPort, GaussianNoise]:
+    """The reading of ``wrench`` (size ``n``) with ``ft_sensor``'s noise model.
+
+    ``y_k = (1 - a) y_{k-1} + a (w + noise_std * n_k + bias)``, ``n_k`` unit
+    Gaussian samples (``hands_ft_noise``), ``a = low_pass_gain(cutoff,
+    period)``: a discrete AffineSystem (``hands_ft_reading``), zero before
+    its first sample. Returns the reading and the noise (to seed).
+    """
+    n = wrench.size()
+    noise = builder.AddNamedSystem("hands_ft_noise", GaussianNoise(n, period))
+    inputs = builder.AddNamedSystem("hands_ft_inputs", Multiplexer([n, n]))
+    builder.Connect(wrench, inputs.get_input_port(0))
+    builder.Connect(noise.get_output_port(), inputs.get_input_port(1))
+    a = low_pass_gain(cutoff, period)
+    identity = np.eye(n)
+    reading = builder.AddNamedSystem("hands_ft_reading", AffineSystem(
+        A=(1.0 - a) * identity,
+        B=a * np.hstack([identity, np.diag(np.asarray(noise_std, float))]),
+        f0=a * np.asarray(bias, float), C=identity, D=np.zeros((n, 2 * n)),
+        y0=np.zeros(n), time_period=period))
+    builder.Connect(inputs.get_output_port(), reading.get_input_port())
+    return reading.get_output_port(), noise

@@ -45,6 +45,7 @@ FEET_X = 0.18  # m, world x of the soles' contact frames when seated
 # falls at once; above 0.215 the feet do not reach the ground at FEET_X.
 SEAT_RANGE = (0.17, 0.215)
 HANDS = ("l_hand_dh_frame", "r_hand_dh_frame")  # the interaction frames
+MAX_HELP = 300.0  # N, the most a helper's pull may be: about the robot's weight
 SOLES = ("l_sole_contact", "r_sole_contact")
 THIGHS = ("l_upper_leg_contact", "r_upper_leg_contact")
 FOOT_BODIES = ("l_ankle_2", "r_ankle_2")  # the bodies the soles are on

@@ -396,9 +396,11 @@ def validate(s: Scenario) -> None:
                  d.start)
     _validate_model(s.model, s.sensor)
     if s.model.robot == "icub":
-        _require(not s.wrenches and s.human.model == "scripted", "wrenches",
-                 "must be empty for model.robot: icub (no human in the stand-up)",
-                 len(s.wrenches))
+        for i, w in enumerate(s.wrenches):  # on both hands: at most the robot's weight
+            _require(np.linalg.norm(w.wrench[:3]) <= icub_standup.MAX_HELP, f"wrenches[{i}]"
+                     f".wrench", f"must pull at most {icub_standup.MAX_HELP:g} N", w.wrench)
+        _require(s.controller.mode in ("advancement", "time"), "controller.mode",
+                 "must be advancement or time for model.robot: icub", s.controller.mode)
         _require(s.standup.start + s.standup.rise_time < s.duration,
                  "standup.rise_time", f"must end before the run (duration "
                  f"{s.duration:g} s, standup.start {s.standup.start:g} s)",

@@ -187,10 +187,8 @@ def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
 
     ``reflected_inertia`` (kg m^2, every joint; ``icub_standup.
     add_reflected_inertia``): the motors' inertia, none in the model.
-    ``help``: the helper at the hands and their reading (``standup_help``);
-    none: a zero reading. The classifier's correction is added to the CoM's
-    reference acceleration, ``Hdot*_lin += m correction_lin``, unless
-    ``advances`` is False (the ``time`` baseline: psi = t, no correction).
+    ``help``: the helper at the hands (``standup_help``); none: a zero reading.
+    ``Hdot*_lin += m correction_lin`` unless ``advances`` is False (psi = t).
     """
     phases = phases or icub_standup.Phases()
     builder = DiagramBuilder()
@@ -336,8 +334,7 @@ def simulate(standup: Standup, duration: float, *, sample: float = 0.01,
     plant, ctrl = standup.plant, standup.controller
     pctx = plant.GetMyMutableContextFromRoot(context)
     plant.SetPositions(pctx, standup.plan.q_start)
-    help = standup.help
-    if help is not None and help.noise is not None:
+    if (help := standup.help) is not None and help.noise is not None:
         help.noise.set_seed(help.noise.GetMyMutableContextFromRoot(context), seed)
     sim.Initialize()
     log = StandupLog()

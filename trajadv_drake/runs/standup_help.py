@@ -37,7 +37,6 @@ class Help:
     bias: np.ndarray = field(default_factory=lambda: np.zeros(6))
     cutoff: float = 0.0
     dropouts: list = field(default_factory=list)
-    seed: int = 0
 
 
 @dataclass

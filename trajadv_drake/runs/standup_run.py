@@ -14,6 +14,9 @@ for ``duration`` and returns a ``StandupRun``, whose ``write(folder)`` gives:
     frame, NaN without contact), ``contact_wrenches`` (N x 24: the
     controller's wrenches ``[tau; f]`` at ``l_sole``, ``r_sole``, ``l_thigh``,
     ``r_thigh`` contact frames, world), ``tau`` (N x 23, N m, actuator order);
+    with a helper, ``hands_applied`` and ``hands_measured`` (N x 12: ``[torque;
+    force]`` at each hand, left then right, world, Drake order; NaN: no
+    reading) and ``human_power`` (N, W);
 ``summary.json``
     ``runs.standup.summarize``'s verdict (``stood_up``, ``fell``,
     ``time_to_stand_s``, ``seat_off_s``, ``min_cop_margin_m``,
@@ -30,10 +33,13 @@ from pathlib import Path
 
 import numpy as np
 
+from ..common.spatial import paper_to_drake
 from ..robots.icub_standup import Phases
 from . import standup
 from .run_log import package_versions
 from .scenario import Scenario, dump_scenario, method_config
+from .standup_help import Help
+from .station import pushes, spring_plan
 
 # scenarios/standup.yaml's settings: the default stand-up (a test keeps them equal).
 DEFAULT_SCENARIO = """\
@@ -59,7 +65,9 @@ class StandupRun:
                 "com_d": a["com_d"], "foot_force": a["foot_force"],
                 "seat_force": a["seat_force"],
                 "foot_cop": a["cop_local"], "contact_wrenches": a["contact_wrenches"],
-                "tau": a["tau"]}
+                "tau": a["tau"], "psi_dot": a["psi_dot"]} | {
+                    k: a[k] for k in ("hands_applied", "hands_measured", "human_power")
+                    if len(a[k])}
 
     def write(self, folder: Path) -> None:
         folder = Path(folder)
@@ -70,6 +78,20 @@ class StandupRun:
         (folder / "scenario.yaml").write_text(text)
 
 
+def help_of(scenario: Scenario) -> Help | None:
+    """The scenario's helper at the hands (``wrenches`` or ``human.model:
+    spring``) and the hands' reading (``sensor``), or None without one."""
+    sensor = scenario.sensor
+    spring = scenario.human.model == "spring"
+    if not (scenario.wrenches or spring):
+        return None
+    return Help(pushes=[] if spring else pushes(scenario.wrenches),
+                spring=spring_plan(scenario.human) if spring else None,
+                ideal=sensor.kind == "ideal", noise_std=paper_to_drake(sensor.noise_std),
+                bias=paper_to_drake(sensor.bias), cutoff=sensor.cutoff,
+                dropouts=list(sensor.dropouts))
+
+
 def build(scenario: Scenario, meshcat=None) -> standup.Standup:
     """The scenario's stand-up (drawn on ``meshcat`` if given)."""
     s = scenario.standup
@@ -77,7 +99,8 @@ def build(scenario: Scenario, meshcat=None) -> standup.Standup:
         s.seat_height, phases=Phases.of(s.start, s.rise_time),
         control_period=scenario.control_period,
         reflected_inertia=s.reflected_inertia, time_step=scenario.plant_time_step,
-        config=method_config(scenario), meshcat=meshcat)
+        config=method_config(scenario), help=help_of(scenario),
+        advances=scenario.controller.mode != "time", meshcat=meshcat)
 
 
 def every_run_fields(log: standup.StandupLog) -> dict:
@@ -100,7 +123,7 @@ def every_run_fields(log: standup.StandupLog) -> dict:
 def run_standup(scenario: Scenario) -> StandupRun:
     """Simulates ``scenario`` (``model.robot: icub``); the run."""
     built = build(scenario)
-    log = standup.simulate(built, scenario.duration)
+    log = standup.simulate(built, scenario.duration, seed=scenario.seed)
     return finished(scenario, built, log)
 
 

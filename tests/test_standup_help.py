@@ -1,0 +1,131 @@
+"""Help at the stand-up's hands: the classifier on the CoM task decides.
+
+Short rises (``tests/test_standup.py``'s compressed phases, 5 s runs): a
+pull along the CoM reference's motion (forward and up, 28 N in all, on both
+hands) advances psi (``psi_dot`` up to the authors' 2.5), so the robot
+stands sooner, with less leg torque; a pull against or across the motion,
+and sensor noise alone, leave psi = t and it still stands; the ``time``
+baseline never advances. Bad input: a 1e4 N pull is refused naming its key;
+a helper who lets go mid-rise and a dropout of the hand sensors run and
+report.
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from trajadv_drake.method.config import Config
+from trajadv_drake.robots import icub_standup
+from trajadv_drake.runs import standup
+from trajadv_drake.runs.scenario import SensorDropout
+from trajadv_drake.runs.standup_help import Help
+from trajadv_drake.world.human import Push
+from trajadv_drake.world.spring_human import Spring
+
+PHASES = icub_standup.Phases(balance=0.3, forward=1.8, seat_off=2.3, rise=4.0)
+ALONG = [20.0, 0.0, 20.0]  # N, world, the total on both hands: forward and up
+
+
+def _run(help=None, advances=True, duration=5.0, config=None):
+    built = standup.build_standup(phases=PHASES, config=config or Config(psi_dot_upper=2.5),
+                                  help=help, advances=advances)
+    log = standup.simulate(built, duration)
+    a = log.arrays()
+    summary = standup.summarize(built, log)
+    summary["advancement_s"] = float(a["psi"][-1] - a["time"][-1])
+    return summary, a
+
+
+def _pull(force, start=0.3, duration=3.7, **sensor):
+    return Help(pushes=[Push(start, duration, np.r_[0.0, 0.0, 0.0, force])], **sensor)
+
+
+def test_help_along_the_motion_stands_sooner_with_less_leg_torque():
+    none, _ = _run()
+    help, a = _run(_pull(ALONG))
+    assert none["stood_up"] and help["stood_up"], (none, help)
+    assert abs(none["advancement_s"]) < 1e-9
+    # Measured: 2.53 s against 3.69 s, 4.02 N m against 4.99 N m, 1.38 s ahead.
+    assert help["time_to_stand_s"] < none["time_to_stand_s"] - 0.5
+    assert help["leg_torque_rms_nm"] < 0.9 * none["leg_torque_rms_nm"]
+    assert help["advancement_s"] > 0.5
+    assert a["psi_dot"].max() <= 2.5 + 1e-9 and a["psi_dot"].min() >= 1.0 - 1e-9
+    assert help["human_work_j"] > 0.0  # the hands moved with the pull
+    # The log holds the applied wrench (half on each hand) and its reading (ideal).
+    k = int(np.argmax(np.abs(a["hands_applied"][:, 5])))
+    assert np.allclose(a["hands_applied"][k, 3:6], a["hands_applied"][k, 9:12])
+    assert a["hands_applied"][k, 3:6] @ [1, 0, 1] > 15.0
+    assert np.allclose(a["hands_measured"], a["hands_applied"])
+
+
+@pytest.mark.parametrize("force", [[-20.0, 0.0, -20.0], [0.0, 30.0, 0.0]],
+                         ids=["oppose", "across"])
+def test_a_pull_against_or_across_the_motion_leaves_psi_t(force):
+    summary, a = _run(_pull(force))
+    assert abs(summary["advancement_s"]) < 1e-9 and a["psi_dot"].max() == 1.0
+    assert summary["stood_up"], summary
+
+
+def test_sensor_noise_alone_leaves_psi_t():
+    noise = np.r_[0.2, 0.2, 0.2, 1.0, 1.0, 1.0]  # N m, N per hand (Drake order)
+    config = Config(psi_dot_upper=2.5, wrench_noise_force=[1.0] * 3,
+                    wrench_noise_torque=[0.2] * 3)
+    summary, a = _run(_pull([0.0, 0.0, 0.0], ideal=False, noise_std=noise), config=config)
+    assert np.std(a["hands_measured"][:, 3]) > 0.5  # the reading is noisy
+    assert abs(summary["advancement_s"]) < 1e-9, summary["advancement_s"]
+    assert summary["stood_up"], summary
+
+
+def test_the_time_baseline_never_advances():
+    summary, a = _run(_pull(ALONG), advances=False)
+    assert abs(summary["advancement_s"]) < 1e-9 and np.all(a["psi_dot"] == 1.0)
+    assert summary["stood_up"], summary
+
+
+def test_a_helper_who_lets_go_mid_rise_and_a_sensor_dropout_run_and_report():
+    summary, a = _run(_pull(ALONG, duration=2.5,
+                            dropouts=[SensorDropout(start=1.0, duration=0.5)]))
+    assert summary["error"] is None and summary["stood_up"], summary
+    lost = (a["time"] >= 1.0 - 1e-9) & (a["time"] < 1.5 - 1e-9)
+    assert np.isnan(a["hands_measured"][lost]).all()
+    assert np.isfinite(a["hands_measured"][~lost]).all()
+    assert not a["hands_applied"][a["time"] > 2.85].any()  # let go at 2.8 s
+    # Ahead by what the help gave (0.085 s measured), then psi runs at 1.
+    assert summary["advancement_s"] > 0.02
+    assert np.all(a["psi_dot"][a["time"] > 2.9] == 1.0)
+    assert np.all(a["psi_dot"][lost] == 1.0)  # no reading: no advancement
+
+
+def test_a_spring_person_who_wants_it_faster_advances_psi():
+    spring = Spring(stiffness=500.0, damping=20.0, speed=1.5, start=0.3, duration=3.0,
+                    offset=(0.0, 0.0, 0.0), offset_time=1.0)
+    summary, _ = _run(Help(spring=spring))
+    assert summary["stood_up"] and summary["advancement_s"] > 0.1, summary
+
+
+def test_a_pull_of_1e4_n_is_refused_naming_the_key():
+    from trajadv_drake.runs.scenario import ScenarioError, load_scenario
+
+    base = "duration: 10\nmodel: {robot: icub}\n"
+    with pytest.raises(ScenarioError, match=r"^wrenches\[0\]\.wrench") as error:
+        load_scenario(data=base + "wrenches: [{start: 1.0, wrench: [1e4, 0, 0, 0, 0, 0]}]")
+    assert "\n" not in str(error.value)
+    load_scenario(data=base + "wrenches: [{start: 1.0, wrench: [20, 0, 20, 0, 0, 0]}]")
+
+
+def test_trajadv_run_of_a_helped_standup_logs_the_hands_and_the_work(tmp_path):
+    from trajadv_drake.apps.cli import main
+
+    scenario = tmp_path / "help.yaml"
+    scenario.write_text("duration: 3.0\npsi_dot_upper: 2.5\nmodel: {robot: icub}\n"
+                        "sensor: {kind: ideal}\n"
+                        "standup: {start: 0.3, rise_time: 2.2}\n"
+                        "wrenches: [{start: 0.3, duration: 2.0, wrench: [20, 0, 20, 0, 0, 0]}]\n")
+    assert main(["run", str(scenario), "--out", str(tmp_path / "out"), "--quiet"]) == 0
+    log = np.load(tmp_path / "out" / "log.npz")
+    assert log["hands_applied"].shape == log["hands_measured"].shape == (301, 12)
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["human_work_j"] > 0.0 and summary["advancement_s"] > 0.0

@@ -129,3 +129,49 @@ def test_trajadv_run_of_a_helped_standup_logs_the_hands_and_the_work(tmp_path):
     assert log["hands_applied"].shape == log["hands_measured"].shape == (301, 12)
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert summary["human_work_j"] > 0.0 and summary["advancement_s"] > 0.0
+
+
+def test_the_help_term_of_the_lyapunov_derivative_is_dominated_by_its_damping():
+    """The Proposition over the CoM task's controlled (linear) rows, ``V = 1/2
+    ||xdot~||^2 + K_P/2 ||int xdot~||^2``: with the paper's desired dynamics,
+    ``dV/dt = -xdot~^T K_D xdot~ + alpha xdot~^T u``, and the help term is <=
+    0 when ``psi_dot >= xdot^T d / ||d||^2`` (eq. sdot-condition). The law
+    sets ``psi_dot`` from a state one control period old, with a
+    regularization, so in the sampled loop the help term is not <= 0 at every
+    step; what carries over is that, over the help, it stays a small
+    fraction of the damping's ``xdot~^T K_D xdot~`` (the sums over the
+    samples; measured below)."""
+    from pydrake.systems.analysis import Simulator
+
+    built = standup.build_standup(phases=PHASES, config=Config(psi_dot_upper=2.5),
+                                  help=_pull(ALONG))
+    sim = Simulator(built.diagram)
+    root = sim.get_mutable_context()
+    built.plant.SetPositions(built.plant.GetMyMutableContextFromRoot(root),
+                             built.plan.q_start)
+    sim.Initialize()
+    method = built.method
+    twist = method.task_space.GetOutputPort("twist")
+    rows = []
+    for k in range(1, 401):
+        sim.AdvanceTo(0.01 * k)
+        mctx = method.diagram.GetMyContextFromRoot(root)
+        rows.append(np.r_[method.psi_dot_output.Eval(mctx)[0],
+                          twist.Eval(method.task_space.GetMyContextFromRoot(root))[3:]
+                          - method.xdot_d_output.Eval(mctx)[3:],
+                          method.correction_output.Eval(mctx)[3:]])
+    rows = np.array(rows)
+    psi_dot, error, correction = rows[:, 0], rows[:, 1:4], rows[:, 4:7]
+    kd = standup.standup_gains(built.plant, built.plan.q_start, 0.01).kd_com
+    damping = np.einsum("ij,ij->i", error * kd, error)
+    help_term = np.einsum("ij,ij->i", correction, error)
+    advancing = psi_dot > 1.0 + 1e-9
+    assert advancing.sum() > 20 and np.abs(correction).max() > 0.3  # the help acted
+    free = advancing & (psi_dot < 2.5 - 1e-9)
+    # Where the law is not clamped, the help term's sum is 0.46 of the
+    # damping's (dV/dt < 0 over those samples); where psi_dot = 1 it is -0.06
+    # of it (the condition holds). Clamped at 2.5 (65 of the 122 advancing
+    # samples) the CoM runs ahead of the fastest reference: the Proposition
+    # does not cover those.
+    assert help_term[free].sum() <= 0.6 * damping[free].sum()
+    assert help_term[~advancing].sum() <= 0.0

@@ -175,3 +175,24 @@ def test_the_help_term_of_the_lyapunov_derivative_is_dominated_by_its_damping():
     # does not cover those.
     assert help_term[free].sum() <= 0.6 * damping[free].sum()
     assert help_term[~advancing].sum() <= 0.0
+
+
+def test_the_momentum_controller_takes_the_measured_wrench_as_known():
+    """``external_wrench`` is in the dynamics (``h - J^T w``: tau_model moves)
+    and in the momentum rate the contacts need not make (``[tau + r x f; f]``
+    about the CoM)."""
+    from trajadv_drake.method.momentum_controller import MomentumDynamics
+    from trajadv_drake.robots import icub_seated
+
+    plant = icub_seated.make_standup_plant()
+    dyn = MomentumDynamics(plant, icub_standup.contacts(), 0.1)
+    ctx = plant.CreateDefaultContext()
+    plant.SetPositions(ctx, icub_standup.seated_start(plant, 0.20))
+    hand = plant.GetFrameByName(icub_standup.HANDS[1])
+    w = np.array([0.5, -0.2, 0.1, 10.0, 0.0, 15.0])
+    active, u0 = [True] * 4, np.zeros(plant.num_actuated_dofs())
+    bare, known = dyn.calc(ctx, active, u0), dyn.calc(ctx, active, u0, [(hand, w)])
+    r = hand.CalcPoseInWorld(ctx).translation() - plant.CalcCenterOfMassPositionInWorld(ctx)
+    assert np.allclose(known.gravity_wrench - bare.gravity_wrench,
+                       np.r_[w[:3] + np.cross(r, w[3:]), w[3:]], atol=1e-12)
+    assert np.abs(known.tau_model - bare.tau_model).max() > 0.1

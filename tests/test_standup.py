@@ -223,8 +223,13 @@ def test_the_standup_scenario_loads_and_its_errors_name_the_key():
     assert "\n" not in str(error.value)
     with pytest.raises(ScenarioError, match=r"^standup\.rise_time"):
         load_scenario(data=base + "standup: {start: 4.0, rise_time: 6.5}")
-    with pytest.raises(ScenarioError, match=r"^wrenches"):
-        load_scenario(data=base + "wrenches: [{start: 1.0}]")
+    # A helper at the hands is allowed (tests/test_standup_help.py), up to the
+    # robot's weight.
+    load_scenario(data=base + "wrenches: [{start: 1.0}]")
+    with pytest.raises(ScenarioError, match=r"^wrenches\[0\]\.wrench"):
+        load_scenario(data=base + "wrenches: [{start: 1.0, wrench: [0, 0, 400, 0, 0, 0]}]")
+    with pytest.raises(ScenarioError, match=r"^controller\.mode"):
+        load_scenario(data=base + "controller: {mode: impedance}")
 
 
 def test_trajadv_run_writes_the_standup_log_and_summary(tmp_path):

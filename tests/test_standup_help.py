@@ -196,3 +196,22 @@ def test_the_momentum_controller_takes_the_measured_wrench_as_known():
     assert np.allclose(known.gravity_wrench - bare.gravity_wrench,
                        np.r_[w[:3] + np.cross(r, w[3:]), w[3:]], atol=1e-12)
     assert np.abs(known.tau_model - bare.tau_model).max() > 0.1
+
+
+def test_the_standup_study_writes_its_table(tmp_path):
+    """``trajadv standup``'s study on a short rise, the help condition under
+    both controllers: the advancement controller stands sooner, psi ahead;
+    the baseline never advances."""
+    from trajadv_drake.studies.standup_study import COLUMNS, standup_study
+
+    base = ("duration: 5.0\ncontrol_period: 0.01\nmodel: {robot: icub}\n"
+            "standup: {seat_height: 0.20, start: 0.3, rise_time: 3.7}\n")
+    rows = standup_study(tmp_path, conditions=("help",), base=base)
+    advancement, time = rows
+    assert advancement["advancement_s"] > 0.5 and abs(time["advancement_s"]) < 1e-9
+    assert advancement["stood_up"] and time["stood_up"]
+    assert advancement["time_to_stand_s"] < time["time_to_stand_s"]
+    assert advancement["leg_torque_peak_nm"] >= advancement["leg_torque_rms_nm"]
+    header = (tmp_path / "standup.csv").read_text().splitlines()[0]
+    assert header.split(",") == list(COLUMNS)
+    assert (tmp_path / "standup.md").read_text().count("\n") == 4

@@ -110,6 +110,16 @@ def _standup_figure(args) -> None:
     print(Path(args.out) / path.name)
 
 
+def _standup_study(args) -> None:
+    """``trajadv standup``: the stand-up with and without help, both controllers."""
+    from ..common.output import staged_dir
+    from ..studies.standup_study import standup_study
+
+    with staged_dir(args.out) as tmp:
+        standup_study(Path(tmp))
+    print(Path(args.out) / "standup.md")
+
+
 def _reproduce(args) -> None:
     from ..studies.reproduction import reproduce
     from .recording import write_recording
@@ -269,6 +279,12 @@ def parser() -> argparse.ArgumentParser:
                      help="a model.robot: icub scenario (default: scenarios/standup.yaml's)")
     fig.add_argument("--out", default="diagrams", help="output folder (default: diagrams)")
     fig.set_defaults(func=_standup_figure)
+
+    sta = sub.add_parser("standup", help="the stand-up helped, opposed, pulled "
+                         "across, by a spring person, and with sensor noise, under "
+                         "advancement and time: standup.csv and standup.md")
+    sta.add_argument("--out", required=True, help="output folder")
+    sta.set_defaults(func=_standup_study)
 
     rep = sub.add_parser("reproduce", help="the paper's experiments: figures and table")
     rep.add_argument("--out", required=True, help="output folder")

@@ -1,0 +1,80 @@
+"""The stand-up with and without help: ``trajadv standup --out D``.
+
+Six conditions (``CONDITIONS``: no helper; a pull along the motion, against
+it and across it at the hands; a spring person who wants it 1.5 times as
+fast; a zero pull read through a noisy sensor), each under the advancement
+controller (``psi_dot_upper`` 2.5, the authors') and the ``time`` baseline
+(psi = t), on ``scenarios/standup.yaml``'s plan. Writes ``standup.csv`` (a
+row per run) and ``standup.md`` (the same as a table).
+"""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import numpy as np
+
+from ..robots import icub_whole_body as wb
+from ..runs.scenario import load_scenario
+from ..runs.standup_run import DEFAULT_SCENARIO, run_standup
+
+# Each condition's scenario keys (YAML, added to the default stand-up's):
+# the helper acts from the lean (standup.start, 1 s) for 6 s.
+CONDITIONS = {
+    "normal": "",
+    "help": "wrenches: [{start: 1.0, duration: 6.0, wrench: [20, 0, 20, 0, 0, 0]}]\n",
+    "oppose": "wrenches: [{start: 1.0, duration: 6.0, wrench: [-20, 0, -20, 0, 0, 0]}]\n",
+    "across": "wrenches: [{start: 1.0, duration: 6.0, wrench: [0, 30, 0, 0, 0, 0]}]\n",
+    "spring_faster": "human: {model: spring, speed: 1.5, start: 1.0, duration: 6.0}\n",
+    "noise": ("wrenches: [{start: 1.0, duration: 6.0, wrench: [0, 0, 0, 0, 0, 0]}]\n"
+              "sensor: {noise_std: [1, 1, 1, 0.2, 0.2, 0.2]}\n"),
+}
+CONTROLLERS = {"advancement": "psi_dot_upper: 2.5\n",
+               "time": "psi_dot_upper: 2.5\ncontroller: {mode: time}\n"}
+# The leg joints' columns of ``tau`` (the actuator order is ``wb.ACTUATED``).
+LEGS = [i for i, name in enumerate(wb.ACTUATED) if name[2:] in wb.LEG]
+COLUMNS = ("condition", "controller", "stood_up", "time_to_stand_s", "advancement_s",
+           "seat_off_s", "leg_torque_rms_nm", "leg_torque_peak_nm", "human_work_j",
+           "min_cop_margin_m", "max_foot_slip_m")
+
+
+def study_row(condition: str, controller: str, base: str = DEFAULT_SCENARIO) -> dict:
+    """One run's row: ``condition`` under ``controller`` on the scenario ``base``
+    (YAML, without psi_dot_upper, controller or a helper)."""
+    base = base.replace("psi_dot_upper: 1.0\n", "")
+    scenario = load_scenario(data=base + CONTROLLERS[controller] + CONDITIONS[condition])
+    run = run_standup(scenario)
+    s = run.summary
+    row = {"condition": condition, "controller": controller} | {
+        k: s[k] for k in COLUMNS[2:] if k in s}
+    row["leg_torque_peak_nm"] = float(np.abs(run.log.arrays()["tau"][:, LEGS]).max())
+    return row
+
+
+def _cell(value) -> str:
+    if value is None:
+        return "-"
+    if isinstance(value, float):
+        return f"{value:.3f}"
+    return str(value)
+
+
+def write_study(rows: list[dict], out: Path) -> None:
+    """``standup.csv`` and ``standup.md`` of ``rows`` in ``out``."""
+    out.mkdir(parents=True, exist_ok=True)
+    with open(out / "standup.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=COLUMNS)
+        writer.writeheader()
+        writer.writerows(rows)
+    lines = ["| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
+    lines += ["| " + " | ".join(_cell(r.get(c)) for c in COLUMNS) + " |" for r in rows]
+    (out / "standup.md").write_text("\n".join(lines) + "\n")
+
+
+def standup_study(out: Path, conditions=tuple(CONDITIONS),
+                  base: str = DEFAULT_SCENARIO) -> list[dict]:
+    """Runs every condition under both controllers; writes and returns the rows."""
+    rows = [study_row(c, k, base) for c in conditions for k in CONTROLLERS]
+    write_study(rows, Path(out))
+    return rows

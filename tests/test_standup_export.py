@@ -46,7 +46,7 @@ def test_the_csv_has_the_documented_columns_and_the_logs_values(run_dir, capsys)
                 + [f"contact_wrenches_{c}_{p}"
                    for c in ("l_sole", "r_sole", "l_thigh", "r_thigh")
                    for p in ("tx", "ty", "tz", "fx", "fy", "fz")]
-                + [f"tau_{i}" for i in range(len(wb.ACTUATED))])
+                + [f"tau_{i}" for i in range(len(wb.ACTUATED))] + ["psi_dot"])
     assert header == expected
     values = np.array([[float(cell) for cell in row] for row in rows])
     column = {name: values[:, k] for k, name in enumerate(header)}

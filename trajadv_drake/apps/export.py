@@ -29,7 +29,9 @@ its sole frame, NaN without contact), ``contact_wrenches`` (``_l_sole_tx``
 ... ``_r_thigh_fz``: the controller's wrench, moment then force, N m and N,
 world axes, at each contact frame: the soles, then the thighs) and ``tau``
 (``_0`` ... ``_22``, N m, in the actuators' order: torso, left arm, right
-arm, left leg, right leg). In the ``.mat`` file ``foot_force`` and
+arm, left leg, right leg), ``psi_dot``, and with a helper ``hands_applied``
+and ``hands_measured`` (``_l_tx`` ... ``_r_fz``: each hand's wrench, moment
+then force, world, N m and N) and ``human_power`` (W). In the ``.mat`` file ``foot_force`` and
 ``foot_cop`` keep their N x 2 x 3 and N x 2 x 2 shapes.
 """
 
@@ -69,6 +71,11 @@ COMPONENTS = {
     "foot_cop": (("l", "r"), ("x", "y")),
     "contact_wrenches": tuple(f"{c}_{p}" for c in ("l_sole", "r_sole", "l_thigh", "r_thigh")
                               for p in ("tx", "ty", "tz", "fx", "fy", "fz")),
+    # A helped stand-up's: each hand's [torque; force], left then right.
+    "hands_applied": tuple(f"{h}_{p}" for h in ("l", "r")
+                           for p in ("tx", "ty", "tz", "fx", "fy", "fz")),
+    "hands_measured": tuple(f"{h}_{p}" for h in ("l", "r")
+                            for p in ("tx", "ty", "tz", "fx", "fy", "fz")),
 }
 TIME_AXES = ("t", "time")  # a run's; a stand-up's
 

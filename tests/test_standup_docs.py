@@ -15,7 +15,8 @@ from trajadv_drake.runs import standup
 
 ROOT = Path(__file__).resolve().parents[1]
 PAGE = "docs/standup.md"
-BLOCKS = ("model", "controller", "plan", "damping", "numbers", "sweep")
+BLOCKS = ("model", "controller", "plan", "damping", "numbers", "sweep", "help-design",
+          "study", "study-text")
 
 
 def stored() -> dict:
@@ -210,3 +211,48 @@ def test_the_sweep_block_is_the_stored_sweep():
         f"the {rises[4]:g} s rise from all but the highest",
         f"and {float(fastest['max_foot_slip_m']) * 1e3:.2f} mm of slip",
         "(a margin under 0.1 mm)", f"in {len(edge)} runs that stand"])
+
+
+def test_the_help_design_block_is_the_code():
+    from trajadv_drake.studies.standup_study import CONTROLLERS
+
+    hands = 2
+    assert_stated(block(text_of(PAGE), "help-design"), [
+        f"at most {icub_standup.MAX_HELP:g} N", f"the {6 * hands} values",
+        "the authors' 2.5", "`scenarios/standup.yaml` keeps 1"])
+    assert all("psi_dot_upper: 2.5" in keys for keys in CONTROLLERS.values())
+    assert "psi_dot_upper: 1.0" in text_of("scenarios/standup.yaml")
+
+
+def _study_rows() -> dict:
+    import csv
+
+    with open(ROOT / "docs" / "standup" / "standup.csv", newline="") as f:
+        return {(row["condition"], row["controller"]): row for row in csv.DictReader(f)}
+
+
+def test_the_study_table_and_text_are_the_stored_study():
+    from trajadv_drake.studies.standup_study import CONDITIONS
+
+    page = text_of(PAGE)
+    stored_table = text_of("docs/standup/standup.md").strip()
+    assert block(page, "study").strip() == stored_table
+    rows = _study_rows()
+    assert len(rows) == 12  # six conditions, two controllers
+    normal, help_ = rows[("normal", "advancement")], rows[("help", "advancement")]
+    help_time = rows[("help", "time")]
+    sooner = float(normal["time_to_stand_s"]) - float(help_["time_to_stand_s"])
+    assert_stated(block(page, "study-text"), [
+        "acts from 1 s for 6 s", "(`psi_dot_upper` 2.5 in both)",
+        f"stands {sooner:.2f} s sooner",
+        f"down from {float(normal['leg_torque_rms_nm']):.2f} to "
+        f"{float(help_['leg_torque_rms_nm']):.2f} N m",
+        f"psi {float(help_['advancement_s']):.2f} s ahead",
+        f"({float(help_time['leg_torque_rms_nm']):.2f} N m)"])
+    assert "start: 1.0, duration: 6.0" in CONDITIONS["help"]
+    # The claims: help advances psi and stands sooner; the others keep psi = t.
+    for condition in ("oppose", "across", "noise"):
+        for controller in ("advancement", "time"):
+            row = rows[(condition, controller)]
+            assert abs(float(row["advancement_s"])) < 1e-3 and row["stood_up"] == "True"
+    assert abs(float(help_time["advancement_s"])) < 1e-3

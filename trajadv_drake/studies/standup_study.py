@@ -5,7 +5,8 @@ it and across it at the hands; a spring person who wants it 1.5 times as
 fast; a zero pull read through a noisy sensor), each under the advancement
 controller (``psi_dot_upper`` 2.5, the authors') and the ``time`` baseline
 (psi = t), on ``scenarios/standup.yaml``'s plan. Writes ``standup.csv`` (a
-row per run) and ``standup.md`` (the same as a table).
+row per run), ``standup.md`` (the same as a table) and the figures
+(``standup_study_figures``: one PNG per condition, ``standup_summary.png``).
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import numpy as np
 from ..robots import icub_whole_body as wb
 from ..runs.scenario import load_scenario
 from ..runs.standup_run import DEFAULT_SCENARIO, run_standup
+from .standup_study_figures import write_study_figures
 
 # Each condition's scenario keys (YAML, added to the default stand-up's):
 # the helper acts from the lean (standup.start, 1 s) for 6 s.
@@ -39,9 +41,11 @@ COLUMNS = ("condition", "controller", "stood_up", "time_to_stand_s", "advancemen
            "min_cop_margin_m", "max_foot_slip_m")
 
 
-def study_row(condition: str, controller: str, base: str = DEFAULT_SCENARIO) -> dict:
+def study_row(condition: str, controller: str, base: str = DEFAULT_SCENARIO,
+              runs: dict | None = None) -> dict:
     """One run's row: ``condition`` under ``controller`` on the scenario ``base``
-    (YAML, without psi_dot_upper, controller or a helper)."""
+    (YAML, without psi_dot_upper, controller or a helper); its log arrays
+    into ``runs[(condition, controller)]`` if given."""
     base = base.replace("psi_dot_upper: 1.0\n", "")
     scenario = load_scenario(data=base + CONTROLLERS[controller] + CONDITIONS[condition])
     run = run_standup(scenario)
@@ -49,6 +53,8 @@ def study_row(condition: str, controller: str, base: str = DEFAULT_SCENARIO) -> 
     row = {"condition": condition, "controller": controller} | {
         k: s[k] for k in COLUMNS[2:] if k in s}
     row["leg_torque_peak_nm"] = float(np.abs(run.log.arrays()["tau"][:, LEGS]).max())
+    if runs is not None:
+        runs[(condition, controller)] = run.arrays()
     return row
 
 
@@ -74,7 +80,10 @@ def write_study(rows: list[dict], out: Path) -> None:
 
 def standup_study(out: Path, conditions=tuple(CONDITIONS),
                   base: str = DEFAULT_SCENARIO) -> list[dict]:
-    """Runs every condition under both controllers; writes and returns the rows."""
-    rows = [study_row(c, k, base) for c in conditions for k in CONTROLLERS]
+    """Runs every condition under both controllers; writes the tables and the
+    figures and returns the rows."""
+    runs: dict = {}
+    rows = [study_row(c, k, base, runs) for c in conditions for k in CONTROLLERS]
     write_study(rows, Path(out))
+    write_study_figures(runs, rows, Path(out))
     return rows

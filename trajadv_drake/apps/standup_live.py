@@ -3,9 +3,12 @@
 ``StandupLiveSession`` builds the scenario's stand-up drawn on a Meshcat
 (``world.standup_scene``: the robot, the seat, the CoM and its reference,
 the contact forces), puts the robot on the seat and runs the Simulator at
-real-time rate 1 until it is stopped; the scenario's ``duration`` is not
-used, and after the rise the robot keeps standing. There is no human in
-the stand-up yet, so the page has no push controls. The seat-off and the
+real-time rate 1 until it is stopped (or, at rate 0, ``advance``s by a
+given simulated time, for the tests); the scenario's ``duration`` is not
+used, and after the rise the robot keeps standing. The page's buttons pull
+the hands (``standup_live_help.PageHelp``: help or oppose, through the
+scripted helper the scenario's ``wrenches`` drive), read at each look at
+the page. The seat-off and the
 moment the robot stands are reported; falling behind real time is reported
 as by ``live.LiveSession``.
 """
@@ -23,8 +26,8 @@ from pydrake.systems.analysis import Simulator
 
 from ..runs import standup
 from ..runs.scenario import Scenario
-from ..runs.standup_run import build
 from .live import LOOK_PERIOD, PACE_WINDOW, pace_warning
+from .standup_live_help import PageHelp, build_live
 
 
 class StandupLiveSession:
@@ -34,9 +37,10 @@ class StandupLiveSession:
     ``(t, what)`` reported so far: plain values another thread may read.
     """
 
-    def __init__(self, scenario: Scenario, meshcat: Meshcat):
+    def __init__(self, scenario: Scenario, meshcat: Meshcat, *,
+                 realtime_rate: float = 1.0):
         self.meshcat = meshcat
-        self.built = build(scenario, meshcat=meshcat)
+        self.built = build_live(scenario, meshcat=meshcat)
         self._period = scenario.control_period
         self._steps_per_look = max(1, round(LOOK_PERIOD / self._period))
         self.simulator = Simulator(self.built.diagram)
@@ -44,8 +48,9 @@ class StandupLiveSession:
         plant = self.built.plant
         self._plant_context = plant.GetMyMutableContextFromRoot(self.context)
         plant.SetPositions(self._plant_context, self.built.plan.q_start)
-        self.simulator.set_target_realtime_rate(1.0)
+        self.simulator.set_target_realtime_rate(realtime_rate)
         self.simulator.Initialize()
+        self.page = PageHelp.of(self.built, self.context, meshcat)  # None: a spring person
         self._method_context = self.built.method.diagram.GetMyContextFromRoot(self.context)
         self._seat_context = self.built.seat_off.GetMyContextFromRoot(self.context)
         self.events: list[tuple[float, str]] = []
@@ -64,15 +69,29 @@ class StandupLiveSession:
         k = round(self.context.get_time() / self._period)
         while not stop.is_set() and self.context.get_time() < until:
             k += self._steps_per_look
-            self.simulator.AdvanceTo(min(k * self._period, until))
-            self.latest = (self.context.get_time(), self.psi())
-            self._report(report)
+            self._look(min(k * self._period, until), report)
             wall, sim = time.monotonic(), self.context.get_time()
             if wall - since[0] >= PACE_WINDOW:
                 message = pace_warning(wall, sim, since=since)
                 if message:
                     print(message, file=warn, flush=True)
                 since = (wall, sim)
+
+    def advance(self, duration: float, *, report=sys.stdout) -> None:
+        """Simulates ``duration`` s more, looking at the page as ``run`` does."""
+        end = self.context.get_time() + duration
+        k = round(self.context.get_time() / self._period)
+        while self.context.get_time() < end:
+            k += self._steps_per_look
+            self._look(min(k * self._period, end), report)
+
+    def _look(self, to: float, report) -> None:
+        """Simulates to ``to``, reports, then takes the page's pulls from there."""
+        self.simulator.AdvanceTo(to)
+        self.latest = (self.context.get_time(), self.psi())
+        self._report(report)
+        if self.page is not None:
+            self.page.read_page(self.context.get_time(), report=report)
 
     def _report(self, report) -> None:
         """The seat-off and the standing, each once."""

@@ -81,3 +81,12 @@ def test_an_oppose_click_pulls_back_and_down_and_psi_stays_t():
     assert applied[3] < -1.0 and applied[5] < -1.0 and applied[9] < -1.0  # both hands
     t, psi = session.latest
     assert abs(psi - t) < 1e-9  # against the motion: cancelled, no advancement
+
+
+def test_a_spring_person_holds_the_hands_and_the_page_has_no_buttons():
+    session = StandupLiveSession(load_scenario(data=BASE + (
+        "human: {model: spring, speed: 1.5, start: 1.0, duration: 2.0}\n")),
+        new_meshcat(0), realtime_rate=0.0)
+    assert session.page is None
+    session.advance(0.1)
+    assert session.latest[0] == 0.1

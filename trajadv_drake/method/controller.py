@@ -29,7 +29,7 @@ from pydrake.math import inv
 
 from .config import Gains
 from .task import TaskTerms
-from .task_controller import TaskController, pose_error
+from .task_controller import GainsController, pose_error
 
 # The gains vector's layout (a numeric parameter of the Context).
 KP, KD = slice(0, 6), slice(6, 12)
@@ -76,7 +76,7 @@ def control_torques(terms: TaskTerms, rows: slice, xddot_star: np.ndarray,
     return Delta_pinv @ rhs + N @ tau_0
 
 
-class Controller(TaskController):
+class Controller(GainsController):
     """The joint torques of eq. normal-control-torques-compact, saturated.
 
     ``tau_commanded`` (nu) is computed from the current inputs and clipped
@@ -108,34 +108,21 @@ class Controller(TaskController):
         - lyapunov
     """
 
-    def __init__(self, gains: Gains, *, actuation: np.ndarray, posture=None,
-                 num_positions: int | None = None, period: float = 0.01,
-                 corrects: bool | None = None, task_name: str = "the task",
-                 wrench_size: int = 6):
+    gains_vector = staticmethod(gains_vector)
+    LIMIT = LIMIT
+
+    def __init__(self, gains: Gains, *, corrects: bool | None = None, **settings):
         """``corrects`` (default: ``gains.mode == "advancement"``) adds the
-        correction to ``xddot*``; ``num_positions`` defaults to the posture's
-        size, else ``actuation``'s rows."""
-        self._rows = gains.rows()
-        # A square task (6 rows, 6 actuators) has no null space to hold a posture in.
-        self._square = len(range(*self._rows.indices(6))) == actuation.shape[1]
+        correction to ``xddot*``; ``settings`` are ``GainsController``'s."""
         self._corrects = (gains.mode == "advancement" if corrects is None
                           else corrects)
         self._zero = np.zeros(6)
-        self._wrench_zero = np.zeros(wrench_size)
-        super().__init__(
-            actuation=actuation, period=period, gains=gains_vector(gains),
-            num_positions=num_positions or (len(posture) if posture is not None
-                                            else actuation.shape[0]),
-            posture=posture, pose_task=gains.task == "pose",
-            task_name=task_name, wrench_size=wrench_size,
-            reads=("task_terms", "x_d", "xdot_d", "xddot_d", "wrench_measured")
-            + (("correction",) if self._corrects else ()))
-
-    LIMIT = LIMIT
-
-    def set_parameters(self, context, gains: Gains) -> None:
-        """Sets ``gains``' numbers in ``context`` (its mode and task are the system's)."""
-        self.set_gains(context, gains_vector(gains))
+        self._wrench_zero = np.zeros(settings.get("wrench_size", 6))
+        super().__init__(gains, reads=(
+            "task_terms", "x_d", "xdot_d", "xddot_d", "wrench_measured")
+            + (("correction",) if self._corrects else ()), **settings)
+        # As many task rows as actuators: no null space to hold a posture in.
+        self._square = self._num_rows == self._B_pinv.shape[0]
 
     def torques(self, context, terms, gains, posture):
         if posture is None and not self._square:

@@ -25,7 +25,7 @@ from pydrake.math import inv
 from .config import Gains
 from .controller import lyapunov
 from .task import TaskTerms
-from .task_controller import TaskController, pose_error
+from .task_controller import GainsController, pose_error
 
 # The gains vector's layout (a numeric parameter of the Context); K_P is the
 # feedback linearization's, for V.
@@ -56,7 +56,7 @@ def impedance_torques(terms: TaskTerms, rows: slice, x_d, xdot_d,
     return B_pinv @ joint
 
 
-class ImpedanceController(TaskController):
+class ImpedanceController(GainsController):
     """The joint torques of the impedance baseline, saturated.
 
     The same ports as ``controller.Controller``, so the diagram keeps its
@@ -86,25 +86,14 @@ class ImpedanceController(TaskController):
         - lyapunov
     """
 
-    def __init__(self, gains: Gains, *, actuation: np.ndarray, posture=None,
-                 num_positions: int | None = None, period: float = 0.01,
-                 task_name: str = "the task", wrench_size: int = 6):
-        self._rows = gains.rows()
-        # As many task rows as joints: no null space to hold a posture in.
-        self._square = len(range(*self._rows.indices(6))) >= actuation.shape[0]
-        super().__init__(
-            actuation=actuation, period=period, gains=gains_vector(gains),
-            num_positions=num_positions or (len(posture) if posture is not None
-                                            else actuation.shape[0]),
-            posture=posture, pose_task=gains.task == "pose",
-            task_name=task_name, wrench_size=wrench_size,
-            reads=("task_terms", "x_d", "xdot_d"))
-
+    gains_vector = staticmethod(gains_vector)
     LIMIT = LIMIT
 
-    def set_parameters(self, context, gains: Gains) -> None:
-        """Sets ``gains``' numbers in ``context`` (its task is the system's)."""
-        self.set_gains(context, gains_vector(gains))
+    def __init__(self, gains: Gains, **settings):
+        """``settings`` are ``GainsController``'s."""
+        super().__init__(gains, reads=("task_terms", "x_d", "xdot_d"), **settings)
+        # As many task rows as joints: no null space to hold a posture in.
+        self._square = self._num_rows >= self._B_pinv.shape[1]
 
     def torques(self, context, terms, gains, posture):
         if posture is None and not self._square:

@@ -28,6 +28,7 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 
 from ..common.errors import InputError
 from .classifier import NOT_CONNECTED
+from .config import Gains
 from .rotations import rotation_log, rotation_of
 from .task import TaskTerms
 
@@ -189,3 +190,30 @@ class TaskController(LeafSystem):
         posture = given[1:].copy() if given[0] else terms.q.copy()
         discrete_state.set_value(self._posture, posture)
         discrete_state.set_value(self._held, self._commanded(context, posture))
+
+
+class GainsController(TaskController):
+    """A task controller configured by a ``config.Gains``: its task rows, its
+    gains vector (the subclass's ``gains_vector(gains)``) and the posture's
+    size (``num_positions``; default: the posture's, else ``actuation``'s rows)."""
+
+    @staticmethod
+    def gains_vector(gains: Gains) -> np.ndarray:
+        raise NotImplementedError
+
+    def __init__(self, gains: Gains, *, actuation: np.ndarray, posture=None,
+                 num_positions: int | None = None, period: float = 0.01,
+                 task_name: str = "the task", wrench_size: int = 6,
+                 reads: tuple[str, ...] = CONTROLLER_INPUTS):
+        self._rows = gains.rows()
+        self._num_rows = len(range(*self._rows.indices(6)))
+        super().__init__(
+            actuation=actuation, period=period, gains=self.gains_vector(gains),
+            num_positions=num_positions or (len(posture) if posture is not None
+                                            else actuation.shape[0]),
+            posture=posture, pose_task=gains.task == "pose",
+            task_name=task_name, wrench_size=wrench_size, reads=reads)
+
+    def set_parameters(self, context, gains: Gains) -> None:
+        """Sets ``gains``' numbers in ``context`` (its mode and task are the system's)."""
+        self.set_gains(context, self.gains_vector(gains))

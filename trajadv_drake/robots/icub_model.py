@@ -113,7 +113,7 @@ def generate(out_dir: pathlib.Path, limb: Limb, robot: str = SOURCE_ROBOT
         )
     # Same file as icub_models.get_model_file(robot), with our error message.
     source = icub_models.get_models_path() / robot / "model.urdf"
-    _require_file(source)
+    require_file(source)
     version = importlib.metadata.version("icub-models")
     robot_xml, meshes = _build_limb(ET.parse(source).getroot(), limb)
 
@@ -172,7 +172,7 @@ def _build_limb(src: ET.Element, limb: Limb) -> tuple[ET.Element, dict]:
         robot.append(copy.deepcopy(joint))
     for joint in joints:
         if joint.get("type") == "revolute":
-            robot.append(_transmission(joint.get("name")))
+            robot.append(transmission(joint.get("name")))
     return robot, meshes
 
 
@@ -184,7 +184,7 @@ def _copy_link(src: ET.Element, meshes: dict, mesh_dir: str) -> ET.Element:
             continue  # drops <collision> (and anything else)
         child = copy.deepcopy(child)
         for mesh in child.iter("mesh"):
-            stl_path = _resolve(mesh.get("filename", ""))
+            stl_path = resolve(mesh.get("filename", ""))
             scale = tuple(float(s) for s in mesh.get("scale", "1 1 1").split())
             obj_name = stl_path.stem + ".obj"
             if meshes.setdefault(obj_name, (stl_path, scale)) != (stl_path, scale):
@@ -196,7 +196,7 @@ def _copy_link(src: ET.Element, meshes: dict, mesh_dir: str) -> ET.Element:
     return link
 
 
-def _transmission(joint_name: str) -> ET.Element:
+def transmission(joint_name: str) -> ET.Element:
     """A SimpleTransmission, which Drake's parser turns into an actuator."""
     trans = ET.Element("transmission", {"name": f"{joint_name}_transmission"})
     ET.SubElement(trans, "type").text = "transmission_interface/SimpleTransmission"
@@ -234,23 +234,23 @@ def _header(version: str, robot: str, limb: Limb) -> str:
     )
 
 
-def _resolve(uri: str) -> pathlib.Path:
+def resolve(uri: str) -> pathlib.Path:
     """Map ``package://iCub/...`` to the file installed by icub-models."""
     if not uri.startswith(_PACKAGE_PREFIX):
         raise InputError(
             f"unsupported mesh URI {uri!r} (expected {_PACKAGE_PREFIX}...)"
         )
     path = icub_models.get_models_path().parent / uri[len(_PACKAGE_PREFIX):]
-    _require_file(path)
+    require_file(path)
     return path
 
 
-def _require_file(path: pathlib.Path) -> None:
+def require_file(path: pathlib.Path) -> None:
     if not path.is_file():
         raise FileNotFoundError(f"source file not found: {path}")
 
 
-def _read_binary_stl(path: pathlib.Path) -> np.ndarray:
+def read_binary_stl(path: pathlib.Path) -> np.ndarray:
     """Return the triangles of a binary STL as a (n, 3, 3) float32 array."""
     data = path.read_bytes()
     count = int.from_bytes(data[80:84], "little") if len(data) >= 84 else -1
@@ -263,7 +263,7 @@ def _stl_to_obj(
     stl_path: pathlib.Path, scale: tuple, obj_path: pathlib.Path, provenance: str
 ) -> None:
     """Convert a binary STL into a compact OBJ with ``scale`` applied."""
-    corners = _read_binary_stl(stl_path).reshape(-1, 3)
+    corners = read_binary_stl(stl_path).reshape(-1, 3)
     # Merge identical corners; keep first-occurrence order for locality.
     unique, first, inverse = np.unique(
         corners, axis=0, return_index=True, return_inverse=True
@@ -276,13 +276,20 @@ def _stl_to_obj(
     # Drop triangles that collapsed to a segment or a point.
     a, b, c = faces.T
     faces = faces[(a != b) & (b != c) & (a != c)]
+    write_obj(obj_path, vertices, faces, scale,
+              f"{stl_path.name} from {provenance}, scaled by "
+              f"{' '.join(f'{s:g}' for s in scale)} (meters).")
+
+
+def write_obj(obj_path: pathlib.Path, vertices: np.ndarray, faces: np.ndarray,
+              scale: tuple, description: str) -> None:
+    """Writes an OBJ mesh: ``description`` and the licence note as its header,
+    the vertices (m) and the faces (0-based), wound back where ``scale``
+    mirrors the mesh."""
     if np.prod(scale) < 0:
         faces = faces[:, ::-1]  # a mirroring scale flips the winding
-    header = (
-        f"# {stl_path.name} from {provenance},"
-        f" scaled by {' '.join(f'{s:g}' for s in scale)} (meters).\n"
-        "# CC BY-SA 4.0, Istituto Italiano di Tecnologia; see LICENSE.md.\n"
-    )
+    header = (f"# {description}\n"
+              "# CC BY-SA 4.0, Istituto Italiano di Tecnologia; see LICENSE.md.\n")
     with open(obj_path, "wb") as f:
         f.write(header.encode("utf-8"))
         np.savetxt(f, vertices, fmt="v %.6g %.6g %.6g")

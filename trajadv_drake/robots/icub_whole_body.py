@@ -39,7 +39,7 @@ from pydrake.multibody.tree import RotationalInertia, SpatialInertia
 
 from ..common.errors import InputError
 from ..common.output import staged_dir
-from .icub_model import _read_binary_stl, _require_file, _resolve, _transmission
+from .icub_model import read_binary_stl, require_file, resolve, transmission, write_obj
 
 SOURCE_ROBOT = "iCubGenova04"
 MODEL_FILE = "icub_whole_body.urdf"
@@ -110,7 +110,7 @@ def generate(out_dir: Path, robot: str = SOURCE_ROBOT) -> Path:
         raise InputError(f"--source: unknown robot {robot!r}; available: "
                          f"{', '.join(robots)}")
     source = icub_models.get_models_path() / robot / "model.urdf"
-    _require_file(source)
+    require_file(source)
     version = importlib.metadata.version("icub-models")
     robot_xml, meshes = _build(ET.parse(source).getroot())
     with staged_dir(Path(out_dir)) as tmp:
@@ -197,7 +197,7 @@ def _build(src: ET.Element) -> tuple[ET.Element, dict]:
         body, X_BL = body_of[link]
         robot.append(_frame(name, body, X_BL @ RigidTransform(RollPitchYaw(rpy), xyz)))
     for name in ACTUATED:
-        robot.append(_transmission(name))
+        robot.append(transmission(name))
     return robot, meshes
 
 
@@ -231,7 +231,7 @@ def _body_link(body: str, members: list[str], links: dict, body_of: dict,
                 visual.remove(visual.find("origin"))
                 visual.insert(0, _origin(X_BV))
             for mesh in visual.iter("mesh"):
-                stl = _resolve(mesh.get("filename", ""))
+                stl = resolve(mesh.get("filename", ""))
                 scale = tuple(float(s) for s in mesh.get("scale", "1 1 1").split())
                 obj = stl.stem + ".obj"
                 if meshes.setdefault(obj, (stl, scale)) != (stl, scale):
@@ -342,7 +342,7 @@ def _stl_to_obj_clustered(stl_path: Path, scale: tuple, obj_path: Path,
     mean); triangles left with fewer than three distinct vertices, and
     repeated triangles, are dropped.
     """
-    corners = _read_binary_stl(stl_path).reshape(-1, 3).astype(np.float64)
+    corners = read_binary_stl(stl_path).reshape(-1, 3).astype(np.float64)
     corners = corners * np.asarray(scale)
     cells = np.floor(corners / MESH_GRID).astype(np.int64)
     _, first, inverse = np.unique(cells, axis=0, return_index=True,
@@ -361,15 +361,7 @@ def _stl_to_obj_clustered(stl_path: Path, scale: tuple, obj_path: Path,
     faces = faces[(a != b) & (b != c) & (a != c)]
     _, keep = np.unique(np.sort(faces, axis=1), axis=0, return_index=True)
     faces = faces[np.sort(keep)]
-    if np.prod(scale) < 0:
-        faces = faces[:, ::-1]  # a mirroring scale flips the winding
-    header = (
-        f"# {stl_path.name} from {provenance}, scaled by"
-        f" {' '.join(f'{s:g}' for s in scale)} (meters), vertices clustered"
-        f" on a {MESH_GRID * 1000:g} mm grid.\n"
-        "# CC BY-SA 4.0, Istituto Italiano di Tecnologia; see LICENSE.md.\n"
-    )
-    with open(obj_path, "wb") as f:
-        f.write(header.encode("utf-8"))
-        np.savetxt(f, vertices, fmt="v %.6g %.6g %.6g")
-        np.savetxt(f, faces + 1, fmt="f %d %d %d")
+    write_obj(obj_path, vertices, faces, scale,
+              f"{stl_path.name} from {provenance}, scaled by "
+              f"{' '.join(f'{s:g}' for s in scale)} (meters), vertices clustered"
+              f" on a {MESH_GRID * 1000:g} mm grid.")

@@ -209,6 +209,14 @@ def transmission(joint_name: str) -> ET.Element:
     return trans
 
 
+# Every generated model's provenance and licence, in its header comment.
+DERIVED_FROM = (
+    "  Derived from the iCub model of the robotology/icub-models project,\n"
+    "  Copyright Istituto Italiano di Tecnologia (IIT), licensed under the\n"
+    "  Creative Commons Attribution-ShareAlike 4.0 International licence\n"
+    "  (CC BY-SA 4.0, https://creativecommons.org/licenses/by-sa/4.0/).\n")
+
+
 def _header(version: str, robot: str, limb: Limb) -> str:
     """XML declaration and the provenance / licence comment."""
     robot_arg = "" if robot == SOURCE_ROBOT else f", {robot!r}"
@@ -223,10 +231,7 @@ def _header(version: str, robot: str, limb: Limb) -> str:
         f"{limb.command.format(robot_arg=robot_arg)}\"\n"
         "  Do not edit by hand.\n"
         "\n"
-        "  Derived from the iCub model of the robotology/icub-models project,\n"
-        "  Copyright Istituto Italiano di Tecnologia (IIT), licensed under the\n"
-        "  Creative Commons Attribution-ShareAlike 4.0 International licence\n"
-        "  (CC BY-SA 4.0, https://creativecommons.org/licenses/by-sa/4.0/).\n"
+        f"{DERIVED_FROM}"
         f"  Changes: subset to {limb.subset}, collisions and gazebo tags removed,\n"
         "  meshes converted from STL to OBJ, transmissions added.\n"
         "  This derived model is released under the same licence.\n"

@@ -39,7 +39,14 @@ from pydrake.multibody.tree import RotationalInertia, SpatialInertia
 
 from ..common.errors import InputError
 from ..common.output import staged_dir
-from .icub_model import read_binary_stl, require_file, resolve, transmission, write_obj
+from .icub_model import (
+    DERIVED_FROM,
+    read_binary_stl,
+    require_file,
+    resolve,
+    transmission,
+    write_obj,
+)
 
 SOURCE_ROBOT = "iCubGenova04"
 MODEL_FILE = "icub_whole_body.urdf"
@@ -320,10 +327,7 @@ def _header(version: str, robot: str) -> str:
         f"icub_whole_body.generate(Path('models'){robot_arg})\"\n"
         "  Do not edit by hand.\n"
         "\n"
-        "  Derived from the iCub model of the robotology/icub-models project,\n"
-        "  Copyright Istituto Italiano di Tecnologia (IIT), licensed under the\n"
-        "  Creative Commons Attribution-ShareAlike 4.0 International licence\n"
-        "  (CC BY-SA 4.0, https://creativecommons.org/licenses/by-sa/4.0/).\n"
+        f"{DERIVED_FROM}"
         "  Changes: neck and wrists welded, links on welds merged into their\n"
         "  body (inertias lumped) and kept as frames, collisions replaced by\n"
         "  contact spheres at the soles and thighs, gazebo and sensor tags\n"

@@ -68,7 +68,7 @@ def test_the_panels_show_the_com_forces_cops_and_torques(short_run):
                   "Normal contact forces (measured)",
                   "Left foot: centre of pressure in the sole",
                   "Right foot: centre of pressure in the sole",
-                  "Leg torques (left solid, right dashed)"):
+                  "Leg torques (left wide and pale, right thin)"):
         assert title in titles
     by_title = dict(zip(titles, fig.axes, strict=False))
     # Every time panel marks the seat-off at the summary's time.
@@ -104,7 +104,7 @@ def test_the_panels_show_the_com_forces_cops_and_torques(short_run):
         assert np.all((points[:, 0] > x0) & (points[:, 0] < x1))
         assert np.all((points[:, 1] > y0) & (points[:, 1] < y1))
     # Twelve leg torques, the log's columns.
-    torques = [line for line in by_title["Leg torques (left solid, right dashed)"].get_lines()
+    torques = [line for line in by_title["Leg torques (left wide and pale, right thin)"].get_lines()
                if len(line.get_xdata()) == len(arrays["time"])]
     assert len(torques) == 12
     knee = wb.ACTUATED.index("l_knee")

@@ -7,7 +7,7 @@ Six panels, time on the x axis except the soles':
 - each foot's centre of pressure in its sole frame (x forward, y left), the
   sole's outline (the contact spheres' polygon) and the controller's CoP
   rectangle drawn, only where the foot is loaded (``runs.standup.LOADED``);
-- the leg joints' torques, left solid and right dashed, a colour per joint.
+- the leg joints' torques, left wide and pale under right thin, a colour per joint.
 
 The seat-off (``summary["seat_off_s"]``) is a vertical line on every time
 panel and the figure's title gives the verdict. ``standup_figure`` builds it
@@ -83,8 +83,12 @@ def _force_panel(ax, t, arrays) -> None:
     seat = arrays["seat_force"][:, 2]
     feet = arrays["foot_force"][:, :, 2]
     ax.plot(t, seat, color=SEAT_COLOR, lw=1.6, label="seat (both thighs)")
+    # The feet carry nearly the same load: the first is drawn wide and pale
+    # under the second, so where they coincide both stay visible.
     for k, (side, word) in enumerate(SIDES):
-        ax.plot(t, feet[:, k], color=FOOT_COLORS[side], lw=1.2, label=f"{word} foot")
+        wide = k == 0
+        ax.plot(t, feet[:, k], color=FOOT_COLORS[side], lw=3.0 if wide else 1.0,
+                alpha=0.5 if wide else 1.0, label=f"{word} foot")
     ax.plot(t, seat + feet.sum(axis=1), color="0.55", lw=1.0, label="sum")
     ax.set_title("Normal contact forces (measured)")
     ax.set_ylabel("normal force (N)")
@@ -116,10 +120,11 @@ def _cop_panel(ax, arrays, k: int, side: str, word: str):
 def _torque_panel(ax, t, tau) -> None:
     index = {name: i for i, name in enumerate(wb.ACTUATED)}
     for j, joint in enumerate(wb.LEG):
-        for side, style in (("l", "-"), ("r", "--")):
-            ax.plot(t, tau[:, index[f"{side}_{joint}"]], style, color=f"C{j}", lw=1.0,
-                    label=joint.replace("_", " ") if side == "l" else None)
-    ax.set_title("Leg torques (left solid, right dashed)")
+        # Left wide and pale under right: where they coincide both show.
+        for side, lw, alpha in (("l", 3.0, 0.45), ("r", 1.0, 1.0)):
+            ax.plot(t, tau[:, index[f"{side}_{joint}"]], color=f"C{j}", lw=lw,
+                    alpha=alpha, label=joint.replace("_", " ") if side == "l" else None)
+    ax.set_title("Leg torques (left wide and pale, right thin)")
     ax.set_ylabel("torque (N m)")
 
 

@@ -5,7 +5,7 @@ plant state with nonzero velocities, and its outputs or its one periodic
 discrete update are compared with the paper's equations evaluated here, with
 numpy and MultibodyPlant calls on a separate plant context. Nothing in
 ``trajadv_drake`` computes an expected value: the library's helpers
-(``TaskTermsCalculator.calc``, ``advancement_rate``, ``classify``,
+(``FrameTask.calc``, ``advancement_rate``, ``classify``,
 ``pose_error``, ``desired_acceleration``, ``control_torques``, ``lyapunov``,
 ``wrench_at``, ...) are what is under test. The ``task_terms`` that the
 classifier and the controller read are the library's ``TaskTerms`` (checked

@@ -30,7 +30,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce, MultibodyPlant
 from pydrake.multibody.tree import Frame, JacobianWrtVariable
-from pydrake.systems.framework import DiagramBuilder, LeafSystem, OutputPort
+from pydrake.systems.framework import DiagramBuilder, LeafSystem, OutputPort, ValueProducer
 from pydrake.systems.primitives import AffineSystem, MatrixGain, Multiplexer, ZeroOrderHold
 
 from ..method.path import ReferencePath
@@ -68,9 +68,14 @@ class SpringPull(LeafSystem):
         super().__init__()
         self._plant, self._path, self._frames = plant, path, frames
         self._spring = self.DeclareAbstractParameter(AbstractValue.Make(spring))
-        self._context = plant.CreateDefaultContext()
         self._state = self.DeclareVectorInputPort("plant_state",
                                                   plant.num_multibody_states())
+        # The plant context for the CoM, per Context (as spring_human keeps one).
+        self._plant_context = self.DeclareCacheEntry(
+            "plant_context", ValueProducer(
+                allocate=AbstractValue.Make(plant.CreateDefaultContext()).Clone,
+                calc=self._set_plant_state),
+            prerequisites_of_calc={self._state.ticket()})
         self.DeclareVectorOutputPort(
             "wrench", 6 * frames, self._calc,
             prerequisites_of_calc={self.time_ticket(), self._state.ticket(),
@@ -82,13 +87,17 @@ class SpringPull(LeafSystem):
     def set_spring(self, context, spring: Spring) -> None:
         context.get_mutable_abstract_parameter(self._spring).set_value(spring)
 
-    def pull(self, spring: Spring, state: np.ndarray, t: float) -> np.ndarray:
-        """The person's force (3, world) at ``state`` and ``t``."""
+    def _set_plant_state(self, context, value):
+        self._plant.SetPositionsAndVelocities(value.get_mutable_value(),
+                                              self._state.Eval(context))
+
+    def pull(self, spring: Spring, ctx, t: float) -> np.ndarray:
+        """The person's force (3, world) at the plant state in ``ctx`` and ``t``."""
         s = spring
         if not s.start <= t < s.start + s.duration:
             return np.zeros(3)
-        plant, ctx = self._plant, self._context
-        plant.SetPositionsAndVelocities(ctx, state)
+        plant = self._plant
+        state = plant.GetPositionsAndVelocities(ctx)
         com = plant.CalcCenterOfMassPositionInWorld(ctx)
         v_com = plant.CalcJacobianCenterOfMassTranslationalVelocity(
             ctx, JacobianWrtVariable.kV, plant.world_frame(),
@@ -101,8 +110,11 @@ class SpringPull(LeafSystem):
         return s.stiffness * (x_h - com) + s.damping * (v_h - v_com)
 
     def _calc(self, context, output):
-        force = self.pull(self.spring(context), self._state.Eval(context),
-                          context.get_time()) / self._frames
+        spring, t = self.spring(context), context.get_time()
+        if not spring.start <= t < spring.start + spring.duration:
+            force = np.zeros(3)  # the plant state is not read while nobody holds
+        else:
+            force = self.pull(spring, self._plant_context.Eval(context), t) / self._frames
         output.SetFromVector(np.tile(np.concatenate([np.zeros(3), force]),
                                      self._frames))
 

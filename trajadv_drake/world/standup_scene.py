@@ -20,11 +20,18 @@ adds them to a stand-up's builder;
 from __future__ import annotations
 
 import numpy as np
+from pydrake.common.value import AbstractValue
 from pydrake.geometry import Cylinder, Meshcat, Rgba, Sphere
 from pydrake.math import RigidTransform
 from pydrake.multibody.meshcat import ContactVisualizer, ContactVisualizerParams
 from pydrake.multibody.plant import MultibodyPlant
-from pydrake.systems.framework import DiagramBuilder, EventStatus, LeafSystem, OutputPort
+from pydrake.systems.framework import (
+    DiagramBuilder,
+    EventStatus,
+    LeafSystem,
+    OutputPort,
+    ValueProducer,
+)
 
 from .scene import AddRobotVisualizer
 
@@ -52,9 +59,15 @@ class CoMVisualizer(LeafSystem):
     def __init__(self, plant: MultibodyPlant, meshcat: Meshcat):
         super().__init__()
         self._plant, self._meshcat = plant, meshcat
-        self._plant_context = plant.CreateDefaultContext()
         self._state = self.DeclareVectorInputPort(
             "plant_state", plant.num_positions() + plant.num_velocities())
+        # The plant context for the CoM, per Context, in a cache entry.
+        self._plant_context = self.DeclareCacheEntry(
+            "plant_context", ValueProducer(
+                allocate=AbstractValue.Make(plant.CreateDefaultContext()).Clone,
+                calc=lambda context, value: plant.SetPositionsAndVelocities(
+                    value.get_mutable_value(), self._state.Eval(context))),
+            prerequisites_of_calc={self._state.ticket()})
         self._reference = self.DeclareVectorInputPort("com_reference", 9)
         self.DeclarePeriodicPublishEvent(PUBLISH_PERIOD, 0.0, self._publish)
         self.DeclareForcedPublishEvent(self._publish)
@@ -69,8 +82,8 @@ class CoMVisualizer(LeafSystem):
 
     def positions(self, context) -> dict[str, np.ndarray]:
         """Where each of the three is drawn (world, m)."""
-        self._plant.SetPositionsAndVelocities(self._plant_context, self._state.Eval(context))
-        com = self._plant.CalcCenterOfMassPositionInWorld(self._plant_context)
+        com = self._plant.CalcCenterOfMassPositionInWorld(
+            self._plant_context.Eval(context))
         return {"com": com, "com_reference": self._reference.Eval(context)[:3].copy(),
                 "com_ground": np.array([com[0], com[1], 0.001])}
 

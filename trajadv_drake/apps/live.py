@@ -47,6 +47,20 @@ PACE_WINDOW = 2.0  # s of wall time over which the rate is measured
 SLOW_RATE = 0.9  # below this real-time rate, say so
 
 
+def run_paced(step, now, *, until: float, stop, warn, realtime_rate: float) -> None:
+    """Calls ``step()`` until ``now()`` reaches ``until`` or ``stop`` is set;
+    falling behind real time is a line on ``warn`` (only at a rate above 0)."""
+    since = (time.monotonic(), now())
+    while not stop.is_set() and now() < until:
+        step()
+        wall, sim = time.monotonic(), now()
+        if realtime_rate > 0 and wall - since[0] >= PACE_WINDOW:
+            message = pace_warning(wall, sim, since=since)
+            if message:
+                print(message, file=warn, flush=True)
+            since = (wall, sim)
+
+
 def pace_warning(wall: float, sim: float, *, since: tuple[float, float]
                  ) -> str | None:
     """The behind-real-time message for the window from ``since`` (wall, sim)."""
@@ -122,15 +136,8 @@ class LiveSession:
         """
         stop = stop or threading.Event()
         self.simulator.ResetStatistics()  # real time starts now
-        since = (time.monotonic(), self.context.get_time())
-        while not stop.is_set() and self.context.get_time() < until:
-            self._look_after_steps(until, report)
-            wall, sim = time.monotonic(), self.context.get_time()
-            if self.realtime_rate > 0 and wall - since[0] >= PACE_WINDOW:
-                message = pace_warning(wall, sim, since=since)
-                if message:
-                    print(message, file=warn, flush=True)
-                since = (wall, sim)
+        run_paced(lambda: self._look_after_steps(until, report), self.context.get_time,
+                  until=until, stop=stop, warn=warn, realtime_rate=self.realtime_rate)
 
     def advance(self, duration: float, *, report=sys.stdout) -> None:
         """Simulates ``duration`` s more, looking at the page as ``run`` does."""

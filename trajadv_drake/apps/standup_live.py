@@ -18,7 +18,6 @@ from __future__ import annotations
 import math
 import sys
 import threading
-import time
 
 import numpy as np
 from pydrake.geometry import Meshcat
@@ -26,7 +25,7 @@ from pydrake.systems.analysis import Simulator
 
 from ..runs import standup
 from ..runs.scenario import Scenario
-from .live import LOOK_PERIOD, PACE_WINDOW, pace_warning
+from .live import LOOK_PERIOD, run_paced
 from .standup_live_help import PageHelp, build_live
 
 
@@ -48,6 +47,7 @@ class StandupLiveSession:
         plant = self.built.plant
         self._plant_context = plant.GetMyMutableContextFromRoot(self.context)
         plant.SetPositions(self._plant_context, self.built.plan.q_start)
+        self._realtime_rate = realtime_rate
         self.simulator.set_target_realtime_rate(realtime_rate)
         self.simulator.Initialize()
         self.page = PageHelp.of(self.built, self.context, meshcat)  # None: a spring person
@@ -65,17 +65,14 @@ class StandupLiveSession:
         """Runs in real time until ``until`` (s) or until ``stop`` is set."""
         stop = stop or threading.Event()
         self.simulator.ResetStatistics()  # real time starts now
-        since = (time.monotonic(), self.context.get_time())
         k = round(self.context.get_time() / self._period)
-        while not stop.is_set() and self.context.get_time() < until:
+
+        def step():
+            nonlocal k
             k += self._steps_per_look
             self._look(min(k * self._period, until), report)
-            wall, sim = time.monotonic(), self.context.get_time()
-            if wall - since[0] >= PACE_WINDOW:
-                message = pace_warning(wall, sim, since=since)
-                if message:
-                    print(message, file=warn, flush=True)
-                since = (wall, sim)
+        run_paced(step, self.context.get_time, until=until, stop=stop, warn=warn,
+                  realtime_rate=self._realtime_rate)
 
     def advance(self, duration: float, *, report=sys.stdout) -> None:
         """Simulates ``duration`` s more, looking at the page as ``run`` does."""

@@ -27,13 +27,13 @@ from collections.abc import Sequence
 
 import numpy as np
 from pydrake.common.value import AbstractValue
-from pydrake.multibody.math import SpatialForce
-from pydrake.multibody.plant import ExternallyAppliedSpatialForce, MultibodyPlant
+from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Frame, JacobianWrtVariable
 from pydrake.systems.framework import DiagramBuilder, LeafSystem, OutputPort, ValueProducer
 from pydrake.systems.primitives import AffineSystem, MatrixGain, Multiplexer, ZeroOrderHold
 
 from ..method.path import ReferencePath
+from .applied_force import AppliedForces
 from .ft_sensor import low_pass_gain
 from .sensor_noise import GaussianNoise
 from .spring_human import Spring, minimum_jerk
@@ -119,40 +119,6 @@ class SpringPull(LeafSystem):
                                      self._frames))
 
 
-class AppliedForces(LeafSystem):
-    """``wrench`` (``6 k``) at the origins of ``frames``, as the plant's forces.
-
-    .. pydrake_system::
-
-        name: human_force
-        input_ports:
-        - wrench
-        output_ports:
-        - applied_spatial_force
-    """
-
-    def __init__(self, frames: Sequence[Frame]):
-        super().__init__()
-        self._at = [(f.body().index(), f.GetFixedPoseInBodyFrame().translation())
-                    for f in frames]
-        self._wrench = self.DeclareVectorInputPort("wrench", 6 * len(frames))
-        self.DeclareAbstractOutputPort(
-            "applied_spatial_force",
-            lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
-            self._calc, prerequisites_of_calc={self._wrench.ticket()})
-
-    def _calc(self, context, output):
-        wrench = self._wrench.Eval(context)
-        forces = []
-        for i, (body, point) in enumerate(self._at):
-            force = ExternallyAppliedSpatialForce()
-            force.body_index, force.p_BoBq_B = body, point
-            force.F_Bq_W = SpatialForce(tau=wrench[6 * i:6 * i + 3],
-                                        f=wrench[6 * i + 3:6 * i + 6])
-            forces.append(force)
-        output.set_value(forces)
-
-
 def AddHumanAtFrames(builder: DiagramBuilder, *, plant: MultibodyPlant,
                      frames: Sequence[Frame], wrench: OutputPort,
                      period: float) -> OutputPort:
@@ -163,7 +129,7 @@ def AddHumanAtFrames(builder: DiagramBuilder, *, plant: MultibodyPlant,
     """
     hold = builder.AddNamedSystem("human_hold", ZeroOrderHold(
         period, wrench.size(), offset_sec=period - 0.5 * plant.time_step()))
-    force = builder.AddNamedSystem("human_force", AppliedForces(frames))
+    force = builder.AddNamedSystem("human_force", AppliedForces.at_frames(frames))
     builder.Connect(wrench, hold.get_input_port())
     builder.Connect(hold.get_output_port(), force.get_input_port())
     builder.Connect(force.get_output_port(),

@@ -241,15 +241,23 @@ def test_the_study_table_and_text_are_the_stored_study():
     assert len(rows) == 12  # six conditions, two controllers
     normal, help_ = rows[("normal", "advancement")], rows[("help", "advancement")]
     help_time = rows[("help", "time")]
+    spring, spring_time = rows[("spring_faster", "advancement")], rows[("spring_faster", "time")]
     sooner = float(normal["time_to_stand_s"]) - float(help_["time_to_stand_s"])
+    spring_sooner = float(spring_time["time_to_stand_s"]) - float(spring["time_to_stand_s"])
     assert_stated(block(page, "study-text"), [
         "acts from 1 s for 6 s", "(`psi_dot_upper` 2.5 in both)",
         f"stands {sooner:.2f} s sooner",
         f"down from {float(normal['leg_torque_rms_nm']):.2f} to "
         f"{float(help_['leg_torque_rms_nm']):.2f} N m",
         f"psi {float(help_['advancement_s']):.2f} s ahead",
-        f"({float(help_time['leg_torque_rms_nm']):.2f} N m)"])
+        f"({float(help_time['leg_torque_rms_nm']):.2f} N m)",
+        "(200 N/m, wanting", "the plan 1.25 times as fast",
+        f"stand {spring_sooner:.2f} s sooner",
+        f"does {float(spring['human_work_j']):.2f} J of work at the hands against "
+        f"{float(spring_time['human_work_j']):.2f} J"])
     assert "start: 1.0, duration: 6.0" in CONDITIONS["help"]
+    assert "stiffness: 200, speed: 1.25" in CONDITIONS["spring_faster"]
+    assert {row["holds"] for row in rows.values()} == {"pass"}
     # The claims: help advances psi and stands sooner; the others keep psi = t.
     for condition in ("oppose", "across", "noise"):
         for controller in ("advancement", "time"):

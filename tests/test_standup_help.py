@@ -212,6 +212,25 @@ def test_the_standup_study_writes_its_table(tmp_path):
     assert advancement["stood_up"] and time["stood_up"]
     assert advancement["time_to_stand_s"] < time["time_to_stand_s"]
     assert advancement["leg_torque_peak_nm"] >= advancement["leg_torque_rms_nm"]
+    assert [r["holds"] for r in rows] == ["pass", "pass"], rows
     header = (tmp_path / "standup.csv").read_text().splitlines()[0]
     assert header.split(",") == list(COLUMNS)
     assert (tmp_path / "standup.md").read_text().count("\n") == 4
+
+
+def test_the_study_claims_fail_when_the_runs_do_not_bear_them_out():
+    from trajadv_drake.studies.standup_study import check_claims
+
+    def row(condition, controller, stood=True, t=6.0, ahead=0.0, rms=4.0):
+        return {"condition": condition, "controller": controller, "stood_up": stood,
+                "time_to_stand_s": t, "advancement_s": ahead, "leg_torque_rms_nm": rms}
+
+    good = [row("normal", "advancement", t=7.0, rms=4.7), row("help", "time", t=7.0),
+            row("help", "advancement", t=6.0, ahead=0.8, rms=3.9)]
+    assert [r["holds"] for r in check_claims(good)] == ["pass"] * 3
+    for change in ({"ahead": 0.01}, {"t": 7.5}, {"rms": 4.5}, {"stood": False}):
+        rows = good[:2] + [row("help", "advancement", **({"t": 6.0, "ahead": 0.8, "rms": 3.9}
+                                                         | change))]
+        assert check_claims(rows)[2]["holds"] == "fail", change
+    assert check_claims([row("oppose", "advancement", ahead=0.1)])[0]["holds"] == "fail"
+    assert check_claims([row("noise", "time", stood=False)])[0]["holds"] == "fail"

@@ -116,8 +116,9 @@ def _standup_study(args) -> None:
     from ..studies.standup_study import standup_study
 
     with staged_dir(args.out) as tmp:
-        standup_study(Path(tmp))
-    print(Path(args.out) / "standup.md")
+        rows = standup_study(Path(tmp))
+    holding = sum(r["holds"] == "pass" for r in rows)
+    print(f"{Path(args.out) / 'standup.md'}: {holding} of {len(rows)} claims hold")
 
 
 def _reproduce(args) -> None:

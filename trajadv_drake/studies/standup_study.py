@@ -1,12 +1,18 @@
 """The stand-up with and without help: ``trajadv standup --out D``.
 
 Six conditions (``CONDITIONS``: no helper; a pull along the motion, against
-it and across it at the hands; a spring person who wants it 1.5 times as
+it and across it at the hands; a spring person who wants it 1.25 times as
 fast; a zero pull read through a noisy sensor), each under the advancement
 controller (``psi_dot_upper`` 2.5, the authors') and the ``time`` baseline
 (psi = t), on ``scenarios/standup.yaml``'s plan. Writes ``standup.csv`` (a
 row per run), ``standup.md`` (the same as a table) and the figures
 (``standup_study_figures``: one PNG per condition, ``standup_summary.png``).
+
+Each row states its claim and whether the run bears it out (``claim``,
+``holds``; ``check_claims``), as ``reproduce``'s table does: a helper whose
+pull lies along the motion (``ALONG``) makes psi advance and the robot
+stand sooner, with less leg torque, than the same helper under ``time``
+and than nobody; every other run keeps psi = t and stands.
 """
 
 from __future__ import annotations
@@ -28,7 +34,10 @@ CONDITIONS = {
     "help": "wrenches: [{start: 1.0, duration: 6.0, wrench: [20, 0, 20, 0, 0, 0]}]\n",
     "oppose": "wrenches: [{start: 1.0, duration: 6.0, wrench: [-20, 0, -20, 0, 0, 0]}]\n",
     "across": "wrenches: [{start: 1.0, duration: 6.0, wrench: [0, 30, 0, 0, 0, 0]}]\n",
-    "spring_faster": "human: {model: spring, speed: 1.5, start: 1.0, duration: 6.0}\n",
+    # A grip of 200 N/m (the leg's 500 N/m, wanting 1.5 times the pace, pulls
+    # the robot over under both controllers: docs/standup.md).
+    "spring_faster": ("human: {model: spring, stiffness: 200, speed: 1.25, "
+                      "start: 1.0, duration: 6.0}\n"),
     "noise": ("wrenches: [{start: 1.0, duration: 6.0, wrench: [0, 0, 0, 0, 0, 0]}]\n"
               "sensor: {noise_std: [1, 1, 1, 0.2, 0.2, 0.2]}\n"),
 }
@@ -38,7 +47,10 @@ CONTROLLERS = {"advancement": "psi_dot_upper: 2.5\n",
 LEGS = [i for i, name in enumerate(wb.ACTUATED) if name[2:] in wb.LEG]
 COLUMNS = ("condition", "controller", "stood_up", "time_to_stand_s", "advancement_s",
            "seat_off_s", "leg_torque_rms_nm", "leg_torque_peak_nm", "human_work_j",
-           "min_cop_margin_m", "max_foot_slip_m")
+           "min_cop_margin_m", "max_foot_slip_m", "claim", "holds")
+ALONG = ("help", "spring_faster")  # the helpers whose pull lies along the motion
+AHEAD = 0.05  # s: psi this far ahead of t at the end has advanced
+STILL = 1e-3  # s: psi within this of t has not advanced
 
 
 def study_row(condition: str, controller: str, base: str = DEFAULT_SCENARIO,
@@ -51,11 +63,40 @@ def study_row(condition: str, controller: str, base: str = DEFAULT_SCENARIO,
     run = run_standup(scenario)
     s = run.summary
     row = {"condition": condition, "controller": controller} | {
-        k: s[k] for k in COLUMNS[2:] if k in s}
+        k: s[k] for k in COLUMNS[2:-2] if k in s}
     row["leg_torque_peak_nm"] = float(np.abs(run.log.arrays()["tau"][:, LEGS]).max())
     if runs is not None:
         runs[(condition, controller)] = run.arrays()
     return row
+
+
+def check_claims(rows: list[dict]) -> list[dict]:
+    """``rows`` with each one's ``claim`` and ``holds`` ("pass"/"fail") set.
+
+    Along the motion under advancement: psi ahead by more than ``AHEAD`` and
+    the robot standing sooner, with a lower leg-torque RMS, than the same
+    condition under ``time`` and than ``normal`` under advancement (where
+    those rows are there). Every other row: psi within ``STILL`` of t, and
+    it stands.
+    """
+    by = {(r["condition"], r["controller"]): r for r in rows}
+
+    def sooner(row, other) -> bool:
+        return other is None or (
+            other["stood_up"] and row["time_to_stand_s"] < other["time_to_stand_s"]
+            and row["leg_torque_rms_nm"] < other["leg_torque_rms_nm"])
+
+    for row in rows:
+        if row["condition"] in ALONG and row["controller"] == "advancement":
+            row["claim"] = "along: psi advances, stands sooner with less leg torque"
+            holds = (row["stood_up"] and row["advancement_s"] > AHEAD
+                     and sooner(row, by.get((row["condition"], "time")))
+                     and sooner(row, by.get(("normal", "advancement"))))
+        else:
+            row["claim"] = "psi = t, stands"
+            holds = row["stood_up"] and abs(row["advancement_s"]) < STILL
+        row["holds"] = "pass" if holds else "fail"
+    return rows
 
 
 def _cell(value) -> str:
@@ -83,7 +124,8 @@ def standup_study(out: Path, conditions=tuple(CONDITIONS),
     """Runs every condition under both controllers; writes the tables and the
     figures and returns the rows."""
     runs: dict = {}
-    rows = [study_row(c, k, base, runs) for c in conditions for k in CONTROLLERS]
+    rows = check_claims([study_row(c, k, base, runs) for c in conditions
+                         for k in CONTROLLERS])
     write_study(rows, Path(out))
     write_study_figures(runs, rows, Path(out))
     return rows

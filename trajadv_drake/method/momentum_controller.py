@@ -94,6 +94,10 @@ class MomentumTerms:
     Sigma: np.ndarray  # nu x 6n (zero columns for inactive contacts)
     tau_model: np.ndarray  # nu
     rotations: list  # R_WC per contact
+    # The actuated joints' accelerations, vdot_s = vdot_offset + vdot_map f
+    # (nu, nu x 6n), where asked for (``calc(..., accelerations=True)``).
+    vdot_offset: np.ndarray | None = None
+    vdot_map: np.ndarray | None = None
 
 
 class MomentumDynamics:
@@ -115,10 +119,10 @@ class MomentumDynamics:
                 raise InputError(f"contacts: the plant has no frame named {c.frame!r}")
             self._frames.append(plant.GetFrameByName(c.frame))
         nv, nu = plant.num_velocities(), plant.num_actuated_dofs()
-        self.act_v, self.act_q, self._joints = [], [], []
+        self.act_v, self.act_q, self.joints = [], [], []
         for a in plant.GetJointActuatorIndices():
             joint = plant.get_joint_actuator(a).joint()
-            self._joints.append(joint)
+            self.joints.append(joint)
             if joint.num_velocities() != 1 or joint.num_positions() != 1:
                 raise InputError(f"plant: actuated joint {joint.name()!r} is not 1-dof")
             self.act_v.append(joint.velocity_start())
@@ -134,13 +138,15 @@ class MomentumDynamics:
         self._g = np.asarray(g, dtype=float)
 
     def _damping(self, ctx) -> np.ndarray:
-        return np.array([j.GetDampingVector(ctx)[0] for j in self._joints])
+        return np.array([j.GetDampingVector(ctx)[0] for j in self.joints])
 
     def calc(self, ctx, active: Sequence[bool], u0: np.ndarray,
-             external=()) -> MomentumTerms:
+             external=(), accelerations: bool = False) -> MomentumTerms:
         """The terms at ``ctx``; ``external``: ``(frame, [tau; f])`` wrenches
         known to act (world, at the frame's origin), in ``h`` and in the
-        momentum rate the contacts need not make."""
+        momentum rate the contacts need not make. ``accelerations``: also the
+        actuated joints' accelerations as an affine map of the wrenches, from
+        ``M vdot + h = B (tau_model + Sigma f) + J_c^T f``."""
         plant, W = self.plant, self.plant.world_frame()
         kV = JacobianWrtVariable.kV
         M = plant.CalcMassMatrix(ctx)
@@ -190,9 +196,20 @@ class MomentumDynamics:
         else:
             tau_model = h[s] - M_sb_Mb_inv_hb + u0
         gravity_wrench = np.concatenate([np.zeros(3), mass * self._g]) + known
-        return MomentumTerms(mass=mass, com=com, com_velocity=com_dot, momentum=momentum,
-                             gravity_wrench=gravity_wrench, A=A, Sigma=Sigma,
-                             tau_model=tau_model, rotations=rotations)
+        terms = MomentumTerms(mass=mass, com=com, com_velocity=com_dot, momentum=momentum,
+                              gravity_wrench=gravity_wrench, A=A, Sigma=Sigma,
+                              tau_model=tau_model, rotations=rotations)
+        if accelerations:
+            JcT = np.zeros((len(h), 6 * n))
+            if jac:
+                JcT[:, cols] = Jc.T
+            rhs = np.zeros((len(h), nu + 1 + 6 * n))
+            rhs[s, np.arange(nu)] = 1.0  # B
+            rhs[:, nu], rhs[:, nu + 1:] = -h, JcT
+            X = np.linalg.solve(M, rhs)[s]  # the actuated rows of M^-1 [B, -h, J_c^T]
+            terms.vdot_offset = X[:, :nu] @ tau_model + X[:, nu]
+            terms.vdot_map = X[:, :nu] @ Sigma + X[:, nu + 1:]
+        return terms
 
 
 def desired_momentum_rate(terms: MomentumTerms, gains: MomentumGains, com_reference,
@@ -233,6 +250,14 @@ class MomentumController(LeafSystem):
     next step (one plant step of computation delay); an initialization update
     gives the initial state's torques for the plant's first step.
 
+    ``joint_limits`` names the joints the QP keeps off their limits: their
+    accelerations (affine in the wrenches, ``MomentumDynamics.calc``) are
+    bounded by those that, held over ``limit_horizon`` s, bring the joint to
+    ``limit_margin`` rad inside a limit, ``vdot <= 2 (q_max - margin - q - v
+    T) / T^2`` and the same from below (an elastic row of the QP,
+    ``MomentumQP``). The plant's joint limits are hard stops: a rise that
+    runs an ankle into its stop jolts the foot on to its toe.
+
     The postural task is the authors' ``tau_0`` in the null space of
     ``Lambda`` rather than a low-weight QP task: it then cannot move the
     contacts or trade against the momentum task, and the QP keeps 6
@@ -262,7 +287,8 @@ class MomentumController(LeafSystem):
                  torque_limits=None, solver: str = "clarabel",
                  momentum_weight: float = 1.0, torque_weight: float = 1e-3,
                  wrench_regularization: float = 1e-6, pinv_damping: float = 1e-3,
-                 external_frames: Sequence[str] = ()):
+                 external_frames: Sequence[str] = (), joint_limits: Sequence[str] = (),
+                 limit_margin: float = 0.05, limit_horizon: float = 0.1):
         super().__init__()
         if not isinstance(gains, MomentumGains):
             raise InputError(f"gains must be a MomentumGains, got {type(gains).__name__}")
@@ -280,9 +306,24 @@ class MomentumController(LeafSystem):
             *(_vector(getattr(gains, k), size, f"gains.{k}") for k, size in (
                 ("kp_com", 3), ("kd_com", 3), ("kd_angular", 3), ("ki_angular", 3),
                 ("kp_posture", nu), ("kd_posture", nu))))
+        names = [j.name() for j in self._dyn.joints]
+        unknown = [j for j in joint_limits if j not in names]
+        if unknown:
+            raise InputError(f"joint_limits: no actuated joint named {unknown[0]!r}")
+        if not (np.isfinite(limit_margin) and limit_margin >= 0.0):
+            raise InputError(f"limit_margin must be >= 0 rad, got {limit_margin!r}")
+        if not (np.isfinite(limit_horizon) and limit_horizon > 0.0):
+            raise InputError(f"limit_horizon must be > 0 s, got {limit_horizon!r}")
+        self._kept = [names.index(j) for j in joint_limits]  # actuator order
+        joints = [self._dyn.joints[i] for i in self._kept]
+        self._q_limits = (
+            np.array([j.position_lower_limits()[0] for j in joints]) + limit_margin,
+            np.array([j.position_upper_limits()[0] for j in joints]) - limit_margin)
+        self._horizon = float(limit_horizon)
         self._qp = MomentumQP(contacts, nu, solver=solver, momentum_weight=momentum_weight,
                               torque_weight=torque_weight,
-                              wrench_regularization=wrench_regularization)
+                              wrench_regularization=wrench_regularization,
+                              joint_limits=len(self._kept))
         self._period = float(period)
         self._state = self.DeclareVectorInputPort("plant_state", plant.num_multibody_states())
         self._com_ref = self.DeclareVectorInputPort("com_reference", 9)
@@ -333,10 +374,17 @@ class MomentumController(LeafSystem):
         pairs = () if external is None else [
             (f, np.nan_to_num(external[6 * i:6 * i + 6], nan=0.0))
             for i, f in enumerate(self._external_frames)]
-        terms = dyn.calc(plant_context, active, u0, pairs)
+        terms = dyn.calc(plant_context, active, u0, pairs, accelerations=bool(self._kept))
         target = desired_momentum_rate(terms, gains, com_reference, integral)
+        accelerations = None
+        if self._kept:
+            k, T = self._kept, self._horizon
+            qk, vk = q[dyn.act_q][k], v[dyn.act_v][k]
+            low, high = ((2.0 / T**2) * (limit - qk - vk * T) for limit in self._q_limits)
+            accelerations = (terms.vdot_map[k], terms.vdot_offset[k], low, high)
         self._qp.update(terms.A, target - terms.gravity_wrench, terms.Sigma, terms.tau_model,
-                        terms.rotations, active, -self._tau_max, self._tau_max)
+                        terms.rotations, active, -self._tau_max, self._tau_max,
+                        accelerations)
         solution = self._qp.solve()
         tau = np.clip(terms.tau_model + terms.Sigma @ solution.wrenches,
                       -self._tau_max, self._tau_max)

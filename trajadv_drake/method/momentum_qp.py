@@ -29,6 +29,14 @@ within their limits, ``tau_min - tau_model <= Sigma f <= tau_max - tau_model``.
 If the torque limits make the problem infeasible, they are relaxed for that
 step (the caller clips the torques) and the result says so.
 
+Joint limits (``joint_limits > 0`` rows, optional): the joints' accelerations
+are affine in the wrenches too, ``vdot_s = a_0 + G f`` (``update``'s
+``accelerations``), and each kept joint's row holds ``vdot_min - a_0 <= G f
+<= vdot_max - a_0`` up to a slack ``s >= 0`` (``G f + s >= ...``, ``G f - s
+<= ...``) that costs ``w_lim |s|^2``: a limit the wrenches cannot keep
+(a joint they hardly move) costs its slack instead of making the problem
+infeasible, and one they can keep is kept.
+
 Every step only updates coefficients of the bindings made at construction
 (``UpdateCoefficients``, ``set_bounds``); the program is never rebuilt.
 """
@@ -69,16 +77,21 @@ class MomentumQP:
 
     def __init__(self, contacts: Sequence[Contact], num_torques: int, *,
                  solver: str = "clarabel", momentum_weight: float = 1.0,
-                 torque_weight: float = 1e-3, wrench_regularization: float = 1e-6):
+                 torque_weight: float = 1e-3, wrench_regularization: float = 1e-6,
+                 joint_limits: int = 0, limit_weight: float = 1e2):
         if not contacts or not all(isinstance(c, Contact) for c in contacts):
             raise InputError("contacts must be a non-empty sequence of Contact")
         if not (isinstance(num_torques, int) and num_torques > 0):
             raise InputError(f"num_torques must be a positive integer, got {num_torques!r}")
         if solver not in SOLVERS:
             raise InputError(f"solver must be one of {SOLVERS}, got {solver!r}")
+        if not (isinstance(joint_limits, int) and 0 <= joint_limits <= num_torques):
+            raise InputError(f"joint_limits must be an integer in [0, {num_torques}], "
+                             f"got {joint_limits!r}")
         for name, value in (("momentum_weight", momentum_weight),
                             ("torque_weight", torque_weight),
-                            ("wrench_regularization", wrench_regularization)):
+                            ("wrench_regularization", wrench_regularization),
+                            ("limit_weight", limit_weight)):
             if not (np.isfinite(value) and value >= 0.0):
                 raise InputError(f"{name} must be a finite number >= 0, got {value!r}")
         if momentum_weight == 0.0 and wrench_regularization == 0.0 and torque_weight == 0.0:
@@ -103,6 +116,17 @@ class MomentumQP:
             np.full(m + num_torques, np.inf), f)
         self._bounds = prog.AddBoundingBoxConstraint(
             np.full(n, -np.inf), np.full(n, np.inf), f)
+        self.joint_limits = k = joint_limits
+        if k:  # [G I; G -I] [f; s] against the kept joints' acceleration bounds
+            self._slack = slack = prog.NewContinuousVariables(k, "s")
+            prog.AddBoundingBoxConstraint(np.zeros(k), np.full(k, np.inf), slack)
+            prog.AddQuadraticCost(2.0 * float(limit_weight) * np.eye(k), np.zeros(k),
+                                  slack, is_convex=True)
+            self._limit_rows = np.zeros((2 * k, n + k))
+            self._limit_rows[:k, n:], self._limit_rows[k:, n:] = np.eye(k), -np.eye(k)
+            self._limits = prog.AddLinearConstraint(
+                self._limit_rows, np.full(2 * k, -np.inf), np.full(2 * k, np.inf),
+                np.concatenate([f, slack]))
         self._solver = ClarabelSolver() if solver == "clarabel" else OsqpSolver()
         self._options = SolverOptions()
         if solver == "clarabel":
@@ -115,7 +139,7 @@ class MomentumQP:
             for key, value in (("eps_abs", 1e-6), ("eps_rel", 1e-6),
                                ("polishing", 1), ("max_iter", 20000)):
                 self._options.SetOption(OsqpSolver.id(), key, value)
-        self._guess = np.zeros(n)
+        self._guess = np.zeros(prog.num_vars())  # the last optimum, all variables
         self._inactive = np.zeros(n, dtype=bool)
         self._lb = np.full(m + num_torques, -np.inf)
         self._ub = np.full(m + num_torques, np.inf)
@@ -131,13 +155,17 @@ class MomentumQP:
 
     def update(self, A: np.ndarray, momentum_target: np.ndarray, Sigma: np.ndarray,
                tau_model: np.ndarray, rotations: Sequence[np.ndarray],
-               active: Sequence[bool], tau_min: np.ndarray, tau_max: np.ndarray) -> None:
+               active: Sequence[bool], tau_min: np.ndarray, tau_max: np.ndarray,
+               accelerations=None) -> None:
         """Set this step's coefficients.
 
         ``A`` (6 x 6n) maps the wrenches to the rate of centroidal momentum,
         ``momentum_target = Hdot* - W_g``; ``Sigma`` (nu x 6n) and
         ``tau_model`` (nu) give ``tau``; ``rotations[i]`` is ``R_WC`` of
         contact i; ``active[i]`` whether it carries a wrench.
+        ``accelerations`` (with ``joint_limits`` rows): ``(G, a_0, vdot_min,
+        vdot_max)`` of the kept joints (``G`` k x 6n, the rest k), the
+        acceleration bounds ``+-inf`` where a joint has none.
         """
         n, nu = self.num_wrenches, self.num_torques
         w_H, w_tau, w_f = self.weights
@@ -164,6 +192,14 @@ class MomentumQP:
         self._inequalities.evaluator().UpdateCoefficients(A_rows, lb, ub)
         self._bounds.evaluator().set_bounds(lower, upper)
         self._inactive = upper == 0.0
+        if self.joint_limits:
+            G, a0, vdot_min, vdot_max = accelerations
+            k = self.joint_limits
+            self._limit_rows[:k, :n] = self._limit_rows[k:, :n] = G
+            self._limits.evaluator().UpdateCoefficients(
+                self._limit_rows,
+                np.concatenate([np.asarray(vdot_min) - a0, np.full(k, -np.inf)]),
+                np.concatenate([np.full(k, np.inf), np.asarray(vdot_max) - a0]))
 
     def solve(self) -> QPSolution:
         """Solve with this step's coefficients (torque limits relaxed if infeasible)."""
@@ -180,11 +216,12 @@ class MomentumQP:
         elapsed = time.perf_counter() - start
         success = result.is_success()
         # A failed solve keeps the last optimum (reported as not a success).
-        wrenches = result.GetSolution(self._f) if success else self._guess.copy()
-        wrenches = np.array(wrenches, dtype=float)
+        if success:
+            self._guess = np.array(result.GetSolution(), dtype=float)
+        wrenches = self._guess[:self.num_wrenches].copy()
         wrenches[self._inactive] = 0.0  # exactly, not to the solver's tolerance
         if success:
-            self._guess = wrenches
+            self._guess[:self.num_wrenches] = wrenches
         return QPSolution(wrenches=wrenches.copy(), success=success,
                           torque_limits_relaxed=relaxed, solve_time_s=elapsed,
                           status=str(result.get_solution_result()))

@@ -219,7 +219,8 @@ def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
         gains=gains or standup_gains(plant, plan.q_start, config.control_period),
         period=config.control_period, solver=solver, pinv_damping=pinv_damping,
         torque_limits=torque_limits(plant),
-        external_frames=icub_standup.HANDS if help else ()))
+        external_frames=icub_standup.HANDS if help else (),
+        joint_limits=icub_standup.LIMITED_JOINTS))
     if added is not None:  # the measured help, compensated in h and the momentum
         builder.Connect(added.measured, ctrl.GetInputPort("external_wrench"))
     # The CoM rows: x_d[4:7], xdot_d[3:6], xddot_d[3:6] plus the correction's

@@ -18,7 +18,7 @@ Written:
     its QP solve alone, median over the run, per update and per 10 ms of
     simulated time (``CONTROL_PERIOD``, 10 ms: one update);
 ``summary``
-    ``runs.standup.summarize``: stood up, the time to stand, the seat-off,
+    ``runs.standup_log.summarize``: stood up, the time to stand, the seat-off,
     the least CoP margin of a loaded foot, the largest foot slip.
 ``goals``
     closed loop >= 0.3x bare, controller < 2 ms per 10 ms, the stand-up
@@ -35,7 +35,7 @@ from pathlib import Path
 
 import numpy as np
 
-from trajadv_drake.runs import standup
+from trajadv_drake.runs import standup, standup_log
 
 _spec = importlib.util.spec_from_file_location(
     "standup_bare", Path(__file__).with_name("standup_bare.py"))
@@ -57,7 +57,7 @@ def measure(duration: float, reflected_inertia: float = 0.0) -> dict:
 
     ctrl.compute = timed
     wall = time.perf_counter()
-    log = standup.simulate(built, duration)
+    log = standup_log.simulate(built, duration)
     wall = time.perf_counter() - wall
     period = standup.CONTROL_PERIOD
     per_10ms = 0.01 / period
@@ -71,7 +71,7 @@ def measure(duration: float, reflected_inertia: float = 0.0) -> dict:
         "qp_ms_median_per_update": float(np.median(qp)),
         "control_ms_median": float(np.median(times) * per_10ms),
         "qp_ms_median": float(np.median(qp) * per_10ms),
-        "summary": standup.summarize(built, log),
+        "summary": standup_log.summarize(built, log),
     }
 
 

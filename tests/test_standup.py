@@ -190,11 +190,11 @@ def test_the_icub_stands_up_on_a_short_rise():
     some time to the end), the seat is released with most of the weight on the feet
     (65% measured), every loaded foot's CoP stays inside its sole by more than 5 mm
     and no foot slips by 5 mm (the issue's criteria; 18 mm and 0.1 mm measured)."""
-    from trajadv_drake.runs import standup
+    from trajadv_drake.runs import standup, standup_log
 
     phases = icub_standup.Phases(balance=0.3, forward=1.8, seat_off=2.3, rise=4.0)
     built = standup.build_standup(phases=phases)
-    summary = standup.summarize(built, standup.simulate(built, 5.0))
+    summary = standup_log.summarize(built, standup_log.simulate(built, 5.0))
     assert summary["error"] is None and summary["qp_failures"] == 0
     assert summary["stood_up"] and not summary["fell"], summary
     assert summary["time_to_stand_s"] < 4.5
@@ -269,7 +269,7 @@ def test_contact_load_carries_the_weight_of_the_seated_robot():
     motion), and each foot's CoP lies inside its sole's sphere polygon."""
     from pydrake.multibody.tree import PdControllerGains
 
-    from trajadv_drake.runs.standup import cop_margin
+    from trajadv_drake.runs.standup_log import cop_margin
     from trajadv_drake.world.contact_load import ContactLoad
 
     builder = DiagramBuilder()

@@ -19,7 +19,7 @@ import pytest
 
 from trajadv_drake.method.config import Config
 from trajadv_drake.robots import icub_standup
-from trajadv_drake.runs import standup
+from trajadv_drake.runs import standup, standup_log
 from trajadv_drake.runs.scenario import SensorDropout
 from trajadv_drake.runs.standup_help import Help
 from trajadv_drake.world.human import Push
@@ -32,9 +32,9 @@ ALONG = [20.0, 0.0, 20.0]  # N, world, the total on both hands: forward and up
 def _run(help=None, advances=True, duration=5.0, config=None):
     built = standup.build_standup(phases=PHASES, config=config or Config(psi_dot_upper=2.5),
                                   help=help, advances=advances)
-    log = standup.simulate(built, duration)
+    log = standup_log.simulate(built, duration)
     a = log.arrays()
-    summary = standup.summarize(built, log)
+    summary = standup_log.summarize(built, log)
     summary["advancement_s"] = float(a["psi"][-1] - a["time"][-1])
     return summary, a
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..runs import standup
+from ..runs import standup_log
 from ..runs.scenario import Scenario
 from ..runs.standup_run import StandupRun, build, finished
 from ..world.scene import new_meshcat
@@ -24,7 +24,7 @@ def standup_with_recording(scenario: Scenario) -> tuple[StandupRun, str]:
     meshcat = new_meshcat(0)
     built = build(scenario, meshcat=meshcat)
     meshcat.StartRecording(set_visualizations_while_recording=False)
-    log = standup.simulate(built, scenario.duration)
+    log = standup_log.simulate(built, scenario.duration)
     meshcat.StopRecording()
     meshcat.PublishRecording()
     return finished(scenario, built, log), meshcat.StaticHtml()

@@ -18,7 +18,7 @@ for ``duration`` and returns a ``StandupRun``, whose ``write(folder)`` gives:
     force]`` at each hand, left then right, world, Drake order; NaN: no
     reading) and ``human_power`` (N, W);
 ``summary.json``
-    ``runs.standup.summarize``'s verdict (``stood_up``, ``fell``,
+    ``runs.standup_log.summarize``'s verdict (``stood_up``, ``fell``,
     ``time_to_stand_s``, ``seat_off_s``, ``min_cop_margin_m``,
     ``max_foot_slip_m``, ``leg_torque_rms_nm``, ...), and the scenario;
 ``scenario.yaml``
@@ -35,7 +35,7 @@ import numpy as np
 
 from ..common.spatial import paper_to_drake
 from ..robots.icub_standup import Phases
-from . import standup
+from . import standup, standup_log
 from .run_log import package_versions
 from .scenario import Scenario, dump_scenario, method_config
 from .standup_help import Help
@@ -56,7 +56,7 @@ class StandupRun:
     """One stand-up's scenario, samples and verdict."""
 
     scenario: Scenario
-    log: standup.StandupLog
+    log: standup_log.StandupLog
     summary: dict
 
     def arrays(self) -> dict[str, np.ndarray]:
@@ -103,7 +103,7 @@ def build(scenario: Scenario, meshcat=None) -> standup.Standup:
         advances=scenario.controller.mode != "time", meshcat=meshcat)
 
 
-def every_run_fields(log: standup.StandupLog) -> dict:
+def every_run_fields(log: standup_log.StandupLog) -> dict:
     """The ``summary.json`` fields every run has (``run_log.RunLog``'s), of a
     stand-up: psi's lead, the CoM's tracking error, the torques, the versions."""
     a = log.arrays()
@@ -123,11 +123,11 @@ def every_run_fields(log: standup.StandupLog) -> dict:
 def run_standup(scenario: Scenario) -> StandupRun:
     """Simulates ``scenario`` (``model.robot: icub``); the run."""
     built = build(scenario)
-    log = standup.simulate(built, scenario.duration, seed=scenario.seed)
+    log = standup_log.simulate(built, scenario.duration, seed=scenario.seed)
     return finished(scenario, built, log)
 
 
 def finished(scenario: Scenario, built: standup.Standup,
-             log: standup.StandupLog) -> StandupRun:
+             log: standup_log.StandupLog) -> StandupRun:
     """The run of ``scenario`` on ``built`` that ``log`` recorded, with its summary."""
-    return StandupRun(scenario, log, every_run_fields(log) | standup.summarize(built, log))
+    return StandupRun(scenario, log, every_run_fields(log) | standup_log.summarize(built, log))

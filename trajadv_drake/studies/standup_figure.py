@@ -6,7 +6,7 @@ Six panels, time on the x axis except the soles':
 - the normal forces on the seat (both thighs) and on each foot, and their sum;
 - each foot's centre of pressure in its sole frame (x forward, y left), the
   sole's outline (the contact spheres' polygon) and the controller's CoP
-  rectangle drawn, only where the foot is loaded (``runs.standup.LOADED``);
+  rectangle drawn, only where the foot is loaded (``runs.standup_log.LOADED``);
 - the leg joints' torques, left wide and pale under right thin, a colour per joint.
 
 The seat-off (``summary["seat_off_s"]``) is a vertical line on every time
@@ -32,7 +32,7 @@ from matplotlib.patches import Rectangle
 
 from ..robots import icub_standup
 from ..robots import icub_whole_body as wb
-from ..runs.standup import LOADED
+from ..runs.standup_log import LOADED
 
 STEM = "standup"
 DPI = 110

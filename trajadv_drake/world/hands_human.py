@@ -11,7 +11,7 @@ method's ``wrench_measured_input`` of a task with those interaction frames.
   have it run ``speed`` times as fast: the frames are carried with the CoM,
   so the person's target for them is their place displaced by the CoM's
   error, ``x_h - p_com``, and the pull ``K (x_h - p_com) + D (v_h -
-  v_com)`` (``x_h``, ``v_h`` from ``SpringHuman.target``'s formula on the
+  v_com)`` (``x_h``, ``v_h`` from ``spring_human.spring_target`` on the
   CoM path) is shared equally between the frames, no torque.
 - ``AddHumanAtFrames``: the wrench held each control period (the scripted
   human's ``human_hold`` timing) and applied to the plant at the frames.
@@ -26,17 +26,16 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
-from pydrake.common.value import AbstractValue
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Frame, JacobianWrtVariable
-from pydrake.systems.framework import DiagramBuilder, LeafSystem, OutputPort, ValueProducer
+from pydrake.systems.framework import DiagramBuilder, OutputPort
 from pydrake.systems.primitives import AffineSystem, MatrixGain, Multiplexer, ZeroOrderHold
 
 from ..method.path import ReferencePath
 from .applied_force import AppliedForces
 from .ft_sensor import low_pass_gain
 from .sensor_noise import GaussianNoise
-from .spring_human import Spring, minimum_jerk
+from .spring_human import Spring, SpringPerson, holds, spring_force
 
 
 def split_wrench(builder: DiagramBuilder, wrench: OutputPort, frames: int,
@@ -48,7 +47,7 @@ def split_wrench(builder: DiagramBuilder, wrench: OutputPort, frames: int,
     return gain.get_output_port()
 
 
-class SpringPull(LeafSystem):
+class SpringPull(SpringPerson):
     """The spring person's pull on the CoM, shared between ``frames`` frames.
 
     ``plant_state`` ``[q; v]``; ``wrench`` (``6 frames``), each
@@ -65,36 +64,12 @@ class SpringPull(LeafSystem):
 
     def __init__(self, plant: MultibodyPlant, path: ReferencePath, spring: Spring,
                  frames: int):
-        super().__init__()
-        self._plant, self._path, self._frames = plant, path, frames
-        self._spring = self.DeclareAbstractParameter(AbstractValue.Make(spring))
-        self._state = self.DeclareVectorInputPort("plant_state",
-                                                  plant.num_multibody_states())
-        # The plant context for the CoM, per Context (as spring_human keeps one).
-        self._plant_context = self.DeclareCacheEntry(
-            "plant_context", ValueProducer(
-                allocate=AbstractValue.Make(plant.CreateDefaultContext()).Clone,
-                calc=self._set_plant_state),
-            prerequisites_of_calc={self._state.ticket()})
-        self.DeclareVectorOutputPort(
-            "wrench", 6 * frames, self._calc,
-            prerequisites_of_calc={self.time_ticket(), self._state.ticket(),
-                                   self.all_parameters_ticket()})
-
-    def spring(self, context) -> Spring:
-        return context.get_abstract_parameter(self._spring).get_value()
-
-    def set_spring(self, context, spring: Spring) -> None:
-        context.get_mutable_abstract_parameter(self._spring).set_value(spring)
-
-    def _set_plant_state(self, context, value):
-        self._plant.SetPositionsAndVelocities(value.get_mutable_value(),
-                                              self._state.Eval(context))
+        super().__init__(plant, path, spring, 6 * frames)
+        self._frames = frames
 
     def pull(self, spring: Spring, ctx, t: float) -> np.ndarray:
         """The person's force (3, world) at the plant state in ``ctx`` and ``t``."""
-        s = spring
-        if not s.start <= t < s.start + s.duration:
+        if not holds(spring, t):
             return np.zeros(3)
         plant = self._plant
         state = plant.GetPositionsAndVelocities(ctx)
@@ -102,21 +77,11 @@ class SpringPull(LeafSystem):
         v_com = plant.CalcJacobianCenterOfMassTranslationalVelocity(
             ctx, JacobianWrtVariable.kV, plant.world_frame(),
             plant.world_frame()) @ state[plant.num_positions():]
-        point = self._path.evaluate(s.start + s.speed * (t - s.start))
-        ramp, rate = minimum_jerk((t - s.start) / s.offset_time)
-        offset = np.asarray(s.offset, dtype=float)
-        x_h = point.position + ramp * offset
-        v_h = s.speed * point.d_psi[3:] + rate / s.offset_time * offset
-        return s.stiffness * (x_h - com) + s.damping * (v_h - v_com)
+        return spring_force(spring, self._path, t, com, v_com)
 
-    def _calc(self, context, output):
-        spring, t = self.spring(context), context.get_time()
-        if not spring.start <= t < spring.start + spring.duration:
-            force = np.zeros(3)  # the plant state is not read while nobody holds
-        else:
-            force = self.pull(spring, self._plant_context.Eval(context), t) / self._frames
-        output.SetFromVector(np.tile(np.concatenate([np.zeros(3), force]),
-                                     self._frames))
+    def _wrench_at(self, spring: Spring, plant_context, t: float) -> np.ndarray:
+        force = self.pull(spring, plant_context, t) / self._frames
+        return np.tile(np.concatenate([np.zeros(3), force]), self._frames)
 
 
 def AddHumanAtFrames(builder: DiagramBuilder, *, plant: MultibodyPlant,

@@ -20,6 +20,11 @@ position and velocity in world. Their wrench so depends on how the robot
 responds, which makes the effort of different controllers comparable. Like
 the scripted ``human.Human``, it is sampled and held every control period
 by ``human_hold`` and applied by ``human_force``.
+
+``spring_target`` and ``spring_force`` are that formula, ``SpringPerson``
+the system of any spring person (the plan a Context parameter, the plant
+state in, the wrench out); ``SpringHuman`` holds one frame, and
+``hands_human.SpringPull`` the CoM through the hands.
 """
 
 from __future__ import annotations
@@ -57,7 +62,82 @@ def minimum_jerk(tau: float) -> tuple[float, float]:
             30.0 * tau * tau * (1.0 - tau) ** 2)
 
 
-class SpringHuman(LeafSystem):
+def spring_target(spring: Spring, path: ReferencePath,
+                  t: float) -> tuple[np.ndarray, np.ndarray]:
+    """Where the person of ``spring`` wants the point on ``path`` at ``t``,
+    and how fast (m, m/s): ``x_h``, ``v_h`` of the module docstring."""
+    s = spring
+    point = path.evaluate(s.start + s.speed * (t - s.start))
+    ramp, rate = minimum_jerk((t - s.start) / s.offset_time)
+    offset = np.asarray(s.offset, dtype=float)
+    return (point.position + ramp * offset,
+            s.speed * point.d_psi[3:] + rate / s.offset_time * offset)
+
+
+def spring_force(spring: Spring, path: ReferencePath, t: float,
+                 position: np.ndarray, velocity: np.ndarray) -> np.ndarray:
+    """The pull (3, world) of the person of ``spring`` at ``t`` on a point at
+    ``position`` moving at ``velocity``: ``K (x_h - p) + D (v_h - v)``."""
+    x_h, v_h = spring_target(spring, path, t)
+    return spring.stiffness * (x_h - position) + spring.damping * (v_h - velocity)
+
+
+def holds(spring: Spring, t: float) -> bool:
+    """Whether the person of ``spring`` holds at ``t`` (``[start, start + duration)``)."""
+    return spring.start <= t < spring.start + spring.duration
+
+
+class SpringPerson(LeafSystem):
+    """What every spring person's system has: ``plant_state`` ``[q; v]`` in,
+    ``wrench`` (``size``) out, zero while nobody holds (the plant state is not
+    read then), else ``_wrench_at(spring, plant_context, t)`` of the subclass.
+
+    The person's plan is a parameter of the Context (``set_spring``), as the
+    scripted human's pushes are: one diagram serves every person. The plant
+    context for the kinematics is a cache entry, per Context (as task_space).
+    """
+
+    def __init__(self, plant: MultibodyPlant, path: ReferencePath, spring: Spring,
+                 size: int):
+        super().__init__()
+        self._plant, self._path = plant, path
+        self._spring = self.DeclareAbstractParameter(AbstractValue.Make(spring))
+        self._state = self.DeclareVectorInputPort(
+            "plant_state", plant.num_multibody_states())
+        self._plant_context = self.DeclareCacheEntry(
+            "plant_context", ValueProducer(
+                allocate=AbstractValue.Make(plant.CreateDefaultContext()).Clone,
+                calc=self._set_plant_state),
+            prerequisites_of_calc={self._state.ticket()})
+        self.DeclareVectorOutputPort(
+            "wrench", size, self._calc_wrench,
+            prerequisites_of_calc={self.time_ticket(), self._state.ticket(),
+                                   self.all_parameters_ticket()})
+
+    def spring(self, context) -> Spring:
+        """The person's plan in ``context`` (this system's)."""
+        return context.get_abstract_parameter(self._spring).get_value()
+
+    def set_spring(self, context, spring: Spring) -> None:
+        context.get_mutable_abstract_parameter(self._spring).set_value(spring)
+
+    def _wrench_at(self, spring: Spring, plant_context, t: float) -> np.ndarray:
+        raise NotImplementedError
+
+    def _set_plant_state(self, context, value):
+        self._plant.SetPositionsAndVelocities(value.get_mutable_value(),
+                                              self._state.Eval(context))
+
+    def _calc_wrench(self, context, output):
+        spring, t = self.spring(context), context.get_time()
+        if not holds(spring, t):
+            output.SetFromVector(np.zeros(output.size()))  # not holding: no kinematics
+            return
+        output.SetFromVector(self._wrench_at(
+            spring, self._plant_context.Eval(context), t))
+
+
+class SpringHuman(SpringPerson):
     """The spring-damper wrench on ``frame``, from time and the plant's state.
 
     ``plant_state`` is the plant's ``[q; v]``. ``wrench`` (6) is
@@ -75,60 +155,20 @@ class SpringHuman(LeafSystem):
 
     def __init__(self, plant: MultibodyPlant, frame: Frame,
                  path: ReferencePath, spring: Spring):
-        super().__init__()
-        self._plant, self._frame, self._path = plant, frame, path
-        # The person's plan is a parameter of the Context (``set_spring``), as
-        # the scripted human's pushes are: one diagram serves every person.
-        self._spring = self.DeclareAbstractParameter(AbstractValue.Make(spring))
-        self._state = self.DeclareVectorInputPort(
-            "plant_state", plant.num_multibody_states())
-        # The plant context for the kinematics, per Context (as task_space).
-        self._plant_context = self.DeclareCacheEntry(
-            "plant_context", ValueProducer(
-                allocate=AbstractValue.Make(plant.CreateDefaultContext()).Clone,
-                calc=self._set_plant_state),
-            prerequisites_of_calc={self._state.ticket()})
-        self.DeclareVectorOutputPort(
-            "wrench", 6, self._calc_wrench,
-            prerequisites_of_calc={self.time_ticket(), self._state.ticket(),
-                                   self.all_parameters_ticket()})
-
-    def spring(self, context) -> Spring:
-        """The person's plan in ``context`` (this system's)."""
-        return context.get_abstract_parameter(self._spring).get_value()
-
-    def set_spring(self, context, spring: Spring) -> None:
-        context.get_mutable_abstract_parameter(self._spring).set_value(spring)
+        super().__init__(plant, path, spring, 6)
+        self._frame = frame
 
     def target(self, spring: Spring, t: float) -> tuple[np.ndarray, np.ndarray]:
         """Where the person of ``spring`` wants the frame at ``t``, and how fast
         (m, m/s)."""
-        s = spring
-        point = self._path.evaluate(s.start + s.speed * (t - s.start))
-        ramp, rate = minimum_jerk((t - s.start) / s.offset_time)
-        offset = np.asarray(s.offset, dtype=float)
-        return (point.position + ramp * offset,
-                s.speed * point.d_psi[3:] + rate / s.offset_time * offset)
+        return spring_target(spring, self._path, t)
 
     def _wrench_at(self, spring: Spring, plant_context, t: float) -> np.ndarray:
         position = self._frame.CalcPoseInWorld(plant_context).translation()
         velocity = self._frame.CalcSpatialVelocityInWorld(
             plant_context).translational()
-        x_h, v_h = self.target(spring, t)
-        force = spring.stiffness * (x_h - position) + spring.damping * (v_h - velocity)
+        force = spring_force(spring, self._path, t, position, velocity)
         return np.concatenate([np.zeros(3), force])
-
-    def _set_plant_state(self, context, value):
-        self._plant.SetPositionsAndVelocities(value.get_mutable_value(),
-                                              self._state.Eval(context))
-
-    def _calc_wrench(self, context, output):
-        spring, t = self.spring(context), context.get_time()
-        if not spring.start <= t < spring.start + spring.duration:
-            output.SetFromVector(np.zeros(6))  # not holding: no kinematics
-            return
-        output.SetFromVector(self._wrench_at(
-            spring, self._plant_context.Eval(context), t))
 
 
 def AddSpringHuman(builder: DiagramBuilder, *, plant: MultibodyPlant,

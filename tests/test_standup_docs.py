@@ -11,7 +11,7 @@ from test_docs import assert_stated, block, flat, numbers, shown_as, table_rows,
 from trajadv_drake.method.contacts import Contact
 from trajadv_drake.robots import icub_seated, icub_standup
 from trajadv_drake.robots import icub_whole_body as wb
-from trajadv_drake.runs import standup, standup_log
+from trajadv_drake.runs import standup
 
 ROOT = Path(__file__).resolve().parents[1]
 PAGE = "docs/standup.md"
@@ -121,12 +121,14 @@ def test_the_damping_block_is_the_gains(built):
 
 
 def test_the_numbers_block_is_the_stored_benchmark():
+    from trajadv_drake.runs.standup_log import STAND_TOL
+
     data = stored()
     s = data["summary"]
     assert s["stood_up"] and not s["fell"] and s["qp_failures"] == 0 and s["error"] is None
     assert_stated(block(text_of(PAGE), "numbers"), [
         f"for {data['duration_s']:g} s",
-        f"within {standup_log.STAND_TOL * 1e3:g} mm of the standing CoM",
+        f"within {STAND_TOL * 1e3:g} mm of the standing CoM",
         f"from {s['time_to_stand_s']:.2f} s", f"goes at {s['seat_off_s']:.2f} s",
         f"at least {s['min_cop_margin_m'] * 1e3:.1f} mm inside",
         f"more than {s['max_foot_slip_m'] * 1e3:.2f} mm",

@@ -23,8 +23,8 @@ import numpy as np
 from pydrake.geometry import Meshcat
 from pydrake.systems.analysis import Simulator
 
+from ..runs import standup_log
 from ..runs.scenario import Scenario
-from ..runs.standup_log import STAND_TOL
 from .live import LOOK_PERIOD, run_paced
 from .standup_live_help import PageHelp, build_live
 
@@ -98,9 +98,9 @@ class StandupLiveSession:
         if off >= 0.0 and not any(what == "seat-off" for _, what in self.events):
             self._event(off, "seat-off", report)
         com = self.built.plant.CalcCenterOfMassPositionInWorld(self._plant_context)
-        standing = np.linalg.norm(com - self.built.plan.com_stand) <= STAND_TOL
+        standing = np.linalg.norm(com - self.built.plan.com_stand) <= standup_log.STAND_TOL
         if standing and not self._stood:
-            self._event(t, f"standing (the CoM within {STAND_TOL * 1e3:g} mm of "
+            self._event(t, f"standing (the CoM within {standup_log.STAND_TOL * 1e3:g} mm of "
                         "the standing CoM)", report)
             self._stood = True
 

@@ -12,6 +12,7 @@ from trajadv_drake.method.contacts import Contact
 from trajadv_drake.robots import icub_seated, icub_standup
 from trajadv_drake.robots import icub_whole_body as wb
 from trajadv_drake.runs import standup
+from trajadv_drake.runs.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 PAGE = "docs/standup.md"
@@ -219,9 +220,9 @@ def test_the_help_design_block_is_the_code():
     hands = 2
     assert_stated(block(text_of(PAGE), "help-design"), [
         f"at most {icub_standup.MAX_HELP:g} N", f"the {6 * hands} values",
-        "the authors' 2.5", "`scenarios/standup.yaml` keeps 1"])
+        "the authors' 2.5", "which `scenarios/standup.yaml` has too"])
     assert all("psi_dot_upper: 2.5" in keys for keys in CONTROLLERS.values())
-    assert "psi_dot_upper: 1.0" in text_of("scenarios/standup.yaml")
+    assert load_scenario(ROOT / "scenarios" / "standup.yaml").psi_dot_upper == 2.5
 
 
 def _study_rows() -> dict:

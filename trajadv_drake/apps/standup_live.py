@@ -25,8 +25,9 @@ from pydrake.systems.analysis import Simulator
 
 from ..runs import standup
 from ..runs.scenario import Scenario
+from ..runs.standup_run import build
 from .live import LOOK_PERIOD, run_paced
-from .standup_live_help import PageHelp, build_live
+from .standup_live_help import PageHelp
 
 
 class StandupLiveSession:
@@ -39,7 +40,7 @@ class StandupLiveSession:
     def __init__(self, scenario: Scenario, meshcat: Meshcat, *,
                  realtime_rate: float = 1.0):
         self.meshcat = meshcat
-        self.built = build_live(scenario, meshcat=meshcat)
+        self.built = build(scenario, meshcat, scripted_help=True)
         self._period = scenario.control_period
         self._steps_per_look = max(1, round(LOOK_PERIOD / self._period))
         self.simulator = Simulator(self.built.diagram)

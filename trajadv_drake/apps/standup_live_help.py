@@ -1,9 +1,9 @@
 """A helper at the stand-up's hands from the ``trajadv live`` page.
 
-``build_live(scenario, meshcat)`` is the scenario's stand-up (as
-``standup_run.build``) with a scripted helper at the hands even when the
-scenario has none (no pushes yet; the hands' sensor is the scenario's), so
-that the page can add pulls. ``PageHelp`` puts the buttons on the page:
+The live stand-up is ``standup_run.build(scenario, meshcat,
+scripted_help=True)``: a scripted helper at the hands even when the scenario
+has none (no pushes yet; the hands' sensor is the scenario's), so that the
+page can add pulls. ``PageHelp`` puts the buttons on the page:
 
 - ``HELP_BUTTON``: a pull of ``HELP_FORCE`` (both hands together, half each,
   world: forward and up, the study's ``help``) for ``PULL_DURATION`` s from
@@ -15,18 +15,27 @@ Each pull is added to the helper's pushes in the Context
 pull from the page at ``t`` is the scripted run with a ``wrenches`` entry
 starting at ``t``. With ``human.model: spring`` the person is the spring
 and the page has no buttons.
+
+The hands are never pulled harder than ``icub_standup.MAX_HELP``, the most a
+helper may pull (a scenario's wrench above it is refused): a click whose
+pull, with the peaks of the helper's pushes it overlaps in time (the
+scenario's and the page's, Help and Oppose alike), would add to more than
+``MAX_HELP`` is not added, and the line the click prints says so. The sum of
+the peaks bounds the total force at every instant, so clicks in a row are
+refused a little before the pulls' overlapping ``sin^2`` profiles would reach
+``MAX_HELP``.
 """
 
 from __future__ import annotations
 
+import math
 import sys
 
-from ..common.spatial import paper_to_drake
-from ..robots.icub_standup import Phases
+import numpy as np
+
+from ..robots.icub_standup import MAX_HELP
 from ..runs import standup
-from ..runs.scenario import Scenario, WrenchPulse, method_config
-from ..runs.standup_help import Help
-from ..runs.standup_run import help_of
+from ..runs.scenario import WrenchPulse
 from ..runs.station import pushes
 from ..world.human import Human
 
@@ -35,28 +44,6 @@ OPPOSE_BUTTON = "Oppose (pull the hands back and down)"
 HELP_FORCE = (20.0, 0.0, 20.0)  # N, world, both hands together
 PULL_DURATION = 3.0  # s
 PULLS = {HELP_BUTTON: HELP_FORCE, OPPOSE_BUTTON: tuple(-f for f in HELP_FORCE)}
-
-
-def page_help(scenario: Scenario) -> Help:
-    """The scenario's helper, or a scripted one with no pushes yet."""
-    help = help_of(scenario)
-    if help is not None:
-        return help
-    sensor = scenario.sensor
-    return Help(pushes=[], ideal=sensor.kind == "ideal",
-                noise_std=paper_to_drake(sensor.noise_std), bias=paper_to_drake(sensor.bias),
-                cutoff=sensor.cutoff, dropouts=list(sensor.dropouts))
-
-
-def build_live(scenario: Scenario, meshcat=None) -> standup.Standup:
-    """The scenario's stand-up with ``page_help``'s helper (drawn on ``meshcat``)."""
-    s = scenario.standup
-    return standup.build_standup(
-        s.seat_height, phases=Phases.of(s.start, s.rise_time),
-        control_period=scenario.control_period,
-        reflected_inertia=s.reflected_inertia, time_step=scenario.plant_time_step,
-        config=method_config(scenario), help=page_help(scenario),
-        advances=scenario.controller.mode != "time", meshcat=meshcat)
 
 
 class PageHelp:
@@ -81,24 +68,44 @@ class PageHelp:
             return None
         return cls(meshcat, human, human.GetMyMutableContextFromRoot(root_context))
 
-    def pull(self, force, start: float) -> None:
-        """Adds a ``PULL_DURATION`` s pull of ``force`` (N, world) from ``start``."""
-        pulse = WrenchPulse(start=start, duration=PULL_DURATION,
-                            wrench=[float(f) for f in force] + [0.0, 0.0, 0.0])
-        self._human.set_pushes(self._context, (
-            *self._human.pushes(self._context), *pushes([pulse])))
-        self.pulls.append((start, pulse.wrench[:3]))
+    def _overlapping_peak(self, start: float, duration: float) -> float:
+        """The summed peak forces (N) of the helper's pushes that act at some
+        time in ``(start, start + duration)``."""
+        return sum(float(np.linalg.norm(p.wrench[3:]))
+                   for p in self._human.pushes(self._context)
+                   if p.start < start + duration and start < p.start + p.duration)
+
+    def pull(self, force, start: float) -> float:
+        """Adds a ``PULL_DURATION`` s pull of ``force`` (N, world) from
+        ``start`` unless, with the peaks of the pushes it overlaps, it would
+        pull more than ``MAX_HELP``; that total (N)."""
+        force = [float(f) for f in force]
+        total = self._overlapping_peak(start, PULL_DURATION) + math.hypot(*force)
+        if total <= MAX_HELP:
+            pulse = WrenchPulse(start=start, duration=PULL_DURATION,
+                                wrench=force + [0.0, 0.0, 0.0])
+            self._human.set_pushes(self._context, (
+                *self._human.pushes(self._context), *pushes([pulse])))
+            self.pulls.append((start, force))
+        return total
 
     def read_page(self, t: float, *, report=sys.stdout) -> int:
-        """Takes the page's new clicks as pulls from ``t``; how many."""
+        """Takes the page's new clicks as pulls from ``t`` (each added or
+        refused, and reported); how many clicks."""
         new = 0
         for name, force in PULLS.items():
             clicks = self.meshcat.GetButtonClicks(name)
+            what = (f"{name.split(' ')[0].lower()} pull [{force[0]:g}, {force[1]:g}, "
+                    f"{force[2]:g}] N")
             for _ in range(clicks - self._clicks[name]):
-                self.pull(force, t)
-                print(f"trajadv live: {name.split(' ')[0].lower()} pull [{force[0]:g}, "
-                      f"{force[1]:g}, {force[2]:g}] N on the hands from t = {t:.2f} s "
-                      f"for {PULL_DURATION:g} s", file=report, flush=True)
+                total = self.pull(force, t)
+                if total <= MAX_HELP:
+                    line = f"{what} on the hands from t = {t:.2f} s for {PULL_DURATION:g} s"
+                else:
+                    line = (f"{what} at t = {t:.2f} s not added: with the pulls it "
+                            f"overlaps, {total:.0f} N, more than the {MAX_HELP:g} N "
+                            "a helper may pull")
+                print(f"trajadv live: {line}", file=report, flush=True)
             new += clicks - self._clicks[name]
             self._clicks[name] = clicks
         return new

@@ -44,7 +44,7 @@ from .station import pushes, spring_plan
 # scenarios/standup.yaml's settings: the default stand-up (a test keeps them equal).
 DEFAULT_SCENARIO = """\
 duration: 10.0
-psi_dot_upper: 1.0
+psi_dot_upper: 2.5
 control_period: 0.01
 model: {robot: icub}
 standup: {seat_height: 0.20, start: 1.0, rise_time: 6.5, reflected_inertia: 0.0}
@@ -78,12 +78,14 @@ class StandupRun:
         (folder / "scenario.yaml").write_text(text)
 
 
-def help_of(scenario: Scenario) -> Help | None:
+def help_of(scenario: Scenario, *, scripted: bool = False) -> Help | None:
     """The scenario's helper at the hands (``wrenches`` or ``human.model:
-    spring``) and the hands' reading (``sensor``), or None without one."""
+    spring``) and the hands' reading (``sensor``), or None without one;
+    with ``scripted``, a scenario without one has a scripted helper with no
+    pushes yet (the live page's pulls are added to its pushes)."""
     sensor = scenario.sensor
     spring = scenario.human.model == "spring"
-    if not (scenario.wrenches or spring):
+    if not (scenario.wrenches or spring or scripted):
         return None
     return Help(pushes=[] if spring else pushes(scenario.wrenches),
                 spring=spring_plan(scenario.human) if spring else None,
@@ -92,14 +94,17 @@ def help_of(scenario: Scenario) -> Help | None:
                 dropouts=list(sensor.dropouts))
 
 
-def build(scenario: Scenario, meshcat=None) -> standup.Standup:
-    """The scenario's stand-up (drawn on ``meshcat`` if given)."""
+def build(scenario: Scenario, meshcat=None, *, scripted_help: bool = False
+          ) -> standup.Standup:
+    """The scenario's stand-up (drawn on ``meshcat`` if given), its helper
+    ``help_of(scenario, scripted=scripted_help)``."""
     s = scenario.standup
     return standup.build_standup(
         s.seat_height, phases=Phases.of(s.start, s.rise_time),
         control_period=scenario.control_period,
         reflected_inertia=s.reflected_inertia, time_step=scenario.plant_time_step,
-        config=method_config(scenario), help=help_of(scenario),
+        config=method_config(scenario),
+        help=help_of(scenario, scripted=scripted_help),
         advances=scenario.controller.mode != "time", meshcat=meshcat)
 
 

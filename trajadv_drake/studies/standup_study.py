@@ -12,6 +12,7 @@ row per run), ``standup.md`` (the same as a table) and the figures
 from __future__ import annotations
 
 import csv
+import re
 from pathlib import Path
 
 import numpy as np
@@ -44,9 +45,10 @@ COLUMNS = ("condition", "controller", "stood_up", "time_to_stand_s", "advancemen
 def study_row(condition: str, controller: str, base: str = DEFAULT_SCENARIO,
               runs: dict | None = None) -> dict:
     """One run's row: ``condition`` under ``controller`` on the scenario ``base``
-    (YAML, without psi_dot_upper, controller or a helper); its log arrays
-    into ``runs[(condition, controller)]`` if given."""
-    base = base.replace("psi_dot_upper: 1.0\n", "")
+    (YAML without a controller or a helper; its ``psi_dot_upper`` line, if
+    any, gives way to the controller's); its log arrays into
+    ``runs[(condition, controller)]`` if given."""
+    base = re.sub(r"(?m)^psi_dot_upper:.*\n", "", base)
     scenario = load_scenario(data=base + CONTROLLERS[controller] + CONDITIONS[condition])
     run = run_standup(scenario)
     s = run.summary

@@ -18,6 +18,7 @@ and than nobody; every other run keeps psi = t and stands.
 from __future__ import annotations
 
 import csv
+import re
 from pathlib import Path
 
 import numpy as np
@@ -56,9 +57,10 @@ STILL = 1e-3  # s: psi within this of t has not advanced
 def study_row(condition: str, controller: str, base: str = DEFAULT_SCENARIO,
               runs: dict | None = None) -> dict:
     """One run's row: ``condition`` under ``controller`` on the scenario ``base``
-    (YAML, without psi_dot_upper, controller or a helper); its log arrays
-    into ``runs[(condition, controller)]`` if given."""
-    base = base.replace("psi_dot_upper: 1.0\n", "")
+    (YAML without a controller or a helper; its ``psi_dot_upper`` line, if
+    any, gives way to the controller's); its log arrays into
+    ``runs[(condition, controller)]`` if given."""
+    base = re.sub(r"(?m)^psi_dot_upper:.*\n", "", base)
     scenario = load_scenario(data=base + CONTROLLERS[controller] + CONDITIONS[condition])
     run = run_standup(scenario)
     s = run.summary

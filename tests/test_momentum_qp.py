@@ -199,6 +199,65 @@ def test_unreachable_torque_limits_are_relaxed_and_the_torques_clipped(icub):
     _check_wrenches(plant, ctx, contacts, sol.wrenches, active)
 
 
+def test_the_joint_accelerations_are_the_dynamics_affine_in_the_wrenches(icub):
+    plant, q0 = icub
+    active = np.array([True, True, False])
+    ctrl = MomentumController(plant, bench.contacts())
+    ctx, dyn = _state(plant, q0), ctrl.dynamics
+    u0 = np.random.default_rng(4).standard_normal(23)
+    terms = dyn.calc(ctx, active, u0, accelerations=True)
+    for seed in (5, 6):
+        f = 50.0 * np.random.default_rng(seed).standard_normal(18)
+        f[12:] = 0.0  # the inactive contact carries nothing
+        tau = terms.tau_model + terms.Sigma @ f
+        vdot, _, _ = _recompute(plant, ctx, bench.contacts(), tau, f)
+        assert np.allclose(terms.vdot_offset + terms.vdot_map @ f, vdot[dyn.act_v],
+                           rtol=1e-9, atol=1e-8)
+    assert dyn.calc(ctx, active, u0).vdot_map is None  # only where asked for
+
+
+def test_the_qp_keeps_a_joint_acceleration_bound_it_can_and_survives_one_it_cannot(icub):
+    plant, q0 = icub
+    active = np.array([True, True, False])
+    contacts = bench.contacts()
+    ctx = _state(plant, q0)
+    dyn = MomentumController(plant, contacts).dynamics
+    terms = dyn.calc(ctx, active, np.zeros(23), accelerations=True)
+    demand = np.array([0.0, 0.0, 0.0, 10.0, -5.0, 9.81 * terms.mass + 30.0])
+    limits = np.full(23, bench.TORQUE_LIMIT)
+
+    def solve(low, high):  # the bounds of joint j
+        qp = MomentumQP(contacts, 23, joint_limits=1)
+        qp.update(terms.A, demand, terms.Sigma, terms.tau_model, terms.rotations, active,
+                  -limits, limits, (terms.vdot_map[[j]], terms.vdot_offset[[j]],
+                                    np.array([low]), np.array([high])))
+        return qp.solve()
+
+    free = MomentumQP(contacts, 23)
+    free.update(terms.A, demand, terms.Sigma, terms.tau_model, terms.rotations, active,
+                -limits, limits)
+    f0 = free.solve().wrenches
+    vdot0 = terms.vdot_offset + terms.vdot_map @ f0
+    # The joint the wrenches move most, its acceleration bounded to half the free one's.
+    j = int(np.argmax(np.abs(terms.vdot_map).sum(axis=1)))
+    half = 0.5 * vdot0[j]
+    sol = solve(-np.inf, half) if half > 0 else solve(half, np.inf)
+    assert sol.success
+    got = terms.vdot_offset[j] + terms.vdot_map[j] @ sol.wrenches
+    assert abs(got) <= abs(half) + 1e-3 * abs(vdot0[j]), (got, half, vdot0[j])
+    _check_wrenches(plant, ctx, contacts, sol.wrenches, active)
+    # A bound the wrenches cannot keep (the joint they move least, 100 rad/s^2
+    # above its free acceleration) costs its slack, not the solve.
+    j = int(np.argmin(np.abs(terms.vdot_map).sum(axis=1)))
+    sol = solve(vdot0[j] + 100.0, np.inf)
+    assert sol.success and not sol.torque_limits_relaxed
+    _check_wrenches(plant, ctx, contacts, sol.wrenches, active)
+    with pytest.raises(InputError, match="joint_limits"):
+        MomentumQP(contacts, 23, joint_limits=24)
+    with pytest.raises(InputError, match="no actuated joint named 'nope'"):
+        MomentumController(plant, contacts, joint_limits=("nope",))
+
+
 def test_the_program_is_built_once(icub):
     plant, q0 = icub
     ctrl = MomentumController(plant, bench.contacts(), solver="osqp")

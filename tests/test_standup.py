@@ -188,13 +188,14 @@ def test_the_icub_stands_up_on_a_short_rise():
     """The whole loop (method -> adapter -> momentum QP at 10 ms -> SAP plant at 1 ms),
     phases compressed to 5 s: it stands (the CoM within 1 cm of the standing CoM from
     some time to the end), the seat is released with most of the weight on the feet
-    (65% measured), every loaded foot's CoP stays inside its sole by more than 5 mm
-    and no foot slips by 5 mm (the issue's criteria; 18 mm and 0.1 mm measured)."""
+    (64% measured), every loaded foot's CoP stays inside its sole by more than 5 mm
+    and no foot slips by 5 mm (the issue's criteria; 30 mm and 0.1 mm measured)."""
     from trajadv_drake.runs import standup, standup_log
 
     phases = icub_standup.Phases(balance=0.3, forward=1.8, seat_off=2.3, rise=4.0)
     built = standup.build_standup(phases=phases)
-    summary = standup_log.summarize(built, standup_log.simulate(built, 5.0))
+    log = standup_log.simulate(built, 5.0)
+    summary = standup_log.summarize(built, log)
     assert summary["error"] is None and summary["qp_failures"] == 0
     assert summary["stood_up"] and not summary["fell"], summary
     assert summary["time_to_stand_s"] < 4.5
@@ -205,6 +206,16 @@ def test_the_icub_stands_up_on_a_short_rise():
     assert summary["feet_load_at_seat_off"] > 0.5
     assert summary["min_cop_margin_m"] > 0.005
     assert summary["max_foot_slip_m"] < 0.005
+    # The joints the controller keeps off their stops (the hips' and ankles'
+    # pitch) stay at least half the QP's margin inside them on every sample
+    # (the bound is met over the horizon, not at each step).
+    q = log.arrays()["q"]
+    for name in icub_standup.LIMITED_JOINTS:
+        joint = built.plant.GetJointByName(name)
+        angle = q[:, joint.position_start()]
+        inside = np.minimum(angle - joint.position_lower_limits()[0],
+                            joint.position_upper_limits()[0] - angle)
+        assert inside.min() > 0.5 * built.controller.limit_margin, (name, inside.min())
 
 
 def test_the_standup_scenario_loads_and_its_errors_name_the_key():

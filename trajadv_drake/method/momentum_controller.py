@@ -320,6 +320,7 @@ class MomentumController(LeafSystem):
             np.array([j.position_lower_limits()[0] for j in joints]) + limit_margin,
             np.array([j.position_upper_limits()[0] for j in joints]) - limit_margin)
         self._horizon = float(limit_horizon)
+        self.limit_margin = float(limit_margin)  # rad, inside each kept joint's limits
         self._qp = MomentumQP(contacts, nu, solver=solver, momentum_weight=momentum_weight,
                               torque_weight=torque_weight,
                               wrench_regularization=wrench_regularization,

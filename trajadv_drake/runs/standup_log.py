@@ -40,6 +40,7 @@ class StandupLog:
     cop_local: list = field(default_factory=list)  # 2 x 2 per row, sole frames
     sole_xy: list = field(default_factory=list)  # 2 x 2 per row
     tau: list = field(default_factory=list)
+    q: list = field(default_factory=list)  # the plant's positions
     contact_wrenches: list = field(default_factory=list)
     qp_ms: list = field(default_factory=list)
     qp_ok: list = field(default_factory=list)
@@ -102,6 +103,7 @@ def simulate(standup: Standup, duration: float, *, sample: float = 0.01,
         log.cop_local.append(np.array(local))
         log.sole_xy.append(np.array(xy))
         log.tau.append(ctrl.GetOutputPort("tau").Eval(cctx))
+        log.q.append(plant.GetPositions(pctx))
         log.contact_wrenches.append(ctrl.GetOutputPort("contact_wrenches").Eval(cctx))
         info = ctrl.GetOutputPort("qp_info").Eval(cctx)
         log.qp_ok.append(info[0])

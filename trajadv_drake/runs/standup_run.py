@@ -13,7 +13,9 @@ for ``duration`` and returns a ``StandupRun``, whose ``write(folder)`` gives:
     ``foot_cop`` (N x 2 x 2, m: each foot's centre of pressure in its sole
     frame, NaN without contact), ``contact_wrenches`` (N x 24: the
     controller's wrenches ``[tau; f]`` at ``l_sole``, ``r_sole``, ``l_thigh``,
-    ``r_thigh`` contact frames, world), ``tau`` (N x 23, N m, actuator order);
+    ``r_thigh`` contact frames, world), ``tau`` (N x 23, N m, actuator order),
+    ``q`` (N x nq, the plant's positions: the base's quaternion and
+    translation, then the joints in the plant's order);
     with a helper, ``hands_applied`` and ``hands_measured`` (N x 12: ``[torque;
     force]`` at each hand, left then right, world, Drake order; NaN: no
     reading) and ``human_power`` (N, W);
@@ -65,7 +67,7 @@ class StandupRun:
                 "com_d": a["com_d"], "foot_force": a["foot_force"],
                 "seat_force": a["seat_force"],
                 "foot_cop": a["cop_local"], "contact_wrenches": a["contact_wrenches"],
-                "tau": a["tau"], "psi_dot": a["psi_dot"]} | {
+                "tau": a["tau"], "q": a["q"], "psi_dot": a["psi_dot"]} | {
                     k: a[k] for k in ("hands_applied", "hands_measured", "human_power")
                     if len(a[k])}
 

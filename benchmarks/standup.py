@@ -20,6 +20,11 @@ Written:
 ``summary``
     ``runs.standup_log.summarize``: stood up, the time to stand, the seat-off,
     the least CoP margin of a loaded foot, the largest foot slip.
+``joint_limits_control_ratio``, ``joint_limits_qp_ratio``, ``joint_limits_wall_ratio``
+    the same stand-up with the controller keeping no joint off its limits
+    (``runs.standup.build_standup(joint_limits=())``), run next: the
+    controller update's, QP's and wall time's medians with the kept joints
+    over that run's;
 ``goals``
     closed loop >= 0.3x bare, controller < 2 ms per 10 ms, the stand-up
     faster than real time: each met or NOT MET (printed too).
@@ -43,8 +48,8 @@ standup_bare = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(standup_bare)
 
 
-def measure(duration: float, reflected_inertia: float = 0.0) -> dict:
-    built = standup.build_standup(reflected_inertia=reflected_inertia)
+def measure(duration: float, reflected_inertia: float = 0.0, **build) -> dict:
+    built = standup.build_standup(reflected_inertia=reflected_inertia, **build)
     ctrl = built.controller
     times = []
     compute = ctrl.compute
@@ -84,6 +89,11 @@ def main(argv=None) -> int:
                         help="each joint's motor inertia, kg m^2 (default: none)")
     args = parser.parse_args(argv)
     result = measure(args.duration, args.reflected_inertia)
+    free = measure(args.duration, args.reflected_inertia, joint_limits=())
+    result["joint_limits_control_ratio"] = (result["control_ms_median"]
+                                            / free["control_ms_median"])
+    result["joint_limits_qp_ratio"] = result["qp_ms_median"] / free["qp_ms_median"]
+    result["joint_limits_wall_ratio"] = free["closed_loop_rtf"] / result["closed_loop_rtf"]
     bare = standup_bare.measure(duration=args.bare_duration)
     result["bare_rtf"] = bare["bare_rtf"]
     result["rtf_ratio"] = result["closed_loop_rtf"] / bare["bare_rtf"]

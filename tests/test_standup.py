@@ -206,9 +206,9 @@ def test_the_icub_stands_up_on_a_short_rise():
     assert summary["feet_load_at_seat_off"] > 0.5
     assert summary["min_cop_margin_m"] > 0.005
     assert summary["max_foot_slip_m"] < 0.005
-    # The joints the controller keeps off their stops (the hips' and ankles'
-    # pitch) stay at least half the QP's margin inside them on every sample
-    # (the bound is met over the horizon, not at each step).
+    # The joints the controller keeps off their stops (the hips' pitch, the
+    # knees, the ankles' pitch) stay at least half the QP's margin inside
+    # them on every sample (the bound is met over the horizon, not each step).
     q = log.arrays()["q"]
     for name in icub_standup.LIMITED_JOINTS:
         joint = built.plant.GetJointByName(name)

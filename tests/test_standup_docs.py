@@ -147,7 +147,7 @@ def test_the_performance_section_is_the_stored_benchmark():
     data = stored()
     page = text_of("docs/performance.md")
     rows = table_rows(block(page, "standup"))
-    assert len(rows) == 7
+    assert len(rows) == 10
     for _, key, value in rows:
         assert shown_as(data[key.strip("`")], value) == value, key
     goals = table_rows(block(page, "standup-goals"))
@@ -155,8 +155,8 @@ def test_the_performance_section_is_the_stored_benchmark():
     for goal, key, met in goals:
         assert goal == key.strip("`")
         assert met == ("yes" if data["goals"][goal] else "no"), goal
-    # "The QP is under half of the controller's update".
-    assert data["qp_ms_median"] < 0.5 * data["control_ms_median"]
+    # "The QP is about half of the controller's update".
+    assert 0.35 < data["qp_ms_median"] / data["control_ms_median"] < 0.65
     section = page[page.index("## Standing up"):page.index("## Comparing two versions")]
     text = section.replace(block(page, "standup"), " ").replace(
         block(page, "standup-goals"), " ")
@@ -213,7 +213,7 @@ def test_the_sweep_block_is_the_stored_sweep():
         f"The {rises[3]:g} s rise falls from the lowest seat",
         f"the {rises[4]:g} s rise from all but the highest",
         f"and {float(fastest['max_foot_slip_m']) * 1e3:.2f} mm of slip",
-        "(a margin under 0.1 mm)", f"in {len(edge)} runs that stand"])
+        "(a margin under 0.1 mm)", f"in {len(edge)} of the runs that stand"])
 
 
 def test_the_help_design_block_is_the_code():

@@ -46,7 +46,8 @@ def test_the_csv_has_the_documented_columns_and_the_logs_values(run_dir, capsys)
                 + [f"contact_wrenches_{c}_{p}"
                    for c in ("l_sole", "r_sole", "l_thigh", "r_thigh")
                    for p in ("tx", "ty", "tz", "fx", "fy", "fz")]
-                + [f"tau_{i}" for i in range(len(wb.ACTUATED))] + ["psi_dot"])
+                + [f"tau_{i}" for i in range(len(wb.ACTUATED))]
+                + [f"q_{i}" for i in range(7 + len(wb.ACTUATED))] + ["psi_dot"])
     assert header == expected
     values = np.array([[float(cell) for cell in row] for row in rows])
     column = {name: values[:, k] for k, name in enumerate(header)}
@@ -61,6 +62,7 @@ def test_the_csv_has_the_documented_columns_and_the_logs_values(run_dir, capsys)
                                   log["contact_wrenches"][:, 2 * 6 + 5])
     np.testing.assert_array_equal(column[f"tau_{wb.ACTUATED.index('r_knee')}"],
                                   log["tau"][:, wb.ACTUATED.index("r_knee")])
+    np.testing.assert_array_equal(column["q_6"], log["q"][:, 6])  # the base's height
     # Seated (0.1 s to the lean at 0.3 s), the seat carries most of the weight: the
     # columns are the physical ones.
     seated = slice(10, 30)

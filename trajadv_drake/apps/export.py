@@ -29,7 +29,9 @@ its sole frame, NaN without contact), ``contact_wrenches`` (``_l_sole_tx``
 ... ``_r_thigh_fz``: the controller's wrench, moment then force, N m and N,
 world axes, at each contact frame: the soles, then the thighs) and ``tau``
 (``_0`` ... ``_22``, N m, in the actuators' order: torso, left arm, right
-arm, left leg, right leg), ``psi_dot``, and with a helper ``hands_applied``
+arm, left leg, right leg), ``q`` (``_0`` ... : the plant's positions, the
+base's quaternion ``w x y z`` and position, then the joints in the plant's
+order), ``psi_dot``, and with a helper ``hands_applied``
 and ``hands_measured`` (``_l_tx`` ... ``_r_fz``: each hand's wrench, moment
 then force, world, N m and N) and ``human_power`` (W). In the ``.mat`` file ``foot_force`` and
 ``foot_cop`` keep their N x 2 x 3 and N x 2 x 2 shapes.

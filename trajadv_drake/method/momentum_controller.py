@@ -288,7 +288,7 @@ class MomentumController(LeafSystem):
                  momentum_weight: float = 1.0, torque_weight: float = 1e-3,
                  wrench_regularization: float = 1e-6, pinv_damping: float = 1e-3,
                  external_frames: Sequence[str] = (), joint_limits: Sequence[str] = (),
-                 limit_margin: float = 0.05, limit_horizon: float = 0.1):
+                 limit_margin: float = 0.05, limit_horizon: float = 0.05):
         super().__init__()
         if not isinstance(gains, MomentumGains):
             raise InputError(f"gains must be a MomentumGains, got {type(gains).__name__}")

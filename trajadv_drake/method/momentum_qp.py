@@ -33,7 +33,8 @@ Joint limits (``joint_limits > 0`` rows, optional): the joints' accelerations
 are affine in the wrenches too, ``vdot_s = a_0 + G f`` (``update``'s
 ``accelerations``), and each kept joint's row holds ``vdot_min - a_0 <= G f
 <= vdot_max - a_0`` up to a slack ``s >= 0`` (``G f + s >= ...``, ``G f - s
-<= ...``) that costs ``w_lim |s|^2``: a limit the wrenches cannot keep
+<= ...``, each row scaled to a unit ``G`` row) that costs ``w_lim |s|^2``
+(rad/s^2): a limit the wrenches cannot keep
 (a joint they hardly move) costs its slack instead of making the problem
 infeasible, and one they can keep is kept.
 
@@ -100,33 +101,29 @@ class MomentumQP:
         self.num_torques = num_torques
         self.weights = (float(momentum_weight), float(torque_weight),
                         float(wrench_regularization))
-        n = 6 * len(self.contacts)
+        n, k = 6 * len(self.contacts), joint_limits
+        self.joint_limits, self._limit_weight = k, float(limit_weight)
         self._local = [c.local_constraints() for c in self.contacts]
         self._prog = prog = MathematicalProgram()
         self._f = f = prog.NewContinuousVariables(n, "f")
-        self._cost = prog.AddQuadraticCost(np.eye(n), np.zeros(n), f, is_convex=True)
-        # One binding for all the inequality rows: the contacts' (stacked) and
-        # the torques', so each step updates one coefficient matrix.
+        # The variables: the wrenches, then a slack per kept joint (none
+        # without joint limits). One binding of each kind over all of them, so
+        # each step updates one cost, one coefficient matrix and one box.
+        x = np.concatenate([f, prog.NewContinuousVariables(k, "s")]) if k else f
+        self._cost = prog.AddQuadraticCost(np.eye(n + k), np.zeros(n + k), x, is_convex=True)
+        # The inequality rows: the contacts' (stacked), the torques', and the
+        # kept joints' [G I; G -I].
         self._rows = [len(g) for _, g in self._local]
         m = sum(self._rows)
-        self._A_rows = np.zeros((m + num_torques, n))
+        rows = m + num_torques + 2 * k
+        self._A_rows = np.zeros((rows, n + k))
+        self._A_rows[m + num_torques:m + num_torques + k, n:] = np.eye(k)
+        self._A_rows[m + num_torques + k:, n:] = -np.eye(k)
         self._ub_contacts = np.concatenate([g for _, g in self._local])
         self._inequalities = prog.AddLinearConstraint(
-            self._A_rows, np.full(m + num_torques, -np.inf),
-            np.full(m + num_torques, np.inf), f)
+            self._A_rows, np.full(rows, -np.inf), np.full(rows, np.inf), x)
         self._bounds = prog.AddBoundingBoxConstraint(
-            np.full(n, -np.inf), np.full(n, np.inf), f)
-        self.joint_limits = k = joint_limits
-        if k:  # [G I; G -I] [f; s] against the kept joints' acceleration bounds
-            self._slack = slack = prog.NewContinuousVariables(k, "s")
-            prog.AddBoundingBoxConstraint(np.zeros(k), np.full(k, np.inf), slack)
-            prog.AddQuadraticCost(2.0 * float(limit_weight) * np.eye(k), np.zeros(k),
-                                  slack, is_convex=True)
-            self._limit_rows = np.zeros((2 * k, n + k))
-            self._limit_rows[:k, n:], self._limit_rows[k:, n:] = np.eye(k), -np.eye(k)
-            self._limits = prog.AddLinearConstraint(
-                self._limit_rows, np.full(2 * k, -np.inf), np.full(2 * k, np.inf),
-                np.concatenate([f, slack]))
+            np.full(n + k, -np.inf), np.full(n + k, np.inf), x)
         self._solver = ClarabelSolver() if solver == "clarabel" else OsqpSolver()
         self._options = SolverOptions()
         if solver == "clarabel":
@@ -141,8 +138,8 @@ class MomentumQP:
                 self._options.SetOption(OsqpSolver.id(), key, value)
         self._guess = np.zeros(prog.num_vars())  # the last optimum, all variables
         self._inactive = np.zeros(n, dtype=bool)
-        self._lb = np.full(m + num_torques, -np.inf)
-        self._ub = np.full(m + num_torques, np.inf)
+        self._lb = np.full(rows, -np.inf)
+        self._ub = np.full(rows, np.inf)
 
     @property
     def num_wrenches(self) -> int:
@@ -167,39 +164,45 @@ class MomentumQP:
         vdot_max)`` of the kept joints (``G`` k x 6n, the rest k), the
         acceleration bounds ``+-inf`` where a joint has none.
         """
-        n, nu = self.num_wrenches, self.num_torques
+        n, nu, k = self.num_wrenches, self.num_torques, self.joint_limits
         w_H, w_tau, w_f = self.weights
-        # 0.5 f^T Q f + b^T f is the cost above less its constant.
-        Q = 2.0 * (w_H * A.T @ A + w_tau * Sigma.T @ Sigma + w_f * np.eye(n))
-        b = 2.0 * (-w_H * A.T @ momentum_target + w_tau * Sigma.T @ tau_model)
+        # 0.5 x^T Q x + b^T x is the cost above less its constant.
+        Q = np.zeros((n + k, n + k))
+        Q[:n, :n] = 2.0 * (w_H * A.T @ A + w_tau * Sigma.T @ Sigma + w_f * np.eye(n))
+        if k:
+            # Each kept joint's rows scaled to a unit row of G (the solver's
+            # iterations grow with badly scaled rows); its slack is then
+            # s / |G_j|, so its cost is w_lim |G_j|^2 (s / |G_j|)^2.
+            G_joints, a0, vdot_min, vdot_max = accelerations
+            scale = 1.0 / np.maximum(np.linalg.norm(G_joints, axis=1), 1e-12)
+            Q[n:, n:] = np.diag(2.0 * self._limit_weight / scale**2)
+        b = np.zeros(n + k)
+        b[:n] = 2.0 * (-w_H * A.T @ momentum_target + w_tau * Sigma.T @ tau_model)
         self._cost.evaluator().UpdateCoefficients(0.5 * (Q + Q.T), b, 0.0, True)
-        lower, upper = np.full(n, -np.inf), np.full(n, np.inf)
+        lower, upper = np.full(n + k, -np.inf), np.full(n + k, np.inf)
+        lower[n:] = 0.0  # the slacks
         A_rows, m = self._A_rows, len(self._ub_contacts)
-        ub = np.full(m + nu, np.inf)
+        lb, ub = np.full(len(A_rows), -np.inf), np.full(len(A_rows), np.inf)
         row = 0
         for i, (G, _) in enumerate(self._local):
-            k = self._rows[i]
-            A_rows[row:row + k, 6 * i:6 * i + 6] = world_constraints(G, rotations[i])
+            rows = self._rows[i]
+            A_rows[row:row + rows, 6 * i:6 * i + 6] = world_constraints(G, rotations[i])
             if active[i]:
-                ub[row:row + k] = self._ub_contacts[row:row + k]
+                ub[row:row + rows] = self._ub_contacts[row:row + rows]
             else:  # its rows relaxed, its wrench bounded to zero
                 lower[6 * i:6 * i + 6] = upper[6 * i:6 * i + 6] = 0.0
-            row += k
-        A_rows[m:] = Sigma
-        lb = np.full(m + nu, -np.inf)
-        lb[m:], ub[m:] = np.asarray(tau_min) - tau_model, np.asarray(tau_max) - tau_model
+            row += rows
+        A_rows[m:m + nu, :n] = Sigma
+        lb[m:m + nu] = np.asarray(tau_min) - tau_model
+        ub[m:m + nu] = np.asarray(tau_max) - tau_model
+        if k:
+            A_rows[m + nu:m + nu + k, :n] = A_rows[m + nu + k:, :n] = scale[:, None] * G_joints
+            lb[m + nu:m + nu + k] = scale * (np.asarray(vdot_min) - a0)
+            ub[m + nu + k:] = scale * (np.asarray(vdot_max) - a0)
         self._lb, self._ub = lb, ub
         self._inequalities.evaluator().UpdateCoefficients(A_rows, lb, ub)
         self._bounds.evaluator().set_bounds(lower, upper)
-        self._inactive = upper == 0.0
-        if self.joint_limits:
-            G, a0, vdot_min, vdot_max = accelerations
-            k = self.joint_limits
-            self._limit_rows[:k, :n] = self._limit_rows[k:, :n] = G
-            self._limits.evaluator().UpdateCoefficients(
-                self._limit_rows,
-                np.concatenate([np.asarray(vdot_min) - a0, np.full(k, -np.inf)]),
-                np.concatenate([np.full(k, np.inf), np.asarray(vdot_max) - a0]))
+        self._inactive = upper[:n] == 0.0
 
     def solve(self) -> QPSolution:
         """Solve with this step's coefficients (torque limits relaxed if infeasible)."""
@@ -208,8 +211,9 @@ class MomentumQP:
         relaxed = False
         if not result.is_success():
             relaxed = True
-            m, lb, ub = len(self._ub_contacts), self._lb.copy(), self._ub.copy()
-            lb[m:], ub[m:] = -np.inf, np.inf
+            m, nu = len(self._ub_contacts), self.num_torques
+            lb, ub = self._lb.copy(), self._ub.copy()
+            lb[m:m + nu], ub[m:m + nu] = -np.inf, np.inf
             self._inequalities.evaluator().UpdateLowerBound(lb)
             self._inequalities.evaluator().UpdateUpperBound(ub)
             result = self._solver.Solve(self._prog, self._guess, self._options)

@@ -170,7 +170,8 @@ def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
                   reflected_inertia: float = 0.0,
                   time_step: float = icub_seated.TIME_STEP,
                   config: Config | None = None, help: Help | None = None,
-                  advances: bool = True, meshcat=None) -> Standup:
+                  advances: bool = True, meshcat=None,
+                  joint_limits=icub_standup.LIMITED_JOINTS) -> Standup:
     """The stand-up's diagram (see the module docstring).
 
     With ``meshcat``, the robot, the CoM, its reference and the contact
@@ -180,6 +181,7 @@ def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
     add_reflected_inertia``): the motors' inertia, none in the model.
     ``help``: the helper at the hands (``standup_help``); none: a zero reading.
     ``Hdot*_lin += m correction_lin`` unless ``advances`` is False (psi = t).
+    ``joint_limits``: the joints the controller keeps off their limits.
     """
     phases = phases or icub_standup.Phases()
     builder = DiagramBuilder()
@@ -211,7 +213,7 @@ def build_standup(seat_height: float = icub_seated.DEFAULT_SEAT_HEIGHT, *,
         period=config.control_period, solver=solver, pinv_damping=pinv_damping,
         torque_limits=torque_limits(plant),
         external_frames=icub_standup.HANDS if help else (),
-        joint_limits=icub_standup.LIMITED_JOINTS))
+        joint_limits=joint_limits))
     if added is not None:  # the measured help, compensated in h and the momentum
         builder.Connect(added.measured, ctrl.GetInputPort("external_wrench"))
     # The CoM rows: x_d[4:7], xdot_d[3:6], xddot_d[3:6] plus the correction's

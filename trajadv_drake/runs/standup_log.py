@@ -83,7 +83,9 @@ def simulate(standup: Standup, duration: float, *, sample: float = 0.01,
             try:
                 sim.AdvanceTo(k * sample)
             except RuntimeError as error:  # the plant's solver on a non-finite torque
-                log.error = f"t = {context.get_time():.3f} s: {error}".splitlines()[0]
+                # Its first sentence: Drake's messages go on to general advice.
+                first = str(error).splitlines()[0].split(". ")[0].rstrip(".")
+                log.error = f"t = {context.get_time():.3f} s: {first}"
                 break
         log.time.append(context.get_time())
         log.com.append(plant.CalcCenterOfMassPositionInWorld(pctx))

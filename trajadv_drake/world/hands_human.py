@@ -51,7 +51,9 @@ class SpringPull(SpringPerson):
     """The spring person's pull on the CoM, shared between ``frames`` frames.
 
     ``plant_state`` ``[q; v]``; ``wrench`` (``6 frames``), each
-    ``[0; f / frames]``; zero outside ``[start, start + duration)``.
+    ``[0; f / frames]``; zero outside ``[start, start + duration)``. With
+    ``max_force`` (N), the pull's magnitude is at most that: a person's
+    strength, however stiff their grip or far the robot from where they want it.
 
     .. pydrake_system::
 
@@ -63,9 +65,9 @@ class SpringPull(SpringPerson):
     """
 
     def __init__(self, plant: MultibodyPlant, path: ReferencePath, spring: Spring,
-                 frames: int):
+                 frames: int, max_force: float = np.inf):
         super().__init__(plant, path, spring, 6 * frames)
-        self._frames = frames
+        self._frames, self._max_force = frames, float(max_force)
 
     def pull(self, spring: Spring, ctx, t: float) -> np.ndarray:
         """The person's force (3, world) at the plant state in ``ctx`` and ``t``."""
@@ -77,7 +79,9 @@ class SpringPull(SpringPerson):
         v_com = plant.CalcJacobianCenterOfMassTranslationalVelocity(
             ctx, JacobianWrtVariable.kV, plant.world_frame(),
             plant.world_frame()) @ state[plant.num_positions():]
-        return spring_force(spring, self._path, t, com, v_com)
+        force = spring_force(spring, self._path, t, com, v_com)
+        norm = np.linalg.norm(force)
+        return force * (self._max_force / norm) if norm > self._max_force else force
 
     def _wrench_at(self, spring: Spring, plant_context, t: float) -> np.ndarray:
         force = self.pull(spring, plant_context, t) / self._frames

@@ -126,6 +126,14 @@ def test_a_pull_of_1e4_n_is_refused_naming_the_key():
         load_scenario(data=base + "wrenches: [{start: 1.0, wrench: [1e4, 0, 0, 0, 0, 0]}]")
     assert "\n" not in str(error.value)
     load_scenario(data=base + "wrenches: [{start: 1.0, wrench: [20, 0, 20, 0, 0, 0]}]")
+    # Two pulls of 200 N each are allowed apart and refused where they overlap.
+    two = "wrenches: [{start: 1.0, duration: 1.0, wrench: [200, 0, 0, 0, 0, 0]}, " \
+          "{start: %s, duration: 1.0, wrench: [0, 0, 200, 0, 0, 0]}]"
+    load_scenario(data=base + two % 2.0)
+    with pytest.raises(ScenarioError, match=r"^wrenches\[0\] and the pulls it overlaps "
+                       r"must pull at most 300 N in all .*, got 400\.0$") as error:
+        load_scenario(data=base + two % 1.5)
+    assert "\n" not in str(error.value)
 
 
 def test_trajadv_run_of_a_helped_standup_logs_the_hands_and_the_work(tmp_path):

@@ -31,13 +31,11 @@ from __future__ import annotations
 import math
 import sys
 
-import numpy as np
-
 from ..robots.icub_standup import MAX_HELP
 from ..runs import standup
 from ..runs.scenario import WrenchPulse
 from ..runs.station import pushes
-from ..world.human import Human
+from ..world.human import Human, overlapping_peak
 
 HELP_BUTTON = "Help (pull the hands forward and up)"
 OPPOSE_BUTTON = "Oppose (pull the hands back and down)"
@@ -68,19 +66,14 @@ class PageHelp:
             return None
         return cls(meshcat, human, human.GetMyMutableContextFromRoot(root_context))
 
-    def _overlapping_peak(self, start: float, duration: float) -> float:
-        """The summed peak forces (N) of the helper's pushes that act at some
-        time in ``(start, start + duration)``."""
-        return sum(float(np.linalg.norm(p.wrench[3:]))
-                   for p in self._human.pushes(self._context)
-                   if p.start < start + duration and start < p.start + p.duration)
-
     def pull(self, force, start: float) -> float:
         """Adds a ``PULL_DURATION`` s pull of ``force`` (N, world) from
         ``start`` unless, with the peaks of the pushes it overlaps, it would
         pull more than ``MAX_HELP``; that total (N)."""
         force = [float(f) for f in force]
-        total = self._overlapping_peak(start, PULL_DURATION) + math.hypot(*force)
+        total = overlapping_peak([(p.start, p.duration, p.wrench[3:])
+                                  for p in self._human.pushes(self._context)],
+                                 start, PULL_DURATION) + math.hypot(*force)
         if total <= MAX_HELP:
             pulse = WrenchPulse(start=start, duration=PULL_DURATION,
                                 wrench=force + [0.0, 0.0, 0.0])

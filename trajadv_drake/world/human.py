@@ -51,6 +51,14 @@ class Push:
         return math.sin(math.pi * elapsed / self.duration) ** 2
 
 
+def overlapping_peak(pulls, start: float, duration: float) -> float:
+    """The summed peak forces (N) of ``pulls``, ``(start, duration, force)``
+    triples, that act at some time in ``(start, start + duration)``: a bound
+    on their total force over that window (each peaks at its ``force``)."""
+    return sum(float(np.linalg.norm(force)) for s, d, force in pulls
+               if s < start + duration and start < s + d)
+
+
 def wrench_at(pushes: Sequence[Push], t: float) -> np.ndarray:
     """The sum of the pushes' wrenches ``[torque; force]`` at time ``t``."""
     total = np.zeros(6)

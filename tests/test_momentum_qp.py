@@ -247,13 +247,26 @@ def test_the_qp_keeps_a_joint_acceleration_bound_it_can_and_survives_one_it_cann
     assert abs(got) <= abs(half) + 1e-3 * abs(vdot0[j]), (got, half, vdot0[j])
     _check_wrenches(plant, ctx, contacts, sol.wrenches, active)
     # A bound the wrenches cannot keep (the joint they move least, 100 rad/s^2
-    # above its free acceleration) costs its slack, not the solve.
+    # above its free acceleration) costs its slack, not the solve: the
+    # acceleration moves towards the bound, and what is missed is the slack.
     j = int(np.argmin(np.abs(terms.vdot_map).sum(axis=1)))
     sol = solve(vdot0[j] + 100.0, np.inf)
     assert sol.success and not sol.torque_limits_relaxed
     _check_wrenches(plant, ctx, contacts, sol.wrenches, active)
+    got = terms.vdot_offset[j] + terms.vdot_map[j] @ sol.wrenches
+    assert got > vdot0[j] + 1.0
+    assert sol.limit_slack == pytest.approx(vdot0[j] + 100.0 - got, rel=1e-3)
+    assert free.solve().limit_slack == 0.0
     with pytest.raises(InputError, match="joint_limits"):
         MomentumQP(contacts, 23, joint_limits=24)
+    with pytest.raises(InputError, match="accelerations must be given"):
+        MomentumQP(contacts, 23, joint_limits=1).update(
+            terms.A, demand, terms.Sigma, terms.tau_model, terms.rotations, active,
+            -limits, limits)
+    with pytest.raises(InputError, match="limit_weight"):
+        MomentumQP(contacts, 23, joint_limits=1, limit_weight=0.0)
+    with pytest.raises(InputError, match="limit_margin 2.0 rad leaves nothing"):
+        MomentumController(plant, contacts, joint_limits=("l_knee",), limit_margin=2.0)
     with pytest.raises(InputError, match="no actuated joint named 'nope'"):
         MomentumController(plant, contacts, joint_limits=("nope",))
 

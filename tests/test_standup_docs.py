@@ -261,9 +261,30 @@ def test_the_study_table_and_text_are_the_stored_study():
     assert "start: 1.0, duration: 6.0" in CONDITIONS["help"]
     assert "stiffness: 200, speed: 1.25" in CONDITIONS["spring_faster"]
     assert {row["holds"] for row in rows.values()} == {"pass"}
+    # The stored verdicts are check_claims' on the stored numbers.
+    from trajadv_drake.studies.standup_study import check_claims
+
+    typed = [{"condition": r["condition"], "controller": r["controller"],
+              "stood_up": r["stood_up"] == "True",
+              "time_to_stand_s": float(r["time_to_stand_s"]) if r["time_to_stand_s"] else None,
+              "advancement_s": float(r["advancement_s"]),
+              "leg_torque_rms_nm": float(r["leg_torque_rms_nm"])} for r in rows.values()]
+    assert [r["holds"] for r in check_claims(typed)] == [r["holds"] for r in rows.values()]
     # The claims: help advances psi and stands sooner; the others keep psi = t.
     for condition in ("oppose", "across", "noise"):
         for controller in ("advancement", "time"):
             row = rows[(condition, controller)]
             assert abs(float(row["advancement_s"])) < 1e-3 and row["stood_up"] == "True"
     assert abs(float(help_time["advancement_s"])) < 1e-3
+
+
+def test_the_study_figure_is_the_stored_study(tmp_path):
+    """``diagrams/standup_study.png`` is the summary figure of the stored rows."""
+    from trajadv_drake.studies import standup_study_figures as figures
+
+    rows = [{"condition": r["condition"], "controller": r["controller"],
+             **{k: float(r[k]) if r[k] else None
+                for k in ("time_to_stand_s", "leg_torque_rms_nm")}}
+            for r in _study_rows().values()]
+    path = figures.save_figure(figures.summary_figure(rows), tmp_path / "summary.png")
+    assert path.read_bytes() == (ROOT / "diagrams" / "standup_study.png").read_bytes()

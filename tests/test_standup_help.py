@@ -115,7 +115,8 @@ def test_a_spring_person_of_any_grip_pulls_at_most_max_help():
     pull = np.linalg.norm(a["hands_applied"][:, 3:6] + a["hands_applied"][:, 9:12], axis=1)
     assert pull.max() <= icub_standup.MAX_HELP * (1 + 1e-12)
     assert pull.max() > 0.9 * icub_standup.MAX_HELP  # the cap binds at this grip
-    assert isinstance(summary["stood_up"], bool) and "\n" not in str(summary["why_not"])
+    assert isinstance(summary["stood_up"], bool)
+    assert summary["stood_up"] or "\n" not in summary["why_not"]
 
 
 def test_a_pull_of_1e4_n_is_refused_naming_the_key():
@@ -126,14 +127,19 @@ def test_a_pull_of_1e4_n_is_refused_naming_the_key():
         load_scenario(data=base + "wrenches: [{start: 1.0, wrench: [1e4, 0, 0, 0, 0, 0]}]")
     assert "\n" not in str(error.value)
     load_scenario(data=base + "wrenches: [{start: 1.0, wrench: [20, 0, 20, 0, 0, 0]}]")
-    # Two pulls of 200 N each are allowed apart and refused where they overlap.
+    # Two pulls of 200 N each are allowed apart and refused where they overlap;
+    # three that never act all at once are allowed (at most 250 N together).
     two = "wrenches: [{start: 1.0, duration: 1.0, wrench: [200, 0, 0, 0, 0, 0]}, " \
           "{start: %s, duration: 1.0, wrench: [0, 0, 200, 0, 0, 0]}]"
     load_scenario(data=base + two % 2.0)
-    with pytest.raises(ScenarioError, match=r"^wrenches\[0\] and the pulls it overlaps "
+    with pytest.raises(ScenarioError, match=r"^wrenches\[0\] and the pulls acting with it "
                        r"must pull at most 300 N in all .*, got 400\.0$") as error:
         load_scenario(data=base + two % 1.5)
     assert "\n" not in str(error.value)
+    load_scenario(data=base + "wrenches: ["
+                  "{start: 1.0, duration: 1.0, wrench: [150, 0, 0, 0, 0, 0]}, "
+                  "{start: 1.5, duration: 1.5, wrench: [100, 0, 0, 0, 0, 0]}, "
+                  "{start: 2.5, duration: 1.0, wrench: [150, 0, 0, 0, 0, 0]}]")
 
 
 def test_trajadv_run_of_a_helped_standup_logs_the_hands_and_the_work(tmp_path):
@@ -252,5 +258,45 @@ def test_the_study_claims_fail_when_the_runs_do_not_bear_them_out():
         rows = good[:2] + [row("help", "advancement", **({"t": 6.0, "ahead": 0.8, "rms": 3.9}
                                                          | change))]
         assert check_claims(rows)[2]["holds"] == "fail", change
+    # Against nobody alone: more torque than the unhelped run fails.
+    alone = [row("normal", "advancement", t=7.0, rms=4.0),
+             row("help", "advancement", t=6.0, ahead=0.8, rms=4.2)]
+    assert check_claims(alone)[1]["holds"] == "fail"
+    # Standing where the baseline fell is standing sooner.
+    fell = [row("help", "time", stood=False, t=None, rms=9.0),
+            row("help", "advancement", t=6.0, ahead=0.8, rms=3.9)]
+    assert [r["holds"] for r in check_claims(fell)] == ["fail", "pass"]
     assert check_claims([row("oppose", "advancement", ahead=0.1)])[0]["holds"] == "fail"
     assert check_claims([row("noise", "time", stood=False)])[0]["holds"] == "fail"
+
+
+def test_the_legs_spring_person_pulls_the_baseline_over_and_advancement_goes_along():
+    """docs/standup.md's stiffer, more impatient person: ``human``'s defaults
+    (the leg's spring, wanting 1.5 times the pace) on the default plan. Under
+    ``time`` the rejected pull makes the feet slip and the robot falls; under
+    advancement it stands (a foot slips by 7.8 mm, measured)."""
+    import re
+
+    from trajadv_drake.runs.scenario import load_scenario
+    from trajadv_drake.runs.standup_run import DEFAULT_SCENARIO, run_standup
+
+    base = re.sub(r"(?m)^psi_dot_upper:.*\n", "", DEFAULT_SCENARIO)
+    person = "human: {model: spring, speed: 1.5, start: 1.0, duration: 6.0}\n"
+    runs = {mode: run_standup(load_scenario(
+        data=base + f"psi_dot_upper: 2.5\ncontroller: {{mode: {mode}}}\n" + person)).summary
+        for mode in ("advancement", "time")}
+    assert runs["time"]["fell"] and runs["time"]["why_not"].startswith("fell:")
+    assert runs["time"]["max_foot_slip_m"] > 0.1  # the feet slipped from under it
+    assert runs["advancement"]["stood_up"] and runs["advancement"]["advancement_s"] > 0.5
+    assert 0.001 < runs["advancement"]["max_foot_slip_m"] < 0.02  # several mm
+
+
+def test_a_stopped_run_reports_the_errors_first_sentence():
+    from trajadv_drake.runs.standup_log import first_sentence
+
+    assert first_sentence(RuntimeError("")) == "RuntimeError"
+    assert first_sentence(RuntimeError(
+        "The solver failed at t = 2.5 s. The typical root cause is elsewhere.\nMore.")) \
+        == "The solver failed at t = 2.5 s"
+    assert first_sentence(ValueError("a NaN, e.g. in the torques")) == \
+        "a NaN, e.g. in the torques"

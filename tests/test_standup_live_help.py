@@ -29,7 +29,7 @@ msgpack = pytest.importorskip("msgpack")
 SCENARIO = Path(__file__).resolve().parents[1] / "scenarios" / "standup.yaml"
 PULL_AT = 1.0  # s, the click at the lean; the pull starts at the next look (3 control periods on)
 START = 1.03
-END = 7.0  # s: unhelped, it stands at 6.96 s
+END = 7.0  # s: unhelped, it stands at 6.95 s
 
 
 def _click(meshcat, name: str, times: int = 1) -> None:
@@ -115,7 +115,7 @@ def test_clicks_in_a_row_never_pull_more_than_max_help():
     assert sum("on the hands from t = 0.03 s" in line for line in lines) == fit
     refused = [line for line in lines if "not added" in line]
     assert refused == [f"trajadv live: help pull [20, 0, 20] N at t = 0.03 s not added: with "
-                       f"the pulls it overlaps, {(fit + 1) * per_pull:.0f} N, more than the "
+                       f"the pulls acting with it, {(fit + 1) * per_pull:.0f} N, more than the "
                        f"{MAX_HELP:g} N a helper may pull"]
     assert page.pull(PULLS[OPPOSE_BUTTON], 1.0) > MAX_HELP  # Oppose counts too
     assert page.pull(HELP_FORCE, 0.03 + PULL_DURATION) <= MAX_HELP  # after they end

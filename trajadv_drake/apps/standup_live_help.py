@@ -18,24 +18,23 @@ and the page has no buttons.
 
 The hands are never pulled harder than ``icub_standup.MAX_HELP``, the most a
 helper may pull (a scenario's wrench above it is refused): a click whose
-pull, with the peaks of the helper's pushes it overlaps in time (the
-scenario's and the page's, Help and Oppose alike), would add to more than
-``MAX_HELP`` is not added, and the line the click prints says so. The sum of
-the peaks bounds the total force at every instant, so clicks in a row are
-refused a little before the pulls' overlapping ``sin^2`` profiles would reach
-``MAX_HELP``.
+pull, with the peaks of the helper's pushes acting at once with it
+(``human.peak_during``: the scenario's and the page's, Help and Oppose
+alike), would add to more than ``MAX_HELP`` is not added, and the line the
+click prints says so. The sum of the peaks bounds the total force at every
+instant, so clicks in a row are refused a little before the pulls'
+overlapping ``sin^2`` profiles would reach ``MAX_HELP``.
 """
 
 from __future__ import annotations
 
-import math
 import sys
 
 from ..robots.icub_standup import MAX_HELP
 from ..runs import standup
 from ..runs.scenario import WrenchPulse
 from ..runs.station import pushes
-from ..world.human import Human, overlapping_peak
+from ..world.human import Human, peak_during
 
 HELP_BUTTON = "Help (pull the hands forward and up)"
 OPPOSE_BUTTON = "Oppose (pull the hands back and down)"
@@ -71,9 +70,9 @@ class PageHelp:
         ``start`` unless, with the peaks of the pushes it overlaps, it would
         pull more than ``MAX_HELP``; that total (N)."""
         force = [float(f) for f in force]
-        total = overlapping_peak([(p.start, p.duration, p.wrench[3:])
-                                  for p in self._human.pushes(self._context)],
-                                 start, PULL_DURATION) + math.hypot(*force)
+        total = peak_during([(p.start, p.duration, p.wrench[3:])
+                             for p in self._human.pushes(self._context)]
+                            + [(start, PULL_DURATION, force)], start, PULL_DURATION)
         if total <= MAX_HELP:
             pulse = WrenchPulse(start=start, duration=PULL_DURATION,
                                 wrench=force + [0.0, 0.0, 0.0])
@@ -95,8 +94,8 @@ class PageHelp:
                 if total <= MAX_HELP:
                     line = f"{what} on the hands from t = {t:.2f} s for {PULL_DURATION:g} s"
                 else:
-                    line = (f"{what} at t = {t:.2f} s not added: with the pulls it "
-                            f"overlaps, {total:.0f} N, more than the {MAX_HELP:g} N "
+                    line = (f"{what} at t = {t:.2f} s not added: with the pulls acting "
+                            f"with it, {total:.0f} N, more than the {MAX_HELP:g} N "
                             "a helper may pull")
                 print(f"trajadv live: {line}", file=report, flush=True)
             new += clicks - self._clicks[name]

@@ -261,10 +261,11 @@ class MomentumController(LeafSystem):
     The postural task is the authors' ``tau_0`` in the null space of
     ``Lambda`` rather than a low-weight QP task: it then cannot move the
     contacts or trade against the momentum task, and the QP keeps 6
-    variables per contact. The cost minimizes the torques' norm after the
-    momentum error, the authors' choice (``momentumBasedController.m``, the
-    two-feet QP). The QP object is shared by the system's contexts; it holds
-    no state between steps but its warm start.
+    variables per contact (and a slack per kept joint). The cost minimizes
+    the torques' norm after the momentum error, the authors' choice
+    (``momentumBasedController.m``, the two-feet QP). The QP object is
+    shared by the system's contexts; it holds no state between steps but its
+    warm start.
 
     .. pydrake_system::
 
@@ -314,6 +315,12 @@ class MomentumController(LeafSystem):
             raise InputError(f"limit_margin must be >= 0 rad, got {limit_margin!r}")
         if not (np.isfinite(limit_horizon) and limit_horizon > 0.0):
             raise InputError(f"limit_horizon must be > 0 s, got {limit_horizon!r}")
+        for j in joint_limits:
+            joint = plant.GetJointByName(j)
+            span = joint.position_upper_limits()[0] - joint.position_lower_limits()[0]
+            if not 2.0 * limit_margin < span:
+                raise InputError(f"limit_margin {limit_margin!r} rad leaves nothing of "
+                                 f"{j!r}'s range ({span:.3g} rad)")
         self._kept = [names.index(j) for j in joint_limits]  # actuator order
         joints = [self._dyn.joints[i] for i in self._kept]
         self._q_limits = (

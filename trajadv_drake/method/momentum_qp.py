@@ -5,13 +5,16 @@ each ``w_i = [tau_i; f_i]`` expressed in the world at its contact frame's
 origin (6 per contact, fixed at construction). The joint torques are affine
 in them, ``tau = tau_model + Sigma f`` (eqs. 6-7 of
 ``momentumBasedController.m``, after Nava et al. 2016; the ``Sigma`` and
-``tauModel`` of it and of ``balancingControllerStandup.m``), so ``vdot`` is eliminated analytically
-and the QP stays small, as in the authors' controller.
+``tauModel`` of it and of ``balancingControllerStandup.m``), so ``vdot`` is
+eliminated analytically and the QP stays small, as in the authors'
+controller. With joint limits kept, one slack per kept joint follows the
+wrenches (below).
 
 Cost (one quadratic, the authors' two QPs of ``momentumBasedController.m``
 merged into one weighted problem)::
 
     w_H |A f - (Hdot* - W_g)|^2 + w_tau |tau_model + Sigma f|^2 + w_f |f|^2
+        (+ w_lim |s|^2 with joint limits)
 
 ``A f + W_g`` is the rate of centroidal momentum about the CoM (Drake order
 ``[angular; linear]``) for the wrenches ``f`` and the gravity wrench ``W_g``;
@@ -34,9 +37,11 @@ are affine in the wrenches too, ``vdot_s = a_0 + G f`` (``update``'s
 ``accelerations``), and each kept joint's row holds ``vdot_min - a_0 <= G f
 <= vdot_max - a_0`` up to a slack ``s >= 0`` (``G f + s >= ...``, ``G f - s
 <= ...``, each row scaled to a unit ``G`` row) that costs ``w_lim |s|^2``
-(rad/s^2): a limit the wrenches cannot keep
-(a joint they hardly move) costs its slack instead of making the problem
-infeasible, and one they can keep is kept.
+(``s`` in rad/s^2; ``QPSolution.limit_slack`` is the largest). A limit the
+wrenches cannot keep (a joint they hardly move) costs its slack, and the
+momentum error the solve trades for it at ``w_lim`` per (rad/s^2)^2 against
+``w_H`` per N^2, instead of making the problem infeasible; one they can keep
+is kept.
 
 Every step only updates coefficients of the bindings made at construction
 (``UpdateCoefficients``, ``set_bounds``); the program is never rebuilt.
@@ -69,6 +74,7 @@ class QPSolution:
     wrenches: np.ndarray = field(default_factory=lambda: np.zeros(0))  # (6 n,)
     success: bool = False
     torque_limits_relaxed: bool = False
+    limit_slack: float = 0.0  # rad/s^2, the most a kept joint's bound is missed by
     solve_time_s: float = 0.0  # the solver calls of this step, wall clock
     status: str = "not solved"
 
@@ -95,6 +101,8 @@ class MomentumQP:
                             ("limit_weight", limit_weight)):
             if not (np.isfinite(value) and value >= 0.0):
                 raise InputError(f"{name} must be a finite number >= 0, got {value!r}")
+        if joint_limits and not limit_weight > 0.0:
+            raise InputError(f"limit_weight must be > 0 with joint limits, got {limit_weight!r}")
         if momentum_weight == 0.0 and wrench_regularization == 0.0 and torque_weight == 0.0:
             raise InputError("momentum_weight, torque_weight, wrench_regularization are all 0")
         self.contacts = tuple(contacts)
@@ -137,6 +145,7 @@ class MomentumQP:
                                ("polishing", 1), ("max_iter", 20000)):
                 self._options.SetOption(OsqpSolver.id(), key, value)
         self._guess = np.zeros(prog.num_vars())  # the last optimum, all variables
+        self._scale = np.ones(k)  # the kept joints' row scales (update)
         self._inactive = np.zeros(n, dtype=bool)
         self._lb = np.full(rows, -np.inf)
         self._ub = np.full(rows, np.inf)
@@ -165,6 +174,9 @@ class MomentumQP:
         acceleration bounds ``+-inf`` where a joint has none.
         """
         n, nu, k = self.num_wrenches, self.num_torques, self.joint_limits
+        if (accelerations is None) != (k == 0):
+            raise InputError(f"accelerations must be given exactly when the QP keeps joint "
+                             f"limits (joint_limits = {k})")
         w_H, w_tau, w_f = self.weights
         # 0.5 x^T Q x + b^T x is the cost above less its constant.
         Q = np.zeros((n + k, n + k))
@@ -174,7 +186,10 @@ class MomentumQP:
             # iterations grow with badly scaled rows); its slack is then
             # s / |G_j|, so its cost is w_lim |G_j|^2 (s / |G_j|)^2.
             G_joints, a0, vdot_min, vdot_max = accelerations
-            scale = 1.0 / np.maximum(np.linalg.norm(G_joints, axis=1), 1e-12)
+            # A row the wrenches do not move is left unscaled (it costs its slack).
+            norms = np.linalg.norm(G_joints, axis=1)
+            scale = np.where(norms > 1e-9, 1.0 / np.maximum(norms, 1e-9), 1.0)
+            self._scale = scale
             Q[n:, n:] = np.diag(2.0 * self._limit_weight / scale**2)
         b = np.zeros(n + k)
         b[:n] = 2.0 * (-w_H * A.T @ momentum_target + w_tau * Sigma.T @ tau_model)
@@ -226,6 +241,8 @@ class MomentumQP:
         wrenches[self._inactive] = 0.0  # exactly, not to the solver's tolerance
         if success:
             self._guess[:self.num_wrenches] = wrenches
+        slack = self._guess[self.num_wrenches:] / self._scale if success else np.zeros(0)
         return QPSolution(wrenches=wrenches.copy(), success=success,
                           torque_limits_relaxed=relaxed, solve_time_s=elapsed,
-                          status=str(result.get_solution_result()))
+                          status=str(result.get_solution_result()),
+                          limit_slack=float(slack.max()) if slack.size else 0.0)

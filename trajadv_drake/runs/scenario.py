@@ -29,7 +29,7 @@ from ..method.config import (
 from ..method.path import ReferencePath, Sinusoid, ViaPoints
 from ..robots import icub_seated, icub_standup, registry
 from ..world.ft_sensor import reading_noise_std
-from ..world.human import overlapping_peak
+from ..world.human import peak_during
 from ..world.wrench_estimation import COMPENSATIONS
 from .scenario_yaml import ScenarioError, check_types, load_typed, parse_yaml, read_text
 
@@ -401,9 +401,9 @@ def validate(s: Scenario) -> None:
         for i, w in enumerate(s.wrenches):  # on both hands: at most the robot's weight
             _require(np.linalg.norm(w.wrench[:3]) <= icub_standup.MAX_HELP, f"wrenches[{i}]"
                      f".wrench", f"must pull at most {icub_standup.MAX_HELP:g} N", w.wrench)
-            total = overlapping_peak(pulls, w.start, w.duration)
+            total = peak_during(pulls, w.start, w.duration)
             _require(total <= icub_standup.MAX_HELP, f"wrenches[{i}]",
-                     f"and the pulls it overlaps must pull at most "
+                     f"and the pulls acting with it must pull at most "
                      f"{icub_standup.MAX_HELP:g} N in all (their peaks' sum)", round(total, 1))
         _require(s.controller.mode in ("advancement", "time"), "controller.mode",
                  "must be advancement or time for model.robot: icub", s.controller.mode)

@@ -10,6 +10,7 @@ foot, the largest foot slip.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -83,9 +84,7 @@ def simulate(standup: Standup, duration: float, *, sample: float = 0.01,
             try:
                 sim.AdvanceTo(k * sample)
             except RuntimeError as error:  # the plant's solver on a non-finite torque
-                # Its first sentence: Drake's messages go on to general advice.
-                first = str(error).splitlines()[0].split(". ")[0].rstrip(".")
-                log.error = f"t = {context.get_time():.3f} s: {first}"
+                log.error = f"t = {context.get_time():.3f} s: {first_sentence(error)}"
                 break
         log.time.append(context.get_time())
         log.com.append(plant.CalcCenterOfMassPositionInWorld(pctx))
@@ -118,6 +117,15 @@ def simulate(standup: Standup, duration: float, *, sample: float = 0.01,
     sctx = standup.seat_off.GetMyContextFromRoot(context)
     log.seat_off_time = float(standup.seat_off.GetOutputPort("seat_off_time").Eval(sctx)[0])
     return log
+
+
+def first_sentence(error: BaseException) -> str:
+    """The error's first sentence (Drake's messages go on to general advice),
+    or its type's name when it says nothing."""
+    lines = str(error).strip().splitlines()
+    if not lines:
+        return type(error).__name__
+    return re.split(r"(?<=[a-z0-9)])\.\s+(?=[A-Z])", lines[0])[0].rstrip(".")
 
 
 def _eval(port, root_context) -> np.ndarray:  # a port of a subsystem

@@ -78,14 +78,14 @@ def check_claims(rows: list[dict]) -> list[dict]:
     Along the motion under advancement: psi ahead by more than ``AHEAD`` and
     the robot standing sooner, with a lower leg-torque RMS, than the same
     condition under ``time`` and than ``normal`` under advancement (where
-    those rows are there). Every other row: psi within ``STILL`` of t, and
-    it stands.
+    those rows are there; a row that did not stand is beaten by standing).
+    Every other row: psi within ``STILL`` of t, and it stands.
     """
     by = {(r["condition"], r["controller"]): r for r in rows}
 
-    def sooner(row, other) -> bool:
-        return other is None or (
-            other["stood_up"] and row["time_to_stand_s"] < other["time_to_stand_s"]
+    def sooner(row, other) -> bool:  # standing where the other fell counts too
+        return other is None or not other["stood_up"] or (
+            row["time_to_stand_s"] < other["time_to_stand_s"]
             and row["leg_torque_rms_nm"] < other["leg_torque_rms_nm"])
 
     for row in rows:

@@ -102,7 +102,8 @@ def summary_figure(rows: Sequence[Mapping]) -> Figure:
     return fig
 
 
-def _save(fig: Figure, path: Path) -> Path:
+def save_figure(fig: Figure, path: Path) -> Path:
+    """Writes ``fig`` to ``path`` with the fixed metadata (the same figure, the same bytes)."""
     fig.savefig(path, dpi=DPI, metadata=PNG_METADATA)
     plt.close(fig)
     return path
@@ -114,6 +115,6 @@ def write_study_figures(runs: Mapping[tuple[str, str], Mapping], rows: Sequence[
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     conditions = list(dict.fromkeys(c for c, _ in runs))
-    paths = [_save(condition_figure(c, runs), out / f"standup_{c}.png") for c in conditions]
-    paths.append(_save(summary_figure(rows), out / f"{SUMMARY_STEM}.png"))
+    paths = [save_figure(condition_figure(c, runs), out / f"standup_{c}.png") for c in conditions]
+    paths.append(save_figure(summary_figure(rows), out / f"{SUMMARY_STEM}.png"))
     return paths

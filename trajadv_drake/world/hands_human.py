@@ -12,7 +12,8 @@ method's ``wrench_measured_input`` of a task with those interaction frames.
   so the person's target for them is their place displaced by the CoM's
   error, ``x_h - p_com``, and the pull ``K (x_h - p_com) + D (v_h -
   v_com)`` (``x_h``, ``v_h`` from ``spring_human.spring_target`` on the
-  CoM path) is shared equally between the frames, no torque.
+  CoM path), at most ``max_force`` in magnitude (a person's strength), is
+  shared equally between the frames, no torque.
 - ``AddHumanAtFrames``: the wrench held each control period (the scripted
   human's ``human_hold`` timing) and applied to the plant at the frames.
 - ``AddWrenchReading``: the robot's reading of a held wrench with the F/T
@@ -31,6 +32,7 @@ from pydrake.multibody.tree import Frame, JacobianWrtVariable
 from pydrake.systems.framework import DiagramBuilder, OutputPort
 from pydrake.systems.primitives import AffineSystem, MatrixGain, Multiplexer, ZeroOrderHold
 
+from ..common.errors import InputError
 from ..method.path import ReferencePath
 from .applied_force import AppliedForces
 from .ft_sensor import low_pass_gain
@@ -66,6 +68,8 @@ class SpringPull(SpringPerson):
 
     def __init__(self, plant: MultibodyPlant, path: ReferencePath, spring: Spring,
                  frames: int, max_force: float = np.inf):
+        if not float(max_force) > 0.0:
+            raise InputError(f"max_force must be > 0 N, got {max_force!r}")
         super().__init__(plant, path, spring, 6 * frames)
         self._frames, self._max_force = frames, float(max_force)
 

@@ -51,12 +51,15 @@ class Push:
         return math.sin(math.pi * elapsed / self.duration) ** 2
 
 
-def overlapping_peak(pulls, start: float, duration: float) -> float:
-    """The summed peak forces (N) of ``pulls``, ``(start, duration, force)``
-    triples, that act at some time in ``(start, start + duration)``: a bound
-    on their total force over that window (each peaks at its ``force``)."""
-    return sum(float(np.linalg.norm(force)) for s, d, force in pulls
-               if s < start + duration and start < s + d)
+def peak_during(pulls, start: float, duration: float) -> float:
+    """The most force (N) ``pulls``, ``(start, duration, force)`` triples, can
+    make together in ``[start, start + duration)``, each counted at its peak:
+    the largest sum of the peaks of the pulls acting at once there. The set
+    acting grows only where a pull starts, so the sums at ``start`` and at the
+    starts inside the window are all there is to compare."""
+    times = [start] + [s for s, _, _ in pulls if start < s < start + duration]
+    return max(sum(float(np.linalg.norm(force)) for s, d, force in pulls if s <= t < s + d)
+               for t in times)
 
 
 def wrench_at(pushes: Sequence[Push], t: float) -> np.ndarray:

@@ -35,8 +35,9 @@ CONDITIONS = {
     "help": "wrenches: [{start: 1.0, duration: 6.0, wrench: [20, 0, 20, 0, 0, 0]}]\n",
     "oppose": "wrenches: [{start: 1.0, duration: 6.0, wrench: [-20, 0, -20, 0, 0, 0]}]\n",
     "across": "wrenches: [{start: 1.0, duration: 6.0, wrench: [0, 30, 0, 0, 0, 0]}]\n",
-    # A grip of 200 N/m (the leg's 500 N/m, wanting 1.5 times the pace, pulls
-    # the robot over under both controllers: docs/standup.md).
+    # A grip of 200 N/m, under which both controllers stand, so their effort
+    # compares (the leg's 500 N/m at 1.5 times the pace pulls the `time`
+    # baseline over: docs/standup.md).
     "spring_faster": ("human: {model: spring, stiffness: 200, speed: 1.25, "
                       "start: 1.0, duration: 6.0}\n"),
     "noise": ("wrenches: [{start: 1.0, duration: 6.0, wrench: [0, 0, 0, 0, 0, 0]}]\n"

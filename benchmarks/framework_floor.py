@@ -55,15 +55,15 @@ from pydrake.systems.framework import Diagram, DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import AffineSystem, Multiplexer, ZeroOrderHold
 
 from trajadv_drake.common.spatial import paper_to_drake
-from trajadv_drake.method.controllers import (
+from trajadv_drake.method.controllers.choices import (
     REFERENCE_OUTPUTS,
     AddedController,
     ControllerChoice,
     Wiring,
 )
-from trajadv_drake.method.frame_task import FrameTask
-from trajadv_drake.method.path import PathPoint, ReferencePath
-from trajadv_drake.method.task_controller import CONTROLLER_INPUTS, TaskController
+from trajadv_drake.method.controllers.task_controller import CONTROLLER_INPUTS, TaskController
+from trajadv_drake.method.core.path import PathPoint, ReferencePath
+from trajadv_drake.method.tasks.frame_task import FrameTask
 from trajadv_drake.method.trajectory_advancement import AddTrajectoryAdvancement
 from trajadv_drake.runs.closed_loop import build_closed_loop
 from trajadv_drake.runs.logger import AddRunLogger, recorded_ports

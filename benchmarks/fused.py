@@ -38,11 +38,11 @@ from harness import KHZ, Benchmark, Measured, bare_plant, main
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
 
-from trajadv_drake.method.classifier import classify
-from trajadv_drake.method.controller import control_torques, desired_acceleration
-from trajadv_drake.method.frame_task import FrameTask
-from trajadv_drake.method.laws import advancement_rate
-from trajadv_drake.method.reference import acceleration, pose_vector, velocity
+from trajadv_drake.method.controllers.controller import control_torques, desired_acceleration
+from trajadv_drake.method.core.classifier import classify
+from trajadv_drake.method.core.laws import advancement_rate
+from trajadv_drake.method.core.reference import acceleration, pose_vector, velocity
+from trajadv_drake.method.tasks.frame_task import FrameTask
 from trajadv_drake.runs.closed_loop import closed_loop_for
 from trajadv_drake.runs.scenario import Scenario, WrenchPulse, method_config, reference_path
 from trajadv_drake.runs.station import AddStation

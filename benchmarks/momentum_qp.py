@@ -37,8 +37,8 @@ from pydrake.multibody.plant import (
 from pydrake.multibody.tree import FixedOffsetFrame
 from pydrake.systems.framework import DiagramBuilder
 
-from trajadv_drake.method.contacts import Contact
-from trajadv_drake.method.momentum_controller import MomentumController
+from trajadv_drake.method.whole_body.contacts import Contact
+from trajadv_drake.method.whole_body.momentum_controller import MomentumController
 
 SOLE = dict(x_range=(-0.04, 0.09), y_range=(-0.02, 0.02))  # CoP rectangle, inside the spheres
 SPHERE_X, SPHERE_Y, RADIUS = (-0.05, 0.10), (-0.03, 0.03), 0.002  # point contacts per sole

@@ -33,7 +33,7 @@ VARIANTS = ("seeds", "gains", "psi_dot_upper")
 
 
 def cases(variant: str, n: int, duration: float) -> dict:
-    from trajadv_drake.method.config import Gains
+    from trajadv_drake.method.core.config import Gains
     from trajadv_drake.runs.scenario import Scenario, WrenchPulse
 
     push = [WrenchPulse(start=0.1, duration=0.3, wrench=[10.0, 0, 0, 0, 0, 0])]

@@ -182,8 +182,8 @@ def test_the_arms_defaults_run_and_an_unreachable_sinusoid_says_what_passes():
     """``model: {robot: arm}`` alone brings a path within the hand's reach
     (checked over the whole default run); along x its 5 cm are not, and the
     error gives the largest amplitude there that passes, to the millimetre."""
-    from trajadv_drake.method.path import Sinusoid
-    from trajadv_drake.method.rotations import rotation_of
+    from trajadv_drake.method.core.path import Sinusoid
+    from trajadv_drake.method.core.rotations import rotation_of
     from trajadv_drake.runs.closed_loop import build_closed_loop
     from trajadv_drake.runs.reachability import (
         UnreachableError,

@@ -11,7 +11,7 @@ from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RollPitchYaw, RotationMatrix
 from pydrake.systems.framework import Diagram
 
-from trajadv_drake.method.path import PathPoint, ReferencePath
+from trajadv_drake.method.core.path import PathPoint, ReferencePath
 from trajadv_drake.robots.icub_leg import make_leg_plant
 from trajadv_drake.runs.closed_loop import build_closed_loop, simulate
 from trajadv_drake.runs.scenario import Scenario, WrenchPulse

@@ -16,7 +16,7 @@ import pytest
 import yaml
 
 from trajadv_drake.apps.cli import parser
-from trajadv_drake.method.config import Gains
+from trajadv_drake.method.core.config import Gains
 from trajadv_drake.runs.closed_loop import simulate
 from trajadv_drake.runs.scenario import (
     Scenario,

@@ -19,15 +19,15 @@ from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.multibody.tree import JacobianWrtVariable
 
 from trajadv_drake.common.errors import InputError
-from trajadv_drake.method.advancement import Advancement
-from trajadv_drake.method.classifier import Classifier
-from trajadv_drake.method.config import Gains, ImpedanceGains
-from trajadv_drake.method.controller import Controller
-from trajadv_drake.method.frame_task import FrameTask
-from trajadv_drake.method.impedance import ImpedanceController
-from trajadv_drake.method.laws import authors_rate, psi_ddot_rate
-from trajadv_drake.method.path import Sinusoid
-from trajadv_drake.method.reference import Reference
+from trajadv_drake.method.controllers.controller import Controller
+from trajadv_drake.method.controllers.impedance import ImpedanceController
+from trajadv_drake.method.core.advancement import Advancement
+from trajadv_drake.method.core.classifier import Classifier
+from trajadv_drake.method.core.config import Gains, ImpedanceGains
+from trajadv_drake.method.core.laws import authors_rate, psi_ddot_rate
+from trajadv_drake.method.core.path import Sinusoid
+from trajadv_drake.method.core.reference import Reference
+from trajadv_drake.method.tasks.frame_task import FrameTask
 from trajadv_drake.robots.icub_leg import FOOT, HOME, make_leg_plant
 from trajadv_drake.runs.closed_loop import build_closed_loop
 from trajadv_drake.runs.scenario import dump_scenario, load_scenario

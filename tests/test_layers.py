@@ -1,6 +1,7 @@
 """The package's folders are layers: a module imports only its own layer and
 those below it, no two modules import each other (directly or round a
-longer cycle), and no module is over 450 lines."""
+longer cycle), no module is over 450 lines and no library function over 60.
+Inside ``method`` its sub-packages are layers too (``METHOD_ORDER``)."""
 
 import ast
 from pathlib import Path
@@ -11,50 +12,88 @@ PACKAGE = Path(__file__).resolve().parents[1] / "trajadv_drake"
 # Lowest first; studies and sweeps are side by side (neither imports the other).
 ORDER = {"common": 0, "method": 1, "world": 2, "robots": 3, "runs": 4,
          "studies": 5, "sweeps": 5, "apps": 6}
+# method's own layers: the task protocol, the core (psi, laws, classifier,
+# reference, settings), the controllers, whole-body control, and the
+# method's builder at method's top (""), which wires them all.
+METHOD_ORDER = {"tasks": 0, "core": 1, "controllers": 2, "whole_body": 3, "": 4}
 MODULES = sorted(p for p in PACKAGE.rglob("*.py") if p.parent != PACKAGE)
+MAX_FUNCTION_LINES = 60
 
 
-def imported_layers(path: Path) -> set[str]:
-    """The layers of ``trajadv_drake`` that ``path`` imports from."""
-    layer = path.parent.name
+def absolute_imports(path: Path, root: Path = PACKAGE) -> set[tuple[str, ...]]:
+    """The dotted paths below ``root`` that ``path`` imports from, as parts."""
+    folder = list(path.parent.relative_to(root).parts)
     found = set()
     for node in ast.walk(ast.parse(path.read_text())):
         if isinstance(node, ast.ImportFrom):
-            if node.level == 1:
-                found.add(layer)
-            elif node.level == 2 and node.module:
-                found.add(node.module.split(".")[0])
-            elif node.level == 2:  # the package root: only its version
-                assert [a.name for a in node.names] == ["__version__"], path
-            elif (node.module or "").startswith("trajadv_drake."):
-                found.add(node.module.split(".")[1])
+            module = node.module.split(".") if node.module else []
+            if node.level:
+                package = folder[:len(folder) - node.level + 1] + module
+                if not package:  # the package root: only its version
+                    assert [a.name for a in node.names] == ["__version__"], path
+                    continue
+            elif module[:1] == [root.name]:
+                package = module[1:]
+            else:
+                continue
+            found.add(tuple(package))
         elif isinstance(node, ast.Import):
-            found |= {a.name.split(".")[1] for a in node.names
-                      if a.name.startswith("trajadv_drake.")}
+            found |= {tuple(a.name.split(".")[1:]) for a in node.names
+                      if a.name.startswith(root.name + ".")}
     return found
+
+
+def imported_layers(path: Path, root: Path = PACKAGE) -> set[str]:
+    """The layers of ``trajadv_drake`` that ``path`` imports from."""
+    return {parts[0] for parts in absolute_imports(path, root) if parts}
+
+
+def method_layer(parts: tuple[str, ...]) -> str:
+    """The method sub-layer of a module path below ``method`` ("" at its top)."""
+    return parts[1] if len(parts) > 2 and parts[1] in METHOD_ORDER else ""
 
 
 def test_every_module_lives_in_a_layer():
     assert {p.name for p in PACKAGE.glob("*.py")} == {"__init__.py", "__main__.py"}
-    assert {p.parent.name for p in MODULES} == set(ORDER)
+    assert {p.relative_to(PACKAGE).parts[0] for p in MODULES} == set(ORDER)
+    method = {p.relative_to(PACKAGE / "method").parts[0] for p in MODULES
+              if (PACKAGE / "method") in p.parents and p.parent != PACKAGE / "method"}
+    assert method == set(METHOD_ORDER) - {""}
 
 
-@pytest.mark.parametrize("path", MODULES, ids=lambda p: f"{p.parent.name}/{p.name}")
+@pytest.mark.parametrize("path", MODULES, ids=lambda p: "/".join(p.relative_to(PACKAGE).parts))
 def test_imports_only_go_down(path):
-    layer = path.parent.name
+    layer = path.relative_to(PACKAGE).parts[0]
     for other in imported_layers(path):
         assert other in ORDER, f"{path.name} imports an unknown layer {other!r}"
         assert ORDER[other] < ORDER[layer] or other == layer, (
             f"{layer}/{path.name} imports {other}, a layer above or beside it")
+    if layer == "method":
+        mine = method_layer(path.relative_to(PACKAGE).with_suffix("").parts)
+        for parts in absolute_imports(path):
+            if parts[:1] == ("method",):
+                other = method_layer(parts + ("x",))
+                assert METHOD_ORDER[other] <= METHOD_ORDER[mine], (
+                    f"method/{mine}/{path.name} imports method/{other}, above it")
     assert len(path.read_text().splitlines()) <= 450, f"{path.name} is over 450 lines"
 
 
+@pytest.mark.parametrize("path", MODULES, ids=lambda p: "/".join(p.relative_to(PACKAGE).parts))
+def test_no_function_is_over_sixty_lines(path):
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            lines = node.end_lineno - node.lineno + 1
+            assert lines <= MAX_FUNCTION_LINES, f"{node.name} is {lines} lines"
+
+
 def test_the_check_catches_an_import_upwards(tmp_path):
-    method = tmp_path / "method"
-    method.mkdir()
-    bad = method / "bad.py"
-    bad.write_text("from ..runs.scenario import Scenario\n")
-    assert imported_layers(bad) == {"runs"}
+    core = tmp_path / "method" / "core"
+    core.mkdir(parents=True)
+    bad = core / "bad.py"
+    bad.write_text("from ...runs.scenario import Scenario\n"
+                   "from ..whole_body.contacts import Contact\n")
+    assert imported_layers(bad, tmp_path) == {"runs", "method"}
+    assert ("method", "whole_body", "contacts") in absolute_imports(bad, tmp_path)
 
 
 def module_name(path: Path, root: Path) -> str:

@@ -143,7 +143,7 @@ def test_a_method_setting_is_declared_once_and_checked_alike_from_yaml_and_pytho
     message, whether the setting comes from a scenario's YAML or from Python."""
     import dataclasses
 
-    from trajadv_drake.method.config import MethodSettings
+    from trajadv_drake.method.core.config import MethodSettings
     from trajadv_drake.runs.scenario import load_scenario
 
     shared = {f.name: f for f in dataclasses.fields(MethodSettings)}

@@ -10,7 +10,7 @@ import pytest
 
 from trajadv_drake.apps.cli import main
 from trajadv_drake.common import processes
-from trajadv_drake.method.config import Gains
+from trajadv_drake.method.core.config import Gains
 from trajadv_drake.runs import branching, closed_loop
 from trajadv_drake.runs.closed_loop import build_closed_loop, run_on, simulate
 from trajadv_drake.runs.scenario import HumanConfig, Scenario, WrenchPulse, load_scenario

@@ -27,9 +27,9 @@ from pydrake.systems.primitives import ConstantVectorSource, TrajectorySource
 from pydrake.trajectories import PiecewisePolynomial
 
 from trajadv_drake.common.errors import InputError
-from trajadv_drake.method.contacts import Contact, centre_of_pressure, wrench_in_frame
-from trajadv_drake.method.momentum_controller import MomentumController, MomentumGains
-from trajadv_drake.method.momentum_qp import MomentumQP
+from trajadv_drake.method.whole_body.contacts import Contact, centre_of_pressure, wrench_in_frame
+from trajadv_drake.method.whole_body.momentum_controller import MomentumController, MomentumGains
+from trajadv_drake.method.whole_body.momentum_qp import MomentumQP
 
 _spec = importlib.util.spec_from_file_location(
     "momentum_qp_bench", pathlib.Path(__file__).parents[1] / "benchmarks" / "momentum_qp.py")

@@ -20,8 +20,8 @@ from pydrake.systems.primitives import ConstantVectorSource
 
 import trajadv_drake as ta
 from trajadv_drake.common.errors import InputError
-from trajadv_drake.method import laws
-from trajadv_drake.method.reference import pose_vector
+from trajadv_drake.method.core import laws
+from trajadv_drake.method.core.reference import pose_vector
 
 ARM = Path(__file__).with_name("six_joint_arm.urdf")
 HOME = [0.0, 0.5, -1.0, 0.3, 0.6, 0.2]

@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 from test_laws import kinematics
 
-from trajadv_drake.method.config import Gains
-from trajadv_drake.method.path import Sinusoid
+from trajadv_drake.method.core.config import Gains
+from trajadv_drake.method.core.path import Sinusoid
 from trajadv_drake.robots.icub_leg import FOOT, HOME, make_leg_plant
 from trajadv_drake.runs.closed_loop import simulate
 from trajadv_drake.runs.scenario import HumanConfig, Scenario, ScenarioError, load_scenario

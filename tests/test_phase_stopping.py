@@ -12,9 +12,9 @@ import pytest
 from pydrake.common.value import AbstractValue
 from test_laws import task_terms
 
-from trajadv_drake.method.advancement import Advancement
-from trajadv_drake.method.config import MethodSettings
-from trajadv_drake.method.laws import phase_stopping_rate
+from trajadv_drake.method.core.advancement import Advancement
+from trajadv_drake.method.core.config import MethodSettings
+from trajadv_drake.method.core.laws import phase_stopping_rate
 from trajadv_drake.robots.icub_leg import HOME, make_leg_plant
 from trajadv_drake.runs.closed_loop import simulate
 from trajadv_drake.runs.scenario import Scenario, ScenarioError, WrenchPulse, load_scenario

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from trajadv_drake.apps.cli import main
-from trajadv_drake.method.config import Gains
+from trajadv_drake.method.core.config import Gains
 from trajadv_drake.runs.closed_loop import simulate
 from trajadv_drake.runs.diagnostics import advancing_without_push, run_warnings
 from trajadv_drake.runs.run_log import RunLog

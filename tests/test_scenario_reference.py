@@ -44,7 +44,7 @@ def test_the_reference_names_the_files_it_is_made_from():
     (comment,) = re.findall(r"<!--(.*?)-->", markdown(), re.S)
     named = re.findall(r"trajadv_drake/[\w/]+\.py", comment)
     assert "trajadv_drake/runs/scenario.py" in named
-    assert "trajadv_drake/method/config.py" in named  # Gains, Config
+    assert "trajadv_drake/method/core/config.py" in named  # Gains, Config
     for path in named:
         assert (ROOT / path).is_file(), path
 

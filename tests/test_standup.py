@@ -21,10 +21,10 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
 from trajadv_drake.common.errors import InputError
-from trajadv_drake.method.classifier import classify
-from trajadv_drake.method.com_task import CoMTask
-from trajadv_drake.method.config import Config
-from trajadv_drake.method.minimum_jerk import MinimumJerk, MinimumJerkProfile
+from trajadv_drake.method.core.classifier import classify
+from trajadv_drake.method.core.config import Config
+from trajadv_drake.method.core.minimum_jerk import MinimumJerk, MinimumJerkProfile
+from trajadv_drake.method.tasks.com_task import CoMTask
 from trajadv_drake.method.trajectory_advancement import AddTrajectoryAdvancement
 from trajadv_drake.robots import icub_seated, icub_standup
 from trajadv_drake.runs.standup import SeatOff

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from test_docs import assert_stated, block, flat, numbers, shown_as, table_rows, text_of
 
-from trajadv_drake.method.contacts import Contact
+from trajadv_drake.method.whole_body.contacts import Contact
 from trajadv_drake.robots import icub_seated, icub_standup
 from trajadv_drake.robots import icub_whole_body as wb
 from trajadv_drake.runs import standup

@@ -17,7 +17,7 @@ import json
 import numpy as np
 import pytest
 
-from trajadv_drake.method.config import Config
+from trajadv_drake.method.core.config import Config
 from trajadv_drake.robots import icub_standup
 from trajadv_drake.runs import standup, standup_log
 from trajadv_drake.runs.scenario import SensorDropout
@@ -207,7 +207,7 @@ def test_the_momentum_controller_takes_the_measured_wrench_as_known():
     """``external_wrench`` is in the dynamics (``h - J^T w``: tau_model moves)
     and in the momentum rate the contacts need not make (``[tau + r x f; f]``
     about the CoM)."""
-    from trajadv_drake.method.momentum_controller import MomentumDynamics
+    from trajadv_drake.method.whole_body.momentum_controller import MomentumDynamics
     from trajadv_drake.robots import icub_seated
 
     plant = icub_seated.make_standup_plant()

@@ -38,16 +38,16 @@ from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import DiscreteDerivative
 
-from trajadv_drake.method.advancement import Advancement
-from trajadv_drake.method.classifier import Classifier
-from trajadv_drake.method.config import Gains
-from trajadv_drake.method.controller import Controller
-from trajadv_drake.method.frame_task import FrameTask
-from trajadv_drake.method.laws import advancement_rate
-from trajadv_drake.method.path import Sinusoid
-from trajadv_drake.method.reference import Reference
-from trajadv_drake.method.task import TaskTerms
-from trajadv_drake.method.task_space import TaskSpace
+from trajadv_drake.method.controllers.controller import Controller
+from trajadv_drake.method.core.advancement import Advancement
+from trajadv_drake.method.core.classifier import Classifier
+from trajadv_drake.method.core.config import Gains
+from trajadv_drake.method.core.laws import advancement_rate
+from trajadv_drake.method.core.path import Sinusoid
+from trajadv_drake.method.core.reference import Reference
+from trajadv_drake.method.tasks.frame_task import FrameTask
+from trajadv_drake.method.tasks.task import TaskTerms
+from trajadv_drake.method.tasks.task_space import TaskSpace
 from trajadv_drake.method.trajectory_advancement import _add_low_pass
 from trajadv_drake.robots.icub_leg import FOOT, HOME, make_leg_plant
 from trajadv_drake.runs.scenario import load_scenario

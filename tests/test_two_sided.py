@@ -10,9 +10,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from trajadv_drake.method.advancement import Advancement
-from trajadv_drake.method.classifier import classify
-from trajadv_drake.method.laws import advancement_rate, authors_rate, hindering_rate
+from trajadv_drake.method.core.advancement import Advancement
+from trajadv_drake.method.core.classifier import classify
+from trajadv_drake.method.core.laws import advancement_rate, authors_rate, hindering_rate
 from trajadv_drake.runs.closed_loop import simulate
 from trajadv_drake.runs.scenario import Scenario, ScenarioError, WrenchPulse, load_scenario
 from trajadv_drake.studies.paper import PUSH_START, REALISTIC_SENSOR

@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 from pydrake.math import RollPitchYaw, RotationMatrix
 
-from trajadv_drake.method.path import Sinusoid, ViaPoints
-from trajadv_drake.method.rotations import rotation_from_wxyz, rotation_log
+from trajadv_drake.method.core.path import Sinusoid, ViaPoints
+from trajadv_drake.method.core.rotations import rotation_from_wxyz, rotation_log
 from trajadv_drake.runs.closed_loop import build_closed_loop, simulate
 from trajadv_drake.runs.scenario import ScenarioError, load_scenario
 

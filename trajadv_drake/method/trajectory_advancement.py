@@ -60,18 +60,24 @@ from pydrake.systems.framework import Context, Diagram, DiagramBuilder, InputPor
 from pydrake.systems.primitives import DiscreteDerivative, LinearSystem
 
 from ..common.errors import InputError
-from .advancement import Advancement
-from .classifier import NOT_CONNECTED, Classifier
-from .config import STRUCTURAL_SETTINGS, Config, check_settings, structural_gains
-from .controllers import CONTROLLERS, REFERENCE_OUTPUTS, AddedController, ControllerChoice, Wiring
-from .deformation import Deformation
-from .frame_task import FrameTask
-from .laws import LAWS, Law
-from .path import ReferencePath
-from .reference import Reference
-from .task import Task
-from .task_controller import TaskController
-from .task_space import TaskSpace
+from .controllers.choices import (
+    CONTROLLERS,
+    REFERENCE_OUTPUTS,
+    AddedController,
+    ControllerChoice,
+    Wiring,
+)
+from .controllers.deformation import Deformation
+from .controllers.task_controller import TaskController
+from .core.advancement import Advancement
+from .core.classifier import NOT_CONNECTED, Classifier
+from .core.config import STRUCTURAL_SETTINGS, Config, check_settings, structural_gains
+from .core.laws import LAWS, Law
+from .core.path import ReferencePath
+from .core.reference import Reference
+from .tasks.frame_task import FrameTask
+from .tasks.task import Task
+from .tasks.task_space import TaskSpace
 
 DEFAULT = object()  # ``controller=``: the one ``config.gains.mode`` names
 

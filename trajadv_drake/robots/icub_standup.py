@@ -35,7 +35,7 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.solvers import Solve
 
 from ..common.errors import InputError
-from ..method.contacts import Contact
+from ..method.whole_body.contacts import Contact
 from . import icub_seated
 from . import icub_whole_body as wb
 

@@ -30,8 +30,8 @@ from pydrake.systems.analysis import InitializeParams, Simulator
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
 from ..common.errors import InputError
-from ..method.config import numeric_settings, structural_gains
-from ..method.path import ReferencePath
+from ..method.core.config import numeric_settings, structural_gains
+from ..method.core.path import ReferencePath
 from ..method.trajectory_advancement import AddTrajectoryAdvancement, TrajectoryAdvancement
 from ..world.spring_human import SpringHuman
 from .logger import (

@@ -29,7 +29,7 @@ from pydrake.systems.framework import DiagramBuilder, OutputPort
 from pydrake.systems.primitives import LogVectorOutput, Multiplexer
 
 from ..common.spatial import drake_to_paper
-from ..method.reference import OUTPUTS as REFERENCE_SIGNALS
+from ..method.core.reference import OUTPUTS as REFERENCE_SIGNALS
 from ..method.trajectory_advancement import TrajectoryAdvancement
 
 # The logging systems, which the diagram's pictures leave out.

@@ -37,9 +37,9 @@ from pydrake.multibody.tree import Frame, JacobianWrtVariable
 from pydrake.solvers import Solve
 
 from ..common.errors import InputError
-from ..method.config import Gains
-from ..method.controllers import CONTROLLERS
-from ..method.path import ReferencePath
+from ..method.controllers.choices import CONTROLLERS
+from ..method.core.config import Gains
+from ..method.core.path import ReferencePath
 from .scenario import reference_path
 
 MAX_STEP = 0.1  # psi between samples

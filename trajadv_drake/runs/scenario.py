@@ -19,14 +19,14 @@ from pydrake.common.yaml import yaml_dump_typed
 from pydrake.math import RollPitchYaw, RotationMatrix
 
 from ..common.settings import setting, violation
-from ..method.config import (
+from ..method.core.config import (
     Config,
     Gains,
     MethodSettings,
     control_period_violation,
     deformation_violation,
 )
-from ..method.path import ReferencePath, Sinusoid, ViaPoints
+from ..method.core.path import ReferencePath, Sinusoid, ViaPoints
 from ..robots import icub_seated, icub_standup, registry
 from ..world.ft_sensor import reading_noise_std
 from ..world.human import peak_during

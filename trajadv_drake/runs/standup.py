@@ -22,11 +22,11 @@ import numpy as np
 from pydrake.systems.framework import BasicVector, DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import Adder, ConstantVectorSource, Demultiplexer, Multiplexer
 
-from ..method.com_task import CoMTask
-from ..method.config import Config
-from ..method.minimum_jerk import MinimumJerk, MinimumJerkProfile
-from ..method.momentum_controller import MomentumController, MomentumGains
+from ..method.core.config import Config
+from ..method.core.minimum_jerk import MinimumJerk, MinimumJerkProfile
+from ..method.tasks.com_task import CoMTask
 from ..method.trajectory_advancement import AddTrajectoryAdvancement
+from ..method.whole_body.momentum_controller import MomentumController, MomentumGains
 from ..robots import icub_seated, icub_standup
 from ..robots import icub_whole_body as wb
 from ..world.contact_load import ContactLoad

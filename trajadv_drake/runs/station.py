@@ -38,7 +38,7 @@ from pydrake.multibody.tree import Frame
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder, OutputPort
 
 from ..common.spatial import paper_to_drake
-from ..method.path import ReferencePath
+from ..method.core.path import ReferencePath
 from ..robots import registry
 from ..world.ft_sensor import AddForceTorqueSensor, ForceTorqueSensor
 from ..world.human import AddHuman, Human, Push

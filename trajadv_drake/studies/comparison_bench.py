@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from ..method.laws import LAWS
+from ..method.core.laws import LAWS
 from ..runs.scenario import HumanConfig, Scenario, WrenchPulse
 from .paper import PUSH_START, REALISTIC_SENSOR, TABLE_DURATION, TABLE_I
 

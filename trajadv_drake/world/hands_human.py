@@ -33,7 +33,7 @@ from pydrake.systems.framework import DiagramBuilder, OutputPort
 from pydrake.systems.primitives import AffineSystem, MatrixGain, Multiplexer, ZeroOrderHold
 
 from ..common.errors import InputError
-from ..method.path import ReferencePath
+from ..method.core.path import ReferencePath
 from .applied_force import AppliedForces
 from .ft_sensor import low_pass_gain
 from .sensor_noise import GaussianNoise

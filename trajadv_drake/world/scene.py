@@ -43,7 +43,7 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Frame
 from pydrake.systems.framework import DiagramBuilder, LeafSystem, OutputPort
 
-from ..method.path import ReferencePath
+from ..method.core.path import ReferencePath
 
 PUBLISH_PERIOD = 1.0 / 30.0  # s: the arrows, markers and leg in the page
 FORCE_SCALE = 0.02  # m per N: a 10 N push is 20 cm long

@@ -37,7 +37,7 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Frame
 from pydrake.systems.framework import DiagramBuilder, LeafSystem, ValueProducer
 
-from ..method.path import ReferencePath
+from ..method.core.path import ReferencePath
 from .human import AddHumanHold
 
 

@@ -46,7 +46,7 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.systems.framework import LeafSystem, ValueProducer
 
-from ..common.errors import InputError
+from ...common.errors import InputError
 from .contacts import Contact
 from .momentum_qp import MomentumQP
 

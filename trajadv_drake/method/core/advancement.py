@@ -33,10 +33,10 @@ import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from ..common.errors import InputError
+from ...common.errors import InputError
+from ..tasks.task import TaskTerms
 from .config import MethodSettings
 from .laws import LAWS, Law, Step
-from .task import TaskTerms
 
 DEFAULTS = MethodSettings()
 # The numeric parameter's layout: the bounds and the regularization, then

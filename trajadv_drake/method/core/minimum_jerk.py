@@ -19,7 +19,7 @@ import bisect
 
 import numpy as np
 
-from ..common.errors import InputError
+from ...common.errors import InputError
 from .path import PathPoint, ReferencePath, _rotation
 
 

@@ -48,9 +48,9 @@ import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
 
-from ..common.errors import InputError
+from ...common.errors import InputError
+from ..tasks.task import TaskTerms
 from .config import MethodSettings
-from .task import TaskTerms
 
 NOT_CONNECTED = ("wrench_measured_input is not connected: connect the measured "
                  "wrench ([torque; force] at the task frame, 6) to it")

@@ -34,7 +34,7 @@ from pydrake.math import inv
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Frame, JacobianWrtVariable, MultibodyForces
 
-from ..common.errors import InputError
+from ...common.errors import InputError
 from .task import TaskTerms
 
 

@@ -19,7 +19,7 @@ import numpy as np
 from pydrake.math import RotationMatrix
 from pydrake.trajectories import PiecewisePolynomial, PiecewiseQuaternionSlerp
 
-from ..common.errors import InputError
+from ...common.errors import InputError
 
 AXES = {"x": 0, "y": 1, "z": 2}
 

@@ -27,8 +27,8 @@ import math
 import numpy as np
 from pydrake.math import inv
 
-from .config import Gains
-from .task import TaskTerms
+from ..core.config import Gains
+from ..tasks.task import TaskTerms
 from .task_controller import GainsController, pose_error
 
 # The gains vector's layout (a numeric parameter of the Context).

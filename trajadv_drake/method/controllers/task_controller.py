@@ -26,11 +26,11 @@ import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from ..common.errors import InputError
-from .classifier import NOT_CONNECTED
-from .config import Gains
-from .rotations import rotation_log, rotation_of
-from .task import TaskTerms
+from ...common.errors import InputError
+from ..core.classifier import NOT_CONNECTED
+from ..core.config import Gains
+from ..core.rotations import rotation_log, rotation_of
+from ..tasks.task import TaskTerms
 
 CONTROLLER_INPUTS = ("task_terms", "x_d", "xdot_d", "xddot_d", "correction",
                      "wrench_measured")

@@ -29,11 +29,11 @@ from typing import ClassVar
 import numpy as np
 from pydrake.systems.framework import DiagramBuilder, LeafSystem, OutputPort
 
-from .config import Config, deformation_violation
+from ..core.config import Config, deformation_violation
+from ..tasks.task import Task
 from .controller import Controller
 from .deformation import Deformation
 from .impedance import ImpedanceController
-from .task import Task
 
 REFERENCE_OUTPUTS = ("x_d", "xdot_d", "xddot_d")
 

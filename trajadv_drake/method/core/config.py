@@ -14,8 +14,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..common.errors import InputError
-from ..common.settings import setting, violation
+from ...common.errors import InputError
+from ...common.settings import setting, violation
 from .laws import LAWS, law_settings
 
 TASKS = ("pose", "position")

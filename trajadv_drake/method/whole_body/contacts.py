@@ -35,7 +35,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..common.errors import InputError
+from ...common.errors import InputError
 
 
 @dataclass(frozen=True)

@@ -61,7 +61,7 @@ from pydrake.solvers import (
     SolverOptions,
 )
 
-from ..common.errors import InputError
+from ...common.errors import InputError
 from .contacts import Contact, world_constraints
 
 SOLVERS = ("clarabel", "osqp")

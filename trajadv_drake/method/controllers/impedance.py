@@ -22,9 +22,9 @@ from __future__ import annotations
 import numpy as np
 from pydrake.math import inv
 
-from .config import Gains
+from ..core.config import Gains
+from ..tasks.task import TaskTerms
 from .controller import lyapunov
-from .task import TaskTerms
 from .task_controller import GainsController, pose_error
 
 # The gains vector's layout (a numeric parameter of the Context); K_P is the

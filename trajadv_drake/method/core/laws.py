@@ -42,7 +42,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from ..common.settings import setting
+from ...common.settings import setting
 
 
 def advancement_rate(xdot, d_psi_xd, *, psi_dot_upper: float,

@@ -1,0 +1,1 @@
+"""The method's core: psi and its laws, the classifier, the reference path, the settings."""

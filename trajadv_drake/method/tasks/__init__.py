@@ -1,0 +1,1 @@
+"""The task protocol and the tasks: what a controller tracks and its task-space terms."""

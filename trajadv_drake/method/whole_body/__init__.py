@@ -1,0 +1,1 @@
+"""Whole-body control: contacts and the momentum-based QP controller."""

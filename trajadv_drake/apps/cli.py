@@ -19,12 +19,10 @@ def _run(args) -> None:
     from ..common.progress import Progress
     from ..runs.closed_loop import simulate
     from ..runs.scenario import load_scenario
-    from ..runs.verdict import classify_run
+    from ..runs.verdict import run_line
 
     check_own_output_dir(args.out, RUN_OUTPUTS)
     scenario = load_scenario(args.scenario)
-    if scenario.model.robot == "icub":
-        return _run_standup(args, scenario)
     progress = None
     if not args.quiet and sys.stderr.isatty():
         progress = Progress(scenario.duration, sys.stderr)
@@ -50,63 +48,31 @@ def _run(args) -> None:
               "wrench is the applied one")
     for warning in summary["warnings"]:
         print(f"trajadv run: warning: {warning}", file=sys.stderr)
-    advancement = round(summary["advancement_s"], 4) + 0.0  # no "-0.0000"
-    print(f"{args.out}: {classify_run(log)}, advancement "
-          f"{advancement:+.4f} s, psi_dot in "
-          f"[{summary['min_psi_dot']:.3f}, {summary['max_psi_dot']:.3f}], max "
-          f"tracking error {summary['max_tracking_error_m'] * 1e3:.3f} mm, max "
-          f"|tau| {summary['max_abs_tau']:.2f} N m")
-
-
-def _run_standup(args, scenario) -> None:
-    """``trajadv run`` of a stand-up (``model.robot: icub``, ``runs.standup_run``)."""
-    from ..common.output import staged_dir
-    from ..runs.standup_run import run_standup
-
-    html = None
-    if args.html:
-        from .standup_recording import standup_with_recording
-        run, html = standup_with_recording(scenario)
-    else:
-        run = run_standup(scenario)
-    with staged_dir(args.out, whole=True) as tmp:
-        run.write(tmp)
-        if html is not None:
-            from .standup_recording import write_standup_recording
-            write_standup_recording(html, tmp)
-        if args.plot:
-            from ..studies.standup_figure import plot_standup
-            plot_standup(run.arrays(), run.summary, tmp, stem="run", svg=True)
-    s = run.summary
-    verdict = "stood up" if s["stood_up"] else f"did not stand up: {s['why_not']}"
-    stand = "" if s["time_to_stand_s"] is None else f" at {s['time_to_stand_s']:.2f} s"
-    seat = "never" if s["seat_off_s"] is None else f"{s['seat_off_s']:.2f} s"
-    margin = s["min_cop_margin_m"]
-    margin = "n/a" if margin is None else f"{margin * 1e3:.1f} mm"
-    print(f"{args.out}: {verdict}{stand}, seat-off {seat}, least CoP margin {margin}, "
-          f"max foot slip {s['max_foot_slip_m'] * 1e3:.2f} mm")
-    if s["error"]:
-        print(f"trajadv run: warning: {s['error']}", file=sys.stderr)
+    if summary.get("error"):
+        print(f"trajadv run: warning: {summary['error']}", file=sys.stderr)
+    print(f"{args.out}: {run_line(log)}")
 
 
 def _standup_figure(args) -> None:
     """``trajadv standup-figure``: a stand-up run and its figure, ``standup.png``."""
     from ..common.errors import InputError
     from ..common.output import staged_dir
+    from ..robots.icub_standup import DEFAULT_SCENARIO
+    from ..robots.registry import robot_entry
+    from ..runs.closed_loop import simulate
     from ..runs.scenario import load_scenario
-    from ..runs.standup_run import DEFAULT_SCENARIO, run_standup
     from ..studies.standup_figure import plot_standup
 
     if args.scenario is None:
         scenario = load_scenario(data=DEFAULT_SCENARIO)
     else:
         scenario = load_scenario(args.scenario)
-        if scenario.model.robot != "icub":
-            raise InputError(f"scenario {args.scenario}: model.robot must be icub "
-                             f"for a stand-up, got {scenario.model.robot!r}")
-    run = run_standup(scenario)
+        if robot_entry(scenario.model.robot).scene != "standup":
+            raise InputError(f"scenario {args.scenario}: model.robot must be a "
+                             f"standing-up robot (icub), got {scenario.model.robot!r}")
+    log = simulate(scenario)
     with staged_dir(args.out) as tmp:
-        path = plot_standup(run.arrays(), run.summary, tmp)[0]
+        path = plot_standup(log.arrays, log.summary(), tmp)[0]
     print(Path(args.out) / path.name)
 
 
@@ -162,9 +128,6 @@ def _live_session(scenario, port):
         meshcat = new_meshcat(port)
     except RuntimeError as e:
         raise InputError(f"--port {port}: {str(e).splitlines()[0]}") from None
-    if scenario.model.robot == "icub":
-        from .standup_live import StandupLiveSession
-        return StandupLiveSession(scenario, meshcat)
     return LiveSession(scenario, meshcat)
 
 
@@ -201,21 +164,13 @@ def _diagram(args) -> None:
 
 
 def _model(args) -> None:
-    if args.robot == "icub":  # the whole body, not a scenario's robot
-        from ..robots import icub_whole_body
-
-        print(icub_whole_body.generate(
-            Path(args.out), args.source or icub_whole_body.SOURCE_ROBOT))
-        return
     from ..common.errors import InputError
-    from ..robots.icub_model import SOURCE_ROBOT, generate
-    from ..robots.registry import ICUB, icub
+    from ..robots.registry import ROBOTS
 
-    if args.robot not in ICUB:
-        raise InputError(f"--robot must be one of {', '.join(ICUB)}, icub, "
-                         f"got {args.robot!r}")
-    print(generate(Path(args.out), icub(args.robot).limb,
-                   args.source or SOURCE_ROBOT))
+    made = [name for name, entry in ROBOTS.items() if entry.generate is not None]
+    if args.robot not in made:
+        raise InputError(f"--robot must be one of {', '.join(made)}, got {args.robot!r}")
+    print(ROBOTS[args.robot].generate(Path(args.out), args.source))
 
 
 def _scenario_reference(args) -> None:
@@ -238,10 +193,14 @@ def _export(args) -> None:
 def _info(args) -> None:
     from pydrake.systems.framework import DiagramBuilder
 
-    from ..robots.registry import icub
+    from ..common.errors import InputError
+    from ..robots.registry import ROBOTS
     from ..world.robot import add_robot_plant, summary
 
-    robot = icub(args.robot).robot
+    fixed = {name: entry.robot for name, entry in ROBOTS.items() if entry.robot}
+    if args.robot not in fixed:
+        raise InputError(f"--robot must be one of {', '.join(fixed)}, got {args.robot!r}")
+    robot = fixed[args.robot]
     print(summary(add_robot_plant(DiagramBuilder(), robot), robot))
 
 

@@ -19,22 +19,22 @@ resampled or converted.
   Booleans are 1 and 0; a lost reading is ``NaN``; each number is written
   with as many digits as read back to the same double.
 
-A stand-up run's log (``model.robot: icub``, ``runs.standup_run``) has its
-time axis in ``time``, not ``t``, and its own fields, exported the same way:
-``com`` and ``com_d`` (``_x``, ``_y``, ``_z``: the CoM and its reference, m),
-``seat_force`` (``_fx``, ``_fy``, ``_fz``, N: on both thighs), ``foot_force``
-(``_l_fx`` ... ``_r_fz``, N: each foot's, left then right), ``foot_cop``
-(``_l_x``, ``_l_y``, ``_r_x``, ``_r_y``, m: each foot's centre of pressure in
-its sole frame, NaN without contact), ``contact_wrenches`` (``_l_sole_tx``
-... ``_r_thigh_fz``: the controller's wrench, moment then force, N m and N,
-world axes, at each contact frame: the soles, then the thighs) and ``tau``
-(``_0`` ... ``_22``, N m, in the actuators' order: torso, left arm, right
-arm, left leg, right leg), ``q`` (``_0`` ... : the plant's positions, the
-base's quaternion ``w x y z`` and position, then the joints in the plant's
-order), ``psi_dot``, and with a helper ``hands_applied``
-and ``hands_measured`` (``_l_tx`` ... ``_r_fz``: each hand's wrench, moment
-then force, world, N m and N) and ``human_power`` (W). In the ``.mat`` file ``foot_force`` and
-``foot_cop`` keep their N x 2 x 3 and N x 2 x 2 shapes.
+A stand-up's log (``model.robot: icub``) has the same time axis ``t`` and
+every run's fields (its task is the CoM: ``x`` and ``x_d`` are the CoM and
+its reference; ``wrench_applied`` and ``wrench_measured`` are 6 per hand,
+left then right, ``_0_fx`` ... ``_1_tz``), and its own, exported the same
+way: ``com`` and ``com_d`` (``_x``, ``_y``, ``_z``: the CoM and its
+reference, m), ``seat_force`` (``_fx``, ``_fy``, ``_fz``, N: on both thighs),
+``foot_force`` (``_l_fx`` ... ``_r_fz``, N: each foot's, left then right),
+``foot_cop`` (``_l_x``, ``_l_y``, ``_r_x``, ``_r_y``, m: each foot's centre
+of pressure in its sole frame, NaN without contact), ``contact_wrenches``
+(``_l_sole_tx`` ... ``_r_thigh_fz``: the controller's wrench, moment then
+force, N m and N, world axes, at each contact frame: the soles, then the
+thighs), ``tau`` (``_0`` ... ``_22``, N m, in the actuators' order: torso,
+left arm, right arm, left leg, right leg), ``q`` (``_0`` ... : the plant's
+positions, the base's quaternion ``w x y z`` and position, then the joints
+in the plant's order) and ``human_power`` (W). In the ``.mat`` file
+``foot_force`` and ``foot_cop`` keep their N x 2 x 3 and N x 2 x 2 shapes.
 """
 
 from __future__ import annotations
@@ -73,13 +73,7 @@ COMPONENTS = {
     "foot_cop": (("l", "r"), ("x", "y")),
     "contact_wrenches": tuple(f"{c}_{p}" for c in ("l_sole", "r_sole", "l_thigh", "r_thigh")
                               for p in ("tx", "ty", "tz", "fx", "fy", "fz")),
-    # A helped stand-up's: each hand's [torque; force], left then right.
-    "hands_applied": tuple(f"{h}_{p}" for h in ("l", "r")
-                           for p in ("tx", "ty", "tz", "fx", "fy", "fz")),
-    "hands_measured": tuple(f"{h}_{p}" for h in ("l", "r")
-                            for p in ("tx", "ty", "tz", "fx", "fy", "fz")),
 }
-TIME_AXES = ("t", "time")  # a run's; a stand-up's
 
 
 def export_run(run_dir: str | Path, fmt: str, out: str | Path | None = None) -> Path:
@@ -119,8 +113,8 @@ def read_log(run_dir: Path) -> dict[str, np.ndarray]:
         raise InputError(f"{run_dir / 'log.npz'}: not a NumPy archive "
                          f"({str(e).splitlines()[0] if str(e) else type(e).__name__})"
                          ) from None
-    axis = next((k for k in TIME_AXES if k in arrays), None)
-    if axis is None or arrays[axis].ndim != 1:
+    axis = "t"
+    if axis not in arrays or arrays[axis].ndim != 1:
         raise InputError(f"{run_dir / 'log.npz'}: not a run's log (no time axis t)")
     n = len(arrays[axis])
     for name, array in arrays.items():
@@ -174,8 +168,11 @@ def _parts(names, shape: tuple) -> list[str]:
         rows = rows if len(rows) == shape[0] else [str(i) for i in range(shape[0])]
         cols = cols if len(cols) == shape[1] else [str(i) for i in range(shape[1])]
         return [f"{r}_{c}" for r in rows for c in cols]
-    if names is None or len(names) != shape[0] or not all(isinstance(n, str) for n in names):
+    if names is None or not all(isinstance(n, str) for n in names) \
+            or shape[0] % len(names):
         return [str(i) for i in range(shape[0])]
+    if shape[0] > len(names):  # one block of names per frame: ``<frame>_<name>``
+        return [f"{i}_{n}" for i in range(shape[0] // len(names)) for n in names]
     return list(names)
 
 

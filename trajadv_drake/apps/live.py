@@ -1,18 +1,18 @@
 """``trajadv live``: the closed loop in real time in Meshcat, pushed from the page.
 
-``LiveSession`` builds the scenario's closed loop with the interaction drawn
-(``world.scene``) on a Meshcat, adds the page's controls and either ``run``s
-the Simulator at its real-time rate (1 for ``trajadv live``) until it is
+``LiveSession`` builds the scenario's closed loop (any robot) with what its
+entry says a viewer draws (``RobotEntry.scene``: the interaction at the task
+frame, ``world.scene``; or the stand-up's CoM and contact forces,
+``world.standup_scene``) on a Meshcat, adds the page's controls for that
+scene (``live_controls``: force sliders and a Push button at the task
+frame; Help and Oppose pulls at a stand-up's hands) and either ``run``s the
+Simulator at its real-time rate (1 for ``trajadv live``) until it is
 stopped (the scenario's ``duration`` is not used; its scripted pushes still
 happen), or, at rate 0, ``advance``s by a given simulated time when asked
 (the browser tests), ``read_page`` taking the page's clicks in between:
 
-- sliders ``fx (N)``, ``fy (N)``, ``fz (N)`` and a ``Push`` button: each
-  click adds a ``PUSH_DURATION`` s ``sin^2`` push of that force at the task frame
-  to the human's pushes (``Human.set_pushes``, the block whose wrench
-  ``human_hold`` holds and ``human_force`` applies), starting at the next
-  look at the page;
 - ``psi - t (s)``: a slider used as a read-only display of the lead;
+- a stand-up's seat-off and standing are reported (``StandupEvents``);
 - falling behind real time is reported on stderr; Meshcat's own
   real-time-rate panel (``rtr%``) shows the rate in the page.
 
@@ -33,13 +33,10 @@ from pydrake.systems.analysis import Simulator
 from ..common.errors import InputError
 from ..runs.closed_loop import build_closed_loop
 from ..runs.reachability import check_scenario_reference
-from ..runs.scenario import Scenario, WrenchPulse
-from ..runs.station import pushes
+from ..runs.scenario import Scenario
+from ..world.human import Human
+from .live_controls import PullControls, PushControls, StandupEvents
 
-FORCE_SLIDERS = ("fx (N)", "fy (N)", "fz (N)")
-FORCE_LIMIT, FORCE_STEP = 30.0, 0.5  # N
-PUSH_BUTTON = "Push"
-PUSH_DURATION = 0.75  # s, as Table I's pushes
 LEAD_DISPLAY = "psi - t (s)"
 DISPLAY_LIMIT, DISPLAY_STEP = 1e6, 1e-3  # s
 LOOK_PERIOD = 1.0 / 30.0  # s of simulated time between looks at the page, about
@@ -74,24 +71,24 @@ def pace_warning(wall: float, sim: float, *, since: tuple[float, float]
 class LiveSession:
     """A closed loop on ``meshcat``, initialized at t = 0 and ready to ``run``.
 
-    ``latest`` is ``(t, psi)`` after the last step and ``page_pushes`` the
-    ``(start, force)`` of each push from the page: plain values that another
+    ``latest`` is ``(t, psi)`` after the last step; ``controls`` the page's
+    (``live_controls``; None for a spring person at a stand-up's hands) and
+    ``events`` what was reported, ``(t, what)``: plain values that another
     thread may read. ``realtime_rate`` is the Simulator's target (0: as fast
     as it can, for a caller that paces it with ``advance``).
     """
 
     def __init__(self, scenario: Scenario, meshcat: Meshcat, *,
                  realtime_rate: float = 1.0):
-        if scenario.human.model != "scripted":
-            raise InputError("human.model must be scripted for trajadv live "
-                             f"(the page pushes), got {scenario.human.model!r}")
         self.meshcat = meshcat
         self.loop = build_closed_loop(scenario, meshcat=meshcat)
-        check_scenario_reference(self.loop.plant, self.loop.station.frame,
-                                 self.loop.path, [scenario])
-        for name in FORCE_SLIDERS:
-            meshcat.AddSlider(name, -FORCE_LIMIT, FORCE_LIMIT, FORCE_STEP, 0.0)
-        meshcat.AddButton(PUSH_BUTTON)
+        standup = self.loop.station.entry.scene == "standup"
+        if not standup and scenario.human.model != "scripted":
+            raise InputError("human.model must be scripted for trajadv live "
+                             f"(the page pushes), got {scenario.human.model!r}")
+        if self.loop.station.frame is not None:
+            check_scenario_reference(self.loop.plant, self.loop.station.frame,
+                                     self.loop.path, [scenario])
         meshcat.AddSlider(LEAD_DISPLAY, -DISPLAY_LIMIT, DISPLAY_LIMIT,
                           DISPLAY_STEP, 0.0)
         # Looks on the control steps k * period (Drake's event times), so
@@ -104,28 +101,26 @@ class LiveSession:
         self.realtime_rate = realtime_rate
         self.simulator.set_target_realtime_rate(realtime_rate)
         self.simulator.Initialize()
-        self._human = self.loop.station.human
-        self._human_context = self._human.GetMyMutableContextFromRoot(self.context)
+        human = self.loop.station.world.parts["human"]
+        self.controls = None
+        if isinstance(human, Human):
+            controls = PullControls if standup else PushControls
+            self.controls = controls(meshcat, human,
+                                     human.GetMyMutableContextFromRoot(self.context))
+        self._events = StandupEvents(self.loop, self.context) if standup else None
         self._advancement_context = self.loop.method.advancement.GetMyContextFromRoot(
             self.context)
-        self._clicks = 0
         self._shown_lead = None
-        self.page_pushes: list[tuple[float, list[float]]] = []
         self.latest = (0.0, 0.0)
         self._show()
+
+    @property
+    def events(self) -> list[tuple[float, str]]:
+        return [] if self._events is None else self._events.events
 
     def psi(self) -> float:
         return float(self.loop.method.advancement.GetOutputPort("psi").Eval(
             self._advancement_context)[0])
-
-    def push(self, force) -> None:
-        """Adds a ``PUSH_DURATION`` s push of ``force`` (N, world) from now."""
-        start = self.context.get_time()
-        pulse = WrenchPulse(start=start, duration=PUSH_DURATION,
-                            wrench=[float(f) for f in force] + [0.0, 0.0, 0.0])
-        self._human.set_pushes(self._human_context, (
-            *self._human.pushes(self._human_context), *pushes([pulse])))
-        self.page_pushes.append((start, pulse.wrench[:3]))
 
     def run(self, *, until: float = math.inf, stop: threading.Event | None = None,
             report=sys.stdout, warn=sys.stderr) -> None:
@@ -146,20 +141,17 @@ class LiveSession:
             self._look_after_steps(end, report)
 
     def read_page(self, *, report=sys.stdout) -> int:
-        """Takes the page's new Push clicks as pushes from now; how many."""
-        clicks = self.meshcat.GetButtonClicks(PUSH_BUTTON)
-        for _ in range(clicks - self._clicks):
-            self.push([self.meshcat.GetSliderValue(n) for n in FORCE_SLIDERS])
-            start, force = self.page_pushes[-1]
-            print(f"trajadv live: push [{force[0]:g}, {force[1]:g}, {force[2]:g}]"
-                  f" N from t = {start:.2f} s", file=report, flush=True)
-        new, self._clicks = clicks - self._clicks, clicks
-        return new
+        """Takes the page's new clicks as pushes from now; how many."""
+        if self.controls is None:
+            return 0
+        return self.controls.read_page(self.context.get_time(), report=report)
 
     def _look_after_steps(self, end: float, report) -> None:
         """Simulates to the next look (or ``end``), then reads and updates the page."""
         k = math.floor(self.context.get_time() / self._period + 1e-9)
         self.simulator.AdvanceTo(min((k + self._steps_per_look) * self._period, end))
+        if self._events is not None:
+            self._events.report(report)
         self.read_page(report=report)
         self._show()
 

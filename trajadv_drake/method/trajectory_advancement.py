@@ -51,7 +51,7 @@ runs that differ only in them share one diagram.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
@@ -123,6 +123,8 @@ class TrajectoryAdvancement:
     config: Config
     added: AddedController | None = None
     deformation: Deformation | None = None
+    # The controller's outputs the run's log records (``AddedController.logged``).
+    logged_outputs: dict = field(default_factory=dict)
 
     @property
     def advances(self) -> bool:
@@ -154,9 +156,6 @@ class TrajectoryAdvancement:
             **_classifier_settings(config, self.advances, law, self.task))
         if self.choice is not None:
             self.choice.set_parameters(self.added, root_context, config)
-            self.controller.set_posture(
-                self.controller.GetMyMutableContextFromRoot(root_context),
-                config.posture)
 
     def latch_initial_torque(self, root_context: Context) -> None:
         """Fills the controller's held torque from ``root_context``.
@@ -203,8 +202,8 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
                              config: Config | None = None,
                              controller=DEFAULT,
                              plant_state: OutputPort | None = None,
-                             actuation: InputPort | None = None
-                             ) -> TrajectoryAdvancement:
+                             actuation: InputPort | None = None,
+                             controller_data=None) -> TrajectoryAdvancement:
     """Adds the method for ``plant``'s ``frame`` (or ``task``) tracking ``path``.
 
     ``plant`` must be finalized. ``frame`` makes the paper's task
@@ -220,7 +219,11 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     initialization event). A plant that is not finalized or, for a frame,
     has a floating base, a frame of another plant, or a setting out of range
     is an InputError here; an unconnected ``wrench_measured_input`` is one at
-    the simulation's start.
+    the simulation's start. ``controller_data`` is what the robot gives the
+    controller besides the task (a whole-body controller's contacts and
+    posture plan, ``whole_body.momentum_choice.WholeBody``); an input a
+    choice adds besides these (``Wiring.export_input``) is an input of the
+    method's diagram, for the caller to connect.
     """
     config = config or Config()
     if not plant.is_finalized():
@@ -288,7 +291,7 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     if "x_d" in run_law.reads:
         connect(reference.GetOutputPort("x_d"), advancement.GetInputPort("x_d"))
 
-    inner.ExportInput(task_space.GetInputPort("plant_state"), "plant_state")
+    state = inner.ExportInput(task_space.GetInputPort("plant_state"), "plant_state")
     # One input for the measured wrench, read by the classifier and the controller.
     wrench = inner.ExportInput(classifier.GetInputPort("wrench_measured"),
                                "wrench_measured")
@@ -301,9 +304,15 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
             else np.asarray(config.posture, dtype=float),
             terms=terms, correction=classifier.GetOutputPort("correction"),
             reference=reference,
-            connect_wrench=lambda port: inner.ConnectInput(wrench, port)))
+            connect_wrench=lambda port: inner.ConnectInput(wrench, port),
+            psi=advancement.GetOutputPort("psi"),
+            connect_state=lambda port: inner.ConnectInput(state, port),
+            export_input=lambda port, name: inner.ExportInput(port, name),
+            controller_data=controller_data))
         tracked = added.tracked
         inner.ExportOutput(added.controller.GetOutputPort("tau"), "tau")
+        for name, port in added.logged.items():
+            inner.ExportOutput(port, name)
     deformation = added.others.get("deformation") if added else None
     if deformation is not None:
         inner.ExportOutput(deformation.GetOutputPort("offset"), "deformation")
@@ -330,7 +339,9 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
         wrench_measured_input=method.GetInputPort("wrench_measured"),
         **{f"{name}_output": method.GetOutputPort(name) for name in outputs},
         tau_output=method.GetOutputPort("tau") if added else None,
-        config=config, added=added, deformation=deformation)
+        config=config, added=added, deformation=deformation,
+        logged_outputs={name: method.GetOutputPort(name)
+                        for name in (added.logged if added else ())})
 
 
 def _check_frame(plant: MultibodyPlant, frame: Frame) -> None:

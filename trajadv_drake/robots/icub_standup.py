@@ -1,6 +1,6 @@
 """The whole-body iCub's stand-up: its frames, contacts, phases and postures.
 
-Everything the stand-up names of iCub lives here; ``runs.standup`` wires it.
+Everything the stand-up names of iCub lives here; ``icub_standup_world`` builds it.
 
 The start: seated on the seat with the feet drawn back (``FEET_X``), the
 pelvis where ``icub_seated.seated_posture`` puts it. The authors' Gazebo
@@ -36,6 +36,7 @@ from pydrake.solvers import Solve
 
 from ..common.errors import InputError
 from ..method.whole_body.contacts import Contact
+from ..world.human import peak_during
 from . import icub_seated
 from . import icub_whole_body as wb
 
@@ -196,3 +197,34 @@ def standing_posture(plant: MultibodyPlant, q_seated: np.ndarray) -> np.ndarray:
         raise InputError("standup: no standing posture over the seated feet")
     return result.GetSolution(q)
 
+
+
+# scenarios/standup.yaml's settings: the default stand-up (a test keeps them equal).
+DEFAULT_SCENARIO = """\
+duration: 10.0
+psi_dot_upper: 2.5
+control_period: 0.01
+model: {robot: icub}
+standup: {seat_height: 0.20, start: 1.0, rise_time: 6.5, reflected_inertia: 0.0}
+"""
+
+
+def scenario_violation(scenario) -> str | None:
+    """Why ``scenario`` cannot stand the iCub up (one line naming the field), or None.
+
+    A pull on both hands is at most ``MAX_HELP``, alone and with the pulls
+    acting with it (their peaks' sum); the rise ends before the run.
+    """
+    pulls = [(w.start, w.duration, w.wrench[:3]) for w in scenario.wrenches]
+    for i, w in enumerate(scenario.wrenches):
+        if np.linalg.norm(w.wrench[:3]) > MAX_HELP:
+            return f"wrenches[{i}].wrench must pull at most {MAX_HELP:g} N, got {w.wrench!r}"
+        total = peak_during(pulls, w.start, w.duration)
+        if total > MAX_HELP:
+            return (f"wrenches[{i}] and the pulls acting with it must pull at most "
+                    f"{MAX_HELP:g} N in all (their peaks' sum), got {round(total, 1)!r}")
+    s = scenario.standup
+    if not s.start + s.rise_time < scenario.duration:
+        return (f"standup.rise_time must end before the run (duration "
+                f"{scenario.duration:g} s, standup.start {s.start:g} s), got {s.rise_time!r}")
+    return None

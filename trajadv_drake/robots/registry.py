@@ -1,52 +1,144 @@
-"""The robots a scenario names (``model.robot``), with what the viewer and
-``trajadv model`` need of each.
+"""The robots a scenario names (``model.robot``): one ``RobotEntry`` each.
 
-An ``Entry`` is a ``world.robot.Robot`` (what the station builds), the
-``Limb`` that ``trajadv model`` generates its URDF from (None for a URDF of
-the user's), and whether the viewer draws a pole at its base (the leg's
-pelvis is welded to one).
+An entry declares everything the pipeline needs of its robot, so that no
+code outside it tests a robot's name: its world (``add_world``: the plant,
+the task, the human and the reading, ``world.world.World``; the station
+builder ``runs.station.AddStation`` builds any entry's), its own scenario
+section (``section``: a key and its dataclass, refused in any other
+robot's scenario), the controllers it supports (``controllers``: a
+scenario's ``controller.mode`` to a ``ControllerChoice`` of its world;
+None: every registered one), its rules across the scenario's fields
+(``check``), its default scenario (``default_scenario``, what ``trajadv``
+runs of it where no file is given), what a viewer draws (``scene``) and
+how ``trajadv model`` generates its model (``generate``).
+
+``ROBOTS`` is the registry; ``register_robot`` adds a user's entry (from a
+scenario's ``plugins:`` module), read when a scenario is validated.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..common.errors import InputError
+from ..method.controllers.choices import CONTROLLERS, ControllerChoice
+from ..method.whole_body.momentum_choice import MomentumBased
 from ..world.robot import Robot
-from . import icub_arm, icub_leg
-from .icub_model import Limb
+from . import icub_arm, icub_leg, icub_standup, icub_standup_world, icub_whole_body
+from .icub_model import SOURCE_ROBOT, Limb, generate
+from .limb_world import add_limb_world
+from .standup_config import StandupConfig
 
 
 @dataclass(frozen=True)
-class Entry:
-    """One robot and what the apps need of it besides its plant."""
+class RobotEntry:
+    """One robot of ``model.robot``; see the module docstring.
 
-    robot: Robot
-    limb: Limb | None = None  # how `trajadv model` makes its URDF
+    ``add_world(builder, scenario, path_for)`` adds the robot's world for a
+    scenario; ``path_for(X_WF)`` is the scenario's reference about a task
+    frame's home pose, for a world whose task follows the scenario's path.
+    ``check(scenario)``: why the scenario cannot run on this robot (one
+    line naming the field), or None. ``scene``: what the live page, the
+    recording and the figure draw of it: ``"interaction"`` (the task
+    frame, its path and the human's push) or ``"standup"`` (the CoM, its
+    reference, the contact forces).
+    """
+
+    name: str
+    doc: str
+    add_world: Callable
+    section: tuple[str, type] | None = None
+    controllers: dict[str, ControllerChoice] | None = None
+    check: Callable | None = None
+    default_scenario: str = "{}"
+    scene: str = "interaction"
+    # ``trajadv model``: writes the robot's model into a folder from an
+    # icub-models robot (None: its default) and says what it wrote; None:
+    # the robot has no model of the project's own.
+    generate: Callable | None = None
+    robot: Robot | None = None  # a fixed-base robot's description (``trajadv info``)
     pole: bool = False  # the viewer draws the pole its base is welded to
+    # Its runs share their push-free prefixes in sweeps (``runs.branching``);
+    # False: each runs on its own.
+    branches: bool = True
     # The defaults of a scenario's reference section for this robot, a path
     # within its reach from home; empty: the scenario's own (the paper's).
     reference: dict = field(default_factory=dict)
 
+    def controller_names(self) -> tuple[str, ...]:
+        """The ``controller.mode`` values this robot runs."""
+        return tuple(self.controllers if self.controllers is not None else CONTROLLERS)
 
-ICUB = {
-    "leg": Entry(icub_leg.ROBOT, icub_leg.LIMB, pole=True),
-    # Along x the arm's hand reaches 2 cm from home at most (the sinusoid's
-    # 5 cm is out of reach at psi = 1 s); along y (left) it tracks 5 cm.
-    "arm": Entry(icub_arm.ROBOT, icub_arm.LIMB, reference={"axis": "y"}),
-}
-
-
-def icub(name: str, key: str = "--robot") -> Entry:
-    """iCub's robot called ``name`` (``leg`` or ``arm``); ``key`` names the input."""
-    if name not in ICUB:
-        raise InputError(f"{key} must be one of {', '.join(ICUB)}, got {name!r}")
-    return ICUB[name]
+    def controller(self, mode: str) -> ControllerChoice:
+        """The choice ``mode`` names for this robot; InputError naming both if none."""
+        choices = self.controllers if self.controllers is not None else CONTROLLERS
+        if mode not in choices:
+            raise InputError(f"controller.mode must be {' or '.join(self.controller_names())} "
+                             f"for model.robot: {self.name}, got {mode!r}")
+        return choices[mode]
 
 
-def urdf(path: str, *, base: str, frame: str, home: tuple[float, ...] = (),
-         ft_joint: str | None = None) -> Entry:
-    """A robot from the user's URDF: ``base`` welded at the world's origin."""
-    return Entry(Robot(name=f"URDF {Path(path).name}", model_file=Path(path),
-                       base=base, frame=frame, home=home, ft_joint=ft_joint))
+def _limb(robot: Robot):
+    return lambda builder, scenario, path_for: add_limb_world(builder, scenario, robot,
+                                                              path_for)
+
+
+def _generate(limb: Limb):
+    return lambda out, source: generate(out, limb, source or SOURCE_ROBOT)
+
+
+def urdf_robot(model) -> Robot:
+    """The robot of a scenario's ``model`` section for ``robot: urdf``."""
+    return Robot(name=f"URDF {Path(model.urdf).name}", model_file=Path(model.urdf),
+                 base=model.base, frame=model.frame, home=tuple(model.home),
+                 ft_joint=model.ft_joint or None)
+
+
+ROBOTS: dict[str, RobotEntry] = {}
+
+
+def register_robot(entry: RobotEntry) -> RobotEntry:
+    """Adds ``entry`` to ``ROBOTS`` under its name (a user's own robot)."""
+    if not entry.name or not entry.name.isidentifier():
+        raise InputError(f"a robot's name must be an identifier, got {entry.name!r}")
+    ROBOTS[entry.name] = entry
+    return entry
+
+
+def robot_entry(name: str, key: str = "model.robot") -> RobotEntry:
+    """The entry called ``name``; ``key`` names the input in the error."""
+    if name not in ROBOTS:
+        raise InputError(f"{key} must be one of {', '.join(ROBOTS)}, got {name!r}")
+    return ROBOTS[name]
+
+
+def sections() -> dict[str, str]:
+    """Every entry's own scenario section: its key to the robot's name."""
+    return {entry.section[0]: entry.name for entry in ROBOTS.values() if entry.section}
+
+
+register_robot(RobotEntry(
+    "leg", "iCub's right leg on its pole (the paper's)", _limb(icub_leg.ROBOT),
+    generate=_generate(icub_leg.LIMB), robot=icub_leg.ROBOT, pole=True))
+# Along x the arm's hand reaches 2 cm from home at most (the sinusoid's 5 cm
+# is out of reach at psi = 1 s); along y (left) it tracks 5 cm.
+register_robot(RobotEntry(
+    "arm", "iCub's right arm, its chest welded", _limb(icub_arm.ROBOT),
+    generate=_generate(icub_arm.LIMB), robot=icub_arm.ROBOT, reference={"axis": "y"}))
+register_robot(RobotEntry(
+    "icub", "the whole-body iCub standing up from a seat (see standup)",
+    icub_standup_world.add_standup_world,
+    section=("standup", StandupConfig),
+    controllers={"advancement": MomentumBased(corrects=True),
+                 "time": MomentumBased(corrects=False)},
+    check=icub_standup.scenario_violation,
+    default_scenario=icub_standup.DEFAULT_SCENARIO, scene="standup", branches=False,
+    generate=lambda out, source: icub_whole_body.generate(
+        out, source or icub_whole_body.SOURCE_ROBOT)))
+register_robot(RobotEntry(
+    "urdf", "any URDF: model.urdf, model.base welded at the world's origin, "
+    "model.frame the task frame",
+    lambda builder, scenario, path_for: add_limb_world(
+        builder, scenario, urdf_robot(scenario.model), path_for)))

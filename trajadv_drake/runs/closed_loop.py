@@ -29,11 +29,10 @@ import numpy as np
 from pydrake.systems.analysis import InitializeParams, Simulator
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
-from ..common.errors import InputError
+from ..common.errors import InputError, first_sentence
 from ..method.core.config import numeric_settings, structural_gains
 from ..method.core.path import ReferencePath
 from ..method.trajectory_advancement import AddTrajectoryAdvancement, TrajectoryAdvancement
-from ..world.spring_human import SpringHuman
 from .logger import (
     AddRunLogger,
     LogPrefix,
@@ -45,7 +44,7 @@ from .logger import (
 from .reachability import check_scenario_reference, scenario_psi_end
 from .run_log import RunLog
 from .scenario import HumanConfig, Scenario, dump_scenario, method_config, path_span
-from .station import AddStation, Station, pushes, spring_plan
+from .station import AddStation, Station
 
 
 @dataclass
@@ -83,12 +82,7 @@ class ClosedLoop:
     def set_person(self, root_context: Context, scenario: Scenario) -> None:
         """The human of ``scenario`` in the Context: the scripted human's
         pushes (``wrenches``), or the spring person's plan (``human``)."""
-        human = self.station.human
-        context = human.GetMyMutableContextFromRoot(root_context)
-        if isinstance(human, SpringHuman):
-            human.set_spring(context, spring_plan(scenario.human))
-        else:
-            human.set_pushes(context, pushes(scenario.wrenches))
+        self.station.world.set_person(root_context, scenario)
 
     def start(self, root_context: Context, scenario: Scenario) -> None:
         """``root_context`` at t = 0 for ``scenario``: the method's settings,
@@ -100,6 +94,8 @@ class ClosedLoop:
     def check_reference(self, scenarios) -> None:
         """The reachability check of ``scenarios`` (this structure's), once per psi."""
         psi_end = max(scenario_psi_end(s) for s in scenarios)
+        if self.station.frame is None:  # the world's task is no frame's: not checked
+            return
         if psi_end > self.checked_psi_end:
             check_scenario_reference(self.plant, self.station.frame, self.path,
                                      scenarios)
@@ -123,45 +119,69 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
                       meshcat=None) -> ClosedLoop:
     """Builds the closed loop for ``scenario``; ``path`` overrides its reference.
 
-    The task frame starts on the reference: at home, with the joint
-    velocities that give it ``xdot_d(0)`` (zero for via points);
-    ``set_initial_state`` latches the controller's torque there, so the
-    plant's first step already runs on it.
+    The station (``AddStation``: the robot's world), the method for the
+    world's task with the controller the robot's entry names for
+    ``controller.mode``, each input a choice adds connected to the station's
+    output of its name, and the logger, which records the world's columns
+    and the controller's. The task starts on the reference: at the world's
+    initial positions, with the joint velocities that give it ``xdot_d(0)``
+    (zero for a path that starts at rest); ``set_initial_state`` latches the
+    controller's torque there, so the plant's first step already runs on it.
     """
     builder = DiagramBuilder()
     station = AddStation(builder, scenario, path)
-    plant = station.plant
-    frame = station.frame
-    home = plant.CreateDefaultContext()
+    plant, world = station.plant, station.world
     path = station.path
     method = AddTrajectoryAdvancement(
-        builder, plant=plant, frame=frame, path=path, config=method_config(scenario),
-        plant_state=station.port("plant_state"), actuation=station.port("actuation"))
+        builder, plant=plant, task=world.task, path=path, config=method_config(scenario),
+        controller=station.entry.controller(scenario.controller.mode),
+        plant_state=station.port("plant_state"), actuation=station.port("actuation"),
+        controller_data=world.controller_data)
     builder.Connect(station.wrench_measured_output, method.wrench_measured_input)
-    run_logger = AddRunLogger(builder, recorded_ports(
-        station.port("plant_state"), method, station.wrench_measured_output,
-        station.wrench_applied_output),
-        period=scenario.control_period)
+    for i in range(method.diagram.num_input_ports()):
+        port = method.diagram.get_input_port(i)
+        if port.get_name() not in ("plant_state", "wrench_measured"):
+            builder.Connect(station.port(port.get_name()), port)
+    recorded = recorded_ports(station.port("plant_state"), method,
+                              station.wrench_measured_output,
+                              station.wrench_applied_output)
+    run_logger = AddRunLogger(builder, recorded | station.columns | method.logged_outputs,
+                              period=scenario.control_period)
     if meshcat is not None:
-        from ..world.scene import AddInteractionVisualization
-        AddInteractionVisualization(
-            builder, meshcat, plant=plant, frame=frame, path=path,
-            span=path_span(scenario.reference),
-            pole=station.entry.pole, query_object=station.port("query_object"),
-            body_poses=station.port("body_poses"), psi=method.psi_output,
-            wrench=station.wrench_applied_output,
-            correction=method.correction_output)
+        _add_scene(builder, meshcat, scenario, station, method)
     diagram = builder.Build()
     diagram.set_name("closed_loop")
+    home = plant.CreateDefaultContext()
+    plant.SetPositions(home, world.initial_positions)
     J = method.task.calc(home).J
-    rows = J[scenario.controller.rows()]
+    # TODO-MERGE: the task's own rows (its mask)
+    rows = J[slice(3, 6) if station.frame is None else scenario.controller.rows()]
     if np.linalg.matrix_rank(rows) < rows.shape[0]:
         raise InputError(f"model.home: the task frame's Jacobian is singular "
                          f"there (rank {np.linalg.matrix_rank(rows)} of "
                          f"{rows.shape[0]}); choose a posture away from it")
     v0 = np.linalg.lstsq(J, path.evaluate(0.0).d_psi, rcond=None)[0]
-    initial_state = np.concatenate([plant.GetPositions(home), v0])
+    initial_state = np.concatenate([world.initial_positions, v0])
     return ClosedLoop(diagram, station, method, run_logger, path, initial_state)
+
+
+def _add_scene(builder, meshcat, scenario, station, method) -> None:
+    """What the robot's entry says a viewer draws (``RobotEntry.scene``)."""
+    if station.entry.scene == "standup":
+        from ..world.standup_scene import add_standup_visualization
+        add_standup_visualization(
+            builder, station.plant, meshcat, plant_state=station.port("plant_state"),
+            x_d=method.x_d_output, query_object=station.port("query_object"),
+            contact_results=station.port("contact_results"))
+        return
+    from ..world.scene import AddInteractionVisualization
+    AddInteractionVisualization(
+        builder, meshcat, plant=station.plant, frame=station.frame, path=station.path,
+        span=path_span(scenario.reference),
+        pole=station.entry.pole, query_object=station.port("query_object"),
+        body_poses=station.port("body_poses"), psi=method.psi_output,
+        wrench=station.wrench_applied_output,
+        correction=method.correction_output)
 
 
 class DivergedError(InputError):
@@ -238,10 +258,15 @@ def closed_loop_for(scenario: Scenario) -> ClosedLoop:
     return LOOPS.get(scenario)
 
 
-def _require_finite(arrays: dict[str, np.ndarray]) -> None:
-    # A NaN reading is a sensor dropout (sensor_valid), not a divergence.
+def _require_finite(arrays: dict[str, np.ndarray], measured=()) -> None:
+    # A NaN reading is a sensor dropout (sensor_valid), not a divergence; a
+    # world's own measurements (``measured``) may be NaN where they have
+    # nothing to measure (a centre of pressure with no contact).
+    skip = {"wrench_measured", *measured}
+    if np.isnan(arrays["lyapunov"]).all():  # a controller with no Lyapunov function
+        skip.add("lyapunov")
     bad = {name: np.flatnonzero(~np.isfinite(a).reshape(len(a), -1).all(axis=1))
-           for name, a in arrays.items() if name != "wrench_measured"}
+           for name, a in arrays.items() if name not in skip}
     bad = {name: rows[0] for name, rows in bad.items() if rows.size}
     if bad:
         name = min(bad, key=bad.get)
@@ -252,7 +277,8 @@ def _require_finite(arrays: dict[str, np.ndarray]) -> None:
 
 def advance(simulator: Simulator, scenario: Scenario, t: float) -> None:
     """``simulator.AdvanceTo(t)``; Drake's failure on a blown-up state (a NaN
-    in a solver, the actuation) is a DivergedError naming the time and push."""
+    in a solver, the actuation) is a DivergedError naming the time and push,
+    its ``stopped`` the time and Drake's first sentence."""
     try:
         simulator.AdvanceTo(t)
     except RuntimeError as error:
@@ -260,19 +286,40 @@ def advance(simulator: Simulator, scenario: Scenario, t: float) -> None:
         acting = [f"wrenches[{i}]" for i, w in enumerate(scenario.wrenches)
                   if w.start <= now <= w.start + w.duration]
         under = f" under {', '.join(acting)}" if acting else ""
-        # Drake's first sentence (it goes on about where NaNs come from).
-        reason = str(error).strip().split(". ")[0].splitlines()[0] if str(error).strip() else ""
-        raise DivergedError(f"the closed loop diverged at t = {now:.3f} s{under}: "
-                            f"{reason}") from None
+        reason = first_sentence(error)
+        diverged = DivergedError(f"the closed loop diverged at t = {now:.3f} s{under}: "
+                                 f"{reason}")
+        diverged.stopped = f"t = {now:.3f} s: {reason}"
+        raise diverged from None
+
+
+def run_to_end(loop: ClosedLoop, simulator: Simulator, scenario: Scenario) -> str | None:
+    """Advances to the scenario's end. Where the robot's world records a run
+    the physics cannot finish (``World.failure``), why it stopped; else None
+    (and a DivergedError for the other worlds)."""
+    try:
+        advance(simulator, scenario, scenario.duration)
+    except DivergedError as error:
+        if loop.station.world.failure != "record":
+            raise
+        return error.stopped
+    return None
 
 
 def finish(loop: ClosedLoop, scenario: Scenario, context: Context,
-           require_finite: bool = True, prefix: LogPrefix | None = None) -> RunLog:
-    """The run's RunLog from its Context; non-finite logs raise DivergedError."""
+           require_finite: bool = True, prefix: LogPrefix | None = None,
+           error: str | None = None) -> RunLog:
+    """The run's RunLog from its Context: the logs, the world's columns and
+    summary fields (``World.columns``); non-finite logs raise DivergedError
+    unless the run stopped early (``error``) in a world that records it."""
     arrays = loop.logs(context, prefix)
-    if require_finite:
-        _require_finite(arrays)
-    return RunLog(scenario, arrays)
+    if require_finite and error is None:
+        _require_finite(arrays, loop.station.columns)
+    columns = loop.station.world.columns
+    if columns.derive is not None:
+        arrays.update(columns.derive(arrays))
+    fields = {} if columns.summarize is None else columns.summarize(arrays, {"error": error})
+    return RunLog(scenario, arrays, fields)
 
 
 def simulate(scenario: Scenario, *, path: ReferencePath | None = None,
@@ -296,8 +343,9 @@ def simulate(scenario: Scenario, *, path: ReferencePath | None = None,
         loop.check_reference([scenario])
     else:
         loop = build_closed_loop(scenario, path=path, meshcat=meshcat)
-        check_scenario_reference(loop.plant, loop.station.frame, loop.path,
-                                 [scenario], key="path" if path else None)
+        if loop.station.frame is not None:
+            check_scenario_reference(loop.plant, loop.station.frame, loop.path,
+                                     [scenario], key="path" if path else None)
     return run_on(loop, scenario, monitor=monitor, require_finite=require_finite)
 
 
@@ -310,8 +358,8 @@ def run_on(loop: ClosedLoop, scenario: Scenario, *, monitor: Callable | None = N
     context = simulator.get_mutable_context()
     loop.start(context, scenario)
     simulator.Initialize()
-    advance(simulator, scenario, scenario.duration)
-    return finish(loop, scenario, context, require_finite)
+    error = run_to_end(loop, simulator, scenario)
+    return finish(loop, scenario, context, require_finite, error=error)
 
 
 def branch(loop: ClosedLoop, trunk: Context, scenario: Scenario,
@@ -327,8 +375,8 @@ def branch(loop: ClosedLoop, trunk: Context, scenario: Scenario,
     simulator = Simulator(loop.diagram, context)
     simulator.Initialize(InitializeParams(suppress_initialization_events=True))
     _drop_repeated_sample(loop.run_logger.logger.FindMutableLog(context))
-    advance(simulator, scenario, scenario.duration)
-    return finish(loop, scenario, context, prefix=prefix)
+    error = run_to_end(loop, simulator, scenario)
+    return finish(loop, scenario, context, prefix=prefix, error=error)
 
 
 def _drop_repeated_sample(log) -> None:

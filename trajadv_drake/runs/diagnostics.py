@@ -93,7 +93,8 @@ def noise_band(sensor) -> np.ndarray:
 def advancing_without_push(log) -> np.ndarray:
     """Per control step: psi_dot > 1 and no push seen within the window."""
     wrench = np.nan_to_num(log["wrench_measured"], nan=0.0)
-    seen = (np.abs(wrench) > noise_band(log.scenario.sensor)).any(axis=1)
+    band = np.tile(noise_band(log.scenario.sensor), wrench.shape[1] // 6)  # 6 per frame
+    seen = (np.abs(wrench) > band).any(axis=1)
     t = log["t"]
     scenario = log.scenario
     half = int(round(PUSH_WINDOW_S / scenario.control_period))

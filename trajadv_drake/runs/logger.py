@@ -121,8 +121,7 @@ def collect_logs(run_logger: RunLogger, root_context, *,
     """
     arrays = _recorded(run_logger, root_context)
     arrays.update(_computed(arrays, root_context, method=method, prefix=prefix))
-    controller = method.controller
-    limit = controller.torque_limit(controller.GetMyContextFromRoot(root_context))
+    limit = method.choice.torque_limit(method.added, root_context)
     arrays["tau_saturated"] = np.abs(arrays["tau"]) >= limit
     # NaN readings are sensor dropouts (sensor_dropouts), which the method
     # took as no push.
@@ -130,8 +129,9 @@ def collect_logs(run_logger: RunLogger, root_context, *,
     nq = method.task.plant.num_positions()
     state = arrays.pop("state")
     arrays["q"], arrays["v"] = state[:, :nq], state[:, nq:]
-    for name in SIX_VECTORS:
-        arrays[name] = drake_to_paper(arrays[name])
+    for name in SIX_VECTORS:  # 6 per frame for a task with several interaction frames
+        a = arrays[name]
+        arrays[name] = drake_to_paper(a.reshape(len(a), -1, 6)).reshape(a.shape)
     return arrays
 
 
@@ -189,7 +189,9 @@ def _computed(arrays, root_context, *, method: TrajectoryAdvancement,
                            root_context)
     stacked = np.cumsum([0] + [size for _, size in REFERENCE_SIGNALS])
     classifier = _Evaluator(method.classifier, root_context)
-    controller = _Evaluator(method.controller, root_context)
+    # A controller with no Lyapunov function of its own logs NaN.
+    controller = (_Evaluator(method.controller, root_context)
+                  if method.controller.HasOutputPort("lyapunov") else None)
     deformation = (None if method.deformation is None
                    else _Evaluator(method.deformation, root_context))
     out = {"x": np.empty((n, 3)), "x_d": np.empty((n, 3)),
@@ -220,7 +222,7 @@ def _computed(arrays, root_context, *, method: TrajectoryAdvancement,
         out["x"][k], out["xdot"][k] = terms.position, terms.twist
         out["x_path"][k] = path["x_d"][4:]
         out["x_d"][k], out["xdot_d"][k] = tracked["x_d"][4:], tracked["xdot_d"]
-        out["lyapunov"][k] = controller(
+        out["lyapunov"][k] = np.nan if controller is None else controller(
             "lyapunov", task_terms=terms, x_d=tracked["x_d"],
             xdot_d=tracked["xdot_d"])[0]
     return out

@@ -10,13 +10,12 @@ from __future__ import annotations
 
 import copy
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
 import numpy as np
 
-from . import metrics
 from .diagnostics import run_warnings, sensor_valid
 from .scenario import Scenario, dump_scenario, goal_psi, load_scenario
 
@@ -25,10 +24,12 @@ PACKAGES = ("trajadv-drake", "drake", "numpy", "icub-models")
 
 @dataclass
 class RunLog:
-    """The arrays of one run (first axis time) and the scenario that made them."""
+    """The arrays of one run (first axis time), the scenario that made them,
+    and the summary fields its robot's world adds (``World.columns``)."""
 
     scenario: Scenario
     arrays: dict[str, np.ndarray]
+    fields: dict = field(default_factory=dict)
 
     def __getitem__(self, name: str) -> np.ndarray:
         return self.arrays[name]
@@ -60,9 +61,7 @@ class RunLog:
 
     def _summary(self) -> dict:
         t, psi = self["t"], self["psi"]
-        wrench = self["wrench_applied"]
-        work = metrics.work_steps(t, self["x"], self["xdot"], wrench)
-        speed = np.linalg.norm(self["xdot"][:, :3], axis=1)
+        lyapunov = self["lyapunov"]
         return {
             "advancement_s": float(psi[-1] - t[-1]),
             "max_psi_dot": float(self["psi_dot"].max()),
@@ -72,16 +71,12 @@ class RunLog:
             "saturated_steps": int(self["tau_saturated"].any(axis=1).sum()),
             "dropout_steps": int((~sensor_valid(self)).sum()),
             "time_to_goal_s": self.time_to_goal(),
-            "rms_force_n": metrics.rms_force(wrench),
-            "peak_force_n": metrics.peak_force(wrench),
-            "human_work_positive_j": float(work[work > 0.0].sum()),
-            "human_work_negative_j": float(work[work < 0.0].sum()),
-            "path_deviation_m": metrics.path_deviation(self["x"], self["x_path"]),
-            "log_dimensionless_jerk": metrics.log_dimensionless_jerk(
-                t, speed, metrics.hold(wrench)),
+            **self.fields,
             "sensor_kind": self.scenario.sensor.kind,
             "warnings": run_warnings(self),
-            "max_lyapunov": float(self["lyapunov"].max()),
+            # None where the controller has no Lyapunov function of its own.
+            "max_lyapunov": (float(lyapunov.max()) if np.isfinite(lyapunov).all()
+                             else None),
             "scenario": dump_scenario(self.scenario),
             "versions": package_versions(),
         }
@@ -92,7 +87,11 @@ class RunLog:
         folder = Path(folder)
         with np.load(folder / "log.npz") as data:
             arrays = {name: data[name] for name in data.files}
-        return cls(load_scenario(folder / "scenario.yaml"), arrays)
+        log = cls(load_scenario(folder / "scenario.yaml"), arrays)
+        # The world's fields are the run's: read back as written.
+        written = json.loads((folder / "summary.json").read_text())
+        log.fields = {k: v for k, v in written.items() if k not in log._summary()}
+        return log
 
     def write(self, folder: Path) -> None:
         """Writes ``log.npz``, ``summary.json`` and ``scenario.yaml`` into ``folder``."""

@@ -27,15 +27,15 @@ from ..method.core.config import (
     deformation_violation,
 )
 from ..method.core.path import ReferencePath, Sinusoid, ViaPoints
-from ..robots import icub_seated, icub_standup, registry
+from ..robots import registry
+from ..robots.standup_config import StandupConfig
 from ..world.ft_sensor import reading_noise_std
-from ..world.human import peak_during
 from ..world.wrench_estimation import COMPENSATIONS
 from .scenario_yaml import ScenarioError, check_types, load_typed, parse_yaml, read_text
 
 REFERENCE_KINDS = ("sinusoid", "via_points")
-# iCub's limbs, the whole-body iCub of the stand-up, or the user's URDF.
-ROBOTS = (*registry.ICUB, "icub", "urdf")
+# The registered robots (``registry.ROBOTS``).
+ROBOTS = tuple(registry.ROBOTS)
 SENSOR_KINDS = ("ft", "ideal")
 HUMAN_MODELS = ("scripted", "spring")
 
@@ -212,28 +212,6 @@ class ModelConfig:
         rule="one angle per joint, within the joints' limits")
 
 
-@dataclass
-class StandupConfig:
-    """The whole-body iCub's stand-up (``model.robot: icub``, ``runs.standup``).
-
-    The robot sits on a seat ``seat_height`` high, balances until ``start``,
-    then leans, lets the seat go and rises along the plan's phases, standing
-    at ``start + rise_time`` (``icub_standup.Phases.of``). ``reflected_inertia``
-    is each joint's motor inertia seen at the joint, none in the model.
-    """
-
-    seat_height: float = setting(
-        icub_seated.DEFAULT_SEAT_HEIGHT, unit="m", doc="the seat's top above "
-        "the ground", low=icub_standup.SEAT_RANGE[0], high=icub_standup.SEAT_RANGE[1])
-    start: float = setting(1.0, unit="s", doc="when the robot starts to "
-                           "lean forward", low=0.0, low_open=True)
-    rise_time: float = setting(6.5, unit="s", doc="from start to standing",
-                               low=1.0)
-    reflected_inertia: float = setting(
-        0.0, unit="kg m^2", doc="each joint's motor inertia seen at the "
-        "joint (none in the model)", low=0.0)
-
-
 # s: the longest run of one simulate call; longer runs go through
 # benchmarks/soak.py, which advances the simulator in chunks.
 MAX_DURATION = 3600.0
@@ -260,7 +238,9 @@ class Scenario(MethodSettings):
     sensor: SensorConfig = field(default_factory=SensorConfig)
     controller: Gains = field(default_factory=Gains)
     model: ModelConfig = field(default_factory=ModelConfig)
-    standup: StandupConfig = field(default_factory=StandupConfig)
+    # The robots' own sections (``registry.RobotEntry.section``): None but
+    # for the scenario's robot, whose is filled in (``robot_defaults``).
+    standup: StandupConfig | None = None
     seed: int = setting(0, doc="seed of the sensor noise", low=0, high=2**53)
     tracking_error_warning: float = setting(
         0.05, unit="m", doc="a tracking error (the norm of x - x_d) above it is a "
@@ -326,6 +306,7 @@ def load_scenario(path: "str | Path | None" = None, *, data: "str | None" = None
             raise ScenarioError(f"{what} has no keys (empty, a comment or "
                                 "null); write {} for the defaults")
     check_types(Scenario, tree, "")
+    _check_sections(tree)
     scenario = load_typed(Scenario, data, robot_defaults(tree),
                           "scenario" if path is None else f"scenario {path}")
     if path is not None or folder is not None:
@@ -336,12 +317,28 @@ def load_scenario(path: "str | Path | None" = None, *, data: "str | None" = None
 
 def robot_defaults(tree: dict) -> Scenario:
     """The defaults of a scenario whose YAML is ``tree``: ``Scenario()``, with
-    the reference of its ``model.robot`` (``registry.Entry.reference``)."""
+    its ``model.robot``'s reference (``registry.RobotEntry.reference``) and
+    its own section (``RobotEntry.section``) at their defaults."""
     robot = (tree.get("model") or {}).get("robot", ModelConfig().robot)
-    entry = registry.ICUB.get(robot)
-    if entry is None or not entry.reference:
-        return Scenario()
-    return Scenario(reference=ReferenceConfig(**entry.reference))
+    entry = registry.ROBOTS.get(robot)
+    defaults = Scenario()
+    if entry is None:
+        return defaults  # validate names the robot
+    if entry.reference:
+        defaults.reference = ReferenceConfig(**entry.reference)
+    if entry.section:
+        key, section = entry.section
+        setattr(defaults, key, section())
+    return defaults
+
+
+def _check_sections(tree: dict) -> None:
+    """A robot's own section in another robot's scenario is refused, naming both."""
+    robot = (tree.get("model") or {}).get("robot", ModelConfig().robot)
+    for key, owner in registry.sections().items():
+        if key in tree and owner != robot:
+            raise ScenarioError(f"{key} is only for model.robot: {owner}; this "
+                                f"scenario's model.robot is {robot}")
 
 
 def resolve_paths(scenario: Scenario, folder: Path) -> None:
@@ -396,21 +393,11 @@ def validate(s: Scenario) -> None:
                  f"must be before the end of the run (duration {s.duration:g} s)",
                  d.start)
     _validate_model(s.model, s.sensor)
-    if s.model.robot == "icub":
-        pulls = [(w.start, w.duration, w.wrench[:3]) for w in s.wrenches]
-        for i, w in enumerate(s.wrenches):  # on both hands: at most the robot's weight
-            _require(np.linalg.norm(w.wrench[:3]) <= icub_standup.MAX_HELP, f"wrenches[{i}]"
-                     f".wrench", f"must pull at most {icub_standup.MAX_HELP:g} N", w.wrench)
-            total = peak_during(pulls, w.start, w.duration)
-            _require(total <= icub_standup.MAX_HELP, f"wrenches[{i}]",
-                     f"and the pulls acting with it must pull at most "
-                     f"{icub_standup.MAX_HELP:g} N in all (their peaks' sum)", round(total, 1))
-        _require(s.controller.mode in ("advancement", "time"), "controller.mode",
-                 "must be advancement or time for model.robot: icub", s.controller.mode)
-        _require(s.standup.start + s.standup.rise_time < s.duration,
-                 "standup.rise_time", f"must end before the run (duration "
-                 f"{s.duration:g} s, standup.start {s.standup.start:g} s)",
-                 s.standup.rise_time)
+    entry = registry.robot_entry(s.model.robot)
+    entry.controller(s.controller.mode)
+    message = entry.check(s) if entry.check else None
+    if message:
+        raise ScenarioError(message)
 
 
 def _validate_via_points(r: ReferenceConfig) -> None:

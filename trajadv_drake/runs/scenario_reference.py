@@ -25,7 +25,7 @@ def _robot_defaults() -> str:
     """What each iCub robot changes of the reference's defaults, in words."""
     parts = [f"`model.robot: {name}` brings " + ", ".join(
         f"`reference.{key}: {value}`" for key, value in entry.reference.items())
-        for name, entry in registry.ICUB.items() if entry.reference]
+        for name, entry in registry.ROBOTS.items() if entry.reference]
     return "; ".join(parts) + " (a path within its reach)"
 
 

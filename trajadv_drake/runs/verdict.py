@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..robots.registry import robot_entry
 from .run_log import RunLog
 
 ASSISTIVE = "assistive"
@@ -58,3 +59,22 @@ def classify_run(log: RunLog) -> str:
 def is_assistive(kind: str) -> bool:
     """Whether a verdict of ``classify_run`` has an assistive part."""
     return kind.startswith(ASSISTIVE)
+
+
+def run_line(log: RunLog) -> str:
+    """What ``trajadv run`` says of a run, after its folder's name: the pushes'
+    verdict and psi's lead, or for a stand-up (``RobotEntry.scene``) whether
+    and when it stood."""
+    s = log.summary()
+    if robot_entry(log.scenario.model.robot).scene == "standup":
+        verdict = "stood up" if s["stood_up"] else f"did not stand up: {s['why_not']}"
+        stand = "" if s["time_to_stand_s"] is None else f" at {s['time_to_stand_s']:.2f} s"
+        seat = "never" if s["seat_off_s"] is None else f"{s['seat_off_s']:.2f} s"
+        margin = s["min_cop_margin_m"]
+        margin = "n/a" if margin is None else f"{margin * 1e3:.1f} mm"
+        return (f"{verdict}{stand}, seat-off {seat}, least CoP margin {margin}, "
+                f"max foot slip {s['max_foot_slip_m'] * 1e3:.2f} mm")
+    advancement = round(s["advancement_s"], 4) + 0.0  # no "-0.0000"
+    return (f"{classify_run(log)}, advancement {advancement:+.4f} s, psi_dot in "
+            f"[{s['min_psi_dot']:.3f}, {s['max_psi_dot']:.3f}], max tracking error "
+            f"{s['max_tracking_error_m'] * 1e3:.3f} mm, max |tau| {s['max_abs_tau']:.2f} N m")

@@ -11,7 +11,7 @@
   over the samples where the human acts;
 - ``max_tracking_error_m``, ``max_abs_tau``, ``saturated_steps``: the run's
   summary;
-- the protocol's metrics of the run's summary (``runs.metrics``):
+- the protocol's metrics of the run's summary (``world.metrics``):
   ``rms_force_n``, ``human_work_positive_j``, ``human_work_negative_j``,
   ``path_deviation_m`` and ``log_dimensionless_jerk``.
 
@@ -28,10 +28,10 @@ from pathlib import Path
 import numpy as np
 
 from ..common.output import staged_dir
-from ..runs.metrics import work_steps
 from ..runs.run_log import RunLog
 from ..runs.scenario import Scenario
 from ..runs.verdict import push_windows
+from ..world.metrics import work_steps
 from .batch import run_all
 from .comparison_bench import (
     HUMANS,

@@ -24,6 +24,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
+from ..robots.registry import robot_entry
 from ..runs.run_log import RunLog
 from ..runs.verdict import NO_WRENCH, classify_run, is_assistive, motion_axis
 
@@ -183,5 +184,10 @@ def run_figure(log: RunLog) -> Figure:
 
 
 def plot_run(log: RunLog, out_dir: Path) -> list[Path]:
-    """Writes ``run.png`` and ``run.svg``."""
+    """Writes ``run.png`` and ``run.svg``: the figure the robot's entry draws
+    (``RobotEntry.scene``): Fig. 5's panels, or the stand-up's
+    (``standup_figure``)."""
+    if robot_entry(log.scenario.model.robot).scene == "standup":
+        from .standup_figure import plot_standup
+        return plot_standup(log.arrays, log.summary(), out_dir, stem="run", svg=True)
     return save(run_figure(log), out_dir, "run")

@@ -6,7 +6,7 @@ Six panels, time on the x axis except the soles':
 - the normal forces on the seat (both thighs) and on each foot, and their sum;
 - each foot's centre of pressure in its sole frame (x forward, y left), the
   sole's outline (the contact spheres' polygon) and the controller's CoP
-  rectangle drawn, only where the foot is loaded (``runs.standup_log.LOADED``);
+  rectangle drawn, only where the foot is loaded (``icub_standup_verdict.LOADED``);
 - the leg joints' torques, left wide and pale under right thin, a colour per joint.
 
 The seat-off (``summary["seat_off_s"]``) is a vertical line on every time
@@ -32,7 +32,7 @@ from matplotlib.patches import Rectangle
 
 from ..robots import icub_standup
 from ..robots import icub_whole_body as wb
-from ..runs.standup_log import LOADED
+from ..robots.icub_standup_verdict import LOADED
 
 STEM = "standup"
 DPI = 110
@@ -104,7 +104,7 @@ def _cop_panel(ax, arrays, k: int, side: str, word: str):
                            ls="--", lw=1.0, label="controller's CoP bound"))
     loaded = arrays["foot_force"][:, k, 2] > LOADED
     cop = arrays["foot_cop"][loaded, k]
-    points = ax.scatter(cop[:, 0], cop[:, 1], c=arrays["time"][loaded], s=5,
+    points = ax.scatter(cop[:, 0], cop[:, 1], c=arrays["t"][loaded], s=5,
                         cmap="viridis", label=f"CoP (foot > {LOADED:.0f} N)")
     ax.set_xlim(x0 - 0.015, x1 + 0.015)
     ax.set_ylim(y0 - 0.012, y1 + 0.045)  # room for the legend above the sole
@@ -130,7 +130,7 @@ def _torque_panel(ax, t, tau) -> None:
 
 def standup_figure(arrays: Mapping[str, np.ndarray], summary: Mapping) -> Figure:
     """The figure of one stand-up (module docstring) from its log and summary."""
-    t = arrays["time"]
+    t = arrays["t"]
     fig = plt.figure(figsize=(15, 8), layout="constrained")
     grid = fig.add_gridspec(2, 3, width_ratios=[1.0, 1.0, 1.15])
     ax_x, ax_z = fig.add_subplot(grid[0, 0]), fig.add_subplot(grid[0, 1])

@@ -24,8 +24,9 @@ from pathlib import Path
 import numpy as np
 
 from ..robots import icub_whole_body as wb
+from ..robots.icub_standup import DEFAULT_SCENARIO
+from ..runs.closed_loop import simulate
 from ..runs.scenario import load_scenario
-from ..runs.standup_run import DEFAULT_SCENARIO, run_standup
 from .standup_study_figures import write_study_figures
 
 # Each condition's scenario keys (YAML, added to the default stand-up's):
@@ -63,13 +64,13 @@ def study_row(condition: str, controller: str, base: str = DEFAULT_SCENARIO,
     ``runs[(condition, controller)]`` if given."""
     base = re.sub(r"(?m)^psi_dot_upper:.*\n", "", base)
     scenario = load_scenario(data=base + CONTROLLERS[controller] + CONDITIONS[condition])
-    run = run_standup(scenario)
-    s = run.summary
+    log = simulate(scenario)
+    s = log.summary()
     row = {"condition": condition, "controller": controller} | {
         k: s[k] for k in COLUMNS[2:-2] if k in s}
-    row["leg_torque_peak_nm"] = float(np.abs(run.log.arrays()["tau"][:, LEGS]).max())
+    row["leg_torque_peak_nm"] = float(np.abs(log["tau"][:, LEGS]).max())
     if runs is not None:
-        runs[(condition, controller)] = run.arrays()
+        runs[(condition, controller)] = log.arrays
     return row
 
 

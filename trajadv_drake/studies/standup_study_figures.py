@@ -37,11 +37,10 @@ SUMMARY_STEM = "standup_summary"
 
 
 def hands_force(arrays: Mapping[str, np.ndarray]) -> np.ndarray:
-    """The applied force summed over both hands (N x 3, world); zero without a helper."""
-    applied = arrays.get("hands_applied")
-    if applied is None:
-        return np.zeros((len(arrays["time"]), 3))
-    return applied[:, 3:6] + applied[:, 9:12]
+    """The applied force summed over both hands (N x 3, world): ``wrench_applied``
+    is ``[force; torque]`` per hand, left then right."""
+    applied = arrays["wrench_applied"]
+    return applied[:, 0:3] + applied[:, 6:9]
 
 
 def condition_figure(condition: str, runs: Mapping[tuple[str, str], Mapping]) -> Figure:
@@ -51,7 +50,7 @@ def condition_figure(condition: str, runs: Mapping[tuple[str, str], Mapping]) ->
     for (cond, controller), a in runs.items():
         if cond != condition:
             continue
-        color, t = COLORS.get(controller, "k"), a["time"]
+        color, t = COLORS.get(controller, "k"), a["t"]
         for ax, i in ((ax_x, 0), (ax_z, 2)):
             ax.plot(t, a["com"][:, i], color=color, label=f"{controller}: CoM")
             ax.plot(t, a["com_d"][:, i], color=color, ls=":", lw=1.4,

@@ -14,9 +14,10 @@
 - ``heatmaps/A__B.png`` and ``.svg`` for each pair of grid axes
   (``heatmap.heat_maps``).
 
-A stand-up case (``model.robot: icub``) runs alone (``sweep_case.
-standup_result``) in the same workers, and its heat maps show the time to
-stand, the least CoP margin and the fraction that stood up.
+A case whose robot's runs share no prefixes (the stand-up,
+``RobotEntry.branches``) runs alone (``sweep_case.single_result``) in the
+same workers, and its heat maps show the time to stand, the least CoP
+margin and the fraction that stood up.
 
 The other cases run through ``runs.branching``: cases that differ only in their
 pushes share the simulation up to their first push, and each worker builds
@@ -42,6 +43,7 @@ from pathlib import Path
 
 from ..common.output import staged_dir
 from ..common.processes import check_jobs, map_unordered
+from ..robots.registry import robot_entry
 from ..runs.branching import run_cases
 from ..runs.scenario import dump_scenario
 from .heatmap import PANELS, STANDUP_PANELS, heat_maps
@@ -51,8 +53,8 @@ from .sweep_case import (
     read_summary,
     remove_partial,
     scalars,
+    single_result,
     stable,
-    standup_result,
     write_case,
 )
 from .sweep_file import Sweep, SweepError
@@ -80,12 +82,12 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, *, jobs: int | None = None,
         processes = min(jobs or 1, len(todo))
         where = (f"the Dask cluster at {scheduler}" if scheduler else
                  f"{processes} process{'es' if processes > 1 else ''}")
-        standups = [case for case in todo if _is_standup(case)]
-        others = {case.id: case.scenario for case in todo if not _is_standup(case)}
+        standups = [case for case in todo if _runs_alone(case)]
+        others = {case.id: case.scenario for case in todo if not _runs_alone(case)}
         results = itertools.chain(
             run_cases(others, functools.partial(case_result, keep_logs=keep_logs),
                       jobs=jobs, scheduler=scheduler) if others else (),
-            map_unordered(standup_result, [(c.id, c.scenario, keep_logs) for c in standups],
+            map_unordered(single_result, [(c.id, c.scenario, keep_logs) for c in standups],
                           jobs=jobs, scheduler=scheduler) if standups else ())
         cases_dir.mkdir(parents=True, exist_ok=True)
         remove_partial(cases_dir)
@@ -109,8 +111,13 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, *, jobs: int | None = None,
     return rows
 
 
+def _runs_alone(case) -> bool:
+    """A case whose robot's runs share no prefixes (``RobotEntry.branches``)."""
+    return not robot_entry(case.scenario.model.robot).branches
+
+
 def _is_standup(case) -> bool:
-    return case.scenario.model.robot == "icub"
+    return robot_entry(case.scenario.model.robot).scene == "standup"
 
 
 def _finished(sweep: Sweep, cases_dir: Path) -> dict[str, dict]:

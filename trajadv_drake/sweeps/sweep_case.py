@@ -10,9 +10,10 @@ finished too: its summary holds ``diverged`` (a DivergedError's message:
 the closed loop blew up, or Drake could not take a step) or ``error`` (any
 other failure, as one line naming its type) instead of the numbers.
 
-A stand-up case (``model.robot: icub``) runs ``runs.standup_run`` instead
-(``standup_result``); its summary is the run's (``stood_up``, ``why_not``,
-``error``, ...), and it is ``stable`` when it stood up.
+A case whose robot's runs share no prefixes (``RobotEntry.branches``
+false: the stand-up) runs on its own (``single_result``); a stand-up's
+summary has its verdict (``stood_up``, ``why_not``, ``error``, ...), and it
+is ``stable`` when it stood up.
 """
 
 from __future__ import annotations
@@ -26,10 +27,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..common.errors import InputError
-from ..runs.closed_loop import DivergedError
+from ..runs.closed_loop import DivergedError, simulate
 from ..runs.run_log import RunLog
 from ..runs.scenario import Scenario, dump_scenario
-from ..runs.standup_run import run_standup
 from .sweep_file import Stability
 
 SUMMARY = "summary.json"
@@ -58,18 +58,15 @@ def case_result(case_id: str, scenario: Scenario, log: RunLog | None,
     return CaseResult(case_id, log.summary(), log if keep_logs else None, seconds)
 
 
-def standup_result(case_id: str, scenario: Scenario, keep_logs: bool = False) -> CaseResult:
-    """A stand-up case run (in a worker): its summary, and the run if kept."""
+def single_result(case_id: str, scenario: Scenario, keep_logs: bool = False) -> CaseResult:
+    """A case run on its own (in a worker): its summary, and the log if kept."""
     start = time.perf_counter()
     try:
-        run = run_standup(scenario)
+        log = simulate(scenario)
     except Exception as error:  # the case's row; Ctrl-C is not an Exception
-        return CaseResult(case_id, {"error": one_line(error),
-                                    "scenario": dump_scenario(scenario)},
-                          None, time.perf_counter() - start)
-    summary = run.summary | {"scenario": dump_scenario(scenario)}
-    return CaseResult(case_id, summary, run if keep_logs else None,
-                      time.perf_counter() - start)
+        return case_result(case_id, scenario, None, error, time.perf_counter() - start)
+    return case_result(case_id, scenario, log, None, time.perf_counter() - start,
+                       keep_logs=keep_logs)
 
 
 def one_line(error: Exception) -> str:

@@ -27,6 +27,7 @@ from pydrake.multibody.tree import RigidBody
 from pydrake.systems.framework import DiagramBuilder, LeafSystem, OutputPort
 from pydrake.systems.primitives import ZeroOrderHold
 
+from ..common.spatial import paper_to_drake
 from .applied_force import AppliedForce
 
 
@@ -49,6 +50,13 @@ class Push:
                 return 1.0
             return math.sin(0.5 * math.pi * min(elapsed / self.ramp, 1.0)) ** 2
         return math.sin(math.pi * elapsed / self.duration) ** 2
+
+
+def pushes(pulses) -> list[Push]:
+    """A scenario's ``wrenches`` (paper order, ``[force; torque]``) as pushes
+    (Drake order)."""
+    return [Push(start=p.start, duration=p.duration, ramp=p.ramp,
+                 wrench=paper_to_drake(p.wrench)) for p in pulses]
 
 
 def peak_during(pulls, start: float, duration: float) -> float:

@@ -55,6 +55,12 @@ class Spring:
     offset_time: float
 
 
+def spring_plan(human) -> Spring:
+    """The spring person's plan of a scenario's ``human`` section."""
+    return Spring(human.stiffness, human.damping, human.speed, human.start,
+                  human.duration, tuple(human.offset), human.offset_time)
+
+
 def minimum_jerk(tau: float) -> tuple[float, float]:
     """``s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5`` and ``ds/dtau``, tau clipped to [0, 1]."""
     tau = min(max(tau, 0.0), 1.0)

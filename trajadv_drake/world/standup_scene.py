@@ -46,14 +46,14 @@ CAMERA_FROM_TARGET = np.array([0.35, -1.3, 0.25])  # m, in front of its right si
 
 
 class CoMVisualizer(LeafSystem):
-    """Draws the CoM (from ``plant_state``) and ``com_reference``'s first 3 entries.
+    """Draws the CoM (from ``plant_state``) and the method's ``x_d`` (its position).
 
     .. pydrake_system::
 
         name: com_visualizer
         input_ports:
         - plant_state
-        - com_reference
+        - x_d
     """
 
     def __init__(self, plant: MultibodyPlant, meshcat: Meshcat):
@@ -68,39 +68,57 @@ class CoMVisualizer(LeafSystem):
                 calc=lambda context, value: plant.SetPositionsAndVelocities(
                     value.get_mutable_value(), self._state.Eval(context))),
             prerequisites_of_calc={self._state.ticket()})
-        self._reference = self.DeclareVectorInputPort("com_reference", 9)
+        self._reference = self.DeclareVectorInputPort("x_d", 7)
         self.DeclarePeriodicPublishEvent(PUBLISH_PERIOD, 0.0, self._publish)
         self.DeclareForcedPublishEvent(self._publish)
-        meshcat.SetObject(f"{PREFIX}/com", Sphere(COM_RADIUS), COM_RGBA)
-        meshcat.SetObject(f"{PREFIX}/com_reference", Sphere(COM_RADIUS), REFERENCE_RGBA)
-        meshcat.SetObject(f"{PREFIX}/com_ground", Cylinder(COM_RADIUS, 0.002), COM_RGBA)
-        for name in ("com", "com_reference", "com_ground"):
-            shape = f"{PREFIX}/{name}/<object>"
-            meshcat.SetProperty(shape, "material.transparent", True)
-            meshcat.SetProperty(shape, "material.depthTest", False)
-            meshcat.SetProperty(shape, "renderOrder", 1.0)
+        add_com_markers(meshcat)
 
     def positions(self, context) -> dict[str, np.ndarray]:
         """Where each of the three is drawn (world, m)."""
-        com = self._plant.CalcCenterOfMassPositionInWorld(
-            self._plant_context.Eval(context))
-        return {"com": com, "com_reference": self._reference.Eval(context)[:3].copy(),
-                "com_ground": np.array([com[0], com[1], 0.001])}
+        return com_positions(self._plant.CalcCenterOfMassPositionInWorld(
+            self._plant_context.Eval(context)), self._reference.Eval(context)[4:])
 
     def _publish(self, context) -> EventStatus:
-        for name, p in self.positions(context).items():
-            self._meshcat.SetTransform(f"{PREFIX}/{name}", RigidTransform(p), context.get_time())
+        draw_com(self._meshcat, self.positions(context), context.get_time())
         return EventStatus.Succeeded()
 
 
+def add_com_markers(meshcat: Meshcat) -> None:
+    """The CoM, its reference and its ground projection, drawn over the robot."""
+    meshcat.SetObject(f"{PREFIX}/com", Sphere(COM_RADIUS), COM_RGBA)
+    meshcat.SetObject(f"{PREFIX}/com_reference", Sphere(COM_RADIUS), REFERENCE_RGBA)
+    meshcat.SetObject(f"{PREFIX}/com_ground", Cylinder(COM_RADIUS, 0.002), COM_RGBA)
+    for name in ("com", "com_reference", "com_ground"):
+        shape = f"{PREFIX}/{name}/<object>"
+        meshcat.SetProperty(shape, "material.transparent", True)
+        meshcat.SetProperty(shape, "material.depthTest", False)
+        meshcat.SetProperty(shape, "renderOrder", 1.0)
+
+
+def com_positions(com: np.ndarray, reference: np.ndarray) -> dict[str, np.ndarray]:
+    """The CoM, its reference and its ground projection (world, m)."""
+    return {"com": np.array(com, dtype=float), "com_reference": np.array(reference, dtype=float),
+            "com_ground": np.array([com[0], com[1], 0.001])}
+
+
+def draw_com(meshcat: Meshcat, positions: dict[str, np.ndarray], time: float) -> None:
+    """Puts the CoM's markers (``com_positions``) at ``time`` (live, or in a recording)."""
+    for name, p in positions.items():
+        meshcat.SetTransform(f"{PREFIX}/{name}", RigidTransform(p), time)
+
+
 def add_standup_visualization(builder: DiagramBuilder, plant: MultibodyPlant,
-                              meshcat: Meshcat, com_reference: OutputPort) -> CoMVisualizer:
-    """Adds the robot's, the contact forces' and the CoM's drawing to ``builder``."""
-    AddRobotVisualizer(builder, meshcat)
+                              meshcat: Meshcat, *, plant_state: OutputPort,
+                              x_d: OutputPort, query_object: OutputPort,
+                              contact_results: OutputPort) -> CoMVisualizer:
+    """Adds the robot's, the contact forces' and the CoM's drawing to ``builder``,
+    from the ports of a station around ``plant`` and the method's ``x_d``."""
+    AddRobotVisualizer(builder, meshcat, query_object=query_object)
     meshcat.SetCameraPose(CAMERA_TARGET + CAMERA_FROM_TARGET, CAMERA_TARGET)
-    ContactVisualizer.AddToBuilder(builder, plant, meshcat, ContactVisualizerParams(
-        newtons_per_meter=NEWTONS_PER_METER, radius=0.004))
+    ContactVisualizer.AddToBuilder(builder, contact_results, query_object, meshcat,
+                                   ContactVisualizerParams(
+                                       newtons_per_meter=NEWTONS_PER_METER, radius=0.004))
     com = builder.AddNamedSystem("com_visualizer", CoMVisualizer(plant, meshcat))
-    builder.Connect(plant.get_state_output_port(), com.GetInputPort("plant_state"))
-    builder.Connect(com_reference, com.GetInputPort("com_reference"))
+    builder.Connect(plant_state, com.GetInputPort("plant_state"))
+    builder.Connect(x_d, com.GetInputPort("x_d"))
     return com

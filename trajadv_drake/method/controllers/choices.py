@@ -43,9 +43,14 @@ class Wiring:
     """What a controller choice connects to, inside the method's builder.
 
     ``reference``: the system whose ``x_d``, ``xdot_d``, ``xddot_d`` it
-    tracks; ``terms`` and ``correction``: ``task_space``'s and the
-    classifier's outputs; ``connect_wrench(port)`` connects the method's
-    measured-wrench input to ``port``.
+    tracks; ``terms``, ``correction`` and ``psi``: ``task_space``'s, the
+    classifier's and the advancement's outputs; ``connect_wrench(port)`` and
+    ``connect_state(port)`` connect the method's measured-wrench and
+    plant-state inputs to ``port``; ``export_input(port, name)`` makes
+    ``port`` an input of the method called ``name`` (what the robot's world
+    gives by that name: ``world.world.World.outputs``);
+    ``controller_data``: what the robot gives its controller besides the
+    task (``World.controller_data``), or None.
     """
 
     builder: DiagramBuilder
@@ -56,16 +61,22 @@ class Wiring:
     correction: OutputPort
     reference: LeafSystem
     connect_wrench: object
+    psi: OutputPort | None = None
+    connect_state: object = None
+    export_input: object = None
+    controller_data: object = None
 
 
 @dataclass
 class AddedController:
     """What a choice added: the controller (``tau``, ``lyapunov``), the
-    system whose reference it tracks, and its other systems by name."""
+    system whose reference it tracks, its other systems by name, and the
+    outputs the run's log records of them (``logged``, by log name)."""
 
     controller: LeafSystem
     tracked: LeafSystem
     others: dict = field(default_factory=dict)
+    logged: dict = field(default_factory=dict)
 
 
 class ControllerChoice:
@@ -81,12 +92,19 @@ class ControllerChoice:
         """Why ``config`` cannot run this controller, or None."""
         return None
 
+    def torque_limit(self, added: AddedController, root_context):
+        """The torque limit (N m, a scalar or one per actuator) of the added
+        controller in ``root_context``: where its torques saturate."""
+        controller = added.controller
+        return controller.torque_limit(controller.GetMyContextFromRoot(root_context))
+
     def set_parameters(self, added: AddedController, root_context,
                        config: Config) -> None:
-        """Sets ``config``'s numbers in the added systems' Contexts."""
+        """Sets ``config``'s numbers (gains, posture) in the added systems' Contexts."""
         controller = added.controller
-        controller.set_parameters(controller.GetMyMutableContextFromRoot(
-            root_context), config.gains)
+        context = controller.GetMyMutableContextFromRoot(root_context)
+        controller.set_parameters(context, config.gains)
+        controller.set_posture(context, config.posture)
 
 
 def _add_task_controller(wiring: Wiring, system, tracked) -> AddedController:

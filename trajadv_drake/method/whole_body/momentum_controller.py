@@ -47,6 +47,7 @@ from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.systems.framework import LeafSystem, ValueProducer
 
 from ...common.errors import InputError
+from ..tasks.task import TaskTerms
 from .contacts import Contact
 from .momentum_qp import MomentumQP
 
@@ -141,47 +142,41 @@ class MomentumDynamics:
         return np.array([j.GetDampingVector(ctx)[0] for j in self.joints])
 
     def calc(self, ctx, active: Sequence[bool], u0: np.ndarray,
-             external=(), accelerations: bool = False) -> MomentumTerms:
+             external=(), accelerations: bool = False,
+             task_terms: TaskTerms | None = None) -> MomentumTerms:
         """The terms at ``ctx``; ``external``: ``(frame, [tau; f])`` wrenches
         known to act (world, at the frame's origin), in ``h`` and in the
         momentum rate the contacts need not make. ``accelerations``: also the
         actuated joints' accelerations as an affine map of the wrenches, from
-        ``M vdot + h = B (tau_model + Sigma f) + J_c^T f``."""
+        ``M vdot + h = B (tau_model + Sigma f) + J_c^T f``. ``task_terms``: the
+        method's terms of a CoM task at this state, whose ``M``, ``h`` (with
+        the joints' damping) and CoM position are taken instead of computed."""
         plant, W = self.plant, self.plant.world_frame()
         kV = JacobianWrtVariable.kV
-        M = plant.CalcMassMatrix(ctx)
-        h = plant.CalcBiasTerm(ctx) - plant.CalcGravityGeneralizedForces(ctx)
+        if task_terms is None:
+            M = plant.CalcMassMatrix(ctx)
+            h = plant.CalcBiasTerm(ctx) - plant.CalcGravityGeneralizedForces(ctx)
+            # The plant's joint damping is a generalized force -D v on the actuated
+            # joints (Drake applies it apart from the bias term): part of h here.
+            h[self.act_v] += self._damping(ctx) * plant.GetVelocities(ctx)[self.act_v]
+            com = plant.CalcCenterOfMassPositionInWorld(ctx)
+        else:
+            M, h, com = task_terms.M, task_terms.h.copy(), task_terms.position
         known = np.zeros(6)  # their wrench about the CoM, [angular; linear]
-        com = plant.CalcCenterOfMassPositionInWorld(ctx)
         for frame, w in external:
             h -= plant.CalcJacobianSpatialVelocity(ctx, kV, frame, self._zero, W, W).T @ w
             r = frame.CalcPoseInWorld(ctx).translation() - com
             known += np.concatenate([w[:3] + np.cross(r, w[3:]), w[3:]])
-        # The plant's joint damping is a generalized force -D v on the actuated
-        # joints (Drake applies it apart from the bias term): part of h here.
-        h[self.act_v] += self._damping(ctx) * plant.GetVelocities(ctx)[self.act_v]
         mass = plant.CalcTotalMass(ctx)
         L = plant.CalcSpatialMomentumInWorldAboutPoint(ctx, com)
         momentum = np.concatenate([L.rotational(), L.translational()])
         com_dot = momentum[3:] / mass  # the CoM velocity is the linear momentum over m
-        n = len(self.contacts)
-        A = np.zeros((6, 6 * n))
-        rotations, jac, bias, cols = [], [], [], []
-        for i, frame in enumerate(self._frames):
-            X_WC = frame.CalcPoseInWorld(ctx)
-            rotations.append(X_WC.rotation().matrix())
-            A[:3, 6 * i:6 * i + 3] = A[3:, 6 * i + 3:6 * i + 6] = np.eye(3)
-            A[:3, 6 * i + 3:6 * i + 6] = _skew(X_WC.translation() - com)
-            if active[i]:
-                jac.append(plant.CalcJacobianSpatialVelocity(ctx, kV, frame, self._zero, W, W))
-                bias.append(plant.CalcBiasSpatialAcceleration(
-                    ctx, kV, frame, self._zero, W, W).get_coeffs())
-                cols.extend(range(6 * i, 6 * i + 6))
+        A, rotations, jac, bias, cols = self._contacts(ctx, com, active)
         s, b = self.act_v, self.base_v
         Mb_inv_Mbs = np.linalg.solve(M[self._bb], np.column_stack([M[self._bs], h[b]]))
         M_sb_Mb_inv_hb = M[self._bs].T @ Mb_inv_Mbs[:, -1]
         nu = len(s)
-        Sigma = np.zeros((nu, 6 * n))
+        Sigma = np.zeros((nu, 6 * len(self.contacts)))
         if jac:
             Jc, Jdv = np.vstack(jac), np.concatenate(bias)
             Minv_rhs = np.linalg.solve(M, np.column_stack([Jc.T, h]))  # M^-1 [Jc^T, h]
@@ -194,22 +189,46 @@ class MomentumDynamics:
             Sigma[:, cols] = -(Lam_pinv @ Jc_Minv_JcT + N @ Jbar_T)
             tau_model = Lam_pinv @ (Jc_Minv_h - Jdv) + N @ (h[s] - M_sb_Mb_inv_hb + u0)
         else:
+            Jc = None
             tau_model = h[s] - M_sb_Mb_inv_hb + u0
         gravity_wrench = np.concatenate([np.zeros(3), mass * self._g]) + known
         terms = MomentumTerms(mass=mass, com=com, com_velocity=com_dot, momentum=momentum,
                               gravity_wrench=gravity_wrench, A=A, Sigma=Sigma,
                               tau_model=tau_model, rotations=rotations)
         if accelerations:
-            JcT = np.zeros((len(h), 6 * n))
-            if jac:
-                JcT[:, cols] = Jc.T
-            rhs = np.zeros((len(h), nu + 1 + 6 * n))
-            rhs[s, np.arange(nu)] = 1.0  # B
-            rhs[:, nu], rhs[:, nu + 1:] = -h, JcT
-            X = np.linalg.solve(M, rhs)[s]  # the actuated rows of M^-1 [B, -h, J_c^T]
-            terms.vdot_offset = X[:, :nu] @ tau_model + X[:, nu]
-            terms.vdot_map = X[:, :nu] @ Sigma + X[:, nu + 1:]
+            self._accelerations(terms, M, h, Jc, cols)
         return terms
+
+    def _contacts(self, ctx, com, active):
+        """``A``, the contacts' rotations, and the active ones' Jacobians,
+        bias accelerations and wrench columns."""
+        plant, W, kV = self.plant, self.plant.world_frame(), JacobianWrtVariable.kV
+        A = np.zeros((6, 6 * len(self.contacts)))
+        rotations, jac, bias, cols = [], [], [], []
+        for i, frame in enumerate(self._frames):
+            X_WC = frame.CalcPoseInWorld(ctx)
+            rotations.append(X_WC.rotation().matrix())
+            A[:3, 6 * i:6 * i + 3] = A[3:, 6 * i + 3:6 * i + 6] = np.eye(3)
+            A[:3, 6 * i + 3:6 * i + 6] = _skew(X_WC.translation() - com)
+            if active[i]:
+                jac.append(plant.CalcJacobianSpatialVelocity(ctx, kV, frame, self._zero, W, W))
+                bias.append(plant.CalcBiasSpatialAcceleration(
+                    ctx, kV, frame, self._zero, W, W).get_coeffs())
+                cols.extend(range(6 * i, 6 * i + 6))
+        return A, rotations, jac, bias, cols
+
+    def _accelerations(self, terms: MomentumTerms, M, h, Jc, cols) -> None:
+        """Fills ``terms``' actuated accelerations, affine in the wrenches."""
+        s, nu, n = self.act_v, len(self.act_v), len(self.contacts)
+        JcT = np.zeros((len(h), 6 * n))
+        if Jc is not None:
+            JcT[:, cols] = Jc.T
+        rhs = np.zeros((len(h), nu + 1 + 6 * n))
+        rhs[s, np.arange(nu)] = 1.0  # B
+        rhs[:, nu], rhs[:, nu + 1:] = -h, JcT
+        X = np.linalg.solve(M, rhs)[s]  # the actuated rows of M^-1 [B, -h, J_c^T]
+        terms.vdot_offset = X[:, :nu] @ terms.tau_model + X[:, nu]
+        terms.vdot_map = X[:, :nu] @ terms.Sigma + X[:, nu + 1:]
 
 
 def desired_momentum_rate(terms: MomentumTerms, gains: MomentumGains, com_reference,
@@ -230,7 +249,9 @@ def desired_momentum_rate(terms: MomentumTerms, gains: MomentumGains, com_refere
 class MomentumController(LeafSystem):
     """Joint torques from the momentum-based QP, a periodic discrete update.
 
-    Inputs: ``plant_state`` ``[q; v]``; ``com_reference`` ``[x_d; xdot_d;
+    Inputs: ``plant_state`` ``[q; v]``; with ``task_terms=True``,
+    ``task_terms`` (the method's ``TaskTerms`` of a CoM task: ``M``, ``h``
+    and the CoM are read from them); ``com_reference`` ``[x_d; xdot_d;
     xddot_d]`` (9, world); ``contacts_active`` (one 0/1 flag per contact, in
     the order of ``contacts``; > 0.5 is active); ``posture_reference`` (the
     actuated joints' positions, actuator order). Outputs (all held in the
@@ -239,7 +260,9 @@ class MomentumController(LeafSystem):
     the world at the contact frame's origin); ``momentum_rate`` (``A f + W_g``,
     what the wrenches make) and ``momentum_rate_desired`` (``Hdot*``), both
     ``[angular; linear]`` about the CoM; ``qp_info`` ``[success,
-    solve_time_ms, torque_limits_relaxed]``.
+    solve_time_ms, torque_limits_relaxed]``. With ``external_frames``,
+    ``external_wrench`` (6 per frame, ``[tau; f]``, world; NaN: no reading)
+    is the measured wrench known to act there.
 
     Why a periodic discrete update holding ``tau`` (not a ZeroOrderHold after
     a feedthrough system): the QP runs once per 10 ms period (the authors'
@@ -272,9 +295,11 @@ class MomentumController(LeafSystem):
         name: momentum_controller
         input_ports:
         - plant_state
+        - task_terms
         - com_reference
         - contacts_active
         - posture_reference
+        - external_wrench
         output_ports:
         - tau
         - contact_wrenches
@@ -289,14 +314,15 @@ class MomentumController(LeafSystem):
                  momentum_weight: float = 1.0, torque_weight: float = 1e-3,
                  wrench_regularization: float = 1e-6, pinv_damping: float = 1e-3,
                  external_frames: Sequence[str] = (), joint_limits: Sequence[str] = (),
-                 limit_margin: float = 0.05, limit_horizon: float = 0.05):
+                 limit_margin: float = 0.05, limit_horizon: float = 0.05,
+                 task_terms: bool = False):
         super().__init__()
         if not isinstance(gains, MomentumGains):
             raise InputError(f"gains must be a MomentumGains, got {type(gains).__name__}")
         if not (np.isfinite(period) and period > 0.0):
             raise InputError(f"period must be a positive number of seconds, got {period!r}")
         self._dyn = MomentumDynamics(plant, contacts, pinv_damping)
-        nu, n = plant.num_actuated_dofs(), len(self._dyn.contacts)
+        nu = plant.num_actuated_dofs()
         if torque_limits is None:
             torque_limits = [plant.get_joint_actuator(a).effort_limit()
                              for a in plant.GetJointActuatorIndices()]
@@ -307,6 +333,22 @@ class MomentumController(LeafSystem):
             *(_vector(getattr(gains, k), size, f"gains.{k}") for k, size in (
                 ("kp_com", 3), ("kd_com", 3), ("kd_angular", 3), ("ki_angular", 3),
                 ("kp_posture", nu), ("kd_posture", nu))))
+        self._keep_off_limits(plant, joint_limits, limit_margin, limit_horizon)
+        self._qp = MomentumQP(contacts, nu, solver=solver, momentum_weight=momentum_weight,
+                              torque_weight=torque_weight,
+                              wrench_regularization=wrench_regularization,
+                              joint_limits=len(self._kept))
+        self._period = float(period)
+        self._declare_ports(plant, external_frames, task_terms)
+        self.DeclarePeriodicDiscreteUpdateEvent(period_sec=self._period, offset_sec=0.0,
+                                                update=self._update)
+        # The torques of the initial state, for the plant's first step (the
+        # periodic update at t = 0 is simultaneous with it, so seen one step on).
+        self.DeclareInitializationDiscreteUpdateEvent(
+            update=lambda context, state: self._update(context, state, integrate=False))
+
+    def _keep_off_limits(self, plant, joint_limits, limit_margin, limit_horizon) -> None:
+        """The kept joints (actuator order) and their limits less the margin."""
         names = [j.name() for j in self._dyn.joints]
         unknown = [j for j in joint_limits if j not in names]
         if unknown:
@@ -321,19 +363,20 @@ class MomentumController(LeafSystem):
             if not 2.0 * limit_margin < span:
                 raise InputError(f"limit_margin {limit_margin!r} rad leaves nothing of "
                                  f"{j!r}'s range ({span:.3g} rad)")
-        self._kept = [names.index(j) for j in joint_limits]  # actuator order
+        self._kept = [names.index(j) for j in joint_limits]
         joints = [self._dyn.joints[i] for i in self._kept]
         self._q_limits = (
             np.array([j.position_lower_limits()[0] for j in joints]) + limit_margin,
             np.array([j.position_upper_limits()[0] for j in joints]) - limit_margin)
         self._horizon = float(limit_horizon)
         self.limit_margin = float(limit_margin)  # rad, inside each kept joint's limits
-        self._qp = MomentumQP(contacts, nu, solver=solver, momentum_weight=momentum_weight,
-                              torque_weight=torque_weight,
-                              wrench_regularization=wrench_regularization,
-                              joint_limits=len(self._kept))
-        self._period = float(period)
+
+    def _declare_ports(self, plant, external_frames, task_terms: bool) -> None:
+        nu, n = plant.num_actuated_dofs(), len(self._dyn.contacts)
         self._state = self.DeclareVectorInputPort("plant_state", plant.num_multibody_states())
+        # The method's task terms of a CoM task (M, h, the CoM), read instead of computed.
+        self._terms = (self.DeclareAbstractInputPort(
+            "task_terms", AbstractValue.Make(TaskTerms())) if task_terms else None)
         self._com_ref = self.DeclareVectorInputPort("com_reference", 9)
         self._active = self.DeclareVectorInputPort("contacts_active", n)
         self._posture = self.DeclareVectorInputPort("posture_reference", nu)
@@ -354,12 +397,11 @@ class MomentumController(LeafSystem):
             self._groups[name] = self.DeclareDiscreteState(num_state_variables=size)
             self.DeclareStateOutputPort(name=name, state_index=self._groups[name])
         self._integral = self.DeclareDiscreteState(num_state_variables=3)  # int H_ang dt
-        self.DeclarePeriodicDiscreteUpdateEvent(period_sec=self._period, offset_sec=0.0,
-                                                update=self._update)
-        # The torques of the initial state, for the plant's first step (the
-        # periodic update at t = 0 is simultaneous with it, so seen one step on).
-        self.DeclareInitializationDiscreteUpdateEvent(
-            update=lambda context, state: self._update(context, state, integrate=False))
+
+    @property
+    def torque_limits(self) -> np.ndarray:
+        """The joints' torque limits (N m, actuator order)."""
+        return self._tau_max.copy()
 
     @property
     def qp(self) -> MomentumQP:
@@ -374,7 +416,7 @@ class MomentumController(LeafSystem):
                                                   self._state.Eval(context))
 
     def compute(self, plant_context, com_reference, active, posture, integral,
-                external=None):
+                external=None, task_terms: TaskTerms | None = None):
         """One step: ``(tau, QPSolution, terms, Hdot*)`` at ``plant_context``."""
         dyn, gains = self._dyn, self._gains
         q, v = dyn.plant.GetPositions(plant_context), dyn.plant.GetVelocities(plant_context)
@@ -382,7 +424,8 @@ class MomentumController(LeafSystem):
         pairs = () if external is None else [
             (f, np.nan_to_num(external[6 * i:6 * i + 6], nan=0.0))
             for i, f in enumerate(self._external_frames)]
-        terms = dyn.calc(plant_context, active, u0, pairs, accelerations=bool(self._kept))
+        terms = dyn.calc(plant_context, active, u0, pairs, accelerations=bool(self._kept),
+                         task_terms=task_terms)
         target = desired_momentum_rate(terms, gains, com_reference, integral)
         accelerations = None
         if self._kept:
@@ -404,7 +447,8 @@ class MomentumController(LeafSystem):
         tau, sol, terms, target = self.compute(
             self._plant_context.Eval(context), self._com_ref.Eval(context), active,
             self._posture.Eval(context), integral,
-            None if self._external is None else self._external.Eval(context))
+            None if self._external is None else self._external.Eval(context),
+            None if self._terms is None else self._terms.Eval(context))
         g = self._groups
         discrete_state.set_value(g["tau"], tau)
         discrete_state.set_value(g["contact_wrenches"], sol.wrenches)

@@ -3,7 +3,7 @@
 ``Help`` is the human of a stand-up: scripted pushes (``human.Push``, Drake
 order, the total on both hands, half on each) or a spring person
 (``spring_human.Spring``, pulling the CoM towards the plan run faster, at
-most ``icub_standup.MAX_HELP`` however stiff the grip), and
+most ``max_force`` however stiff the grip), and
 the hands' reading: ``ideal`` (the applied wrench itself) or ``ft``. The
 whole-body model has no F/T weld at the wrists (its arm sensors sit in the
 upper arms and are lumped with the fixed links), so ``ft`` is the applied
@@ -21,11 +21,10 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydrake.systems.framework import DiagramBuilder
 
-from ..robots.icub_standup import MAX_HELP
-from ..world.hands_human import AddHumanAtFrames, AddWrenchReading, SpringPull, split_wrench
-from ..world.human import Human, Push
-from ..world.sensor_dropouts import AddSensorDropouts
-from ..world.spring_human import Spring
+from .hands_human import AddHumanAtFrames, AddWrenchReading, SpringPull, split_wrench
+from .human import Human, Push
+from .sensor_dropouts import AddSensorDropouts
+from .spring_human import Spring
 
 
 @dataclass
@@ -52,11 +51,12 @@ class AddedHelp:
 
 
 def add_help(builder: DiagramBuilder, plant, hands, path, help: Help,
-             period: float) -> AddedHelp:
-    """Adds ``help``'s human at ``hands`` and the hands' reading."""
+             period: float, max_force: float) -> AddedHelp:
+    """Adds ``help``'s human at ``hands`` and the hands' reading; a spring
+    person pulls at most ``max_force`` N."""
     if help.spring is not None:
         human = builder.AddNamedSystem("human", SpringPull(
-            plant, path, help.spring, len(hands), max_force=MAX_HELP))
+            plant, path, help.spring, len(hands), max_force=max_force))
         builder.Connect(plant.get_state_output_port(), human.GetInputPort("plant_state"))
         wrench = human.GetOutputPort("wrench")
     else:

@@ -1,0 +1,121 @@
+"""A stand-up's own log columns and its verdict.
+
+``Verdict.columns`` derives, after the run, the stand-up's columns from
+every run's and the recorded force plates: ``com`` and ``com_d`` (the
+task's ``x`` and ``x_d``: the CoM and its reference, world), ``foot_force``
+(N x 2 x 3: the measured contact force on the left and right foot, world),
+``seat_force`` (N x 3: on both thighs, the seat's load), ``foot_cop``
+(N x 2 x 2: each foot's centre of pressure in its sole frame, NaN without
+contact), ``sole_xy`` (N x 2 x 2: the soles' positions) and
+``human_power`` (N, W: the helper's at the hands).
+
+``Verdict.summarize`` gives the verdict: stood up (the CoM within
+``STAND_TOL`` of the standing CoM from some time on to the end), and if not
+why not (``why_not``, one line), the seat-off time, the least CoP margin of
+a loaded foot, the largest foot slip, the leg torques' RMS.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..common.spatial import paper_to_drake
+from ..world.hands_help import hands_power
+from . import icub_standup
+from . import icub_whole_body as wb
+
+STAND_TOL = 0.01  # m, the CoM from the standing CoM to count as standing
+LOADED = 20.0  # N, a foot carrying more is loaded (its CoP and slip count)
+FELL_DROP = 0.08  # m, a CoM this far below the seated one has fallen
+
+
+def cop_margin(cop_local: np.ndarray, side: str) -> float:
+    """Distance of a CoP (sole frame) inside the sole's sphere polygon (< 0 outside)."""
+    (x0, x1), (y0, y1) = wb.SOLE_X, wb.sole_y(side)
+    x, y = cop_local
+    return float(min(x - x0, x1 - x, y - y0, y1 - y))
+
+
+class Verdict:
+    """The stand-up's columns and verdict for a plant, its plan's CoMs and its hands."""
+
+    def __init__(self, plant, com_start: np.ndarray, com_stand: np.ndarray, hands):
+        self._plant = plant
+        self._com_start, self._com_stand = com_start, com_stand
+        self._hands = hands
+        self._soles = [plant.GetFrameByName(f) for f in icub_standup.SOLES]
+        self._legs = [i for i, a in enumerate(plant.GetJointActuatorIndices())
+                      if plant.get_joint_actuator(a).joint().name()[2:] in wb.LEG]
+        self._weight = 9.81 * plant.CalcTotalMass(plant.CreateDefaultContext())
+
+    def columns(self, arrays: dict) -> dict:
+        """The stand-up's columns (see the module docstring)."""
+        plant, context = self._plant, self._plant.CreateDefaultContext()
+        n = len(arrays["t"])
+        force = arrays["foot_force"].reshape(n, 2, 3)
+        cop = arrays["foot_cop_world"].reshape(n, 2, 3)
+        local, xy, power = np.empty((n, 2, 2)), np.empty((n, 2, 2)), np.empty(n)
+        applied = paper_to_drake(arrays["wrench_applied"].reshape(n, -1, 6)).reshape(n, -1)
+        for k in range(n):
+            plant.SetPositionsAndVelocities(context, np.concatenate(
+                [arrays["q"][k], arrays["v"][k]]))
+            for i, sole in enumerate(self._soles):
+                X = sole.CalcPoseInWorld(context)
+                local[k, i] = (X.inverse() @ cop[k, i])[:2] if force[k, i, 2] > 0 else np.nan
+                xy[k, i] = X.translation()[:2]
+            power[k] = hands_power(plant, context, self._hands, applied[k])
+        return {"com": arrays["x"], "com_d": arrays["x_d"], "foot_force": force,
+                "seat_force": arrays["seat_force"].reshape(n, 2, 3).sum(axis=1),
+                "foot_cop": local, "sole_xy": xy, "human_power": power}
+
+    def summarize(self, arrays: dict, context: dict) -> dict:
+        """The verdict; ``context["error"]``: why the run stopped early, or None."""
+        t, com, error = arrays["t"], arrays["com"], context["error"]
+        err = np.linalg.norm(com - self._com_stand, axis=1)
+        outside = np.nonzero(err > STAND_TOL)[0]
+        stood_from = (None if len(outside) and outside[-1] == len(t) - 1
+                      else (t[outside[-1] + 1] if len(outside) else t[0]))
+        if error:
+            stood_from = None
+        force = arrays["foot_force"]
+        loaded = force[:, :, 2] > LOADED
+        margins = [cop_margin(arrays["foot_cop"][k, i], side)
+                   for k in range(len(t)) for i, side in enumerate("lr") if loaded[k, i]]
+        slip = np.linalg.norm(arrays["sole_xy"] - arrays["sole_xy"][0], axis=2)
+        slip = np.where(loaded, slip, 0.0)
+        fell = bool(com[:, 2].min() < self._com_start[2] - FELL_DROP)
+        seat_off = float(arrays["seat_off_time"][-1])
+        off = np.nonzero(t >= seat_off)[0] if seat_off >= 0 else []
+        feet_share = (float(force[off[0] - 1, :, 2].sum() / self._weight)
+                      if len(off) and off[0] > 0 else None)
+        power = arrays["human_power"]
+        return {
+            "stood_up": stood_from is not None,
+            "fell": fell,
+            "why_not": (None if stood_from is not None
+                        else self._why_not(com, err, fell, seat_off, error)),
+            "time_to_stand_s": None if stood_from is None else float(stood_from),
+            "seat_off_s": None if seat_off < 0 else seat_off,
+            # The weight's share on the feet at the last sample before the seat-off.
+            "feet_load_at_seat_off": feet_share,
+            "min_cop_margin_m": float(min(margins)) if margins else None,
+            "max_foot_slip_m": float(slip.max()),
+            "final_com_error_m": float(err[-1]),
+            "leg_torque_rms_nm": float(np.sqrt(np.mean(arrays["tau"][:, self._legs] ** 2))),
+            "qp_failures": int(np.sum(arrays["qp_info"][:, 0] < 0.5)),
+            # The human's work at the hands (trapezoids over the samples).
+            "human_work_j": float(np.sum(0.5 * (power[1:] + power[:-1]) * np.diff(t))),
+            "error": error,
+        }
+
+    def _why_not(self, com, err, fell: bool, seat_off: float, error) -> str:
+        """Why a run did not stand up, as one line."""
+        if error:
+            return f"the simulation stopped ({error})"
+        drop = self._com_start[2] - com[:, 2].min()
+        if fell:
+            return f"fell: the CoM went {drop * 1e3:.0f} mm below the seated CoM"
+        if seat_off < 0:
+            return "the seat was never released"
+        return (f"the CoM ended {err[-1] * 1e3:.0f} mm from the standing CoM "
+                f"(at most {STAND_TOL * 1e3:g} mm counts as standing)")

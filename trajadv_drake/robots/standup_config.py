@@ -1,0 +1,33 @@
+"""The stand-up's own scenario section, ``standup`` (``model.robot: icub``).
+
+Its own module, without postponed annotations: Drake's ``yaml_load_typed``
+reads a dataclass field's type as declared.
+"""
+
+from dataclasses import dataclass
+
+from ..common.settings import setting
+from .icub_seated import DEFAULT_SEAT_HEIGHT
+from .icub_standup import SEAT_RANGE
+
+
+@dataclass
+class StandupConfig:
+    """The whole-body iCub's stand-up, a scenario's ``standup`` section (``model.robot: icub``).
+
+    The robot sits on a seat ``seat_height`` high, balances until ``start``,
+    then leans, lets the seat go and rises along the plan's phases, standing
+    at ``start + rise_time`` (``icub_standup.Phases.of``). ``reflected_inertia`` is each
+    joint's motor inertia seen at the joint, none in the model.
+    """
+
+    seat_height: float = setting(
+        DEFAULT_SEAT_HEIGHT, unit="m", doc="the seat's top above "
+        "the ground", low=SEAT_RANGE[0], high=SEAT_RANGE[1])
+    start: float = setting(1.0, unit="s", doc="when the robot starts to "
+                           "lean forward", low=0.0, low_open=True)
+    rise_time: float = setting(6.5, unit="s", doc="from start to standing",
+                               low=1.0)
+    reflected_inertia: float = setting(
+        0.0, unit="kg m^2", doc="each joint's motor inertia seen at the "
+        "joint (none in the model)", low=0.0)

@@ -11,9 +11,9 @@ import math
 import numpy as np
 import pytest
 
-from trajadv_drake.world import metrics
 from trajadv_drake.runs.closed_loop import simulate
 from trajadv_drake.runs.scenario import Scenario, WrenchPulse
+from trajadv_drake.world import metrics
 
 H = 0.01
 

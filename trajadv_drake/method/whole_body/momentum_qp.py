@@ -79,6 +79,44 @@ class QPSolution:
     status: str = "not solved"
 
 
+def _check_arguments(contacts, num_torques, solver, joint_limits, **weights) -> None:
+    """InputError naming the first of ``MomentumQP``'s arguments that cannot work."""
+    if not contacts or not all(isinstance(c, Contact) for c in contacts):
+        raise InputError("contacts must be a non-empty sequence of Contact")
+    if not (isinstance(num_torques, int) and num_torques > 0):
+        raise InputError(f"num_torques must be a positive integer, got {num_torques!r}")
+    if solver not in SOLVERS:
+        raise InputError(f"solver must be one of {SOLVERS}, got {solver!r}")
+    if not (isinstance(joint_limits, int) and 0 <= joint_limits <= num_torques):
+        raise InputError(f"joint_limits must be an integer in [0, {num_torques}], "
+                         f"got {joint_limits!r}")
+    for name, value in weights.items():
+        if not (np.isfinite(value) and value >= 0.0):
+            raise InputError(f"{name} must be a finite number >= 0, got {value!r}")
+    if joint_limits and not weights["limit_weight"] > 0.0:
+        raise InputError(f"limit_weight must be > 0 with joint limits, "
+                         f"got {weights['limit_weight']!r}")
+    if not any(weights[k] for k in ("momentum_weight", "torque_weight",
+                                    "wrench_regularization")):
+        raise InputError("momentum_weight, torque_weight, wrench_regularization are all 0")
+
+
+def _solver(name: str):
+    """The solver called ``name`` and its options."""
+    options = SolverOptions()
+    if name == "clarabel":
+        # The rows are already of unit scale (cone, CoP, torque rows), and
+        # Clarabel's equilibration costs more than it saves at this size.
+        options.SetOption(ClarabelSolver.id(), "equilibrate_enable", False)
+        return ClarabelSolver(), options
+    # Tight tolerances and solution polishing: the wrenches feed the
+    # torques directly, so the default 1e-3-level accuracy is too coarse.
+    for key, value in (("eps_abs", 1e-6), ("eps_rel", 1e-6),
+                       ("polishing", 1), ("max_iter", 20000)):
+        options.SetOption(OsqpSolver.id(), key, value)
+    return OsqpSolver(), options
+
+
 class MomentumQP:
     """The wrench QP: fixed-size variables, coefficients updated every step."""
 
@@ -86,25 +124,10 @@ class MomentumQP:
                  solver: str = "clarabel", momentum_weight: float = 1.0,
                  torque_weight: float = 1e-3, wrench_regularization: float = 1e-6,
                  joint_limits: int = 0, limit_weight: float = 1e2):
-        if not contacts or not all(isinstance(c, Contact) for c in contacts):
-            raise InputError("contacts must be a non-empty sequence of Contact")
-        if not (isinstance(num_torques, int) and num_torques > 0):
-            raise InputError(f"num_torques must be a positive integer, got {num_torques!r}")
-        if solver not in SOLVERS:
-            raise InputError(f"solver must be one of {SOLVERS}, got {solver!r}")
-        if not (isinstance(joint_limits, int) and 0 <= joint_limits <= num_torques):
-            raise InputError(f"joint_limits must be an integer in [0, {num_torques}], "
-                             f"got {joint_limits!r}")
-        for name, value in (("momentum_weight", momentum_weight),
-                            ("torque_weight", torque_weight),
-                            ("wrench_regularization", wrench_regularization),
-                            ("limit_weight", limit_weight)):
-            if not (np.isfinite(value) and value >= 0.0):
-                raise InputError(f"{name} must be a finite number >= 0, got {value!r}")
-        if joint_limits and not limit_weight > 0.0:
-            raise InputError(f"limit_weight must be > 0 with joint limits, got {limit_weight!r}")
-        if momentum_weight == 0.0 and wrench_regularization == 0.0 and torque_weight == 0.0:
-            raise InputError("momentum_weight, torque_weight, wrench_regularization are all 0")
+        _check_arguments(contacts, num_torques, solver, joint_limits,
+                         momentum_weight=momentum_weight, torque_weight=torque_weight,
+                         wrench_regularization=wrench_regularization,
+                         limit_weight=limit_weight)
         self.contacts = tuple(contacts)
         self.num_torques = num_torques
         self.weights = (float(momentum_weight), float(torque_weight),
@@ -132,18 +155,7 @@ class MomentumQP:
             self._A_rows, np.full(rows, -np.inf), np.full(rows, np.inf), x)
         self._bounds = prog.AddBoundingBoxConstraint(
             np.full(n + k, -np.inf), np.full(n + k, np.inf), x)
-        self._solver = ClarabelSolver() if solver == "clarabel" else OsqpSolver()
-        self._options = SolverOptions()
-        if solver == "clarabel":
-            # The rows are already of unit scale (cone, CoP, torque rows), and
-            # Clarabel's equilibration costs more than it saves at this size.
-            self._options.SetOption(ClarabelSolver.id(), "equilibrate_enable", False)
-        if solver == "osqp":
-            # Tight tolerances and solution polishing: the wrenches feed the
-            # torques directly, so the default 1e-3-level accuracy is too coarse.
-            for key, value in (("eps_abs", 1e-6), ("eps_rel", 1e-6),
-                               ("polishing", 1), ("max_iter", 20000)):
-                self._options.SetOption(OsqpSolver.id(), key, value)
+        self._solver, self._options = _solver(solver)
         self._guess = np.zeros(prog.num_vars())  # the last optimum, all variables
         self._scale = np.ones(k)  # the kept joints' row scales (update)
         self._inactive = np.zeros(n, dtype=bool)

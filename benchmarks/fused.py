@@ -43,6 +43,8 @@ from trajadv_drake.method.core.classifier import classify
 from trajadv_drake.method.core.laws import advancement_rate
 from trajadv_drake.method.core.reference import acceleration, pose_vector, velocity
 from trajadv_drake.method.tasks.frame_task import FrameTask
+from trajadv_drake.method.tasks.masks import MASKS, row_index
+from trajadv_drake.method.tasks.task import task_rows
 from trajadv_drake.runs.closed_loop import closed_loop_for
 from trajadv_drake.runs.scenario import Scenario, WrenchPulse, method_config, reference_path
 from trajadv_drake.runs.station import AddStation
@@ -62,10 +64,11 @@ class FusedMethod(LeafSystem):
     def __init__(self, plant, frame, path, config):
         super().__init__()
         self.plant, self.path, self.config = plant, path, config
-        self.task = FrameTask(plant, frame)
+        self.task = FrameTask(plant, frame, mask=MASKS[config.gains.task])
         self.plant_context = plant.CreateDefaultContext()  # prototype only
         gains = config.gains
-        self.gains, self.kp, self.kd, self.rows = gains, gains.kp(), gains.kd(), gains.rows()
+        self.gains, self.kp, self.kd = gains, gains.kp(), gains.kd()
+        self.rows = row_index(task_rows(self.task))
         self.B_pinv = np.linalg.pinv(plant.MakeActuationMatrix())
         self.posture = plant.GetDefaultPositions()
         self.state = self.DeclareVectorInputPort("plant_state", plant.num_multibody_states())

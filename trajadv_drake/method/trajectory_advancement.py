@@ -76,7 +76,8 @@ from .core.laws import LAWS, Law
 from .core.path import ReferencePath
 from .core.reference import Reference
 from .tasks.frame_task import FrameTask
-from .tasks.task import Task
+from .tasks.masks import MASKS
+from .tasks.task import Task, task_rows
 from .tasks.task_space import TaskSpace
 
 DEFAULT = object()  # ``controller=``: the one ``config.gains.mode`` names
@@ -208,9 +209,11 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     """Adds the method for ``plant``'s ``frame`` (or ``task``) tracking ``path``.
 
     ``plant`` must be finalized. ``frame`` makes the paper's task
-    (``FrameTask``: a welded base, the wrench at the frame); ``task`` is any
-    other ``task.Task``. The plant's state output feeds ``task_space``; the
-    controller's held torque drives its actuation input. ``controller`` is a
+    (``FrameTask``: a welded base, the wrench at the frame) on the rows
+    ``config.gains.task`` names (its mask); ``task`` is any other
+    ``task.Task``, which owns its rows (``task.task_rows``). The plant's
+    state output feeds ``task_space``; the controller's held torque drives
+    its actuation input. ``controller`` is a
     ``controllers.ControllerChoice``; by default ``config.gains.mode``'s;
     ``None`` adds none and connects nothing to the actuation. Where the plant
     is inside a diagram of its own (a station), ``plant_state`` and
@@ -231,7 +234,11 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
                    plant_time_step=plant.time_step())
     if task is None:
         _check_frame(plant, frame)
-        task = FrameTask(plant, frame)
+        task = FrameTask(plant, frame, mask=MASKS[config.gains.task])
+    elif config.gains.task != "pose":
+        raise InputError(f"controller.task is {config.gains.task!r}: it picks "
+                         f"a frame's rows; {task.name} declares its own (mask)")
+    rows = task_rows(task)
     choice = CONTROLLERS[config.gains.mode] if controller is DEFAULT else controller
     if choice is not None:
         message = choice.check(config)
@@ -252,7 +259,7 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     advancement = add("advancement", Advancement(
         period=period, psi_dot_lower=bounds[0], psi_dot_upper=bounds[1],
         regularization=config.regularization,
-        gate=config.advance_only_when_assistive, law=run_law.name,
+        gate=config.advance_only_when_assistive, law=run_law.name, rows=rows,
         **{name: getattr(config, name) for name in run_law.settings}))
     # The Remark's one-step-delayed difference of psi_dot. The default
     # suppress_initial_transient holds it at 0 for the first two steps, as a
@@ -261,7 +268,7 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     reference = add("reference", Reference(
         path, psi_ddot_feedforward=law.feeds_forward))
     classifier = add("classifier", Classifier(
-        wrench_size=task.interaction_size,
+        wrench_size=task.interaction_size, rows=rows,
         **_classifier_settings(config, advances, run_law, task)))
 
     connect = inner.Connect

@@ -32,6 +32,7 @@ from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 from ..common.errors import InputError
 from ..method.core.config import numeric_settings, structural_gains
 from ..method.core.path import ReferencePath
+from ..method.tasks.task import task_rows
 from ..method.trajectory_advancement import AddTrajectoryAdvancement, TrajectoryAdvancement
 from ..world.spring_human import SpringHuman
 from .logger import (
@@ -154,7 +155,7 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
     diagram = builder.Build()
     diagram.set_name("closed_loop")
     J = method.task.calc(home).J
-    rows = J[scenario.controller.rows()]
+    rows = J[task_rows(method.task)]
     if np.linalg.matrix_rank(rows) < rows.shape[0]:
         raise InputError(f"model.home: the task frame's Jacobian is singular "
                          f"there (rank {np.linalg.matrix_rank(rows)} of "

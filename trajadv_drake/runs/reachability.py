@@ -4,8 +4,9 @@
 over ``[0, psi_end]`` and solves Drake's ``InverseKinematics`` for each
 pose: the task frame's position within ``POSITION_TOLERANCE`` and, for the
 ``pose`` task, its orientation within ``ORIENTATION_TOLERANCE``, inside the
-joint limits; the ``position`` task also minimizes the distance to the
-posture (its null-space task). Each solve starts from the previous solution,
+joint limits; the ``position`` task (the position only) and the
+``orientation`` task (the orientation only) also minimize the distance to
+the posture (their null-space task). Each solve starts from the previous solution,
 so the check follows one branch of the robot's kinematics, as the controller
 does. A pose is also refused near a singularity: the smallest singular value
 of the task Jacobian (the controlled rows) at the solution must be at least
@@ -38,8 +39,8 @@ from pydrake.solvers import Solve
 
 from ..common.errors import InputError
 from ..method.controllers.choices import CONTROLLERS
-from ..method.core.config import Gains
 from ..method.core.path import ReferencePath
+from ..method.tasks.masks import MASKS
 from .scenario import reference_path
 
 MAX_STEP = 0.1  # psi between samples
@@ -72,26 +73,30 @@ def scenario_psi_end(scenario) -> float:
 
 
 class _Problem:
-    """One IK program for a fixed orientation target; the position bounds move."""
+    """One IK program for a fixed orientation target (None: the task's
+    orientation is free); the position bounds move (none: it is free)."""
 
     def __init__(self, plant: MultibodyPlant, frame: Frame, task: str,
                  posture: np.ndarray, quaternion: np.ndarray | None):
         self.ik = InverseKinematics(plant, with_joint_limits=True)
         self.quaternion = quaternion
         world = plant.world_frame()
+        mask = MASKS[task]
         self.position = self.ik.AddPositionConstraint(
-            frame, np.zeros(3), world, np.zeros(3), np.zeros(3)).evaluator()
-        if task == "pose":
+            frame, np.zeros(3), world, np.zeros(3), np.zeros(3)).evaluator() \
+            if any(mask[3:]) else None
+        if quaternion is not None:
             R_WD = RotationMatrix(Quaternion(quaternion))
             self.ik.AddOrientationConstraint(world, R_WD, frame, RotationMatrix(),
                                              ORIENTATION_TOLERANCE)
-        else:
+        if not all(mask):  # a free row: the null space holds the posture
             self.ik.get_mutable_prog().AddQuadraticErrorCost(
                 np.eye(len(posture)), posture, self.ik.q())
 
     def solve(self, position: np.ndarray, guess: np.ndarray) -> np.ndarray | None:
-        self.position.set_bounds(position - POSITION_TOLERANCE,
-                                 position + POSITION_TOLERANCE)
+        if self.position is not None:
+            self.position.set_bounds(position - POSITION_TOLERANCE,
+                                     position + POSITION_TOLERANCE)
         result = Solve(self.ik.prog(), guess)
         return result.GetSolution(self.ik.q()) if result.is_success() else None
 
@@ -104,7 +109,7 @@ def first_unreachable(plant: MultibodyPlant, frame: Frame, path: ReferencePath,
     """The first sampled psi whose pose fails, and why; None if all pass."""
     posture = plant.GetDefaultPositions() if posture is None else np.asarray(
         posture, dtype=float)
-    rows = Gains(task=task).rows()
+    rows = np.flatnonzero(MASKS[task])
     context = plant.CreateDefaultContext()
     world = plant.world_frame()
 
@@ -122,7 +127,7 @@ def first_unreachable(plant: MultibodyPlant, frame: Frame, path: ReferencePath,
     problem, guess = None, posture
     for psi in np.append(np.arange(0.0, psi_end, step), psi_end):
         point = path.evaluate(float(psi))
-        quaternion = point.quaternion if task == "pose" else None
+        quaternion = point.quaternion if any(MASKS[task][:3]) else None
         if problem is None or (quaternion is not None and not np.allclose(
                 quaternion, problem.quaternion, rtol=0, atol=1e-12)):
             problem = _Problem(plant, frame, task, posture, quaternion)

@@ -29,11 +29,13 @@ from typing import ClassVar
 import numpy as np
 from pydrake.systems.framework import DiagramBuilder, LeafSystem, OutputPort
 
+from ...common.errors import InputError
 from ..core.config import Config, deformation_violation
-from ..tasks.task import Task
+from ..tasks.task import Task, task_rows
 from .controller import Controller
 from .deformation import Deformation
 from .impedance import ImpedanceController
+from .task_controller import task_violation
 
 REFERENCE_OUTPUTS = ("x_d", "xdot_d", "xddot_d")
 
@@ -100,12 +102,15 @@ def _add_task_controller(wiring: Wiring, system, tracked) -> AddedController:
     return AddedController(controller, tracked)
 
 
-def _common(wiring: Wiring) -> dict:
-    plant = wiring.task.plant
+def _common(wiring: Wiring, name: str) -> dict:
+    task, plant = wiring.task, wiring.task.plant
+    message = task_violation(task, name)
+    if message:
+        raise InputError(message)
     return dict(actuation=plant.MakeActuationMatrix(), posture=wiring.posture,
-                num_positions=plant.num_positions(),
-                period=wiring.config.control_period, task_name=wiring.task.name,
-                wrench_size=wiring.task.interaction_size)
+                num_positions=plant.num_positions(), rows=task_rows(task),
+                period=wiring.config.control_period, task_name=task.name,
+                controller_name=name, wrench_size=task.interaction_size)
 
 
 @dataclass(frozen=True)
@@ -124,7 +129,7 @@ class FeedbackLinearization(ControllerChoice):
 
     def add(self, wiring: Wiring) -> AddedController:
         return _add_task_controller(wiring, Controller(
-            wiring.config.gains, corrects=self.corrects, **_common(wiring)),
+            wiring.config.gains, corrects=self.corrects, **_common(wiring, self.name)),
             wiring.reference)
 
 
@@ -136,7 +141,7 @@ class Impedance(ControllerChoice):
 
     def add(self, wiring: Wiring) -> AddedController:
         return _add_task_controller(wiring, ImpedanceController(
-            wiring.config.gains, **_common(wiring)), wiring.reference)
+            wiring.config.gains, **_common(wiring, self.name)), wiring.reference)
 
 
 @dataclass(frozen=True)
@@ -156,7 +161,7 @@ class DeformationImpedance(ControllerChoice):
                                    deformation.GetInputPort(name))
         wiring.connect_wrench(deformation.GetInputPort("wrench_measured"))
         added = _add_task_controller(wiring, ImpedanceController(
-            config.gains, **_common(wiring)), deformation)
+            config.gains, **_common(wiring, self.name)), deformation)
         added.others["deformation"] = deformation
         return added
 

@@ -14,10 +14,15 @@ reference (checked at initialization, ``task_controller``), so it is the
 position error, free of drift. Its orientation part is taken on SO(3),
 ``log(R_WF R_WD^T)``, whose rate is ``w_F - w_D`` to first order.
 
-Where ``Delta`` is square and invertible (the 6D task of a 6-joint leg) the
-torques come from its inverse and ``N_Delta = 0``. Otherwise ``Delta^+``
-is a damped pseudo-inverse and ``tau_0`` a postural task that holds the
-posture in the null space (gravity and bias compensated).
+Only the rows the task constrains (its mask, ``task.task_rows``) are
+tracked: ``Delta``, ``Lambda``, ``Omega f``, ``xddot*`` and V are taken over
+those rows. Where ``Delta`` is square and invertible (the 6D task of a
+6-joint leg) the torques come from its inverse and ``N_Delta = 0``.
+Otherwise (fewer rows than joints: a position or an orientation task)
+``Delta^+`` is a damped pseudo-inverse and ``tau_0`` a postural task that
+holds the posture in the null space (gravity and bias compensated). A
+``Delta`` over the rows that is rank-deficient at the initial posture is
+refused then (``task_controller.rank_violation``).
 """
 
 from __future__ import annotations
@@ -49,7 +54,7 @@ def desired_acceleration(terms: TaskTerms, kp: np.ndarray, kd: np.ndarray,
             - kp * pose_error(terms, x_d) + correction)
 
 
-def lyapunov(terms: TaskTerms, rows: slice, kp: np.ndarray, x_d, xdot_d) -> float:
+def lyapunov(terms: TaskTerms, rows, kp: np.ndarray, x_d, xdot_d) -> float:
     """V of eq. lyapunov-function, over the controlled task ``rows``."""
     velocity_error = (terms.twist - xdot_d)[rows]
     integral = pose_error(terms, x_d)[rows]
@@ -57,11 +62,12 @@ def lyapunov(terms: TaskTerms, rows: slice, kp: np.ndarray, x_d, xdot_d) -> floa
                        + integral @ (kp[rows] * integral))
 
 
-def control_torques(terms: TaskTerms, rows: slice, xddot_star: np.ndarray,
+def control_torques(terms: TaskTerms, rows, xddot_star: np.ndarray,
                     wrench: np.ndarray, posture: np.ndarray, *,
                     posture_kp: float, posture_kd: float, pinv_damping: float,
                     B_pinv: np.ndarray) -> np.ndarray:
-    """Eq. normal-control-torques-compact, before saturation (``B_pinv`` is ``B^+``)."""
+    """Eq. normal-control-torques-compact over the task's ``rows`` (a slice
+    or indices), before saturation (``B_pinv`` is ``B^+``)."""
     Delta = terms.Delta[rows]
     rhs = (xddot_star - terms.Omega @ wrench + terms.Lambda)[rows]
     if Delta.shape[0] == Delta.shape[1]:
@@ -113,9 +119,13 @@ class Controller(GainsController):
 
     def __init__(self, gains: Gains, *, corrects: bool | None = None, **settings):
         """``corrects`` (default: ``gains.mode == "advancement"``) adds the
-        correction to ``xddot*``; ``settings`` are ``GainsController``'s."""
+        correction to ``xddot*``; ``settings`` are ``GainsController``'s
+        (``rows``: the task's; ``controller_name`` by default ``advancement``
+        or ``time``, as ``corrects``)."""
         self._corrects = (gains.mode == "advancement" if corrects is None
                           else corrects)
+        settings.setdefault("controller_name",
+                            "advancement" if self._corrects else "time")
         self._zero = np.zeros(6)
         self._wrench_zero = np.zeros(settings.get("wrench_size", 6))
         super().__init__(gains, reads=(

@@ -13,7 +13,9 @@ at the task frame. A push moves the frame by about ``K^-1 f`` and it springs
 back to the reference when the push ends; the controller neither cancels the
 wrench nor advances along the path.
 
-With fewer task rows than joints (``task: position``) the postural task of
+Only the rows the task constrains (its mask, ``task.task_rows``) are
+tracked: ``J``, ``K``, ``D`` and the errors over those rows. With fewer of
+them than joints (a position or an orientation task) the postural task of
 ``controller`` acts in the static null space of ``J^T``.
 """
 
@@ -40,11 +42,12 @@ def gains_vector(gains: Gains) -> np.ndarray:
                      gains.posture_kd, gains.pinv_damping])
 
 
-def impedance_torques(terms: TaskTerms, rows: slice, x_d, xdot_d,
+def impedance_torques(terms: TaskTerms, rows, x_d, xdot_d,
                       posture: np.ndarray, *, stiffness: np.ndarray,
                       damping: np.ndarray, posture_kp: float, posture_kd: float,
                       pinv_damping: float, B_pinv: np.ndarray) -> np.ndarray:
-    """``B^+ (J^T F + h)`` (plus the null-space posture), before saturation."""
+    """``B^+ (J^T F + h)`` (plus the null-space posture) over the task's
+    ``rows`` (a slice or indices), before saturation."""
     J = terms.J[rows]
     F = (-stiffness[rows] * pose_error(terms, x_d)[rows]
          - damping[rows] * (terms.twist - xdot_d)[rows])
@@ -90,7 +93,9 @@ class ImpedanceController(GainsController):
     LIMIT = LIMIT
 
     def __init__(self, gains: Gains, **settings):
-        """``settings`` are ``GainsController``'s."""
+        """``settings`` are ``GainsController``'s (``rows``: the task's;
+        ``controller_name`` by default ``impedance``)."""
+        settings.setdefault("controller_name", "impedance")
         super().__init__(gains, reads=("task_terms", "x_d", "xdot_d"), **settings)
         # As many task rows as joints: no null space to hold a posture in.
         self._square = self._num_rows >= self._B_pinv.shape[1]

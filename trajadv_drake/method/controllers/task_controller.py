@@ -13,14 +13,21 @@ these sizes, so each takes another's place in the same diagram, and:
   already runs on the controller's torque;
 - holds the null-space posture in its state, set at initialization from the
   given posture, or from the plant's positions in the Context;
+- tracks only the rows the task constrains (``task.task_rows``: its
+  ``mask``); ``task_violation`` refuses a task the controller cannot track
+  whatever the posture;
 - checks at initialization that the reference starts at the task's pose in
-  the Context (the controllers' position integral is the pose error, so an
-  offset is a step they would jump at): an InputError otherwise;
+  the Context on those rows (the controllers' position integral is the pose
+  error, so an offset is a step they would jump at), and that the actuation
+  reaches every one of them there (``rank_violation``): an InputError
+  otherwise;
 - keeps its gains as a numeric parameter of the Context (``set_parameters``),
   so runs that differ only in gains share one diagram.
 """
 
 from __future__ import annotations
+
+from collections.abc import Sequence
 
 import numpy as np
 from pydrake.common.value import AbstractValue
@@ -30,7 +37,8 @@ from ...common.errors import InputError
 from ..core.classifier import NOT_CONNECTED
 from ..core.config import Gains
 from ..core.rotations import rotation_log, rotation_of
-from ..tasks.task import TaskTerms
+from ..tasks.masks import check_mask, mask_name, row_index
+from ..tasks.task import Task, TaskTerms, task_label, task_rows
 
 CONTROLLER_INPUTS = ("task_terms", "x_d", "xdot_d", "xddot_d", "correction",
                      "wrench_measured")
@@ -48,19 +56,44 @@ def pose_error(terms: TaskTerms, x_d: np.ndarray) -> np.ndarray:
 
 
 def start_violation(terms: TaskTerms, x_d: np.ndarray, *, task_name: str,
-                    pose: bool) -> str | None:
-    """Why a reference starting at ``x_d`` cannot be tracked from ``terms``' pose."""
+                    mask: Sequence[bool]) -> str | None:
+    """Why a reference starting at ``x_d`` cannot be tracked from ``terms``'
+    pose on the rows of ``mask`` (6 booleans, ``[angular; linear]``)."""
     error = pose_error(terms, x_d)
-    offset = float(np.linalg.norm(error[3:]))
+    mask = np.asarray(mask, dtype=bool)
+    offset = float(np.linalg.norm(error[3:][mask[3:]]))
     if offset > START_TOLERANCE_M:
         return (f"the path starts {offset:.3g} m from {task_name} at the "
                 f"initial positions (at most {START_TOLERANCE_M:g} m); start "
                 "it at the task's pose")
-    angle = float(np.linalg.norm(error[:3]))
-    if pose and angle > START_TOLERANCE_RAD:
+    angle = float(np.linalg.norm(error[:3][mask[:3]]))
+    if angle > START_TOLERANCE_RAD:
         return (f"the path starts {angle:.3g} rad from {task_name}'s "
                 f"orientation at the initial positions (at most "
                 f"{START_TOLERANCE_RAD:g} rad); start it at the task's pose")
+    return None
+
+
+def task_violation(task: Task, controller_name: str) -> str | None:
+    """Why controller ``controller_name`` cannot track ``task`` at any
+    posture, or None: the deformation deforms the linear rows only."""
+    rows = task_rows(task)
+    if controller_name == "deformation" and not (rows >= 3).any():
+        return (f"controller {controller_name} cannot track {task_label(task)}: "
+                "it deforms the position, and the task constrains no linear row")
+    return None
+
+
+def rank_violation(terms: TaskTerms, rows, *, label: str,
+                   controller_name: str) -> str | None:
+    """Why the actuation cannot move every row ``rows`` of the task at
+    ``terms``' posture (``Delta = J M^-1 B`` rank-deficient there), or None."""
+    Delta = terms.Delta[rows]
+    rank = int(np.linalg.matrix_rank(Delta))
+    if rank < Delta.shape[0]:
+        return (f"controller {controller_name} cannot track {label}: its "
+                f"Jacobian rows (Delta = J M^-1 B) have rank {rank} of "
+                f"{Delta.shape[0]} at the initial posture")
     return None
 
 
@@ -75,18 +108,26 @@ class TaskController(LeafSystem):
     LIMIT: int  # the torque limit's index in the gains vector
 
     def __init__(self, *, actuation: np.ndarray, num_positions: int,
-                 period: float, gains: np.ndarray, posture=None,
-                 pose_task: bool = True, task_name: str = "the task",
+                 period: float, gains: np.ndarray, rows: Sequence[int],
+                 posture=None, task_name: str = "the task",
+                 controller_name: str = "the controller",
                  reads: tuple[str, ...] = CONTROLLER_INPUTS,
                  wrench_size: int = 6):
         """``actuation`` is the plant's actuation matrix ``B`` (nv x nu);
+        ``rows`` the task's (``task.task_rows``), the rows tracked;
         ``posture`` (nq) the null space's, or None: the positions at
-        initialization; ``reads`` the inputs ``tau`` depends on."""
+        initialization; ``reads`` the inputs ``tau`` depends on;
+        ``task_name`` and ``controller_name`` name them in messages."""
         super().__init__()
         self._B_pinv = np.linalg.pinv(actuation)
         self._nq = num_positions
-        self._pose_task = pose_task
+        self._mask = np.array(check_mask(
+            tuple(np.isin(np.arange(6), rows)), controller_name))
+        self._rows = row_index(np.flatnonzero(self._mask))
+        self._num_rows = int(self._mask.sum())
         self._task_name = task_name
+        self._task_label = f"{task_name} ({mask_name(self._mask)})"
+        self._controller_name = controller_name
         num_actuators = actuation.shape[1]
         self._terms = self.DeclareAbstractInputPort(
             "task_terms", AbstractValue.Make(TaskTerms()))
@@ -181,8 +222,11 @@ class TaskController(LeafSystem):
         if not self._wrench.HasValue(context):
             raise InputError(NOT_CONNECTED)
         terms: TaskTerms = self._terms.Eval(context)
-        message = start_violation(terms, self._x_d.Eval(context),
-                                  task_name=self._task_name, pose=self._pose_task)
+        message = start_violation(
+            terms, self._x_d.Eval(context), task_name=self._task_name,
+            mask=self._mask) or rank_violation(
+            terms, self._rows, label=self._task_label,
+            controller_name=self._controller_name)
         if message:
             raise InputError(message)
         given = context.get_numeric_parameter(
@@ -193,26 +237,29 @@ class TaskController(LeafSystem):
 
 
 class GainsController(TaskController):
-    """A task controller configured by a ``config.Gains``: its task rows, its
-    gains vector (the subclass's ``gains_vector(gains)``) and the posture's
-    size (``num_positions``; default: the posture's, else ``actuation``'s rows)."""
+    """A task controller configured by a ``config.Gains``: its gains vector
+    (the subclass's ``gains_vector(gains)``) and the posture's size
+    (``num_positions``; default: the posture's, else ``actuation``'s rows);
+    its ``rows`` are the task's (``task.task_rows``)."""
 
     @staticmethod
     def gains_vector(gains: Gains) -> np.ndarray:
         raise NotImplementedError
 
-    def __init__(self, gains: Gains, *, actuation: np.ndarray, posture=None,
+    def __init__(self, gains: Gains, *, actuation: np.ndarray,
+                 rows: Sequence[int], posture=None,
                  num_positions: int | None = None, period: float = 0.01,
-                 task_name: str = "the task", wrench_size: int = 6,
+                 task_name: str = "the task",
+                 controller_name: str = "the controller", wrench_size: int = 6,
                  reads: tuple[str, ...] = CONTROLLER_INPUTS):
-        self._rows = gains.rows()
-        self._num_rows = len(range(*self._rows.indices(6)))
         super().__init__(
             actuation=actuation, period=period, gains=self.gains_vector(gains),
+            rows=rows,
             num_positions=num_positions or (len(posture) if posture is not None
                                             else actuation.shape[0]),
-            posture=posture, pose_task=gains.task == "pose",
-            task_name=task_name, wrench_size=wrench_size, reads=reads)
+            posture=posture, task_name=task_name,
+            controller_name=controller_name, wrench_size=wrench_size,
+            reads=reads)
 
     def set_parameters(self, context, gains: Gains) -> None:
         """Sets ``gains``' numbers in ``context`` (its mode and task are the system's)."""

@@ -22,6 +22,11 @@ to ``[1, psi_dot_upper]``, so the frame's recoil at the end of a push that
 held it back does not read as a lead. Where the Proposition's premise holds
 for each sign of alpha is in ``laws``.
 
+Only the rows the task constrains count (``rows``, its mask,
+``task.task_rows``): the twist, ``d_psi x_d`` and ``Omega f`` are read with
+the other rows zero, and phase stopping's position error only on the
+constrained linear rows, so a free row neither advances nor slows psi.
+
 The bounds, the regularization and the law's own settings are numeric
 parameters of the Context (``set_parameters``), so runs that differ only in
 them share one diagram.
@@ -79,9 +84,10 @@ class Advancement(LeafSystem):
     def __init__(self, *, period: float, psi_dot_upper: float,
                  regularization: float, psi_dot_lower: float = DEFAULTS.psi_dot_lower,
                  gate: bool = DEFAULTS.advance_only_when_assistive,
-                 law: str = DEFAULTS.law, **own: float):
+                 law: str = DEFAULTS.law, rows=range(6), **own: float):
         """``own`` are the law's own settings by name (``law.settings``);
-        an omitted setting takes its declared default (``config``'s)."""
+        an omitted setting takes its declared default (``config``'s);
+        ``rows`` the task's."""
         super().__init__()
         if law not in LAWS:
             raise InputError(f"law must be one of {tuple(LAWS)}, got {law!r}")
@@ -95,7 +101,7 @@ class Advancement(LeafSystem):
         self._terms = self.DeclareAbstractInputPort(
             "task_terms", AbstractValue.Make(TaskTerms()))
         self._x_d = self.DeclareVectorInputPort("x_d", 7)
-        self._ports = _Ports(self)
+        self._ports = _Ports(self, np.isin(np.arange(6), rows))
         self._parameters = self.DeclareNumericParameter(BasicVector(
             self._vector(psi_dot_upper, psi_dot_lower, regularization, own)))
         self._psi = self.DeclareDiscreteState([0.0])
@@ -158,20 +164,40 @@ class Advancement(LeafSystem):
         if not correction.any():
             return None  # nothing else is evaluated
         # A hindering push only slows the task, a helpful one only hurries it.
-        tangent = self._tangent.Eval(context)
+        tangent = self._ports.d_psi_x_d(context)
         if correction @ tangent < 0.0:
             return law.hindering(self._step(context, parameters, lower, 1.0))
         return law.rate(self._step(context, parameters, 1.0, upper))
 
 
 class _Ports:
-    """The inputs a law's ``Step`` evaluates, by name."""
+    """The inputs a law's ``Step`` evaluates, by name, the 6-vectors with the
+    rows not ``kept`` (6 booleans) zero, and ``position_error``, ``p_WF -
+    p_WD`` on the kept linear rows."""
 
-    __slots__ = ("xdot", "d_psi_x_d", "omega_f", "terms", "x_d")
+    __slots__ = ("xdot", "d_psi_x_d", "omega_f", "terms", "x_d",
+                 "position_error")
 
-    def __init__(self, system: Advancement):
-        self.xdot = system.GetInputPort("xdot").Eval
-        self.d_psi_x_d = system.GetInputPort("d_psi_x_d").Eval
-        self.omega_f = system.GetInputPort("omega_f").Eval
-        self.terms = system.GetInputPort("task_terms").Eval
-        self.x_d = system.GetInputPort("x_d").Eval
+    def __init__(self, system: Advancement, kept: np.ndarray):
+        port = system.GetInputPort
+        self.terms = port("task_terms").Eval
+        self.x_d = port("x_d").Eval
+        if kept.all():  # the ports' own Evals: nothing masked per step
+            self.xdot = port("xdot").Eval
+            self.d_psi_x_d = port("d_psi_x_d").Eval
+            self.omega_f = port("omega_f").Eval
+            self.position_error = self._position_error
+            return
+        weights = kept.astype(float)
+        self.xdot, self.d_psi_x_d, self.omega_f = (
+            _masked(port(name).Eval, weights)
+            for name in ("xdot", "d_psi_x_d", "omega_f"))
+        self.position_error = _masked(self._position_error, weights[3:])
+
+    def _position_error(self, context) -> np.ndarray:
+        return self.terms(context).position - self.x_d(context)[4:]
+
+
+def _masked(evaluate, weights: np.ndarray):
+    """``evaluate(context) * weights``: the rows weighted 0 read as zero."""
+    return lambda context: evaluate(context) * weights

@@ -33,6 +33,11 @@ paper's classifier.
   against ``b``, so its width in standard deviations is the same whatever
   the sample rate.
 
+Only the rows the task constrains count (``rows``, the task's mask,
+``task.task_rows``): ``xdot_d`` and ``Omega f`` are taken with the other
+rows zero, so a push along an unconstrained row is no push, and the
+correction is zero there.
+
 Two-sided (``two_sided=True``, for two-sided advancement and phase stopping,
 ``MethodSettings.lets_hindering_through``): a hindering push along the path
 is let through like a helpful one, mirrored: for ``alpha < 0`` the
@@ -117,7 +122,8 @@ class Classifier(LeafSystem):
     ``alpha_min``, ``two_sided`` and ``noise_std`` (``k``, ``[torque;
     force]`` per interaction frame, N m and N), the reading's stated noise
     per axis, which sets the noise band (``noise_band``); zero: the dead band
-    is ``alpha_min`` alone.
+    is ``alpha_min`` alone. ``rows`` (default all six) are the task's: the
+    other rows of ``xdot_d`` and ``Omega f`` (``omega_f`` too) are zeroed.
 
     .. pydrake_system::
 
@@ -134,9 +140,12 @@ class Classifier(LeafSystem):
 
     def __init__(self, *, alpha_min: float = MethodSettings().alpha_min,
                  two_sided: bool = False,
-                 noise_std=None, wrench_size: int = 6):
+                 noise_std=None, wrench_size: int = 6, rows=range(6)):
         super().__init__()
         self._size = wrench_size
+        kept = np.isin(np.arange(6), rows)
+        # None: every row counts, and nothing is masked per step.
+        self._kept = None if kept.all() else kept.astype(float)
         self._terms = self.DeclareAbstractInputPort(
             "task_terms", AbstractValue.Make(TaskTerms()))
         self._wrench = self.DeclareVectorInputPort("wrench_measured", wrench_size)
@@ -185,9 +194,12 @@ class Classifier(LeafSystem):
     def _calc_classification(self, context, value):
         terms: TaskTerms = self._terms.Eval(context)
         p = context.get_numeric_parameter(self._parameters).get_value()
+        omega_f = terms.Omega @ self._wrench.Eval(context)
+        xdot_d = self._xdot_d.Eval(context)
+        if self._kept is not None:  # the rows the task does not constrain: none
+            omega_f, xdot_d = omega_f * self._kept, xdot_d * self._kept
         value.set_value(classify(
-            terms.Omega @ self._wrench.Eval(context), self._xdot_d.Eval(context),
-            float(p[0]), p[1] != 0.0, Omega=terms.Omega,
+            omega_f, xdot_d, float(p[0]), p[1] != 0.0, Omega=terms.Omega,
             noise_std=p[3:] if p[2] != 0.0 else None))
 
     def _calc_alpha(self, context, output):
@@ -198,4 +210,6 @@ class Classifier(LeafSystem):
 
     def _calc_omega_f(self, context, output):
         terms: TaskTerms = self._terms.Eval(context)
-        output.SetFromVector(terms.Omega @ self._wrench.Eval(context))
+        omega_f = terms.Omega @ self._wrench.Eval(context)
+        output.SetFromVector(omega_f if self._kept is None
+                             else omega_f * self._kept)

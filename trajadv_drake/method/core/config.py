@@ -16,9 +16,11 @@ import numpy as np
 
 from ...common.errors import InputError
 from ...common.settings import setting, violation
+from ..tasks.masks import MASKS
 from .laws import LAWS, law_settings
 
-TASKS = ("pose", "position")
+# A frame's task by the rows it constrains (``masks.MASKS``).
+TASKS = tuple(MASKS)
 # The controllers' names (``controllers.CONTROLLERS`` maps each to its system).
 MODES = ("advancement", "time", "impedance", "deformation")
 
@@ -82,10 +84,12 @@ class DeformationSettings:
 class Gains:
     """K_P, K_D of eq. cartesian-control-objective (diagonal) and the torque settings.
 
-    ``task`` selects the controlled rows of the task vector: ``pose`` (6D, the
-    paper's) or ``position`` (3D; the rest of the joint space is redundant and
-    the postural task ``tau_0`` of eq. normal-control-torques-compact acts in
-    the null space of Delta, as it also does for a 6D task on 7 joints).
+    ``task`` is the mask of the task made from a frame (``FrameTask``), the
+    rows it constrains: ``pose`` (6D, the paper's), ``position`` or
+    ``orientation`` (3D; the rest of the joint space is redundant and the
+    postural task ``tau_0`` of eq. normal-control-torques-compact acts in the
+    null space of Delta, as it also does for a 6D task on 7 joints). A task
+    given to ``AddTrajectoryAdvancement`` declares its own (``task.mask``).
 
     ``mode`` is the controller: ``advancement`` (the paper's: the feedback
     linearization with the classifier's correction, psi advancing),
@@ -110,7 +114,8 @@ class Gains:
         20.0, unit="N m", doc="symmetric joint torque limit (the authors' code "
         "used 20)", low=0.0, low_open=True)
     task: str = setting("pose", doc="the controlled task: 6D pose (the "
-                        "paper's) or 3D position", choices=TASKS)
+                        "paper's), 3D position or 3D orientation",
+                        choices=TASKS)
     pinv_damping: float = setting(
         1e-6, unit="-", doc="damped pseudo-inverse, used only if Delta is not "
         "square", low=0.0)
@@ -130,10 +135,6 @@ class Gains:
     def kd(self) -> np.ndarray:
         """The diagonal of K_D, ``[angular; linear]``."""
         return np.array([*self.kd_angular, *self.kd_linear], dtype=float)
-
-    def rows(self) -> slice:
-        """The controlled rows of a ``[angular; linear]`` task vector."""
-        return slice(0, 6) if self.task == "pose" else slice(3, 6)
 
 
 # s: the longest control period; the psi_ddot delay and the held torque lag by

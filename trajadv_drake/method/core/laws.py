@@ -174,9 +174,11 @@ class Step:
     ``lower`` and ``upper``: the clamp in effect; ``regularization``: eq.
     update-rule's; ``own``: the law's own settings, in the order of
     ``Law.settings``. ``xdot`` and ``d_psi_x_d`` (6, ``[angular; linear]``)
-    and ``omega_f()``, ``terms()`` and ``x_d()`` are the inputs, each
-    evaluated when read (``ports`` has their ``Eval``s), so a law reads
-    only what it uses.
+    and ``omega_f()``, ``terms()`` and ``x_d()`` are the inputs, and
+    ``position_error()`` ``p_WF - p_WD`` (3), each evaluated when read
+    (``ports`` has their ``Eval``s), so a law reads only what it uses. The
+    6-vectors and the position error are zero on the rows the task does
+    not constrain (``advancement.Advancement``).
     """
 
     __slots__ = ("_ports", "_context", "lower", "upper", "regularization", "own")
@@ -203,6 +205,9 @@ class Step:
 
     def x_d(self) -> np.ndarray:
         return self._ports.x_d(self._context)
+
+    def position_error(self) -> np.ndarray:
+        return self._ports.position_error(self._context)
 
 
 class Law:
@@ -330,5 +335,4 @@ class PhaseStoppingLaw(Law):
     hindering_too = True
 
     def rate(self, step: Step) -> float:
-        error = step.terms().position - step.x_d()[4:]
-        return phase_stopping_rate(error, gain=step.own[0])
+        return phase_stopping_rate(step.position_error(), gain=step.own[0])

@@ -4,6 +4,7 @@
 reads (``task.TaskTerms``) for the plant's centre of mass, with MultibodyPlant
 calls only:
 
+- ``mask`` = ``masks.POSITION``: only the linear rows are constrained;
 - ``position`` = ``p_WCcm`` (``CalcCenterOfMassPositionInWorld``), ``rotation``
   = identity (a point has no orientation: the path holds it);
 - ``J`` (6 x nv): rows 0-2 zero, rows 3-5 the CoM Jacobian ``J_cm``
@@ -35,6 +36,7 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Frame, JacobianWrtVariable, MultibodyForces
 
 from ...common.errors import InputError
+from .masks import POSITION
 from .task import TaskTerms
 
 
@@ -42,8 +44,11 @@ class CoMTask:
     """The centre of mass of ``plant`` (a ``task.Task``), pushed at ``frames``.
 
     Holds only what never changes (the frames, ``B``), so one task serves
-    any context of its plant.
+    any context of its plant. Its ``mask`` is the linear rows (a point has
+    no orientation).
     """
+
+    mask = POSITION
 
     def __init__(self, plant: MultibodyPlant, interaction_frames: Sequence[Frame]):
         if not isinstance(plant, MultibodyPlant) or not plant.is_finalized():

@@ -11,7 +11,9 @@ The terms are taken at the task frame's origin with world orientation (the
 paper's Wrench Classification). The human's wrench is measured at the
 *interaction frame*'s origin, world orientation: by default the task frame
 (``J_c = J``, the paper's case); another frame gives ``J_c`` its Jacobian.
-The base is welded (``nu = v``).
+The base is welded (``nu = v``). ``mask`` picks the rows the task
+constrains (``masks.POSE``, the paper's, by default; ``masks.POSITION``,
+``masks.ORIENTATION`` or any 6 booleans): the terms keep all six rows.
 """
 
 from __future__ import annotations
@@ -21,24 +23,28 @@ from pydrake.math import inv
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Frame, JacobianWrtVariable, MultibodyForces
 
+from .masks import POSE, check_mask
 from .task import TaskTerms
 
 
 class FrameTask:
     """The pose of ``frame`` (a ``task.Task``), pushed at ``interaction_frame``.
 
-    Holds only what never changes (the frames, ``B``), so one task serves
-    any context of its plant.
+    ``mask`` (6 booleans, ``[wx, wy, wz, vx, vy, vz]``): the rows it
+    constrains. Holds only what never changes (the frames, ``B``), so one
+    task serves any context of its plant.
     """
 
     interaction_size = 6
 
     def __init__(self, plant: MultibodyPlant, frame: Frame,
-                 interaction_frame: Frame | None = None):
+                 interaction_frame: Frame | None = None, *,
+                 mask=POSE):
         self.plant = plant
         self.frame = frame
         self.interaction_frame = interaction_frame or frame
         self.name = f"frame '{frame.name()}'"
+        self.mask = check_mask(mask, f"FrameTask {self.name}")
         self._world = plant.world_frame()
         self._nq = plant.num_positions()
         self._forces = MultibodyForces(plant)

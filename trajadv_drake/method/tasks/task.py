@@ -14,10 +14,14 @@ plant state (``TaskTerms``), so a new task is one class that computes them
   also ``J``, ``Jdot_v``, ``M``, ``h``, ``B``, ``Delta = J M^-1 B`` and
   ``Lambda = J M^-1 h - Jdot nu``; the impedance ``J``, ``h``, ``q``, ``v``.
 
-Spatial vectors are Drake's ``[angular; linear]``, world-expressed; a task
-whose rows are not a frame's (a centre of mass) fills the rows it has and
-says which it controls. ``frame_task.FrameTask`` is the paper's task: a frame
-of a plant, the wrench at that frame or another.
+Spatial vectors are Drake's ``[angular; linear]``, world-expressed. A task
+owns its rows: its ``mask`` (6 booleans, ``[wx, wy, wz, vx, vy, vz]``, as
+TSID's ``setMask`` on a 6D task; ``masks``) says which rows it constrains,
+and the controllers, the classifier and the laws read only those
+(``task_rows``); a task without one constrains all six. A task whose rows are not a frame's (a
+centre of mass) fills the rows it has and masks the others.
+``frame_task.FrameTask`` is the paper's task: a frame of a plant, the wrench
+at that frame or another.
 """
 
 from __future__ import annotations
@@ -27,6 +31,8 @@ from typing import Protocol
 
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
+
+from .masks import POSE, check_mask, mask_name
 
 
 def _empty(*shape: int):
@@ -66,7 +72,9 @@ class Task(Protocol):
     the measured wrench the classifier reads (6 per interaction frame,
     ``[torque; force]`` at the frame's origin, world orientation).
     ``calc(plant_context)`` returns the ``TaskTerms`` at the plant state in
-    ``plant_context``; it must not modify the context.
+    ``plant_context``; it must not modify the context. ``mask`` (optional:
+    all six rows without it) is the rows the task constrains, 6 booleans
+    in Drake order; read it with ``task_mask`` / ``task_rows``.
     """
 
     plant: MultibodyPlant
@@ -74,3 +82,18 @@ class Task(Protocol):
     interaction_size: int
 
     def calc(self, plant_context) -> TaskTerms: ...
+
+
+def task_mask(task: Task) -> tuple[bool, ...]:
+    """The rows ``task`` constrains (its ``mask``; all six without one)."""
+    return check_mask(getattr(task, "mask", POSE), task.name)
+
+
+def task_rows(task: Task) -> np.ndarray:
+    """The indices of the rows ``task`` constrains, increasing."""
+    return np.flatnonzero(task_mask(task))
+
+
+def task_label(task: Task) -> str:
+    """The task's name and its rows, for messages: ``frame 'r_foot' (pose)``."""
+    return f"{task.name} ({mask_name(task_mask(task))})"

@@ -10,7 +10,7 @@ F/T sensor at the robot's sensor weld with its noise, read every control
 period, or an ideal sensor (``sensor.kind: ideal``: the human's held
 wrench, as it acts); either loses its reading during ``sensor.dropouts``
 (``sensor_dropouts``). The task is the paper's, ``FrameTask`` at the robot's
-task frame; the scenario's user-facing 6-vectors (paper order) become
+task frame, its rows those ``controller.task`` names (``masks``); the scenario's user-facing 6-vectors (paper order) become
 Drake's order here, where the scenario enters the diagram.
 
 Its log adds the human's interaction with the task frame to the summary
@@ -25,6 +25,7 @@ from pydrake.systems.framework import DiagramBuilder
 
 from ..common.spatial import paper_to_drake
 from ..method.tasks.frame_task import FrameTask
+from ..method.tasks.masks import MASKS
 from ..world import metrics
 from ..world.ft_sensor import AddForceTorqueSensor
 from ..world.human import AddHuman, pushes
@@ -79,7 +80,8 @@ def add_limb_world(builder: DiagramBuilder, scenario, robot: Robot, path_for) ->
 
     parts = {"frame": frame, "human": human, "noise": noise,
              "ft_sensor": None if s.kind == "ideal" else builder.GetSubsystemByName("ft_sensor")}
-    return World(plant=plant, task=FrameTask(plant, frame), path=path,
+    task = FrameTask(plant, frame, mask=MASKS[scenario.controller.task])
+    return World(plant=plant, task=task, path=path,
                  wrench_applied=wrench_applied, wrench_measured=wrench_measured,
                  set_person=set_person, seed=seed,
                  initial_positions=plant.GetPositions(home),

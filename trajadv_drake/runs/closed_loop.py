@@ -32,6 +32,7 @@ from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 from ..common.errors import InputError, first_sentence
 from ..method.core.config import numeric_settings, structural_gains
 from ..method.core.path import ReferencePath
+from ..method.tasks.task import task_rows
 from ..method.trajectory_advancement import AddTrajectoryAdvancement, TrajectoryAdvancement
 from .logger import (
     AddRunLogger,
@@ -154,8 +155,7 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
     home = plant.CreateDefaultContext()
     plant.SetPositions(home, world.initial_positions)
     J = method.task.calc(home).J
-    # TODO-MERGE: the task's own rows (its mask)
-    rows = J[slice(3, 6) if station.frame is None else scenario.controller.rows()]
+    rows = J[task_rows(method.task)]
     if np.linalg.matrix_rank(rows) < rows.shape[0]:
         raise InputError(f"model.home: the task frame's Jacobian is singular "
                          f"there (rank {np.linalg.matrix_rank(rows)} of "

@@ -9,9 +9,10 @@ faster, ``spring_human``), its force held over each control period; the
 F/T sensor at the robot's sensor weld with its noise, read every control
 period, or an ideal sensor (``sensor.kind: ideal``: the human's held
 wrench, as it acts); either loses its reading during ``sensor.dropouts``
-(``sensor_dropouts``). The task is the paper's, ``FrameTask`` at the robot's
-task frame, its rows those ``controller.task`` names (``masks``); the scenario's user-facing 6-vectors (paper order) become
-Drake's order here, where the scenario enters the diagram.
+(``sensor_dropouts``). The task is the paper's, ``FrameTask`` at the
+robot's task frame, its rows those ``controller.task`` names (``masks``);
+the scenario's user-facing 6-vectors (paper order) become Drake's order
+here, where the scenario enters the diagram.
 
 Its log adds the human's interaction with the task frame to the summary
 (``interaction_summary``: the force, the work, the path's deviation, the

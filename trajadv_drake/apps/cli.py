@@ -219,7 +219,13 @@ def parser() -> argparse.ArgumentParser:
     top.add_argument("--version", action="version",
                      version=f"%(prog)s {__version__}")
     sub = top.add_subparsers(dest="command", required=True)
+    for add in (_add_run_commands, _add_study_commands, _add_tool_commands):
+        add(sub)
+    return top
 
+
+def _add_run_commands(sub) -> None:
+    """``run``, ``standup-figure``, ``standup``, ``reproduce`` and ``live``."""
     run = sub.add_parser("run", help="run one scenario, write log.npz and summary.json")
     run.add_argument("scenario", nargs="?", default=None,
                      help="scenario YAML (default: the built-in defaults, no push)")
@@ -263,6 +269,9 @@ def parser() -> argparse.ArgumentParser:
                       help="Meshcat's port (default: the first free from 7000)")
     live.set_defaults(func=_live)
 
+
+def _add_study_commands(sub) -> None:
+    """``compare``, ``sweep`` and ``diagram``."""
     com = sub.add_parser("compare", help="every law and mode against push (a) "
                                          "and people who want it faster, "
                                          "slower or elsewhere")
@@ -287,11 +296,15 @@ def parser() -> argparse.ArgumentParser:
     dia.add_argument("--out", default="diagrams", help="output folder")
     dia.set_defaults(func=_diagram)
 
+
+def _add_tool_commands(sub) -> None:
+    """``model``, ``scenario-reference``, ``export`` and ``info``."""
     mod = sub.add_parser("model", help="regenerate a robot's model in models/ "
                                        "from icub-models")
     mod.add_argument("--out", default="models", help="output folder")
     mod.add_argument("--robot", default="leg",
-                     help="leg, arm or icub (the whole body; default: leg)")
+                     help="a robot with a model of its own: leg, arm or icub "
+                          "(the whole body; default: leg)")
     mod.add_argument("--source", default=None,
                      help="the icub-models robot it is taken from (default: "
                           "iCubGazeboV2_5 for leg and arm, iCubGenova04 for icub)")
@@ -319,7 +332,6 @@ def parser() -> argparse.ArgumentParser:
     info = sub.add_parser("info", help="summarize the plant at its home posture")
     info.add_argument("--robot", default="leg", help="leg or arm (default: leg)")
     info.set_defaults(func=_info)
-    return top
 
 
 def _check_options(args) -> None:

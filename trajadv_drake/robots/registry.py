@@ -60,6 +60,9 @@ class RobotEntry:
     generate: Callable | None = None
     robot: Robot | None = None  # a fixed-base robot's description (``trajadv info``)
     pole: bool = False  # the viewer draws the pole its base is welded to
+    # The scenario's keys (dotted) it does not use: refused in its
+    # scenario and left out of the scenario a run writes.
+    unused: tuple[str, ...] = ()
     # Its runs share their push-free prefixes in sweeps (``runs.branching``);
     # False: each runs on its own.
     branches: bool = True
@@ -134,6 +137,9 @@ register_robot(RobotEntry(
     controllers={"advancement": MomentumBased(corrects=True),
                  "time": MomentumBased(corrects=False)},
     check=icub_standup.scenario_violation,
+    # Its task's path is the plan (the CoM's), its model the whole body's.
+    unused=("reference", "model.urdf", "model.base", "model.frame", "model.ft_joint",
+            "model.home"),
     default_scenario=icub_standup.DEFAULT_SCENARIO, scene="standup", branches=False,
     generate=lambda out, source: icub_whole_body.generate(
         out, source or icub_whole_body.SOURCE_ROBOT)))

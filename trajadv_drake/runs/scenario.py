@@ -10,7 +10,9 @@ User-facing 6-vectors are in the paper's order, ``[linear(3); angular(3)]``.
 """
 
 
+import dataclasses
 import math
+import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -333,12 +335,34 @@ def robot_defaults(tree: dict) -> Scenario:
 
 
 def _check_sections(tree: dict) -> None:
-    """A robot's own section in another robot's scenario is refused, naming both."""
+    """A robot's own section in another robot's scenario is refused, naming
+    both; so is a key the robot does not use (``inapplicable``)."""
     robot = (tree.get("model") or {}).get("robot", ModelConfig().robot)
     for key, owner in registry.sections().items():
         if key in tree and owner != robot:
             raise ScenarioError(f"{key} is only for model.robot: {owner}; this "
                                 f"scenario's model.robot is {robot}")
+    entry = registry.ROBOTS.get(robot)
+    if entry is None:
+        return  # validate names the robot
+    controller = tree.get("controller") or {}
+    mode = controller.get("mode", Gains().mode)
+    choice = entry.controller(mode) if mode in entry.controller_names() else None
+    given = [key for key in entry.unused if _given(tree, key)]
+    given += [f"controller.{key}" for key in controller
+              if choice is not None and not choice.applies(key)]
+    if given:
+        raise ScenarioError(f"{given[0]} does not apply to model.robot: {robot} "
+                            f"(controller.mode {mode})")
+
+
+def _given(tree: dict, key: str) -> bool:
+    """Whether the YAML ``tree`` gives the dotted ``key``."""
+    for part in key.split("."):
+        if not isinstance(tree, dict) or part not in tree:
+            return False
+        tree = tree[part]
+    return True
 
 
 def resolve_paths(scenario: Scenario, folder: Path) -> None:
@@ -350,8 +374,42 @@ def resolve_paths(scenario: Scenario, folder: Path) -> None:
 
 
 def dump_scenario(scenario: Scenario) -> str:
-    """The scenario as YAML that ``load_scenario`` reads back unchanged."""
-    return yaml_dump_typed(scenario)
+    """The scenario as YAML that ``load_scenario`` reads back unchanged: only
+    what applies to its robot (``inapplicable``'s keys are left out, and
+    read back as their defaults)."""
+    drop = inapplicable(scenario)
+    return yaml_dump_typed(_without(scenario, drop) if drop else scenario)
+
+
+def inapplicable(scenario: Scenario) -> set[str]:
+    """The dotted keys of ``scenario`` that its robot does not use: those its
+    entry names (``RobotEntry.unused``) and the controller's settings its
+    choice does not read (``ControllerChoice.applies``)."""
+    entry = registry.ROBOTS.get(scenario.model.robot)
+    if entry is None:
+        return set()
+    choice = entry.controller(scenario.controller.mode)
+    return set(entry.unused) | {
+        f"controller.{f.name}" for f in dataclasses.fields(scenario.controller)
+        if not choice.applies(f.name)}
+
+
+def _without(value, drop: set[str], where: str = ""):
+    """``value`` (a dataclass) as an instance of a dataclass made without the
+    fields ``drop`` names (dotted, below ``where``); the others as they are."""
+    kept = []
+    for f in dataclasses.fields(value):
+        name = f"{where}.{f.name}" if where else f.name
+        if name in drop:
+            continue
+        item = getattr(value, f.name)
+        if dataclasses.is_dataclass(item) and any(d.startswith(name + ".") for d in drop):
+            item = _without(item, drop, name)
+            kept.append((f.name, type(item), item))
+        else:
+            kept.append((f.name, typing.get_type_hints(type(value))[f.name], item))
+    trimmed = dataclasses.make_dataclass(type(value).__name__, [(n, k) for n, k, _ in kept])
+    return trimmed(**{n: v for n, _, v in kept})
 
 
 def _require(ok: bool, where: str, message: str, value) -> None:

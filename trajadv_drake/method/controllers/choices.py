@@ -94,6 +94,12 @@ class ControllerChoice:
         """Why ``config`` cannot run this controller, or None."""
         return None
 
+    def applies(self, gains_field: str) -> bool:
+        """Whether this controller reads the ``Gains`` field ``gains_field``
+        (a scenario's ``controller.<field>``; the others are left out of the
+        scenario it writes)."""
+        return True
+
     def torque_limit(self, added: AddedController, root_context):
         """The torque limit (N m, a scalar or one per actuator) of the added
         controller in ``root_context``: where its torques saturate."""

@@ -237,6 +237,9 @@ class MomentumBased(ControllerChoice):
                                others={"posture": posture, "contact_switch": switch},
                                logged=logged)
 
+    def applies(self, gains_field: str) -> bool:
+        return gains_field in ("mode", self.settings_key)
+
     def set_parameters(self, added, root_context, config) -> None:
         """Its gains are the diagram's (``structure``): nothing to set."""
 

@@ -28,12 +28,14 @@ from trajadv_drake.method.core.laws import authors_rate, psi_ddot_rate
 from trajadv_drake.method.core.path import Sinusoid
 from trajadv_drake.method.core.reference import Reference
 from trajadv_drake.method.tasks.frame_task import FrameTask
+from trajadv_drake.method.tasks.masks import POSE
 from trajadv_drake.robots.icub_leg import FOOT, HOME, make_leg_plant
 from trajadv_drake.runs.closed_loop import build_closed_loop
 from trajadv_drake.runs.scenario import dump_scenario, load_scenario
 from trajadv_drake.world.spring_human import Spring, SpringHuman
 
 H = 0.01  # s, the default control period
+ALL_ROWS = np.flatnonzero(POSE)  # the leg's pose task: all six rows
 SEED = 1907
 
 
@@ -262,7 +264,8 @@ def reference_pose(plant, state):
 
 def controller_output(kind, gains, plant, state, correction, port="tau_commanded"):
     x_d, _ = reference_pose(plant, state)
-    system = kind(gains, actuation=np.eye(6), posture=np.asarray(HOME))
+    system = kind(gains, actuation=np.eye(6), rows=ALL_ROWS,
+                  posture=np.asarray(HOME))
     context = system.CreateDefaultContext()
     system.GetInputPort("task_terms").FixValue(
         context, AbstractValue.Make(task_terms(plant, state)))
@@ -315,9 +318,10 @@ def test_impedance_torques(plant, continuous_plant, state):
     np.testing.assert_allclose(M @ vdot, J.T @ (F + WRENCH), atol=1e-8)
     # The same ports as the controller; it reads neither the correction, nor
     # the measured wrench, nor xddot_d.
-    system = ImpedanceController(gains, actuation=np.eye(6),
+    system = ImpedanceController(gains, actuation=np.eye(6), rows=ALL_ROWS,
                                  posture=np.asarray(HOME))
-    reference = Controller(gains, actuation=np.eye(6), posture=np.asarray(HOME))
+    reference = Controller(gains, actuation=np.eye(6), rows=ALL_ROWS,
+                           posture=np.asarray(HOME))
     for ports in ("input", "output"):
         count = getattr(system, f"num_{ports}_ports")()
         names = [getattr(system, f"get_{ports}_port")(i).get_name()

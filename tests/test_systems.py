@@ -46,6 +46,7 @@ from trajadv_drake.method.core.laws import advancement_rate
 from trajadv_drake.method.core.path import Sinusoid
 from trajadv_drake.method.core.reference import Reference
 from trajadv_drake.method.tasks.frame_task import FrameTask
+from trajadv_drake.method.tasks.masks import MASKS
 from trajadv_drake.method.tasks.task import TaskTerms
 from trajadv_drake.method.tasks.task_space import TaskSpace
 from trajadv_drake.method.trajectory_advancement import _add_low_pass
@@ -208,6 +209,7 @@ def assert_no_feedthrough(system, output_names):
 # Drake-order gains with distinct entries, so a swapped half is caught.
 KP = np.array([310.0, 320.0, 330.0, 410.0, 420.0, 430.0])
 KD = np.array([31.0, 32.0, 33.0, 41.0, 42.0, 43.0])
+LINEAR = [3, 4, 5]  # a position task's rows, [angular; linear]
 
 
 def make_gains(**changes) -> Gains:
@@ -740,8 +742,10 @@ def xddot_star_expected(ref: Expected, c: ControllerCase, kp, kd) -> np.ndarray:
             - kp * pose_error_expected(ref, c) + c.correction)
 
 
-def _controller_context(gains, terms, c: ControllerCase, posture=HOME):
-    system = Controller(gains, actuation=np.eye(6), posture=np.asarray(posture))
+def _controller_context(gains, terms, c: ControllerCase, posture=HOME,
+                        rows=range(6)):
+    system = Controller(gains, actuation=np.eye(6), rows=rows,
+                        posture=np.asarray(posture))
     context = system.CreateDefaultContext()
     system.GetInputPort("task_terms").FixValue(context,
                                                AbstractValue.Make(terms))
@@ -752,8 +756,8 @@ def _controller_context(gains, terms, c: ControllerCase, posture=HOME):
     return system, context
 
 
-def _controller_tau(gains, terms, c, posture=HOME):
-    system, context = _controller_context(gains, terms, c, posture)
+def _controller_tau(gains, terms, c, posture=HOME, rows=range(6)):
+    system, context = _controller_context(gains, terms, c, posture, rows)
     return system.GetOutputPort("tau_commanded").Eval(context).copy()
 
 
@@ -827,7 +831,7 @@ def test_controller_saturation(terms, case):
 
 def test_controller_position_task(plant, continuous_plant, terms, state, case):
     damping = 1e-6
-    gains = make_gains(task="position", pinv_damping=damping)
+    gains = make_gains(pinv_damping=damping)
     ref = expected_terms(plant, state)
     xddot_star = xddot_star_expected(ref, case, KP, KD)
     lin = slice(3, 6)
@@ -843,7 +847,7 @@ def test_controller_position_task(plant, continuous_plant, terms, state, case):
              - gains.posture_kd * ref.v)
     expected_tau = Delta_pinv @ rhs + N @ tau_0
 
-    tau = _controller_tau(gains, terms, case)
+    tau = _controller_tau(gains, terms, case, rows=LINEAR)
     np.testing.assert_allclose(tau, expected_tau, rtol=AFTER_SOLVE,
                                atol=AFTER_SOLVE * np.abs(expected_tau).max())
 
@@ -862,7 +866,7 @@ def test_controller_position_task(plant, continuous_plant, terms, state, case):
     # Changing only the postural target changes tau (the null space acts) but
     # not the task acceleration.
     posture_2 = np.asarray(HOME) + np.array([0.2, -0.1, 0.15, 0.3, -0.2, 0.1])
-    tau_2 = _controller_tau(gains, terms, case, posture_2)
+    tau_2 = _controller_tau(gains, terms, case, posture_2, rows=LINEAR)
     assert np.abs(tau_2 - tau).max() > 1.0
     bound_2 = 2 * damping / sigma_min * np.linalg.norm(
         gains.posture_kp * (posture_2 - np.asarray(HOME))) + 1e-9
@@ -911,8 +915,12 @@ def test_gains_assemble_drake_order_from_halves():
     # [angular; linear], each half in x, y, z order.
     np.testing.assert_array_equal(gains.kp(), [4, 5, 6, 1, 2, 3])
     np.testing.assert_array_equal(gains.kd(), [10, 11, 12, 7, 8, 9])
-    assert gains.rows() == slice(0, 6)  # task "pose": all six rows
-    assert dataclasses.replace(gains, task="position").rows() == slice(3, 6)
+    # The frame task's rows by controller.task: "pose" all six, "position"
+    # the linear three, "orientation" the angular three.
+    assert gains.task == "pose"
+    np.testing.assert_array_equal(np.flatnonzero(MASKS[gains.task]), range(6))
+    np.testing.assert_array_equal(np.flatnonzero(MASKS["position"]), [3, 4, 5])
+    np.testing.assert_array_equal(np.flatnonzero(MASKS["orientation"]), [0, 1, 2])
     np.testing.assert_array_equal(make_gains().kp(), KP)
     np.testing.assert_array_equal(make_gains().kd(), KD)
 
@@ -1085,10 +1093,12 @@ def test_human_set_pushes_changes_the_schedule(plant):
 # --------------------------------------------------------------------------
 
 @pytest.mark.parametrize("task, rows", [("pose", slice(0, 6)),
-                                        ("position", slice(3, 6))])
+                                        ("position", slice(3, 6)),
+                                        ("orientation", slice(0, 3))])
 def test_lyapunov_output(plant, terms, state, case, task, rows):
     ref = expected_terms(plant, state)
-    system, context = _controller_context(make_gains(task=task), terms, case)
+    system, context = _controller_context(
+        make_gains(), terms, case, rows=np.flatnonzero(MASKS[task]))
     V = system.GetOutputPort("lyapunov").Eval(context)[0]
     velocity_error = (ref.J @ ref.v - case.xdot_d)[rows]
     e = pose_error_expected(ref, case)[rows]

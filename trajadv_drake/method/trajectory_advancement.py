@@ -209,11 +209,10 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     """Adds the method for ``plant``'s ``frame`` (or ``task``) tracking ``path``.
 
     ``plant`` must be finalized. ``frame`` makes the paper's task
-    (``FrameTask``: a welded base, the wrench at the frame) on the rows
-    ``config.gains.task`` names (its mask); ``task`` is any other
-    ``task.Task``, which owns its rows (``task.task_rows``). The plant's
-    state output feeds ``task_space``; the controller's held torque drives
-    its actuation input. ``controller`` is a
+    (``FrameTask``: a welded base, the wrench at the frame, the rows
+    ``config.gains.task`` names); ``task`` is any other ``task.Task``, its
+    rows its own. The plant's state output feeds ``task_space``; the
+    controller's held torque drives its actuation input. ``controller`` is a
     ``controllers.ControllerChoice``; by default ``config.gains.mode``'s;
     ``None`` adds none and connects nothing to the actuation. Where the plant
     is inside a diagram of its own (a station), ``plant_state`` and
@@ -232,12 +231,7 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
         raise InputError("AddTrajectoryAdvancement: give a frame or a task, not both")
     check_settings(config, num_positions=plant.num_positions(),
                    plant_time_step=plant.time_step())
-    if task is None:
-        _check_frame(plant, frame)
-        task = FrameTask(plant, frame, mask=MASKS[config.gains.task])
-    elif config.gains.task != "pose":
-        raise InputError(f"controller.task is {config.gains.task!r}: it picks "
-                         f"a frame's rows; {task.name} declares its own (mask)")
+    task = _task_of(plant, frame, task, config.gains.task)
     rows = task_rows(task)
     choice = CONTROLLERS[config.gains.mode] if controller is DEFAULT else controller
     if choice is not None:
@@ -338,6 +332,19 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
         **{f"{name}_output": method.GetOutputPort(name) for name in outputs},
         tau_output=method.GetOutputPort("tau") if added else None,
         config=config, added=added, deformation=deformation)
+
+
+def _task_of(plant: MultibodyPlant, frame: Frame | None, task: Task | None,
+             rows: str) -> Task:
+    """``task``, or the ``FrameTask`` of ``frame`` on the rows named ``rows``
+    (``controller.task``, which only a frame's task takes)."""
+    if task is None:
+        _check_frame(plant, frame)
+        return FrameTask(plant, frame, mask=MASKS[rows])
+    if rows != "pose":
+        raise InputError(f"controller.task is {rows!r}: it picks a frame's "
+                         f"rows; {task.name} declares its own (mask)")
+    return task
 
 
 def _check_frame(plant: MultibodyPlant, frame: Frame) -> None:

@@ -196,7 +196,7 @@ class Classifier(LeafSystem):
         p = context.get_numeric_parameter(self._parameters).get_value()
         omega_f = terms.Omega @ self._wrench.Eval(context)
         xdot_d = self._xdot_d.Eval(context)
-        if self._kept is not None:  # the rows the task does not constrain: none
+        if self._kept is not None:  # zero the rows the task does not constrain
             omega_f, xdot_d = omega_f * self._kept, xdot_d * self._kept
         value.set_value(classify(
             omega_f, xdot_d, float(p[0]), p[1] != 0.0, Omega=terms.Omega,

@@ -61,15 +61,6 @@ controller:
     window: 1.0
 model:
   robot: leg
-  urdf: ''
-  base: ''
-  frame: ''
-  ft_joint: ''
   home: []
-standup:
-  seat_height: 0.2
-  start: 1.0
-  rise_time: 6.5
-  reflected_inertia: 0.0
 seed: 0
 tracking_error_warning: 0.05

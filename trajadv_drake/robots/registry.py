@@ -63,6 +63,9 @@ class RobotEntry:
     # The scenario's keys (dotted) it does not use: refused in its
     # scenario and left out of the scenario a run writes.
     unused: tuple[str, ...] = ()
+    # What else a run's diagram depends on than the scenario (a file's
+    # size and time), as text; None: nothing.
+    structure: Callable | None = None
     # Its runs share their push-free prefixes in sweeps (``runs.branching``);
     # False: each runs on its own.
     branches: bool = True
@@ -90,6 +93,33 @@ def _limb(robot: Robot):
 
 def _generate(limb: Limb):
     return lambda out, source: generate(out, limb, source or SOURCE_ROBOT)
+
+
+URDF_KEYS = ("model.urdf", "model.base", "model.frame", "model.ft_joint")
+
+
+def urdf_violation(scenario) -> str | None:
+    """Why a ``model.robot: urdf`` scenario cannot run (one line naming the key), or None."""
+    m = scenario.model
+    if not (m.urdf and Path(m.urdf).is_file()):
+        return f"model.urdf must be an existing URDF file, got {m.urdf!r}"
+    for name in ("base", "frame"):
+        if not getattr(m, name):
+            return (f"model.{name} must name a frame of the URDF for model.robot: urdf, "
+                    f"got {getattr(m, name)!r}")
+    if not m.ft_joint and scenario.sensor.kind != "ideal":
+        return (f"sensor.kind must be ideal when the URDF has no model.ft_joint, "
+                f"got {scenario.sensor.kind!r}")
+    return None
+
+
+def urdf_structure(scenario) -> str:
+    """The URDF file's size and time: a new file is a new diagram."""
+    try:
+        stat = Path(scenario.model.urdf).stat()
+    except OSError:
+        return ""  # the build names the missing file
+    return f"# {stat.st_size} {stat.st_mtime_ns}"
 
 
 def urdf_robot(model) -> Robot:
@@ -124,12 +154,13 @@ def sections() -> dict[str, str]:
 
 register_robot(RobotEntry(
     "leg", "iCub's right leg on its pole (the paper's)", _limb(icub_leg.ROBOT),
-    generate=_generate(icub_leg.LIMB), robot=icub_leg.ROBOT, pole=True))
+    generate=_generate(icub_leg.LIMB), robot=icub_leg.ROBOT, pole=True, unused=URDF_KEYS))
 # Along x the arm's hand reaches 2 cm from home at most (the sinusoid's 5 cm
 # is out of reach at psi = 1 s); along y (left) it tracks 5 cm.
 register_robot(RobotEntry(
     "arm", "iCub's right arm, its chest welded", _limb(icub_arm.ROBOT),
-    generate=_generate(icub_arm.LIMB), robot=icub_arm.ROBOT, reference={"axis": "y"}))
+    generate=_generate(icub_arm.LIMB), robot=icub_arm.ROBOT, reference={"axis": "y"},
+    unused=URDF_KEYS))
 register_robot(RobotEntry(
     "icub", "the whole-body iCub standing up from a seat (see standup)",
     icub_standup_world.add_standup_world,
@@ -138,8 +169,7 @@ register_robot(RobotEntry(
                  "time": MomentumBased(corrects=False)},
     check=icub_standup.scenario_violation,
     # Its task's path is the plan (the CoM's), its model the whole body's.
-    unused=("reference", "model.urdf", "model.base", "model.frame", "model.ft_joint",
-            "model.home"),
+    unused=("reference", *URDF_KEYS, "model.home"),
     default_scenario=icub_standup.DEFAULT_SCENARIO, scene="standup", branches=False,
     generate=lambda out, source: icub_whole_body.generate(
         out, source or icub_whole_body.SOURCE_ROBOT)))
@@ -147,4 +177,5 @@ register_robot(RobotEntry(
     "urdf", "any URDF: model.urdf, model.base welded at the world's origin, "
     "model.frame the task frame",
     lambda builder, scenario, path_for: add_limb_world(
-        builder, scenario, urdf_robot(scenario.model), path_for)))
+        builder, scenario, urdf_robot(scenario.model), path_for),
+    check=urdf_violation, structure=urdf_structure))

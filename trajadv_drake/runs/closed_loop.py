@@ -23,7 +23,6 @@ import threading
 from collections import OrderedDict
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 from pydrake.systems.analysis import InitializeParams, Simulator
@@ -34,6 +33,7 @@ from ..method.core.config import numeric_settings, structural_gains
 from ..method.core.path import ReferencePath
 from ..method.tasks.task import task_rows
 from ..method.trajectory_advancement import AddTrajectoryAdvancement, TrajectoryAdvancement
+from ..robots import registry
 from .logger import (
     AddRunLogger,
     LogPrefix,
@@ -198,13 +198,8 @@ def structure_key(scenario: Scenario) -> str:
         human=HumanConfig(model=scenario.human.model),
         controller=structural_gains(scenario.controller),
         **{name: getattr(defaults, name) for name in numeric_settings(scenario)}))
-    if scenario.model.robot == "urdf":
-        try:
-            stat = Path(scenario.model.urdf).stat()
-            key += f"# {stat.st_size} {stat.st_mtime_ns}"
-        except OSError:
-            pass  # the build names the missing file
-    return key
+    entry = registry.robot_entry(scenario.model.robot)
+    return key + (entry.structure(scenario) if entry.structure else "")
 
 
 class LoopCache:

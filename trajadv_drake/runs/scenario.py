@@ -348,12 +348,13 @@ def _check_sections(tree: dict) -> None:
     controller = tree.get("controller") or {}
     mode = controller.get("mode", Gains().mode)
     choice = entry.controller(mode) if mode in entry.controller_names() else None
-    given = [key for key in entry.unused if _given(tree, key)]
-    given += [f"controller.{key}" for key in controller
-              if choice is not None and not choice.applies(key)]
-    if given:
-        raise ScenarioError(f"{given[0]} does not apply to model.robot: {robot} "
-                            f"(controller.mode {mode})")
+    for key in entry.unused:
+        if _given(tree, key):
+            raise ScenarioError(f"{key} does not apply to model.robot: {robot}")
+    for key in controller:
+        if choice is not None and not choice.applies(key):
+            raise ScenarioError(f"controller.{key} does not apply to controller.mode "
+                                f"{mode} of model.robot: {robot}")
 
 
 def _given(tree: dict, key: str) -> bool:
@@ -450,7 +451,6 @@ def validate(s: Scenario) -> None:
         _require(d.start < s.duration, f"sensor.dropouts[{i}].start",
                  f"must be before the end of the run (duration {s.duration:g} s)",
                  d.start)
-    _validate_model(s.model, s.sensor)
     entry = registry.robot_entry(s.model.robot)
     entry.controller(s.controller.mode)
     message = entry.check(s) if entry.check else None
@@ -472,17 +472,3 @@ def _validate_via_points(r: ReferenceConfig) -> None:
                  " or none", r.orientations)
 
 
-def _validate_model(m: ModelConfig, sensor: SensorConfig) -> None:
-    if m.robot != "urdf":
-        for name in ("urdf", "base", "frame", "ft_joint"):
-            _require(not getattr(m, name), f"model.{name}", f"is {ONLY_URDF}",
-                     getattr(m, name))
-        return
-    _require(bool(m.urdf) and Path(m.urdf).is_file(), "model.urdf",
-             "must be an existing URDF file", m.urdf)
-    for name in ("base", "frame"):
-        _require(bool(getattr(m, name)), f"model.{name}",
-                 "must name a frame of the URDF for model.robot: urdf",
-                 getattr(m, name))
-    _require(bool(m.ft_joint) or sensor.kind == "ideal", "sensor.kind",
-             "must be ideal when the URDF has no model.ft_joint", sensor.kind)

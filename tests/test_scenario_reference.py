@@ -10,6 +10,7 @@ import yaml
 
 from trajadv_drake.apps.cli import main
 from trajadv_drake.common.settings import Range
+from trajadv_drake.robots.registry import sections as robot_sections
 from trajadv_drake.runs.scenario import Scenario, ScenarioError, load_scenario
 from trajadv_drake.runs.scenario_reference import PATH, markdown
 
@@ -24,6 +25,8 @@ def leaves(schema, prefix=""):
         args = typing.get_args(hint)
         if dataclasses.is_dataclass(hint):
             yield from leaves(hint, f"{prefix}{f.name}.")
+        elif type(None) in args:  # a robot's own section, Optional
+            yield from leaves(args[0], f"{prefix}{f.name}.")
         elif args and dataclasses.is_dataclass(args[0]):
             yield from leaves(args[0], f"{prefix}{f.name}[].")
         else:
@@ -76,6 +79,9 @@ def scenario_with(key: str, value) -> str:
         else:
             node = node.setdefault(section, {})
     node[name] = value
+    owner = robot_sections().get(key.split(".")[0])
+    if owner is not None:  # a robot's own section: in that robot's scenario
+        tree["model"] = {"robot": owner}
     return yaml.safe_dump(tree)
 
 

@@ -122,14 +122,28 @@ def _summary(schema) -> str:
     return first.replace("\n    ", " ").replace("``", "`")
 
 
+def _optional(hint):
+    """The dataclass of an ``Optional[dataclass]`` hint, else None."""
+    args = [a for a in typing.get_args(hint) if a is not type(None)]
+    if type(None) in typing.get_args(hint) and len(args) == 1 \
+            and dataclasses.is_dataclass(args[0]):
+        return args[0]
+    return None
+
+
 def _sections(schema, prefix: str = ""):
     """``(title, schema, key prefix, note)`` for the scenario and each nested section."""
     yield (f"`{prefix.rstrip('.')}`" if prefix else "Top level", schema, prefix, "")
     hints = typing.get_type_hints(schema)
+    owners = registry.sections()
     for f in dataclasses.fields(schema):
         hint = hints[f.name]
         if dataclasses.is_dataclass(hint):
             yield from _sections(hint, f"{prefix}{f.name}.")
+        elif _optional(hint) is not None:  # a robot's own section
+            title, section, key, _ = next(_sections(_optional(hint), f"{prefix}{f.name}."))
+            yield (title, section, key, f"Only for `model.robot: {owners[f.name]}`, "
+                   "refused in any other robot's scenario.")
         elif typing.get_args(hint) and dataclasses.is_dataclass(typing.get_args(hint)[0]):
             (item,) = typing.get_args(hint)
             note = (f"A list, default `{_value(_default(f))}`; each item is a "

@@ -258,7 +258,7 @@ def _require_finite(arrays: dict[str, np.ndarray], measured=()) -> None:
     # world's own measurements (``measured``) may be NaN where they have
     # nothing to measure (a centre of pressure with no contact).
     skip = {"wrench_measured", *measured}
-    if np.isnan(arrays["lyapunov"]).all():  # a controller with no Lyapunov function
+    if "lyapunov" in arrays and np.isnan(arrays["lyapunov"]).all():  # none of its own
         skip.add("lyapunov")
     bad = {name: np.flatnonzero(~np.isfinite(a).reshape(len(a), -1).all(axis=1))
            for name, a in arrays.items() if name not in skip}

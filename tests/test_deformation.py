@@ -13,8 +13,9 @@ import math
 import numpy as np
 import pytest
 
+from trajadv_drake.method.controllers.choices import DeformationSettings
 from trajadv_drake.method.controllers.deformation import Deformation, deformation_shape
-from trajadv_drake.method.core.config import DeformationSettings, Gains
+from trajadv_drake.method.core.config import Gains
 from trajadv_drake.runs.closed_loop import build_closed_loop, simulate
 from trajadv_drake.runs.scenario import Scenario, ScenarioError, WrenchPulse, load_scenario
 from trajadv_drake.studies.paper import PUSH_START

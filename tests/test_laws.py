@@ -19,11 +19,12 @@ from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.multibody.tree import JacobianWrtVariable
 
 from trajadv_drake.common.errors import InputError
+from trajadv_drake.method.controllers.choices import ImpedanceGains
 from trajadv_drake.method.controllers.controller import Controller
 from trajadv_drake.method.controllers.impedance import ImpedanceController
 from trajadv_drake.method.core.advancement import Advancement
 from trajadv_drake.method.core.classifier import Classifier
-from trajadv_drake.method.core.config import Gains, ImpedanceGains
+from trajadv_drake.method.core.config import Gains
 from trajadv_drake.method.core.laws import authors_rate, psi_ddot_rate
 from trajadv_drake.method.core.path import Sinusoid
 from trajadv_drake.method.core.reference import Reference

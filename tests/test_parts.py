@@ -124,7 +124,7 @@ class _Constant(laws.Law):
 def registered():
     laws.register(_Constant)
     yield laws.LAWS["test_constant"]
-    del laws.LAWS["test_constant"]
+    laws.unregister("test_constant")
 
 
 def test_a_new_law_is_one_registered_class(registered):

@@ -151,6 +151,8 @@ RULES = {
     "controller.deformation.window": (
         "controller: {mode: deformation, deformation: {window: 0.015}}\n",
         "controller.deformation.window"),
+    "plugins": ("plugins: [no_such_plugin_module]\n",
+                "plugins[0]: cannot import 'no_such_plugin_module'"),
 }
 
 

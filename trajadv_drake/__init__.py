@@ -19,20 +19,27 @@ experiment's blocks), ``robots`` (iCub), ``runs`` (a scenario to its log),
 
 __version__ = "0.2.0"
 
-# Each name's module, imported on first use (``ta.simulate`` or ``from
-# trajadv_drake import simulate``): ``import trajadv_drake.apps.cli`` loads
-# no Drake, so that the command line sets its signal handlers at once.
+# Each name's module (``module:name`` where the name there differs), imported
+# on first use (``ta.simulate`` or ``from trajadv_drake import simulate``):
+# ``import trajadv_drake.apps.cli`` loads no Drake, so that the command line
+# sets its signal handlers at once.
 _EXPORTS = {
     "AddHuman": "world.human", "Push": "world.human",
     "AddTrajectoryAdvancement": "method.trajectory_advancement",
     "TrajectoryAdvancement": "method.trajectory_advancement",
     "Advancement": "method.core.advancement",
     "LAWS": "method.core.laws", "Law": "method.core.laws", "register": "method.core.laws",
+    "register_law": "method.core.laws:register",
     "advancement_rate": "method.core.laws",
     "Classifier": "method.core.classifier", "classify": "method.core.classifier",
-    "Config": "method.core.config", "Gains": "method.core.config",
+    # Through choices, whose import adds the built-in controllers' sections
+    # (controller.impedance, controller.deformation) to Gains.
+    "Config": "method.controllers.choices", "Gains": "method.controllers.choices",
     "Controller": "method.controllers.controller",
     "CONTROLLERS": "method.controllers.choices", "ControllerChoice": "method.controllers.choices",
+    "register_controller": "method.controllers.choices",
+    "TaskSpaceChoice": "method.controllers.choices",
+    "AddedController": "method.controllers.choices", "Wiring": "method.controllers.choices",
     "DeformationImpedance": "method.controllers.choices",
     "FeedbackLinearization": "method.controllers.choices",
     "Impedance": "method.controllers.choices",
@@ -55,7 +62,8 @@ def __getattr__(name: str):
         raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
     import importlib
 
-    value = getattr(importlib.import_module(f".{_EXPORTS[name]}", __name__), name)
+    module, _, own = _EXPORTS[name].partition(":")
+    value = getattr(importlib.import_module(f".{module}", __name__), own or name)
     globals()[name] = value
     return value
 

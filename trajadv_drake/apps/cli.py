@@ -219,8 +219,10 @@ def _model(args) -> None:
 
 
 def _scenario_reference(args) -> None:
+    from ..runs.plugins import use_plugins
     from ..runs.scenario_reference import markdown
 
+    use_plugins(args.plugin, "--plugin")
     if args.out is None:
         print(markdown(), end="")
     else:
@@ -343,6 +345,10 @@ def parser() -> argparse.ArgumentParser:
                               "(the docs/scenario.md table)")
     ref.add_argument("--out", default=None,
                      help="file to write (default: print it)")
+    ref.add_argument("--plugin", action="append", default=[], metavar="MODULE",
+                     help="a module to import first, as a scenario's plugins: "
+                          "its laws' settings and controllers' sections are "
+                          "listed too (repeatable)")
     ref.set_defaults(func=_scenario_reference, out_is_file=True)
 
     exp = sub.add_parser("export", help="a run's log.npz as a MATLAB .mat file "

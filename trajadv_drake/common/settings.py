@@ -5,12 +5,18 @@ metadata. The same metadata is checked (``violation``: the scenario's range
 checks) and documented (``scenario_reference``, which writes
 ``docs/scenario.md``), so the two cannot drift apart. A rule that relates two
 fields is checked by ``scenario.validate`` and only described here (``rule``).
+
+A registry adds settings to a dataclass of them when something is registered
+(a law's, a controller's section): ``redefine`` re-creates the dataclass and
+its subclasses in place, and ``Range.choices`` may be a function, read each
+time, so a choice among the registered names is never a copy of them.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
 
@@ -26,16 +32,20 @@ class Range:
     low_open: bool = False  # low itself is excluded
     high_open: bool = False
     finite: bool = True  # False: .inf is allowed
-    choices: tuple[str, ...] = ()
+    choices: tuple[str, ...] | Callable[[], tuple[str, ...]] = ()  # or what gives them
     size: int | None = None  # a list of exactly this many values
     item_size: int | None = None  # a list of lists of this many values each
     items: str = ""  # what the values are, e.g. "components [fx, ...]"
     rule: str = ""  # a rule across fields, checked in scenario.validate
 
+    def options(self) -> tuple[str, ...]:
+        """The choices, a function's read now (a registry's names)."""
+        return tuple(self.choices() if callable(self.choices) else self.choices)
+
     def bounds(self) -> str:
         """``> 0``, ``in (0, 0.002]``, ``x, y or z`` or ``""``."""
         if self.choices:
-            *first, last = self.choices
+            *first, last = self.options()
             return f"{', '.join(first)} or {last}" if first else last
         low, high = _number(self.low), _number(self.high)
         if self.low is not None and self.high is not None:
@@ -49,7 +59,7 @@ class Range:
 
     def contains(self, value) -> bool:
         if self.choices:
-            return value in self.choices
+            return value in self.options()
         if self.low is not None and (value < self.low or
                                      (self.low_open and value == self.low)):
             return False
@@ -119,3 +129,62 @@ def _value_violation(f: dataclasses.Field, value, name: str) -> str | None:
         if not r.contains(v):
             return f"{where} must be {r.bounds()}{_unit(f)}, got {v!r}"
     return None
+
+
+# What ``dataclass`` writes into a class; ``redefine`` writes them anew.
+_GENERATED = ("__init__", "__repr__", "__eq__", "__hash__", "__match_args__",
+              "__lt__", "__le__", "__gt__", "__ge__", "__setattr__", "__delattr__")
+
+
+def field_names(cls) -> dict[str, type]:
+    """Every field name of the dataclass ``cls`` and of its dataclass
+    subclasses, to the first class that has it."""
+    names = {f.name: cls for f in dataclasses.fields(cls)}
+    for sub in cls.__subclasses__():
+        if dataclasses.is_dataclass(sub):
+            names = field_names(sub) | names
+    return names
+
+
+def redefine(cls, *, add: dict | None = None, after: str | None = None,
+             remove: Iterable[str] = ()) -> None:
+    """Adds fields to the dataclass ``cls`` and removes others, in place.
+
+    ``add``: name to ``(type, Field)`` (a ``setting``), inserted after the
+    field ``after`` (None: last); ``remove``: names of ``cls``'s own fields.
+    ``cls`` and its dataclass subclasses are re-created as the same class
+    objects, so every reference to them stays valid (an import, an
+    ``isinstance``, pickling by name), and every other field keeps its
+    ``Field``: its default and metadata. For dataclasses whose special methods
+    are ``dataclass``'s own.
+    """
+    annotations = {name: hint for name, hint in cls.__dict__["__annotations__"].items()
+                   if name not in set(remove)}
+    for name in set(cls.__dict__["__annotations__"]) - set(annotations):
+        if name in cls.__dict__:
+            delattr(cls, name)
+    at = list(annotations).index(after) + 1 if after else len(annotations)
+    items = list(annotations.items())
+    new = [(name, hint) for name, (hint, _) in (add or {}).items()]
+    cls.__annotations__ = dict(items[:at] + new + items[at:])
+    for name, (_, declared) in (add or {}).items():
+        setattr(cls, name, declared)
+    _recreate(cls)
+
+
+def _recreate(cls) -> None:
+    """``cls`` through ``dataclass`` again, its fields restored, then its subclasses."""
+    own = cls.__dict__["__annotations__"]
+    for f in dataclasses.fields(cls):
+        if f.name in own and not isinstance(cls.__dict__.get(f.name), dataclasses.Field):
+            setattr(cls, f.name, f)
+    params = cls.__dataclass_params__
+    for name in _GENERATED:
+        if name in cls.__dict__:
+            delattr(cls, name)
+    dataclass(cls, init=params.init, repr=params.repr, eq=params.eq,
+              order=params.order, unsafe_hash=params.unsafe_hash,
+              frozen=params.frozen)
+    for sub in cls.__subclasses__():
+        if "__dataclass_fields__" in sub.__dict__:
+            _recreate(sub)

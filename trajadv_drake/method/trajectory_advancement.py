@@ -50,6 +50,7 @@ runs that differ only in them share one diagram.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -71,7 +72,7 @@ from .controllers.deformation import Deformation
 from .controllers.task_controller import TaskController
 from .core.advancement import Advancement
 from .core.classifier import NOT_CONNECTED, Classifier
-from .core.config import STRUCTURAL_SETTINGS, Config, check_settings, structural_gains
+from .core.config import STRUCTURAL_SETTINGS, Config, check_settings
 from .core.laws import LAWS, Law
 from .core.path import ReferencePath
 from .core.reference import Reference
@@ -136,11 +137,14 @@ class TrajectoryAdvancement:
         the rates, the deformation's window, the psi_ddot filter) must be
         the built config's: an InputError otherwise.
         """
-        structural = structure_violation(self.config, config)
+        structural = structure_violation(self.config, config, self.choice)
         if structural:
             raise InputError(structural)
         check_settings(config, num_positions=self.task.plant.num_positions(),
                        plant_time_step=self.task.plant.time_step())
+        message = self.choice.check(config) if self.choice is not None else None
+        if message:
+            raise InputError(message)
         law = self.advancement.law
         lower, upper = ((config.psi_dot_lower, config.psi_dot_upper)
                         if self.advances else (1.0, 1.0))
@@ -154,9 +158,6 @@ class TrajectoryAdvancement:
             **_classifier_settings(config, self.advances, law, self.task))
         if self.choice is not None:
             self.choice.set_parameters(self.added, root_context, config)
-            self.controller.set_posture(
-                self.controller.GetMyMutableContextFromRoot(root_context),
-                config.posture)
 
     def latch_initial_torque(self, root_context: Context) -> None:
         """Fills the controller's held torque from ``root_context``.
@@ -173,15 +174,22 @@ class TrajectoryAdvancement:
                 root_context))
 
 
-def structure_violation(built: Config, config: Config) -> str | None:
-    """Why ``config`` needs another diagram than ``built``'s, or None."""
+def structure_violation(built: Config, config: Config,
+                        choice: ControllerChoice | None = None) -> str | None:
+    """Why ``config`` needs another diagram than ``built``'s (under the
+    controller ``choice``; None: none), or None."""
     for name in STRUCTURAL_SETTINGS:
         if getattr(config, name) != getattr(built, name):
             return (f"{name} is {getattr(config, name)!r}, the diagram was "
                     f"built for {getattr(built, name)!r}: build another")
-    if structural_gains(config.gains) != structural_gains(built.gains):
-        return ("controller: its mode, task or deformation.window differ from "
-                "the diagram's: build another")
+    structure = (choice or ControllerChoice()).structure
+    mine, theirs = structure(config.gains), structure(built.gains)
+    differ = [f.name for f in dataclasses.fields(mine)
+              if getattr(mine, f.name) != getattr(theirs, f.name)]
+    if differ:
+        return (f"controller: its mode, task or what else the diagram is built "
+                f"for differ from the diagram's ({', '.join(differ)}): build "
+                "another")
     return None
 
 

@@ -30,7 +30,8 @@ from pydrake.systems.analysis import InitializeParams, Simulator
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
 from ..common.errors import InputError
-from ..method.core.config import numeric_settings, structural_gains
+from ..method.controllers.choices import CONTROLLERS
+from ..method.core.config import numeric_settings
 from ..method.core.path import ReferencePath
 from ..method.trajectory_advancement import AddTrajectoryAdvancement, TrajectoryAdvancement
 from ..world.spring_human import SpringHuman
@@ -176,7 +177,7 @@ def structure_key(scenario: Scenario) -> str:
     key = dump_scenario(dataclasses.replace(
         scenario, wrenches=[], seed=0, duration=0.0,
         human=HumanConfig(model=scenario.human.model),
-        controller=structural_gains(scenario.controller),
+        controller=CONTROLLERS[scenario.controller.mode].structure(scenario.controller),
         **{name: getattr(defaults, name) for name in numeric_settings(scenario)}))
     if scenario.model.robot == "urdf":
         try:

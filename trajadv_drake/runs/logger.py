@@ -14,13 +14,15 @@ position and twist (``task_space``), the reference and the undeformed path
 at psi (``reference``'s ``reference_signals``), the trajectory the controller tracked
 (``deformation``'s outputs at the recorded offset), ``alpha`` and the
 correction (``classifier``, on the reference it reads), V (the controller's
-``lyapunov``) and the saturation flags (the controller's torque limit). So
+``lyapunov``, if it has one) and the saturation flags (the controller
+choice's ``torque_limit``). So
 the log is what the method computed, in every mode, and the loop runs no
 Python for it. ``run_log.RunLog`` is the saved artifact.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -121,8 +123,7 @@ def collect_logs(run_logger: RunLogger, root_context, *,
     """
     arrays = _recorded(run_logger, root_context)
     arrays.update(_computed(arrays, root_context, method=method, prefix=prefix))
-    controller = method.controller
-    limit = controller.torque_limit(controller.GetMyContextFromRoot(root_context))
+    limit = method.choice.torque_limit(method.added, root_context)
     arrays["tau_saturated"] = np.abs(arrays["tau"]) >= limit
     # NaN readings are sensor dropouts (sensor_dropouts), which the method
     # took as no push.
@@ -189,7 +190,9 @@ def _computed(arrays, root_context, *, method: TrajectoryAdvancement,
                            root_context)
     stacked = np.cumsum([0] + [size for _, size in REFERENCE_SIGNALS])
     classifier = _Evaluator(method.classifier, root_context)
-    controller = _Evaluator(method.controller, root_context)
+    # V, where the controller states one (the choice's protocol); else NaN.
+    controller = (_Evaluator(method.controller, root_context)
+                  if method.controller.HasOutputPort("lyapunov") else None)
     deformation = (None if method.deformation is None
                    else _Evaluator(method.deformation, root_context))
     out = {"x": np.empty((n, 3)), "x_d": np.empty((n, 3)),
@@ -220,7 +223,7 @@ def _computed(arrays, root_context, *, method: TrajectoryAdvancement,
         out["x"][k], out["xdot"][k] = terms.position, terms.twist
         out["x_path"][k] = path["x_d"][4:]
         out["x_d"][k], out["xdot_d"][k] = tracked["x_d"][4:], tracked["xdot_d"]
-        out["lyapunov"][k] = controller(
+        out["lyapunov"][k] = math.nan if controller is None else controller(
             "lyapunov", task_terms=terms, x_d=tracked["x_d"],
             xdot_d=tracked["xdot_d"])[0]
     return out

@@ -19,18 +19,14 @@ from pydrake.common.yaml import yaml_dump_typed
 from pydrake.math import RollPitchYaw, RotationMatrix
 
 from ..common.settings import setting, violation
-from ..method.core.config import (
-    Config,
-    Gains,
-    MethodSettings,
-    control_period_violation,
-    deformation_violation,
-)
+from ..method.controllers.choices import CONTROLLERS
+from ..method.core.config import Config, Gains, MethodSettings, control_period_violation
 from ..method.core.path import ReferencePath, Sinusoid, ViaPoints
 from ..robots import icub_seated, icub_standup, registry
 from ..world.ft_sensor import reading_noise_std
 from ..world.human import peak_during
 from ..world.wrench_estimation import COMPENSATIONS
+from .plugins import use_plugins
 from .scenario_yaml import ScenarioError, check_types, load_typed, parse_yaml, read_text
 
 REFERENCE_KINDS = ("sinusoid", "via_points")
@@ -46,6 +42,7 @@ def _zeros6() -> list[float]:
 
 SIX = dict(size=6, items="components [fx, fy, fz, tx, ty, tz]")
 ONLY_URDF = "only for model.robot: urdf"
+PLUGINS = "importable (on the Python path); imported before the rest is read"
 
 
 @dataclass
@@ -245,7 +242,7 @@ class Scenario(MethodSettings):
 
     Its first keys are the method's (``MethodSettings``, shared with
     ``Config``); ``controller`` is the method's ``Gains`` and ``model.home``
-    its null-space posture.
+    its null-space posture. Its ``plugins`` are imported on unpickling too.
     """
 
     duration: float = setting(20.0, unit="s", doc="simulated time",
@@ -265,6 +262,13 @@ class Scenario(MethodSettings):
     tracking_error_warning: float = setting(
         0.05, unit="m", doc="a tracking error (the norm of x - x_d) above it is a "
         "warning in summary.json", low=0.0, low_open=True)
+    plugins: list[str] = setting(
+        doc="modules to import first, which may register laws and controllers "
+        "(their keys then are this page's)", default_factory=list, rule=PLUGINS)
+
+    def __setstate__(self, state: dict) -> None:
+        use_plugins(state.get("plugins", []))
+        self.__dict__.update(state)
 
 
 def method_config(scenario: Scenario) -> Config:
@@ -308,7 +312,7 @@ def load_scenario(path: "str | Path | None" = None, *, data: "str | None" = None
                   folder: "str | Path | None" = None) -> Scenario:
     """Loads and validates a scenario from a YAML file or string (neither:
     the defaults). The keys it does not give are the defaults, and its
-    ``model.robot``'s reference (``robot_defaults``).
+    ``model.robot``'s reference (``robot_defaults``). ``plugins`` come first.
 
     Raises ScenarioError with a one-line message naming the offending field
     (or the file: unreadable, not UTF-8, not YAML, a key given twice, no
@@ -325,6 +329,8 @@ def load_scenario(path: "str | Path | None" = None, *, data: "str | None" = None
         if tree is None:  # empty, a comment, "~" or "---": most likely a slip
             raise ScenarioError(f"{what} has no keys (empty, a comment or "
                                 "null); write {} for the defaults")
+    if isinstance(tree, dict):
+        use_plugins(tree.get("plugins", []))
     check_types(Scenario, tree, "")
     scenario = load_typed(Scenario, data, robot_defaults(tree),
                           "scenario" if path is None else f"scenario {path}")
@@ -353,8 +359,9 @@ def resolve_paths(scenario: Scenario, folder: Path) -> None:
 
 
 def dump_scenario(scenario: Scenario) -> str:
-    """The scenario as YAML that ``load_scenario`` reads back unchanged."""
-    return yaml_dump_typed(scenario)
+    """The YAML that ``load_scenario`` reads back unchanged (``plugins`` if any)."""
+    text = yaml_dump_typed(scenario)
+    return text if scenario.plugins else text.removesuffix("plugins: []\n")
 
 
 def _require(ok: bool, where: str, message: str, value) -> None:
@@ -368,7 +375,7 @@ def validate(s: Scenario) -> None:
     if message:
         raise ScenarioError(message)
     message = (control_period_violation(s.control_period, s.plant_time_step)
-               or deformation_violation(s.controller, s.control_period))
+               or CONTROLLERS[s.controller.mode].check(method_config(s)))
     if message:
         raise ScenarioError(message)
     _require(s.duration >= s.control_period, "duration",

@@ -2,9 +2,11 @@
 
 ``trajadv scenario-reference --out docs/scenario.md`` writes it; a test fails
 when the committed file and the dataclasses (``Scenario`` in
-``runs.scenario`` and the sections it nests, some from ``method.config``;
-their ``settings`` metadata) drift apart. The page's header
-names the files they come from.
+``runs.scenario`` and the sections it nests, some from ``config.py`` and
+``choices.py`` of ``method``; their ``settings`` metadata) drift apart. The
+page's header names the files they come from. It is made from the registries as they are
+when it is made: a registered law's settings and controller's section are
+on it (``trajadv scenario-reference --plugin MODULE``).
 """
 
 from __future__ import annotations

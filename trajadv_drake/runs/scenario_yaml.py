@@ -5,6 +5,7 @@ ScenarioError: a file that cannot be read or is not UTF-8, text that is not
 YAML or gives a key twice (YAML would let the last win), and a value of the
 wrong type or an unknown key (``check_types``, walking the parsed YAML
 against the scenario's dataclasses, before Drake's ``yaml_load_typed``).
+Before the types, a scenario's ``plugins`` are imported (``plugins``).
 """
 
 from __future__ import annotations
@@ -121,3 +122,4 @@ def _is_float_text(value) -> bool:
     except ValueError:
         return False
     return True
+

@@ -29,7 +29,10 @@ order, then ``polar.magnitude`` and ``polar.direction``), each crossed with the
 order, the same draws at every grid point. Every case is built by setting its
 values in the complete YAML dump of the base and loading that with
 ``load_scenario``, so a case is checked exactly as ``trajadv run`` checks a
-file, before anything runs.
+file, before anything runs. The base's ``plugins`` are imported as it is
+loaded, before any key is set: a grid may vary a plugin's law's settings or
+its controller's section, and every case carries the plugins, so a worker
+that unpickles it imports them too.
 """
 
 from __future__ import annotations

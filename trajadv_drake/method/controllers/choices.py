@@ -2,7 +2,8 @@
 
 As manipulation's ``model_drivers`` choose a driver by its config's type,
 ``AddTrajectoryAdvancement`` takes a ``ControllerChoice`` and lets it add
-its systems. ``CONTROLLERS`` maps a scenario's ``controller.mode`` to one:
+its systems. ``CONTROLLERS`` maps a scenario's ``controller.mode`` to one
+(``register_controller`` adds one):
 
 - ``advancement``: ``FeedbackLinearization(corrects=True)``, the paper's
   controller (``controller.Controller``) with the classifier's correction,
@@ -10,32 +11,120 @@ its systems. ``CONTROLLERS`` maps a scenario's ``controller.mode`` to one:
 - ``time``: ``FeedbackLinearization(corrects=False)``, the same without the
   correction, psi = t: the classical controller that rejects every push;
 - ``impedance``: ``Impedance()`` (``impedance.ImpedanceController``) on the
-  time-parametrized reference;
+  time-parametrized reference, its settings ``controller.impedance``;
 - ``deformation``: ``DeformationImpedance()``, Losey and O'Malley's
   trajectory deformation (``deformation.Deformation``) between the reference
-  and the same impedance.
+  and the same impedance, its settings ``controller.deformation`` (and the
+  impedance's).
 
-A choice says whether psi advances under it (``advances``: else the
-advancement block holds psi = t) and adds its systems (``add``); a user's
-own controller is a new subclass, or ``controller=None`` and the method's
-reference outputs wired by hand.
+The protocol: all that the method, the scenario and the run's log ask of a
+choice, so a user's own is a subclass of ``ControllerChoice`` with:
+
+- ``add(wiring) -> AddedController`` (required): adds its systems to
+  ``wiring.builder`` and connects them to what ``Wiring`` holds (the task's
+  terms, the correction, the reference, the measured wrench). The
+  ``AddedController``'s ``controller`` has an output ``tau`` (one per
+  actuator; it drives the plant) and, optionally, ``lyapunov`` (1, from its
+  inputs ``task_terms``, ``x_d`` and ``xdot_d``: the log's ``lyapunov``
+  column, else NaN); ``tracked`` is the system whose ``x_d``, ``xdot_d``,
+  ``xddot_d`` it tracks (the method's outputs of them).
+- ``advances`` (default False): psi advances under it; else the advancement
+  holds psi = t.
+- ``settings_key`` and ``settings_type`` (default none): its own settings, a
+  dataclass of ``setting`` fields, as the section ``controller.<key>`` of a
+  scenario and ``config.gains.<key>`` of the library (checked and documented
+  as the built-in keys are).
+- ``check(config) -> str | None`` (default None): why ``config`` cannot run
+  it, a one-line message naming the key.
+- ``set_parameters(added, root_context, config)`` (default: nothing): writes
+  ``config``'s numbers into its systems' Contexts, for each run.
+- ``structure(gains) -> Gains`` (default: ``mode`` and ``task``): the gains
+  its diagram is built for, the rest at their defaults (they are numbers
+  that ``set_parameters`` sets).
+- ``torque_limit(added, root_context) -> float`` (default inf): where the
+  log flags a torque as saturated.
+
+``TaskSpaceChoice`` is the base of the built-in ones, whose controller is a
+``task_controller.TaskController``: its ``set_parameters`` writes the gains
+and the null-space posture, its ``torque_limit`` is the controller's.
+``controller=None`` adds no controller: the method's reference outputs are
+then wired by hand.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import math
 from dataclasses import dataclass, field
 from typing import ClassVar
 
 import numpy as np
 from pydrake.systems.framework import DiagramBuilder, LeafSystem, OutputPort
 
-from ..core.config import Config, deformation_violation
+from ...common.errors import InputError
+from ...common.settings import setting
+from ..core.config import (
+    Config,
+    Gains,
+    add_section,
+    diagonal_setting,
+    remove_section,
+    use_controllers,
+)
 from ..tasks.task import Task
 from .controller import Controller
 from .deformation import Deformation
 from .impedance import ImpedanceController
 
 REFERENCE_OUTPUTS = ("x_d", "xdot_d", "xddot_d")
+
+
+@dataclass
+class ImpedanceGains:
+    """The task-space stiffness and damping of ``mode: impedance`` (``impedance``).
+
+    Physical units, as the wrench ``K (x_d - x) + D (xdot_d - xdot)`` at the
+    task frame needs them (no inertia shaping). The defaults put the foot's
+    ~2.5 kg effective mass along x at ~20 rad/s, critically damped, close to
+    the feedback linearization's ``K_P = 400 / s^2``.
+    """
+
+    stiffness_linear: list[float] = diagonal_setting(
+        1000.0, "N/m", "impedance stiffness of the position", False)
+    stiffness_angular: list[float] = diagonal_setting(
+        20.0, "N m/rad", "impedance stiffness of the orientation", False)
+    damping_linear: list[float] = diagonal_setting(
+        100.0, "N s/m", "impedance damping of the position", False)
+    damping_angular: list[float] = diagonal_setting(
+        1.0, "N m s/rad", "impedance damping of the orientation", False)
+
+    def stiffness(self) -> np.ndarray:
+        """The diagonal of K, ``[angular; linear]``."""
+        return np.array([*self.stiffness_angular, *self.stiffness_linear],
+                        dtype=float)
+
+    def damping(self) -> np.ndarray:
+        """The diagonal of D, ``[angular; linear]``."""
+        return np.array([*self.damping_angular, *self.damping_linear],
+                        dtype=float)
+
+
+@dataclass
+class DeformationSettings:
+    """Trajectory deformation's arbitration (``mode: deformation``, ``deformation``).
+
+    The default admittance lets a 10 N push held for 0.75 s move the next
+    second of the trajectory by about 2 cm, twice the impedance's own yield
+    to it, so the deformation is what the person feels.
+    """
+
+    admittance: float = setting(
+        0.004, unit="m/(N s)", doc="mu of Losey and O'Malley's update: how far "
+        "a newton held for a second deforms the trajectory", low=0.0)
+    window: float = setting(
+        1.0, unit="s", doc="how much of the future trajectory a force "
+        "deforms", low=0.0, low_open=True, high=10.0,
+        rule="at least four control periods")
 
 
 @dataclass
@@ -69,10 +158,12 @@ class AddedController:
 
 
 class ControllerChoice:
-    """A controller for the method; see the module docstring."""
+    """A controller for the method; the protocol is the module docstring's."""
 
     name: ClassVar[str] = ""
     advances: ClassVar[bool] = False
+    settings_key: ClassVar[str] = ""  # its section, controller.<settings_key>
+    settings_type: ClassVar[type | None] = None  # a dataclass of settings
 
     def add(self, wiring: Wiring) -> AddedController:
         raise NotImplementedError
@@ -84,9 +175,30 @@ class ControllerChoice:
     def set_parameters(self, added: AddedController, root_context,
                        config: Config) -> None:
         """Sets ``config``'s numbers in the added systems' Contexts."""
+
+    def structure(self, gains: Gains) -> Gains:
+        """What of ``gains`` a diagram is built for, the numbers at their defaults."""
+        return Gains(mode=gains.mode, task=gains.task)
+
+    def torque_limit(self, added: AddedController, root_context) -> float:
+        """The torque at which the log flags a joint as saturated."""
+        return math.inf
+
+
+class TaskSpaceChoice(ControllerChoice):
+    """A choice whose controller is a ``task_controller.GainsController``."""
+
+    def set_parameters(self, added: AddedController, root_context,
+                       config: Config) -> None:
+        """Sets the controller's gains and its null-space posture."""
         controller = added.controller
-        controller.set_parameters(controller.GetMyMutableContextFromRoot(
-            root_context), config.gains)
+        context = controller.GetMyMutableContextFromRoot(root_context)
+        controller.set_parameters(context, config.gains)
+        controller.set_posture(context, config.posture)
+
+    def torque_limit(self, added: AddedController, root_context) -> float:
+        controller = added.controller
+        return controller.torque_limit(controller.GetMyContextFromRoot(root_context))
 
 
 def _add_task_controller(wiring: Wiring, system, tracked) -> AddedController:
@@ -109,7 +221,7 @@ def _common(wiring: Wiring) -> dict:
 
 
 @dataclass(frozen=True)
-class FeedbackLinearization(ControllerChoice):
+class FeedbackLinearization(TaskSpaceChoice):
     """Eq. normal-control-torques-compact; ``corrects``: with the correction, psi advancing."""
 
     corrects: bool = True
@@ -129,10 +241,12 @@ class FeedbackLinearization(ControllerChoice):
 
 
 @dataclass(frozen=True)
-class Impedance(ControllerChoice):
+class Impedance(TaskSpaceChoice):
     """The task-space impedance on the time-parametrized reference."""
 
     name: ClassVar[str] = "impedance"
+    settings_key: ClassVar[str] = "impedance"
+    settings_type: ClassVar[type] = ImpedanceGains
 
     def add(self, wiring: Wiring) -> AddedController:
         return _add_task_controller(wiring, ImpedanceController(
@@ -140,10 +254,15 @@ class Impedance(ControllerChoice):
 
 
 @dataclass(frozen=True)
-class DeformationImpedance(ControllerChoice):
-    """The impedance on the reference the measured force deforms (Losey and O'Malley)."""
+class DeformationImpedance(TaskSpaceChoice):
+    """The impedance on the reference the measured force deforms (Losey and O'Malley).
+
+    It reads ``controller.impedance`` too; its window is part of the diagram.
+    """
 
     name: ClassVar[str] = "deformation"
+    settings_key: ClassVar[str] = "deformation"
+    settings_type: ClassVar[type] = DeformationSettings
 
     def add(self, wiring: Wiring) -> AddedController:
         config = wiring.config
@@ -161,7 +280,17 @@ class DeformationImpedance(ControllerChoice):
         return added
 
     def check(self, config: Config) -> str | None:
-        return deformation_violation(config.gains, config.control_period)
+        """Why the window cannot hold five waypoints (four of them fixed,
+        ``deformation.endpoint_constraints``), or None."""
+        window, period = config.gains.deformation.window, config.control_period
+        if window < 4 * period - 1e-12:
+            return (f"controller.deformation.window must be at least four "
+                    f"control periods ({4 * period:g} s), got {window!r}")
+        return None
+
+    def structure(self, gains: Gains) -> Gains:
+        return dataclasses.replace(super().structure(gains), deformation=(
+            DeformationSettings(window=gains.deformation.window)))
 
     def set_parameters(self, added, root_context, config) -> None:
         super().set_parameters(added, root_context, config)
@@ -171,9 +300,47 @@ class DeformationImpedance(ControllerChoice):
             admittance=config.gains.deformation.admittance)
 
 
-CONTROLLERS: dict[str, ControllerChoice] = {
-    "advancement": FeedbackLinearization(corrects=True),
-    "time": FeedbackLinearization(corrects=False),
-    "impedance": Impedance(),
-    "deformation": DeformationImpedance(),
-}
+CONTROLLERS: dict[str, ControllerChoice] = {}
+use_controllers(CONTROLLERS)
+
+
+def _origin(choice: ControllerChoice) -> str:
+    return f"{type(choice).__module__}.{type(choice).__qualname__}"
+
+
+def register_controller(name: str, choice: ControllerChoice) -> ControllerChoice:
+    """Adds ``choice`` to ``CONTROLLERS`` as ``name`` (a ``controller.mode``),
+    and its settings, if any, as the section ``controller.<settings_key>``.
+
+    InputError, one line, for a name a choice of another class has, or a
+    section key that is another key of the gains (or another type's).
+    """
+    if not isinstance(choice, ControllerChoice):
+        raise InputError(f"controller {name!r}: a ControllerChoice, got {choice!r}")
+    old = CONTROLLERS.get(name)
+    if old is not None and _origin(old) != _origin(choice):
+        raise InputError(f"controller {name!r} is already registered ({_origin(old)})")
+    if choice.settings_type is not None:
+        try:
+            add_section(choice.settings_key, choice.settings_type)
+        except InputError as e:
+            raise InputError(f"controller {name!r}: {e}") from None
+    CONTROLLERS[name] = choice
+    return choice
+
+
+def unregister_controller(name: str) -> None:
+    """Removes ``name`` from ``CONTROLLERS``, and its section if no other reads it."""
+    if name not in CONTROLLERS:
+        raise InputError(f"controller {name!r} is not registered")
+    choice = CONTROLLERS.pop(name)
+    key = choice.settings_key
+    if choice.settings_type is not None and all(
+            other.settings_key != key for other in CONTROLLERS.values()):
+        remove_section(key)
+
+
+register_controller("advancement", FeedbackLinearization(corrects=True))
+register_controller("time", FeedbackLinearization(corrects=False))
+register_controller("impedance", Impedance())
+register_controller("deformation", DeformationImpedance())

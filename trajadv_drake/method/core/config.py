@@ -6,76 +6,45 @@ as linear and angular halves, so no 6-vector order is involved; ``kp()`` and
 ``kd()`` assemble the diagonals in the task vector's order, Drake's
 ``[angular; linear]``. ``Gains.mode`` picks the controller (the paper's
 or a baseline), ``Config.law`` the advancement law (``laws``).
+
+Both name a registry's entries, read whenever a setting is checked: the
+laws (``laws.LAWS``) and the controllers (``controllers.CONTROLLERS``, handed
+over by ``use_controllers``). Registering a law adds its settings to
+``MethodSettings`` (``_follow_laws``), and registering a controller its
+section to ``Gains`` (``add_section``; the built-in ``impedance`` and
+``deformation`` too, when ``controllers.choices`` is imported), re-creating
+the dataclasses in place (``settings.redefine``).
 """
 
 
 import dataclasses
+import typing
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from ...common.errors import InputError
-from ...common.settings import setting, violation
-from .laws import LAWS, law_settings
+from ...common.settings import field_names, redefine, setting, violation
+from .laws import LAWS, Law, law_settings, on_change
 
 TASKS = ("pose", "position")
-# The controllers' names (``controllers.CONTROLLERS`` maps each to its system).
-MODES = ("advancement", "time", "impedance", "deformation")
+# ``controllers.choices.CONTROLLERS`` itself, which ``choices`` hands over
+# when it is made (``use_controllers``): ``Gains.mode`` names a registered
+# controller, and core is below the controllers.
+_controllers: dict = {}
 
 
-def _three(value: float, unit: str, doc: str, low_open: bool = True):
+def use_controllers(registry: dict) -> None:
+    """Makes ``registry`` (the controllers by name) what ``Gains.mode`` names."""
+    global _controllers
+    _controllers = registry
+
+
+def diagonal_setting(value: float, unit: str, doc: str, low_open: bool = True):
+    """Three diagonal gains ``[x, y, z]``, each > 0 (``low_open=False``: >= 0)."""
     return setting(unit=unit, doc=doc, default_factory=lambda: [value] * 3,
                    size=3, items="diagonal gains [x, y, z]", low=0.0,
                    low_open=low_open)
-
-
-@dataclass
-class ImpedanceGains:
-    """The task-space stiffness and damping of ``mode: impedance`` (``impedance``).
-
-    Physical units, as the wrench ``K (x_d - x) + D (xdot_d - xdot)`` at the
-    task frame needs them (no inertia shaping). The defaults put the foot's
-    ~2.5 kg effective mass along x at ~20 rad/s, critically damped, close to
-    the feedback linearization's ``K_P = 400 / s^2``.
-    """
-
-    stiffness_linear: list[float] = _three(1000.0, "N/m", "impedance "
-                                           "stiffness of the position", False)
-    stiffness_angular: list[float] = _three(20.0, "N m/rad", "impedance "
-                                            "stiffness of the orientation",
-                                            False)
-    damping_linear: list[float] = _three(100.0, "N s/m", "impedance damping "
-                                         "of the position", False)
-    damping_angular: list[float] = _three(1.0, "N m s/rad", "impedance "
-                                          "damping of the orientation", False)
-
-    def stiffness(self) -> np.ndarray:
-        """The diagonal of K, ``[angular; linear]``."""
-        return np.array([*self.stiffness_angular, *self.stiffness_linear],
-                        dtype=float)
-
-    def damping(self) -> np.ndarray:
-        """The diagonal of D, ``[angular; linear]``."""
-        return np.array([*self.damping_angular, *self.damping_linear],
-                        dtype=float)
-
-
-@dataclass
-class DeformationSettings:
-    """Trajectory deformation's arbitration (``mode: deformation``, ``deformation``).
-
-    The default admittance lets a 10 N push held for 0.75 s move the next
-    second of the trajectory by about 2 cm, twice the impedance's own yield
-    to it, so the deformation is what the person feels.
-    """
-
-    admittance: float = setting(
-        0.004, unit="m/(N s)", doc="mu of Losey and O'Malley's update: how far "
-        "a newton held for a second deforms the trajectory", low=0.0)
-    window: float = setting(
-        1.0, unit="s", doc="how much of the future trajectory a force "
-        "deforms", low=0.0, low_open=True, high=10.0,
-        rule="at least four control periods")
 
 
 @dataclass
@@ -87,25 +56,30 @@ class Gains:
     the postural task ``tau_0`` of eq. normal-control-torques-compact acts in
     the null space of Delta, as it also does for a 6D task on 7 joints).
 
-    ``mode`` is the controller: ``advancement`` (the paper's: the feedback
-    linearization with the classifier's correction, psi advancing),
-    ``time`` (the same feedback linearization with no correction and
-    ``psi = t``: the classical controller that rejects every push) or
-    ``impedance`` (``impedance``: a task-space impedance on the
-    time-parametrized reference, which yields to a push and returns) or
-    ``deformation`` (``deformation``: the same impedance on the reference
-    deformed by the human's force, Losey and O'Malley's).
+    ``mode`` is the controller, a name of ``controllers.CONTROLLERS``:
+    ``advancement`` (the paper's: the feedback linearization with the
+    classifier's correction, psi advancing), ``time`` (the same feedback
+    linearization with no correction and ``psi = t``: the classical
+    controller that rejects every push), ``impedance`` (a task-space
+    impedance on the time-parametrized reference, which yields to a push and
+    returns), ``deformation`` (the same impedance on the reference deformed
+    by the human's force, Losey and O'Malley's) or one registered
+    (``register_controller``). Each registered choice's own settings are a
+    section of these, ``controller.<its settings_key>`` (``impedance``,
+    ``deformation``), added when it is registered (``add_section``).
     """
 
     mode: str = setting("advancement", doc="the controller: the paper's, or "
                         "one with psi = t (feedback linearization "
                         "without the correction, an impedance, or an "
-                        "impedance on the trajectory the human deforms)",
-                        choices=MODES)
-    kp_linear: list[float] = _three(400.0, "1/s^2", "K_P of the position")
-    kp_angular: list[float] = _three(400.0, "1/s^2", "K_P of the orientation")
-    kd_linear: list[float] = _three(40.0, "1/s", "K_D of the position")
-    kd_angular: list[float] = _three(40.0, "1/s", "K_D of the orientation")
+                        "impedance on the trajectory the human deforms), "
+                        "or a registered one",
+                        choices=lambda: tuple(_controllers))
+    kp_linear: list[float] = diagonal_setting(400.0, "1/s^2", "K_P of the position")
+    kp_angular: list[float] = diagonal_setting(400.0, "1/s^2",
+                                               "K_P of the orientation")
+    kd_linear: list[float] = diagonal_setting(40.0, "1/s", "K_D of the position")
+    kd_angular: list[float] = diagonal_setting(40.0, "1/s", "K_D of the orientation")
     torque_limit: float = setting(
         20.0, unit="N m", doc="symmetric joint torque limit (the authors' code "
         "used 20)", low=0.0, low_open=True)
@@ -120,8 +94,6 @@ class Gains:
     posture_kd: float = setting(5.0, unit="N m s/rad",
                                 doc="damping of the null-space task tau_0",
                                 low=0.0)
-    impedance: ImpedanceGains = field(default_factory=ImpedanceGains)
-    deformation: DeformationSettings = field(default_factory=DeformationSettings)
 
     def kp(self) -> np.ndarray:
         """The diagonal of K_P, ``[angular; linear]``."""
@@ -176,7 +148,7 @@ class MethodSettings:
         "laws)", low=0.0, high=1.0, low_open=True)
     law: str = setting("paper", doc="the advancement law: eq. update-rule, "
                        "the authors' (Omega f projection) or the Remark's "
-                       "psi_ddot law; see laws", choices=tuple(LAWS))
+                       "psi_ddot law; see laws", choices=lambda: tuple(LAWS))
     regularization: float = setting(
         1e-4, unit="m^2", doc="the paper's law's regularization, see "
         "laws.advancement_rate", low=0.0)
@@ -227,16 +199,10 @@ class Config(MethodSettings):
 
 
 # What a diagram is built for; every other setting of the method is a number
-# in its Context (``TrajectoryAdvancement.set_config``).
+# in its Context (``TrajectoryAdvancement.set_config``). What of the gains a
+# diagram is built for, its controller says (``ControllerChoice.structure``).
 STRUCTURAL_SETTINGS = ("control_period", "law", "advance_only_when_assistive",
                        "psi_ddot_cutoff")
-STRUCTURAL_GAINS = ("mode", "task")
-
-
-def structural_gains(gains: Gains) -> Gains:
-    """``gains`` with its numbers at their defaults: what a diagram is built for."""
-    return Gains(**{name: getattr(gains, name) for name in STRUCTURAL_GAINS},
-                 deformation=DeformationSettings(window=gains.deformation.window))
 
 
 def numeric_settings(settings: MethodSettings) -> dict:
@@ -259,29 +225,74 @@ def control_period_violation(control_period: float, plant_time_step: float,
             f"({plant_time_step:g} s), got {control_period!r}")
 
 
-def deformation_violation(gains: Gains, control_period: float) -> str | None:
-    """Why the deformation's window cannot hold five waypoints (four of them
-    fixed, ``deformation.endpoint_constraints``), or None."""
-    window = gains.deformation.window
-    if gains.mode == "deformation" and window < 4 * control_period - 1e-12:
-        return (f"controller.deformation.window must be at least four "
-                f"control periods ({4 * control_period:g} s), got {window!r}")
-    return None
-
-
 def check_settings(config: Config, *, num_positions: int,
                    plant_time_step: float) -> None:
     """Raises InputError naming the first setting of ``config`` that cannot work.
 
     The same ranges and messages as a scenario's (``settings.violation``),
-    then what depends on the plant.
+    then what depends on the plant; what the controller needs, its choice
+    checks (``ControllerChoice.check``).
     """
     message = violation(config) or control_period_violation(
-        config.control_period, plant_time_step) or deformation_violation(
-        config.gains, config.control_period)
+        config.control_period, plant_time_step)
     if message is None and config.posture is not None \
             and len(config.posture) != num_positions:
         message = (f"posture must have {num_positions} angles, got "
                    f"{config.posture!r}")
     if message:
         raise InputError(message)
+
+
+def _follow_laws(new: Law | None, old: Law | None) -> None:
+    """The method's settings follow ``laws.LAWS``: ``new``'s settings added
+    (after the other laws'), ``old``'s removed; InputError for a setting
+    that is already a key of them, ``Config``'s or a scenario's."""
+    removed = tuple(old.settings) if old else ()
+    added = dict(new.settings) if new else {}
+    taken = field_names(MethodSettings)
+    for name in added:
+        if name in taken and name not in removed:
+            raise InputError(f"law {new.name!r}: its setting {name!r} is already "
+                             f"a key of {taken[name].__name__}")
+    own = [name for name in MethodSettings.__annotations__
+           if name in law_settings() and name not in removed]
+    redefine(MethodSettings, add={name: (float, declared) for name, declared
+                                  in added.items()},
+             after=own[-1] if own else "regularization", remove=removed)
+
+
+on_change(_follow_laws)
+
+
+def add_section(key: str, schema: type) -> None:
+    """Adds ``controller.<key>``, the settings ``schema`` (a dataclass of
+    ``setting`` fields; its default ``schema()``), to ``Gains``; nothing if
+    it is there with this schema. InputError if ``key`` is another key."""
+    hints = typing.get_type_hints(Gains)
+    if hints.get(key) is schema:
+        return
+    if not key.isidentifier() or not dataclasses.is_dataclass(schema):
+        raise InputError(f"controller.{key}: a section is a dataclass under "
+                         f"an identifier, got {schema!r}")
+    if key in hints:
+        raise InputError(f"controller.{key} is already a key of Gains "
+                         f"({hints[key]!r})")
+    _resolve_types(schema)
+    redefine(Gains, add={key: (schema, field(default_factory=schema))})
+
+
+def _resolve_types(schema: type) -> None:
+    """Each field's ``type`` the class it names, in ``schema`` and the
+    dataclasses it nests: Drake's YAML reads ``Field.type``, which ``from
+    __future__ import annotations`` leaves a string."""
+    hints = typing.get_type_hints(schema)
+    for f in dataclasses.fields(schema):
+        f.type = hints[f.name]
+        for inner in (f.type, *typing.get_args(f.type)):
+            if dataclasses.is_dataclass(inner):
+                _resolve_types(inner)
+
+
+def remove_section(key: str) -> None:
+    """Removes ``controller.<key>`` (its controller no longer registered)."""
+    redefine(Gains, remove=(key,))

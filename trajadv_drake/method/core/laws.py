@@ -5,7 +5,9 @@ method's settings, declared here and nowhere else), its equation in its
 docstring, and its rate, a small pure function of the quantities at one
 control step. ``advancement.Advancement`` applies the law it is built with
 while its gate is open (``Law.gated``), and ``psi_dot = 1`` otherwise;
-``LAWS`` is the registry by name (a scenario's ``law``).
+``LAWS`` is the registry by name (a scenario's ``law``), read whenever a
+setting is checked: a law registered from a module of one's own (a
+scenario's ``plugins``) is a ``law`` and its settings keys like these.
 
 - ``paper``, ``PaperLaw``, ``advancement_rate``: eq. update-rule, the twist
   projected on ``d_psi x_d``.
@@ -42,6 +44,7 @@ from typing import ClassVar
 
 import numpy as np
 
+from ...common.errors import InputError
 from ...common.settings import setting
 
 
@@ -243,12 +246,54 @@ class Law:
 
 
 LAWS: dict[str, Law] = {}
+# Called with the law to add (or None) and the one it replaces or removes
+# (or None) before ``LAWS`` changes, to refuse it (InputError) or follow it:
+# ``config`` installs one, so that the method's settings are the laws'.
+_hook = None
+
+
+def on_change(hook) -> None:
+    """Installs the one ``hook(new, old)`` that follows ``LAWS``' changes."""
+    global _hook
+    _hook = hook
+
+
+def _origin(cls: type) -> str:
+    return f"{cls.__module__}.{cls.__qualname__}"
 
 
 def register(cls: type[Law]) -> type[Law]:
-    """Adds a law to ``LAWS`` under its ``name``."""
-    LAWS[cls.name] = cls()
+    """Adds a law to ``LAWS`` under its ``name``; its ``settings`` become
+    keys of the method's settings (a scenario's top level, ``Config``'s).
+
+    InputError, one line, for a name another class has, or a setting that
+    is already another law's or another key. Registering the same class
+    again (its module reloaded) replaces it.
+    """
+    old = LAWS.get(cls.name)
+    if old is not None and _origin(type(old)) != _origin(cls):
+        raise InputError(f"law {cls.name!r} is already registered "
+                         f"({_origin(type(old))})")
+    for name in cls.settings:
+        owner = next((other.name for other in LAWS.values()
+                      if other is not old and name in other.settings), None)
+        if owner is not None:
+            raise InputError(f"law {cls.name!r}: its setting {name!r} is "
+                             f"already law {owner!r}'s")
+    law = cls()
+    if _hook is not None:
+        _hook(law, old)
+    LAWS[cls.name] = law
     return cls
+
+
+def unregister(name: str) -> None:
+    """Removes a law from ``LAWS``, and its settings from the method's."""
+    if name not in LAWS:
+        raise InputError(f"law {name!r} is not registered")
+    if _hook is not None:
+        _hook(None, LAWS[name])
+    del LAWS[name]
 
 
 def law_settings() -> dict:

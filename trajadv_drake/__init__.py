@@ -47,6 +47,7 @@ _EXPORTS = {
     "Sinusoid": "method.core.path", "ViaPoints": "method.core.path",
     "Reference": "method.core.reference",
     "Task": "method.tasks.task", "TaskTerms": "method.tasks.task",
+    "setting": "common.settings",
     "FrameTask": "method.tasks.frame_task", "TaskSpace": "method.tasks.task_space",
     "CoMTask": "method.tasks.com_task", "MinimumJerk": "method.core.minimum_jerk",
     "build_closed_loop": "runs.closed_loop", "simulate": "runs.closed_loop",

@@ -240,9 +240,11 @@ def closed_loop_for(scenario: Scenario) -> ClosedLoop:
 
 
 def _require_finite(arrays: dict[str, np.ndarray]) -> None:
-    # A NaN reading is a sensor dropout (sensor_valid), not a divergence.
+    # A NaN reading is a sensor dropout (sensor_valid), not a divergence; V
+    # is NaN under a controller that states none, and finite wherever the
+    # state and the reference it is computed from are.
     bad = {name: np.flatnonzero(~np.isfinite(a).reshape(len(a), -1).all(axis=1))
-           for name, a in arrays.items() if name != "wrench_measured"}
+           for name, a in arrays.items() if name not in ("wrench_measured", "lyapunov")}
     bad = {name: rows[0] for name, rows in bad.items() if rows.size}
     if bad:
         name = min(bad, key=bad.get)

@@ -32,10 +32,15 @@ def _robot_defaults() -> str:
 
 
 def _sources() -> str:
-    """The files of the dataclasses the page is made from, package-relative."""
-    package = Path(sys.modules[Scenario.__module__.split(".")[0]].__file__).parent
-    files = sorted({Path(sys.modules[schema.__module__].__file__).relative_to(
-        package.parent).as_posix() for _, schema, _, _ in _sections(Scenario)})
+    """The files of the dataclasses the page is made from, package-relative
+    (a plugin's: its module's name)."""
+    root = Path(sys.modules[Scenario.__module__.split(".")[0]].__file__).parent.parent
+    files = set()
+    for _, schema, _, _ in _sections(Scenario):
+        path = Path(sys.modules[schema.__module__].__file__)
+        files.add(path.relative_to(root).as_posix() if path.is_relative_to(root)
+                  else schema.__module__)
+    files = sorted(files)
     return ", ".join(files[:-1]) + " and " + files[-1] if len(files) > 1 else files[0]
 
 

@@ -279,7 +279,7 @@ def register(cls: type[Law]) -> type[Law]:
                       if other is not old and name in other.settings), None)
         if owner is not None:
             raise InputError(f"law {cls.name!r}: its setting {name!r} is "
-                             f"already law {owner!r}'s")
+                             f"already a setting of law {owner!r}")
     law = cls()
     if _hook is not None:
         _hook(law, old)

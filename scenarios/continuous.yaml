@@ -51,14 +51,6 @@ controller:
   pinv_damping: 1.0e-06
   posture_kp: 50.0
   posture_kd: 5.0
-  impedance:
-    stiffness_linear: [1000.0, 1000.0, 1000.0]
-    stiffness_angular: [20.0, 20.0, 20.0]
-    damping_linear: [100.0, 100.0, 100.0]
-    damping_angular: [1.0, 1.0, 1.0]
-  deformation:
-    admittance: 0.004
-    window: 1.0
 model:
   robot: leg
   home: []

@@ -24,6 +24,7 @@ from pathlib import Path
 
 from ..common.errors import InputError
 from ..method.controllers.choices import CONTROLLERS, ControllerChoice
+from ..method.core.config import add_section
 from ..method.whole_body.momentum_choice import MomentumBased
 from ..world.robot import Robot
 from . import icub_arm, icub_leg, icub_standup, icub_standup_world, icub_whole_body
@@ -136,6 +137,9 @@ def register_robot(entry: RobotEntry) -> RobotEntry:
     """Adds ``entry`` to ``ROBOTS`` under its name (a user's own robot)."""
     if not entry.name or not entry.name.isidentifier():
         raise InputError(f"a robot's name must be an identifier, got {entry.name!r}")
+    for choice in (entry.controllers or {}).values():  # their sections, as registered ones'
+        if choice.settings_type is not None:
+            add_section(choice.settings_key, choice.settings_type)
     ROBOTS[entry.name] = entry
     return entry
 

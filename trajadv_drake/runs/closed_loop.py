@@ -29,7 +29,8 @@ from pydrake.systems.analysis import InitializeParams, Simulator
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
 from ..common.errors import InputError, first_sentence
-from ..method.core.config import numeric_settings, structural_gains
+from ..method.controllers.choices import CONTROLLERS
+from ..method.core.config import numeric_settings
 from ..method.core.path import ReferencePath
 from ..method.tasks.task import task_rows
 from ..method.trajectory_advancement import AddTrajectoryAdvancement, TrajectoryAdvancement
@@ -196,7 +197,7 @@ def structure_key(scenario: Scenario) -> str:
     key = dump_scenario(dataclasses.replace(
         scenario, wrenches=[], seed=0, duration=0.0,
         human=HumanConfig(model=scenario.human.model),
-        controller=structural_gains(scenario.controller),
+        controller=CONTROLLERS[scenario.controller.mode].structure(scenario.controller),
         **{name: getattr(defaults, name) for name in numeric_settings(scenario)}))
     entry = registry.robot_entry(scenario.model.robot)
     return key + (entry.structure(scenario) if entry.structure else "")
@@ -254,12 +255,12 @@ def closed_loop_for(scenario: Scenario) -> ClosedLoop:
 
 
 def _require_finite(arrays: dict[str, np.ndarray], measured=()) -> None:
-    # A NaN reading is a sensor dropout (sensor_valid), not a divergence; a
-    # world's own measurements (``measured``) may be NaN where they have
-    # nothing to measure (a centre of pressure with no contact).
-    skip = {"wrench_measured", *measured}
-    if "lyapunov" in arrays and np.isnan(arrays["lyapunov"]).all():  # none of its own
-        skip.add("lyapunov")
+    # A NaN reading is a sensor dropout (sensor_valid), not a divergence; V
+    # is NaN under a controller that states none, and finite wherever the
+    # state and the reference it is computed from are; a world's own
+    # measurements (``measured``) may be NaN where they have nothing to
+    # measure (a centre of pressure with no contact).
+    skip = {"wrench_measured", "lyapunov", *measured}
     bad = {name: np.flatnonzero(~np.isfinite(a).reshape(len(a), -1).all(axis=1))
            for name, a in arrays.items() if name not in skip}
     bad = {name: rows[0] for name, rows in bad.items() if rows.size}

@@ -21,18 +21,14 @@ from pydrake.common.yaml import yaml_dump_typed
 from pydrake.math import RollPitchYaw, RotationMatrix
 
 from ..common.settings import setting, violation
-from ..method.core.config import (
-    Config,
-    Gains,
-    MethodSettings,
-    control_period_violation,
-    deformation_violation,
-)
+from ..method.controllers.choices import CONTROLLERS
+from ..method.core.config import Config, Gains, MethodSettings, control_period_violation
 from ..method.core.path import ReferencePath, Sinusoid, ViaPoints
 from ..robots import registry
 from ..robots.standup_config import StandupConfig
 from ..world.ft_sensor import reading_noise_std
 from ..world.wrench_estimation import COMPENSATIONS
+from .plugins import use_plugins
 from .scenario_yaml import ScenarioError, check_types, load_typed, parse_yaml, read_text
 
 REFERENCE_KINDS = ("sinusoid", "via_points")
@@ -48,6 +44,7 @@ def _zeros6() -> list[float]:
 
 SIX = dict(size=6, items="components [fx, fy, fz, tx, ty, tz]")
 ONLY_URDF = "only for model.robot: urdf"
+PLUGINS = "importable (on the Python path); imported before the rest is read"
 
 
 @dataclass
@@ -225,7 +222,7 @@ class Scenario(MethodSettings):
 
     Its first keys are the method's (``MethodSettings``, shared with
     ``Config``); ``controller`` is the method's ``Gains`` and ``model.home``
-    its null-space posture.
+    its null-space posture. Its ``plugins`` are imported on unpickling too.
     """
 
     duration: float = setting(20.0, unit="s", doc="simulated time",
@@ -247,6 +244,13 @@ class Scenario(MethodSettings):
     tracking_error_warning: float = setting(
         0.05, unit="m", doc="a tracking error (the norm of x - x_d) above it is a "
         "warning in summary.json", low=0.0, low_open=True)
+    plugins: list[str] = setting(
+        doc="modules to import first, which may register laws and controllers "
+        "(their keys then are this page's)", default_factory=list, rule=PLUGINS)
+
+    def __setstate__(self, state: dict) -> None:
+        use_plugins(state.get("plugins", []))
+        self.__dict__.update(state)
 
 
 def method_config(scenario: Scenario) -> Config:
@@ -290,7 +294,7 @@ def load_scenario(path: "str | Path | None" = None, *, data: "str | None" = None
                   folder: "str | Path | None" = None) -> Scenario:
     """Loads and validates a scenario from a YAML file or string (neither:
     the defaults). The keys it does not give are the defaults, and its
-    ``model.robot``'s reference (``robot_defaults``).
+    ``model.robot``'s reference (``robot_defaults``). ``plugins`` come first.
 
     Raises ScenarioError with a one-line message naming the offending field
     (or the file: unreadable, not UTF-8, not YAML, a key given twice, no
@@ -307,6 +311,8 @@ def load_scenario(path: "str | Path | None" = None, *, data: "str | None" = None
         if tree is None:  # empty, a comment, "~" or "---": most likely a slip
             raise ScenarioError(f"{what} has no keys (empty, a comment or "
                                 "null); write {} for the defaults")
+    if isinstance(tree, dict):
+        use_plugins(tree.get("plugins", []))
     check_types(Scenario, tree, "")
     _check_sections(tree)
     scenario = load_typed(Scenario, data, robot_defaults(tree),
@@ -377,9 +383,10 @@ def resolve_paths(scenario: Scenario, folder: Path) -> None:
 def dump_scenario(scenario: Scenario) -> str:
     """The scenario as YAML that ``load_scenario`` reads back unchanged: only
     what applies to its robot (``inapplicable``'s keys are left out, and
-    read back as their defaults)."""
+    read back as their defaults), and ``plugins`` if any."""
     drop = inapplicable(scenario)
-    return yaml_dump_typed(_without(scenario, drop) if drop else scenario)
+    text = yaml_dump_typed(_without(scenario, drop) if drop else scenario)
+    return text if scenario.plugins else text.removesuffix("plugins: []\n")
 
 
 def inapplicable(scenario: Scenario) -> set[str]:
@@ -424,7 +431,7 @@ def validate(s: Scenario) -> None:
     if message:
         raise ScenarioError(message)
     message = (control_period_violation(s.control_period, s.plant_time_step)
-               or deformation_violation(s.controller, s.control_period))
+               or CONTROLLERS[s.controller.mode].check(method_config(s)))
     if message:
         raise ScenarioError(message)
     _require(s.duration >= s.control_period, "duration",

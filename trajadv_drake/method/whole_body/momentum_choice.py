@@ -25,6 +25,7 @@ the contact switch and the joints kept off their limits. Its own settings
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -171,11 +172,6 @@ def posture_damping(plant, q: np.ndarray, stiffness: np.ndarray, ratio: float,
     return np.minimum(ratio * np.asarray(stiffness, dtype=float), inertia / period)
 
 
-def momentum_settings(config) -> MomentumSettings:
-    """The config's ``controller.momentum`` section (its defaults where it has none)."""
-    return getattr(config.gains, "momentum", None) or MomentumSettings()
-
-
 @dataclass(frozen=True)
 class MomentumBased(ControllerChoice):
     """The momentum-based QP (``momentum_controller``); ``corrects``: with the
@@ -200,7 +196,7 @@ class MomentumBased(ControllerChoice):
                              f"whole-body robot (its contacts and posture plan); "
                              f"task '{wiring.task.name}' has none")
         builder, config, plant = wiring.builder, wiring.config, wiring.task.plant
-        s = momentum_settings(config)
+        s = config.gains.momentum
         period = config.control_period
         gains = MomentumGains(
             kp_com=s.kp_com, kd_com=s.kd_com, kd_angular=s.kd_angular,
@@ -240,8 +236,9 @@ class MomentumBased(ControllerChoice):
     def applies(self, gains_field: str) -> bool:
         return gains_field in ("mode", self.settings_key)
 
-    def set_parameters(self, added, root_context, config) -> None:
-        """Its gains are the diagram's (``structure``): nothing to set."""
+    def structure(self, gains):
+        """Its settings are the diagram's: its gains are its systems' own."""
+        return dataclasses.replace(super().structure(gains), momentum=gains.momentum)
 
     def torque_limit(self, added, root_context) -> np.ndarray:
         return added.controller.torque_limits

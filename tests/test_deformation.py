@@ -143,7 +143,7 @@ def test_a_push_deforms_the_next_second_and_the_foot_returns():
     # The logged trajectory is the path plus the deformation (the same sum).
     np.testing.assert_allclose(log["x_d"], log["x_path"] + d, rtol=0, atol=1e-15)
     # The default admittance: some 2 cm for 10 N over 0.75 s, along the
-    # push, twice the impedance's own yield (config.DeformationSettings).
+    # push, twice the impedance's own yield (choices.DeformationSettings).
     assert 1.5e-2 < np.abs(d[:, 0]).max() < 2.5e-2
     assert np.abs(d[:, 1:]).max() < 1e-3
     impedance = logs["impedance"].summary()["path_deviation_m"]

@@ -297,3 +297,14 @@ def test_what_a_plugin_registers_is_gone_once_it_is_unregistered(plugin_path):
     assert (ROOT / PATH).read_text() == markdown()
     assert dump_scenario(Scenario()) == dump_scenario(load_scenario(data="{}"))
     assert "gentle_gain" not in dump_scenario(Scenario())
+
+
+def test_the_package_root_exports_what_extending_needs():
+    import trajadv_drake.method.core.laws as laws_module
+
+    assert ta.register_law is laws_module.register is ta.register
+    assert ta.register_controller is choices.register_controller
+    assert ta.ControllerChoice is choices.ControllerChoice
+    for name in ("Law", "Task", "TaskTerms", "setting", "AddedController", "Wiring",
+                 "TaskSpaceChoice", "LAWS", "CONTROLLERS"):
+        assert name in ta.__all__ and hasattr(ta, name), name

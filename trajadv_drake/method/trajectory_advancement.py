@@ -246,20 +246,60 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     check_settings(config, num_positions=plant.num_positions(),
                    plant_time_step=plant.time_step())
     task = _task_of(plant, frame, task, config.gains.task)
-    rows = task_rows(task)
     choice = CONTROLLERS[config.gains.mode] if controller is DEFAULT else controller
     if choice is not None:
         message = choice.check(config)
         if message:
             raise InputError(message)
     advances = choice is None or choice.advances
-    period = config.control_period
     law = LAWS[config.law]
     # A baseline holds psi = t: a gated law clamped to [1, 1] (an ungated
     # one, phase stopping, has no clamp: the paper's law stands in for it).
     run_law = law if advances or law.gated else LAWS["paper"]
-
     inner = DiagramBuilder()
+    parts = _add_method_systems(inner, task, path, config, advances, law, run_law)
+    state = inner.ExportInput(parts["task_space"].GetInputPort("plant_state"), "plant_state")
+    # One input for the measured wrench, read by the classifier and the controller.
+    wrench = inner.ExportInput(parts["classifier"].GetInputPort("wrench_measured"),
+                               "wrench_measured")
+    added = None if choice is None else choice.add(Wiring(
+        builder=inner, task=task, config=config,
+        posture=None if config.posture is None else np.asarray(config.posture, dtype=float),
+        terms=parts["task_space"].GetOutputPort("task_terms"),
+        correction=parts["classifier"].GetOutputPort("correction"),
+        reference=parts["reference"],
+        connect_wrench=lambda port: inner.ConnectInput(wrench, port),
+        psi=parts["advancement"].GetOutputPort("psi"),
+        connect_state=lambda port: inner.ConnectInput(state, port),
+        export_input=lambda port, name: inner.ExportInput(port, name),
+        controller_data=controller_data))
+    _export_outputs(inner, parts, added)
+    method = builder.AddNamedSystem("trajectory_advancement", inner.Build())
+    builder.Connect(plant_state or plant.get_state_output_port(),
+                    method.GetInputPort("plant_state"))
+    if choice is not None:
+        builder.Connect(method.GetOutputPort("tau"),
+                        actuation or plant.get_actuation_input_port())
+    outputs = ("psi", "psi_dot", "psi_ddot", "correction", *REFERENCE_OUTPUTS)
+    return TrajectoryAdvancement(
+        diagram=method, task=task, choice=choice, task_space=parts["task_space"],
+        advancement=parts["advancement"], psi_ddot_delay=parts["psi_ddot_delay"],
+        reference=parts["reference"], classifier=parts["classifier"],
+        controller=added.controller if added else None,
+        wrench_measured_input=method.GetInputPort("wrench_measured"),
+        **{f"{name}_output": method.GetOutputPort(name) for name in outputs},
+        tau_output=method.GetOutputPort("tau") if added else None,
+        config=config, added=added,
+        deformation=added.others.get("deformation") if added else None,
+        logged_outputs={name: method.GetOutputPort(name)
+                        for name in (added.logged if added else ())})
+
+
+def _add_method_systems(inner: DiagramBuilder, task: Task, path: ReferencePath,
+                        config: Config, advances: bool, law: Law, run_law: Law) -> dict:
+    """The method's systems but the controller, connected; by name, with the
+    (optionally filtered) psi_ddot as ``"psi_ddot"``."""
+    period, rows = config.control_period, task_rows(task)
     add = inner.AddNamedSystem
     task_space = add("task_space", TaskSpace(task))
     bounds = ((config.psi_dot_lower, config.psi_dot_upper) if advances
@@ -278,7 +318,6 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     classifier = add("classifier", Classifier(
         wrench_size=task.interaction_size, rows=rows,
         **_classifier_settings(config, advances, run_law, task)))
-
     connect = inner.Connect
     terms = task_space.GetOutputPort("task_terms")
     connect(task_space.GetOutputPort("twist"), advancement.GetInputPort("xdot"))
@@ -289,71 +328,35 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     for name in ("psi", "psi_dot"):
         connect(advancement.GetOutputPort(name), reference.GetInputPort(name))
     connect(psi_ddot, reference.GetInputPort("psi_ddot"))
-    connect(reference.GetOutputPort("d_psi_x_d"),
-            advancement.GetInputPort("d_psi_x_d"))
+    connect(reference.GetOutputPort("d_psi_x_d"), advancement.GetInputPort("d_psi_x_d"))
     connect(terms, classifier.GetInputPort("task_terms"))
     connect(reference.GetOutputPort("xdot_d"), classifier.GetInputPort("xdot_d"))
-    connect(classifier.GetOutputPort("correction"),
-            advancement.GetInputPort("correction"))
-    if "omega_f" in run_law.reads:
-        connect(classifier.GetOutputPort("omega_f"),
-                advancement.GetInputPort("omega_f"))
-    if "task_terms" in run_law.reads:
-        connect(terms, advancement.GetInputPort("task_terms"))
-    if "x_d" in run_law.reads:
-        connect(reference.GetOutputPort("x_d"), advancement.GetInputPort("x_d"))
+    connect(classifier.GetOutputPort("correction"), advancement.GetInputPort("correction"))
+    read = {"omega_f": classifier.GetOutputPort("omega_f"), "task_terms": terms,
+            "x_d": reference.GetOutputPort("x_d")}
+    for name in run_law.reads:  # what the law reads besides the update rule's inputs
+        connect(read[name], advancement.GetInputPort(name))
+    return {"task_space": task_space, "advancement": advancement,
+            "psi_ddot_delay": delay, "reference": reference, "classifier": classifier,
+            "psi_ddot": psi_ddot}
 
-    state = inner.ExportInput(task_space.GetInputPort("plant_state"), "plant_state")
-    # One input for the measured wrench, read by the classifier and the controller.
-    wrench = inner.ExportInput(classifier.GetInputPort("wrench_measured"),
-                               "wrench_measured")
-    added = None
-    tracked = reference
-    if choice is not None:
-        added = choice.add(Wiring(
-            builder=inner, task=task, config=config,
-            posture=None if config.posture is None
-            else np.asarray(config.posture, dtype=float),
-            terms=terms, correction=classifier.GetOutputPort("correction"),
-            reference=reference,
-            connect_wrench=lambda port: inner.ConnectInput(wrench, port),
-            psi=advancement.GetOutputPort("psi"),
-            connect_state=lambda port: inner.ConnectInput(state, port),
-            export_input=lambda port, name: inner.ExportInput(port, name),
-            controller_data=controller_data))
+
+def _export_outputs(inner: DiagramBuilder, parts: dict, added: AddedController | None) -> None:
+    """The method's outputs: psi and its rates, the classifier's, the
+    reference the controller tracks, and the controller's ``tau`` and logged ones."""
+    tracked = parts["reference"]
+    if added is not None:
         tracked = added.tracked
         inner.ExportOutput(added.controller.GetOutputPort("tau"), "tau")
         for name, port in added.logged.items():
             inner.ExportOutput(port, name)
-    deformation = added.others.get("deformation") if added else None
-    if deformation is not None:
-        inner.ExportOutput(deformation.GetOutputPort("offset"), "deformation")
-    inner.ExportOutput(advancement.GetOutputPort("psi"), "psi")
-    inner.ExportOutput(advancement.GetOutputPort("psi_dot"), "psi_dot")
-    inner.ExportOutput(psi_ddot, "psi_ddot")
-    inner.ExportOutput(classifier.GetOutputPort("correction"), "correction")
-    inner.ExportOutput(classifier.GetOutputPort("alpha"), "alpha")
+    inner.ExportOutput(parts["advancement"].GetOutputPort("psi"), "psi")
+    inner.ExportOutput(parts["advancement"].GetOutputPort("psi_dot"), "psi_dot")
+    inner.ExportOutput(parts["psi_ddot"], "psi_ddot")
+    inner.ExportOutput(parts["classifier"].GetOutputPort("correction"), "correction")
+    inner.ExportOutput(parts["classifier"].GetOutputPort("alpha"), "alpha")
     for name in REFERENCE_OUTPUTS:
         inner.ExportOutput(tracked.GetOutputPort(name), name)
-    method = builder.AddNamedSystem("trajectory_advancement", inner.Build())
-
-    builder.Connect(plant_state or plant.get_state_output_port(),
-                    method.GetInputPort("plant_state"))
-    if choice is not None:
-        builder.Connect(method.GetOutputPort("tau"),
-                        actuation or plant.get_actuation_input_port())
-    outputs = ("psi", "psi_dot", "psi_ddot", "correction", *REFERENCE_OUTPUTS)
-    return TrajectoryAdvancement(
-        diagram=method, task=task, choice=choice, task_space=task_space,
-        advancement=advancement, psi_ddot_delay=delay, reference=reference,
-        classifier=classifier,
-        controller=added.controller if added else None,
-        wrench_measured_input=method.GetInputPort("wrench_measured"),
-        **{f"{name}_output": method.GetOutputPort(name) for name in outputs},
-        tau_output=method.GetOutputPort("tau") if added else None,
-        config=config, added=added, deformation=deformation,
-        logged_outputs={name: method.GetOutputPort(name)
-                        for name in (added.logged if added else ())})
 
 
 def _task_of(plant: MultibodyPlant, frame: Frame | None, task: Task | None,

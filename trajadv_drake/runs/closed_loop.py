@@ -147,7 +147,7 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
     recorded = recorded_ports(station.port("plant_state"), method,
                               station.wrench_measured_output,
                               station.wrench_applied_output)
-    run_logger = AddRunLogger(builder, recorded | station.columns | method.logged_outputs,
+    run_logger = AddRunLogger(builder, recorded | station.columns,
                               period=scenario.control_period)
     if meshcat is not None:
         _add_scene(builder, meshcat, scenario, station, method)

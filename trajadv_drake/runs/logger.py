@@ -80,9 +80,9 @@ def recorded_ports(plant_state: OutputPort, method: TrajectoryAdvancement,
         "wrench_measured": wrench_measured,
         "wrench_applied": wrench_applied,
     }
-    if method.deformation is not None:  # [d; ddot; dddot], its state
-        recorded["deformation"] = method.diagram.GetOutputPort("deformation")
-    return recorded
+    # What the controller's choice logs (``AddedController.logged``: the
+    # deformation's offset, a whole-body controller's contact wrenches).
+    return recorded | method.logged_outputs
 
 
 @dataclass

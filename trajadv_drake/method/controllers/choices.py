@@ -308,6 +308,8 @@ class DeformationImpedance(TaskSpaceChoice):
         added = _add_task_controller(wiring, ImpedanceController(
             config.gains, **_common(wiring, self.name)), deformation)
         added.others["deformation"] = deformation
+        # Its offset (state): the log recomputes the deformed reference from it.
+        added.logged["deformation"] = deformation.GetOutputPort("offset")
         return added
 
     def check(self, config: Config) -> str | None:

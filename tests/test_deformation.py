@@ -128,7 +128,11 @@ def test_the_keys_are_checked():
                            "{window: 0.035}}")
     with pytest.raises(ScenarioError,
                        match="^controller.deformation.admittance must be >= 0"):
-        load_scenario(data="controller: {deformation: {admittance: -1}}")
+        load_scenario(data="controller: {mode: deformation, deformation: {admittance: -1}}")
+    # The deformation's section is its controller's: under another it is refused.
+    with pytest.raises(ScenarioError, match="^controller.deformation does not apply to "
+                                            "controller.mode advancement"):
+        load_scenario(data="controller: {deformation: {admittance: 0.01}}")
 
 
 def test_a_push_deforms_the_next_second_and_the_foot_returns():

@@ -174,8 +174,9 @@ def test_trajadv_run_imports_the_scenario_s_plugins(plugin_path, tmp_path, capsy
 
 
 def test_a_sweep_varies_a_plugin_s_keys(plugin_path):
+    # The PD's section applies to its own controller.mode only.
     sweep = build_sweep({"base": {"plugins": ["my_laws", "my_pd"], "law": "gentle",
-                                  "duration": 1},
+                                  "controller": {"mode": "my_pd"}, "duration": 1},
                          "grid": {"gentle_gain": [0.2, 0.4],
                                   "controller.my_pd.kp": [50, 100]}})
     assert [(c.scenario.gentle_gain, c.scenario.controller.my_pd.kp)

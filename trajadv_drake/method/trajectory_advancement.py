@@ -210,10 +210,8 @@ def _classifier_settings(config: Config, advances: bool, law: Law,
 
 def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
                              path: ReferencePath, frame: Frame | None = None,
-                             task: Task | None = None,
-                             config: Config | None = None,
-                             controller=DEFAULT,
-                             plant_state: OutputPort | None = None,
+                             task: Task | None = None, config: Config | None = None,
+                             controller=DEFAULT, plant_state: OutputPort | None = None,
                              actuation: InputPort | None = None,
                              controller_data=None) -> TrajectoryAdvancement:
     """Adds the method for ``plant``'s ``frame`` (or ``task``) tracking ``path``.
@@ -239,18 +237,7 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     method's diagram, for the caller to connect.
     """
     config = config or Config()
-    if not plant.is_finalized():
-        raise InputError("AddTrajectoryAdvancement: the plant must be finalized")
-    if (frame is None) == (task is None):
-        raise InputError("AddTrajectoryAdvancement: give a frame or a task, not both")
-    check_settings(config, num_positions=plant.num_positions(),
-                   plant_time_step=plant.time_step())
-    task = _task_of(plant, frame, task, config.gains.task)
-    choice = CONTROLLERS[config.gains.mode] if controller is DEFAULT else controller
-    if choice is not None:
-        message = choice.check(config)
-        if message:
-            raise InputError(message)
+    task, choice = _checked(plant, frame, task, config, controller)
     advances = choice is None or choice.advances
     law = LAWS[config.law]
     # A baseline holds psi = t: a gated law clamped to [1, 1] (an ungated
@@ -280,6 +267,12 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
     if choice is not None:
         builder.Connect(method.GetOutputPort("tau"),
                         actuation or plant.get_actuation_input_port())
+    return _added(method, task, choice, parts, added, config)
+
+
+def _added(method: Diagram, task: Task, choice, parts: dict, added, config: Config
+           ) -> TrajectoryAdvancement:
+    """What ``AddTrajectoryAdvancement`` added, its ports those of ``method``."""
     outputs = ("psi", "psi_dot", "psi_ddot", "correction", *REFERENCE_OUTPUTS)
     return TrajectoryAdvancement(
         diagram=method, task=task, choice=choice, task_space=parts["task_space"],
@@ -293,6 +286,23 @@ def AddTrajectoryAdvancement(builder: DiagramBuilder, *, plant: MultibodyPlant,
         deformation=added.others.get("deformation") if added else None,
         logged_outputs={name: method.GetOutputPort(name)
                         for name in (added.logged if added else ())})
+
+
+def _checked(plant: MultibodyPlant, frame: Frame | None, task: Task | None,
+             config: Config, controller) -> tuple[Task, ControllerChoice | None]:
+    """The task and the controller choice, checked (InputError, one line)."""
+    if not plant.is_finalized():
+        raise InputError("AddTrajectoryAdvancement: the plant must be finalized")
+    if (frame is None) == (task is None):
+        raise InputError("AddTrajectoryAdvancement: give a frame or a task, not both")
+    check_settings(config, num_positions=plant.num_positions(),
+                   plant_time_step=plant.time_step())
+    task = _task_of(plant, frame, task, config.gains.task)
+    choice = CONTROLLERS[config.gains.mode] if controller is DEFAULT else controller
+    message = choice.check(config) if choice is not None else None
+    if message:
+        raise InputError(message)
+    return task, choice
 
 
 def _add_method_systems(inner: DiagramBuilder, task: Task, path: ReferencePath,

@@ -16,7 +16,7 @@ here, where the scenario enters the diagram.
 
 Its log adds the human's interaction with the task frame to the summary
 (``interaction_summary``: the force, the work, the path's deviation, the
-smoothness of the motion; ``runs.metrics``).
+smoothness of the motion; ``world.metrics``).
 """
 
 from __future__ import annotations

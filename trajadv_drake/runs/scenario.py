@@ -10,9 +10,7 @@ User-facing 6-vectors are in the paper's order, ``[linear(3); angular(3)]``.
 """
 
 
-import dataclasses
 import math
-import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -29,7 +27,15 @@ from ..robots.standup_config import StandupConfig
 from ..world.ft_sensor import reading_noise_std
 from ..world.wrench_estimation import COMPENSATIONS
 from .plugins import use_plugins
-from .scenario_yaml import ScenarioError, check_types, load_typed, parse_yaml, read_text
+from .scenario_robot import check_sections, inapplicable
+from .scenario_yaml import (
+    ScenarioError,
+    check_types,
+    load_typed,
+    parse_yaml,
+    read_text,
+    without,
+)
 
 REFERENCE_KINDS = ("sinusoid", "via_points")
 # The registered robots (``registry.ROBOTS``).
@@ -314,7 +320,7 @@ def load_scenario(path: "str | Path | None" = None, *, data: "str | None" = None
     if isinstance(tree, dict):
         use_plugins(tree.get("plugins", []))
     check_types(Scenario, tree, "")
-    _check_sections(tree)
+    check_sections(tree, default_robot=ModelConfig().robot, default_mode=Gains().mode)
     scenario = load_typed(Scenario, data, robot_defaults(tree),
                           "scenario" if path is None else f"scenario {path}")
     if path is not None or folder is not None:
@@ -340,38 +346,6 @@ def robot_defaults(tree: dict) -> Scenario:
     return defaults
 
 
-def _check_sections(tree: dict) -> None:
-    """A robot's own section in another robot's scenario is refused, naming
-    both; so is a key the robot does not use (``inapplicable``)."""
-    robot = (tree.get("model") or {}).get("robot", ModelConfig().robot)
-    for key, owner in registry.sections().items():
-        if key in tree and owner != robot:
-            raise ScenarioError(f"{key} is only for model.robot: {owner}; this "
-                                f"scenario's model.robot is {robot}")
-    entry = registry.ROBOTS.get(robot)
-    if entry is None:
-        return  # validate names the robot
-    controller = tree.get("controller") or {}
-    mode = controller.get("mode", Gains().mode)
-    choice = entry.controller(mode) if mode in entry.controller_names() else None
-    for key in entry.unused:
-        if _given(tree, key):
-            raise ScenarioError(f"{key} does not apply to model.robot: {robot}")
-    for key in controller:
-        if choice is not None and not choice.applies(key):
-            raise ScenarioError(f"controller.{key} does not apply to controller.mode "
-                                f"{mode} of model.robot: {robot}")
-
-
-def _given(tree: dict, key: str) -> bool:
-    """Whether the YAML ``tree`` gives the dotted ``key``."""
-    for part in key.split("."):
-        if not isinstance(tree, dict) or part not in tree:
-            return False
-        tree = tree[part]
-    return True
-
-
 def resolve_paths(scenario: Scenario, folder: Path) -> None:
     """Makes a relative ``model.urdf`` relative to ``folder`` (the scenario
     file's), and absolute, so the scenario reads the same from anywhere."""
@@ -385,39 +359,8 @@ def dump_scenario(scenario: Scenario) -> str:
     what applies to its robot (``inapplicable``'s keys are left out, and
     read back as their defaults), and ``plugins`` if any."""
     drop = inapplicable(scenario)
-    text = yaml_dump_typed(_without(scenario, drop) if drop else scenario)
+    text = yaml_dump_typed(without(scenario, drop) if drop else scenario)
     return text if scenario.plugins else text.removesuffix("plugins: []\n")
-
-
-def inapplicable(scenario: Scenario) -> set[str]:
-    """The dotted keys of ``scenario`` that its robot does not use: those its
-    entry names (``RobotEntry.unused``) and the controller's settings its
-    choice does not read (``ControllerChoice.applies``)."""
-    entry = registry.ROBOTS.get(scenario.model.robot)
-    if entry is None:
-        return set()
-    choice = entry.controller(scenario.controller.mode)
-    return set(entry.unused) | {
-        f"controller.{f.name}" for f in dataclasses.fields(scenario.controller)
-        if not choice.applies(f.name)}
-
-
-def _without(value, drop: set[str], where: str = ""):
-    """``value`` (a dataclass) as an instance of a dataclass made without the
-    fields ``drop`` names (dotted, below ``where``); the others as they are."""
-    kept = []
-    for f in dataclasses.fields(value):
-        name = f"{where}.{f.name}" if where else f.name
-        if name in drop:
-            continue
-        item = getattr(value, f.name)
-        if dataclasses.is_dataclass(item) and any(d.startswith(name + ".") for d in drop):
-            item = _without(item, drop, name)
-            kept.append((f.name, type(item), item))
-        else:
-            kept.append((f.name, typing.get_type_hints(type(value))[f.name], item))
-    trimmed = dataclasses.make_dataclass(type(value).__name__, [(n, k) for n, k, _ in kept])
-    return trimmed(**{n: v for n, _, v in kept})
 
 
 def _require(ok: bool, where: str, message: str, value) -> None:

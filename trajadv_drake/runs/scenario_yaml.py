@@ -123,3 +123,29 @@ def _is_float_text(value) -> bool:
         return False
     return True
 
+
+def given(tree: dict, key: str) -> bool:
+    """Whether the YAML ``tree`` gives the dotted ``key``."""
+    for part in key.split("."):
+        if not isinstance(tree, dict) or part not in tree:
+            return False
+        tree = tree[part]
+    return True
+
+
+def without(value, drop: set[str], where: str = ""):
+    """``value`` (a dataclass) as an instance of a dataclass made without the
+    fields ``drop`` names (dotted, below ``where``); the others as they are."""
+    kept = []
+    for f in dataclasses.fields(value):
+        name = f"{where}.{f.name}" if where else f.name
+        if name in drop:
+            continue
+        item = getattr(value, f.name)
+        if dataclasses.is_dataclass(item) and any(d.startswith(name + ".") for d in drop):
+            item = without(item, drop, name)
+            kept.append((f.name, type(item), item))
+        else:
+            kept.append((f.name, typing.get_type_hints(type(value))[f.name], item))
+    trimmed = dataclasses.make_dataclass(type(value).__name__, [(n, k) for n, k, _ in kept])
+    return trimmed(**{n: v for n, _, v in kept})

@@ -1,0 +1,50 @@
+"""What of a scenario applies to its robot (``model.robot``'s ``RobotEntry``).
+
+``check_sections`` refuses, in one line naming both, a robot's own section
+in another robot's scenario and a key the robot or its controller does not
+use; ``inapplicable`` lists those keys of a loaded scenario, which
+``scenario.dump_scenario`` leaves out.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+from ..robots import registry
+from .scenario_yaml import ScenarioError, given
+
+
+def check_sections(tree: dict, *, default_robot: str, default_mode: str) -> None:
+    """A robot's own section in another robot's scenario is refused, naming
+    both; so is a key the robot does not use (``inapplicable``)."""
+    robot = (tree.get("model") or {}).get("robot", default_robot)
+    for key, owner in registry.sections().items():
+        if key in tree and owner != robot:
+            raise ScenarioError(f"{key} is only for model.robot: {owner}; this "
+                                f"scenario's model.robot is {robot}")
+    entry = registry.ROBOTS.get(robot)
+    if entry is None:
+        return  # validate names the robot
+    controller = tree.get("controller") or {}
+    mode = controller.get("mode", default_mode)
+    choice = entry.controller(mode) if mode in entry.controller_names() else None
+    for key in entry.unused:
+        if given(tree, key):
+            raise ScenarioError(f"{key} does not apply to model.robot: {robot}")
+    for key in controller:
+        if choice is not None and not choice.applies(key):
+            raise ScenarioError(f"controller.{key} does not apply to controller.mode "
+                                f"{mode} of model.robot: {robot}")
+
+
+def inapplicable(scenario) -> set[str]:
+    """The dotted keys of ``scenario`` that its robot does not use: those its
+    entry names (``RobotEntry.unused``) and the controller's settings its
+    choice does not read (``ControllerChoice.applies``)."""
+    entry = registry.ROBOTS.get(scenario.model.robot)
+    if entry is None:
+        return set()
+    choice = entry.controller(scenario.controller.mode)
+    return set(entry.unused) | {
+        f"controller.{f.name}" for f in dataclasses.fields(scenario.controller)
+        if not choice.applies(f.name)}

@@ -25,12 +25,8 @@ pytestmark = pytest.mark.skipif(
     reason="chromium and chromedriver not found (apt-get install chromium chromium-driver)")
 
 from trajadv_drake.apps.cli import main  # noqa: E402
-from trajadv_drake.apps.live import (  # noqa: E402
-    LEAD_DISPLAY,
-    PUSH_BUTTON,
-    PUSH_DURATION,
-    LiveSession,
-)
+from trajadv_drake.apps.live import LEAD_DISPLAY, LiveSession  # noqa: E402
+from trajadv_drake.apps.live_controls import PUSH_BUTTON, PUSH_DURATION  # noqa: E402
 from trajadv_drake.robots.icub_leg import make_leg_plant  # noqa: E402
 from trajadv_drake.runs.run_log import RunLog  # noqa: E402
 from trajadv_drake.runs.scenario import ReferenceConfig, Scenario  # noqa: E402

@@ -6,7 +6,8 @@ import io
 import numpy as np
 
 from trajadv_drake.apps.cli import main
-from trajadv_drake.apps.live import PUSH_DURATION, LiveSession, pace_warning
+from trajadv_drake.apps.live import LiveSession, pace_warning
+from trajadv_drake.apps.live_controls import PUSH_DURATION
 from trajadv_drake.runs.closed_loop import simulate
 from trajadv_drake.runs.scenario import ReferenceConfig, Scenario, WrenchPulse
 from trajadv_drake.world.scene import new_meshcat

@@ -15,12 +15,15 @@ import json
 import os
 import pickle
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+from pydrake.multibody.parsing import Parser
+from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import MultibodyForces
 
 import trajadv_drake as ta
@@ -29,6 +32,7 @@ from trajadv_drake.common.errors import InputError
 from trajadv_drake.method.controllers import choices
 from trajadv_drake.method.core import laws
 from trajadv_drake.method.core.config import check_settings
+from trajadv_drake.robots import registry
 from trajadv_drake.runs.closed_loop import closed_loop_for
 from trajadv_drake.runs.plugins import use_plugins
 from trajadv_drake.runs.scenario import Scenario, ScenarioError, dump_scenario, load_scenario
@@ -176,7 +180,7 @@ def test_trajadv_run_imports_the_scenario_s_plugins(plugin_path, tmp_path, capsy
 def test_a_sweep_varies_a_plugin_s_keys(plugin_path):
     # The PD's section applies to its own controller.mode only.
     sweep = build_sweep({"base": {"plugins": ["my_laws", "my_pd"], "law": "gentle",
-                                  "controller": {"mode": "my_pd"}, "duration": 1},
+                                  "controller": {"mode": "joint_pd"}, "duration": 1},
                          "grid": {"gentle_gain": [0.2, 0.4],
                                   "controller.my_pd.kp": [50, 100]}})
     assert [(c.scenario.gentle_gain, c.scenario.controller.my_pd.kp)
@@ -309,3 +313,57 @@ def test_the_package_root_exports_what_extending_needs():
     for name in ("Law", "Task", "TaskTerms", "setting", "AddedController", "Wiring",
                  "TaskSpaceChoice", "LAWS", "CONTROLLERS"):
         assert name in ta.__all__ and hasattr(ta, name), name
+
+
+ROBOT = ("plugins: [my_robot]\nmodel: {robot: bench_arm}\nbench: {height: 1.2}\n"
+         "sensor: {kind: ideal}\nduration: 1.5\n"
+         "wrenches: [{start: 0.5, duration: 0.5, wrench: [5, 0, 0, 0, 0, 0]}]\n")
+
+
+@pytest.fixture
+def robot_path(tmp_path, monkeypatch):
+    """The docs' robot module and its URDF on the Python path; afterwards,
+    the registry as it was (its section stays a key of the scenario, unused)."""
+    (tmp_path / "my_robot.py").write_text(example("robot"))
+    shutil.copy(ROOT / "tests" / "six_joint_arm.urdf", tmp_path)
+    monkeypatch.syspath_prepend(str(tmp_path))
+    importlib.invalidate_caches()
+    yield tmp_path
+    if "bench_arm" in registry.ROBOTS:
+        registry.unregister_robot("bench_arm")
+    sys.modules.pop("my_robot", None)
+
+
+def test_a_robot_of_ones_own_runs_from_yaml_with_its_own_section(robot_path, tmp_path):
+    scenario = load_scenario(data=ROBOT)
+    assert scenario.bench.height == 1.2 and scenario.standup is None
+    log = ta.simulate(scenario)
+    # The arm hangs from its bench: the task frame's home is the URDF's,
+    # raised by the section's height (the weld's translation).
+    plant = MultibodyPlant(0.0)
+    Parser(plant).AddModels(str(robot_path / "six_joint_arm.urdf"))
+    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base"))
+    plant.Finalize()
+    context = plant.CreateDefaultContext()
+    plant.SetPositions(context, log["q"][0])
+    tip = plant.GetFrameByName("hand").CalcPoseInWorld(context).translation()
+    np.testing.assert_allclose(log["x"][0], tip + [0.0, 0.0, 1.2], atol=1e-9)
+    # The push along the path helps, as on any robot.
+    assert log.summary()["advancement_s"] > 0.05
+    written = dump_scenario(scenario)
+    assert "bench:\n  height: 1.2" in written and "standup" not in written
+    assert "urdf:" not in written  # a key it does not use
+    assert load_scenario(data=written) == scenario
+
+
+def test_a_robot_s_section_is_refused_for_another_robot(robot_path):
+    use_plugins(["my_robot"])
+    with pytest.raises(ScenarioError, match="^bench is only for model.robot: bench_arm; "
+                                            "this scenario's model.robot is leg$"):
+        load_scenario(data="bench: {height: 1.0}\n")
+    with pytest.raises(ScenarioError, match="^model.urdf does not apply to model.robot: "
+                                            "bench_arm$"):
+        load_scenario(data="plugins: [my_robot]\nmodel: {robot: bench_arm, urdf: x.urdf}\n")
+    with pytest.raises(InputError, match="^robot 'other': the section 'bench' belongs "
+                                         "to robot 'bench_arm'$"):
+        ta.register_robot(ta.RobotEntry("other", "", None, section=("bench", object)))

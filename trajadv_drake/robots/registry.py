@@ -131,17 +131,47 @@ def urdf_robot(model) -> Robot:
 
 
 ROBOTS: dict[str, RobotEntry] = {}
+# Called with each entry registered: the scenario adds its section
+# (``runs.scenario``, a layer above, installs it).
+_LISTENERS: list[Callable] = []
+
+
+def on_register(listener: Callable) -> None:
+    """Calls ``listener(entry)`` for each entry registered, those before included."""
+    _LISTENERS.append(listener)
+    for entry in ROBOTS.values():
+        listener(entry)
 
 
 def register_robot(entry: RobotEntry) -> RobotEntry:
-    """Adds ``entry`` to ``ROBOTS`` under its name (a user's own robot)."""
+    """Adds ``entry`` to ``ROBOTS`` under its name (a user's own robot): its
+    controllers' sections to the gains, its own section to the scenario.
+
+    InputError, one line, for a name that is no identifier or is another
+    robot's, or a section key another robot has.
+    """
     if not entry.name or not entry.name.isidentifier():
         raise InputError(f"a robot's name must be an identifier, got {entry.name!r}")
+    if entry.name in ROBOTS and ROBOTS[entry.name] is not entry:
+        raise InputError(f"robot {entry.name!r} is already registered")
+    owner = sections().get(entry.section[0]) if entry.section else None
+    if owner is not None and owner != entry.name:
+        raise InputError(f"robot {entry.name!r}: the section {entry.section[0]!r} "
+                         f"belongs to robot {owner!r}")
     for choice in (entry.controllers or {}).values():  # their sections, as registered ones'
         if choice.settings_type is not None:
             add_section(choice.settings_key, choice.settings_type)
     ROBOTS[entry.name] = entry
+    for listener in _LISTENERS:
+        listener(entry)
     return entry
+
+
+def unregister_robot(name: str) -> None:
+    """Removes the robot ``name`` (its scenario section stays a key, unused)."""
+    if name not in ROBOTS:
+        raise InputError(f"robot {name!r} is not registered")
+    del ROBOTS[name]
 
 
 def robot_entry(name: str, key: str = "model.robot") -> RobotEntry:

@@ -11,6 +11,7 @@ User-facing 6-vectors are in the paper's order, ``[linear(3); angular(3)]``.
 
 
 import math
+import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -18,7 +19,7 @@ import numpy as np
 from pydrake.common.yaml import yaml_dump_typed
 from pydrake.math import RollPitchYaw, RotationMatrix
 
-from ..common.settings import setting, violation
+from ..common.settings import redefine, setting, violation
 from ..method.controllers.choices import CONTROLLERS
 from ..method.core.config import Config, Gains, MethodSettings, control_period_violation
 from ..method.core.path import ReferencePath, Sinusoid, ViaPoints
@@ -38,8 +39,6 @@ from .scenario_yaml import (
 )
 
 REFERENCE_KINDS = ("sinusoid", "via_points")
-# The registered robots (``registry.ROBOTS``).
-ROBOTS = tuple(registry.ROBOTS)
 SENSOR_KINDS = ("ft", "ideal")
 HUMAN_MODELS = ("scripted", "spring")
 
@@ -202,7 +201,7 @@ class ModelConfig:
 
     robot: str = setting("leg", doc="iCub's right leg (the paper's), its "
                          "right arm, the whole body standing up from a seat "
-                         "(see standup), or any URDF", choices=ROBOTS)
+                         "(see standup), or any URDF", choices=lambda: tuple(registry.ROBOTS))
     urdf: str = setting("", doc="the URDF file",
                         rule=f"an existing file; {ONLY_URDF}")
     base: str = setting("", doc="the link welded to the world, at its origin",
@@ -257,6 +256,30 @@ class Scenario(MethodSettings):
     def __setstate__(self, state: dict) -> None:
         use_plugins(state.get("plugins", []))
         self.__dict__.update(state)
+
+
+def _add_robot_section(entry: registry.RobotEntry) -> None:
+    """A registered robot's own section, a key of ``Scenario`` (None but in
+    its robot's scenarios); nothing if it is one already."""
+    if entry.section is None:
+        return
+    key, schema = entry.section
+    hints = typing.get_type_hints(Scenario)
+    if key in hints and _optional_section(hints[key]) is None:
+        raise ScenarioError(f"robot {entry.name!r}: the section {key!r} is "
+                            "already a key of the scenario")
+    if key not in hints or _optional_section(hints[key]) is not schema:
+        # New, or an unregistered robot's (its module imported again).
+        redefine(Scenario, remove=(key,) if key in hints else (),
+                 add={key: (schema | None, field(default=None))})
+
+
+def _optional_section(hint):
+    args = [a for a in typing.get_args(hint) if a is not type(None)]
+    return args[0] if len(args) == 1 else None
+
+
+registry.on_register(_add_robot_section)
 
 
 def method_config(scenario: Scenario) -> Config:

@@ -26,10 +26,16 @@ from trajadv_drake.method.core.config import Config
 from trajadv_drake.method.core.minimum_jerk import MinimumJerk, MinimumJerkProfile
 from trajadv_drake.method.tasks.com_task import CoMTask
 from trajadv_drake.method.trajectory_advancement import AddTrajectoryAdvancement
+from trajadv_drake.method.whole_body.contact_switch import ContactSwitch, SeatOff
 from trajadv_drake.robots import icub_seated, icub_standup
-from trajadv_drake.runs.standup import SeatOff
+from trajadv_drake.robots.icub_standup_verdict import cop_margin
+from trajadv_drake.runs.closed_loop import build_closed_loop, run_on
+from trajadv_drake.runs.scenario import load_scenario
 
 G = np.array([0.0, 0.0, -9.81])
+# The stand-up's phases compressed to 5 s: the lean at 0.3 s, standing at 4 s.
+SHORT_RISE = ("duration: 5.0\npsi_dot_upper: 1.0\nmodel: {robot: icub}\n"
+              "standup: {start: 0.3, rise_time: 3.7}\n")
 
 
 @pytest.fixture(scope="module")
@@ -139,11 +145,13 @@ def test_minimum_jerk_rests_at_waypoints_and_matches_its_derivatives():
 
 
 def _seat_off(load_per_foot, psi, steps=3):
+    # The stand-up's switch: the soles kept, the thighs released, the two feet measured.
+    switch = ContactSwitch(kept=2, released=2, load=200.0, psi_off=4.5, measured=2)
     builder = DiagramBuilder()
-    system = builder.AddSystem(SeatOff(load=200.0, psi_off=4.5, period=0.01))
+    system = builder.AddSystem(SeatOff(switch, period=0.01))
     source = builder.AddSystem(ConstantVectorSource([0, 0, load_per_foot] * 2))
     clock = builder.AddSystem(ConstantVectorSource([psi]))
-    builder.Connect(source.get_output_port(), system.GetInputPort("foot_force"))
+    builder.Connect(source.get_output_port(), system.GetInputPort("contact_forces"))
     builder.Connect(clock.get_output_port(), system.GetInputPort("psi"))
     sim = Simulator(builder.Build())
     sim.AdvanceTo(0.01 * steps)
@@ -184,18 +192,23 @@ def test_the_method_adds_a_com_task_on_a_floating_base():
                                  controller=None)
 
 
-def test_the_icub_stands_up_on_a_short_rise():
-    """The whole loop (method -> adapter -> momentum QP at 10 ms -> SAP plant at 1 ms),
-    phases compressed to 5 s: it stands (the CoM within 1 cm of the standing CoM from
-    some time to the end), the seat is released with most of the weight on the feet
+@pytest.fixture(scope="module")
+def short_rise():
+    """The short rise's closed loop and its run."""
+    scenario = load_scenario(data=SHORT_RISE)
+    loop = build_closed_loop(scenario)
+    return loop, run_on(loop, scenario)
+
+
+def test_the_icub_stands_up_on_a_short_rise(short_rise):
+    """The whole loop (method -> CoM reference -> momentum QP at 10 ms -> SAP plant at
+    1 ms), phases compressed to 5 s: it stands (the CoM within 1 cm of the standing CoM
+    from some time to the end), the seat is released with most of the weight on the feet
     (64% measured), every loaded foot's CoP stays inside its sole by more than 5 mm
     and no foot slips by 5 mm (the issue's criteria; 30 mm and 0.1 mm measured)."""
-    from trajadv_drake.runs import standup, standup_log
-
-    phases = icub_standup.Phases(balance=0.3, forward=1.8, seat_off=2.3, rise=4.0)
-    built = standup.build_standup(phases=phases)
-    log = standup_log.simulate(built, 5.0)
-    summary = standup_log.summarize(built, log)
+    loop, log = short_rise
+    phases = icub_standup.Phases.of(0.3, 3.7)
+    summary = log.summary()
     assert summary["error"] is None and summary["qp_failures"] == 0
     assert summary["stood_up"] and not summary["fell"], summary
     assert summary["time_to_stand_s"] < 4.5
@@ -209,19 +222,19 @@ def test_the_icub_stands_up_on_a_short_rise():
     # The joints the controller keeps off their stops (the hips' pitch, the
     # knees, the ankles' pitch) stay at least half the QP's margin inside
     # them on every sample (the bound is met over the horizon, not each step).
-    q = log.arrays()["q"]
+    q = log["q"]
     for name in icub_standup.LIMITED_JOINTS:
-        joint = built.plant.GetJointByName(name)
+        joint = loop.plant.GetJointByName(name)
         angle = q[:, joint.position_start()]
         inside = np.minimum(angle - joint.position_lower_limits()[0],
                             joint.position_upper_limits()[0] - angle)
-        assert inside.min() > 0.5 * built.controller.limit_margin, (name, inside.min())
+        assert inside.min() > 0.5 * loop.method.controller.limit_margin, (name, inside.min())
 
 
 def test_the_standup_scenario_loads_and_its_errors_name_the_key():
     from pathlib import Path
 
-    from trajadv_drake.runs.scenario import ScenarioError, load_scenario
+    from trajadv_drake.runs.scenario import ScenarioError
 
     root = Path(__file__).resolve().parents[1]
     scenario = load_scenario(root / "scenarios" / "standup.yaml")
@@ -234,6 +247,9 @@ def test_the_standup_scenario_loads_and_its_errors_name_the_key():
     assert "\n" not in str(error.value)
     with pytest.raises(ScenarioError, match=r"^standup\.rise_time"):
         load_scenario(data=base + "standup: {start: 4.0, rise_time: 6.5}")
+    # The section is the whole-body iCub's own: another robot's scenario refuses it.
+    with pytest.raises(ScenarioError, match=r"^standup is only for model\.robot: icub"):
+        load_scenario(data="duration: 10\nstandup: {start: 1.0}\n")
     # A helper at the hands is allowed (tests/test_standup_help.py), up to the
     # robot's weight.
     load_scenario(data=base + "wrenches: [{start: 1.0}]")
@@ -254,13 +270,23 @@ def test_trajadv_run_writes_the_standup_log_and_summary(tmp_path):
                         "standup: {start: 0.3, rise_time: 2.2}\n")
     assert main(["run", str(scenario), "--out", str(tmp_path / "out"), "--quiet"]) == 0
     log = np.load(tmp_path / "out" / "log.npz")
-    n = len(log["time"])
+    n = len(log["t"])
     assert n == 301 and log["com"].shape == log["com_d"].shape == (n, 3)
     assert log["foot_cop"].shape == (n, 2, 2) and log["contact_wrenches"].shape == (n, 24)
+    # Every run's fields: the task is the CoM, so x and x_d are the CoM and its
+    # reference; the hands' wrenches (6 per hand) are there with no helper, zero;
+    # the momentum controller has no Lyapunov function.
+    np.testing.assert_array_equal(log["x"], log["com"])
+    np.testing.assert_array_equal(log["x_d"], log["com_d"])
+    assert log["wrench_applied"].shape == log["wrench_measured"].shape == (n, 12)
+    assert not log["wrench_applied"].any() and np.isnan(log["lyapunov"]).all()
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
-    for key in ("stood_up", "fell", "time_to_stand_s", "seat_off_s", "min_cop_margin_m",
-                "max_foot_slip_m", "leg_torque_rms_nm"):
+    for key in ("stood_up", "fell", "why_not", "time_to_stand_s", "seat_off_s",
+                "feet_load_at_seat_off", "min_cop_margin_m", "max_foot_slip_m",
+                "final_com_error_m", "leg_torque_rms_nm", "qp_failures", "human_work_j",
+                "error"):
         assert key in summary
+    assert summary["max_lyapunov"] is None
     assert summary["stood_up"] and summary["max_foot_slip_m"] < 0.005, summary
     # The CoM followed the method's reference all along: within 2 cm on this rise,
     # three times the default plan's pace (1.2 cm measured; 5 mm at the default).
@@ -280,7 +306,6 @@ def test_contact_load_carries_the_weight_of_the_seated_robot():
     motion), and each foot's CoP lies inside its sole's sphere polygon."""
     from pydrake.multibody.tree import PdControllerGains
 
-    from trajadv_drake.runs.standup_log import cop_margin
     from trajadv_drake.world.contact_load import ContactLoad
 
     builder = DiagramBuilder()

@@ -1,8 +1,6 @@
 """The stand-up study's figures: a PNG per condition and a summary, the panels
 drawing the runs' arrays, and ``standup_study`` writing them with its tables."""
 
-from types import SimpleNamespace
-
 import matplotlib.pyplot as plt
 import numpy as np
 
@@ -15,14 +13,14 @@ from trajadv_drake.studies.standup_study_figures import (
 
 
 def _arrays(seed: int, helper: bool) -> dict:
-    """A run's arrays as ``StandupRun.arrays()`` names them, random values."""
+    """A run's arrays as log.npz names them, random values; without a helper
+    the hands' applied wrench is zero (a stand-up's scripted helper pulls nothing)."""
     rng = np.random.default_rng(seed)
     t = np.arange(0.0, 2.0, 0.01)
-    a = {"time": t, "psi": t + rng.uniform(0, 0.5, len(t)), "com": rng.normal(size=(len(t), 3)),
-         "com_d": rng.normal(size=(len(t), 3)), "tau": rng.normal(size=(len(t), 23))}
-    if helper:
-        a["hands_applied"] = rng.normal(size=(len(t), 12))
-    return a
+    return {"t": t, "psi": t + rng.uniform(0, 0.5, len(t)), "com": rng.normal(size=(len(t), 3)),
+            "com_d": rng.normal(size=(len(t), 3)), "tau": rng.normal(size=(len(t), 23)),
+            "wrench_applied": (rng.normal(size=(len(t), 12)) if helper
+                               else np.zeros((len(t), 12)))}
 
 
 def _runs() -> dict:
@@ -58,8 +56,9 @@ def test_a_condition_figure_draws_both_controllers_arrays():
         np.testing.assert_array_equal(_line(ax_z, f"{controller}: CoM").get_ydata(),
                                       a["com"][:, 2])
         np.testing.assert_array_equal(_line(ax_lead, controller).get_ydata(),
-                                      a["psi"] - a["time"])
-        both = a["hands_applied"][:, 3:6] + a["hands_applied"][:, 9:12]
+                                      a["psi"] - a["t"])
+        # [force; torque] per hand, left then right: the forces summed.
+        both = a["wrench_applied"][:, 0:3] + a["wrench_applied"][:, 6:9]
         for i, name in enumerate(("forward", "lateral", "up")):
             np.testing.assert_array_equal(
                 _line(ax_force, f"{controller}: {name}").get_ydata(), both[:, i])
@@ -97,15 +96,25 @@ def test_the_study_writes_its_figures_with_its_tables(tmp_path, monkeypatch):
     draws them: the runs stand in for the simulations."""
     made = []
 
-    def fake_run(scenario):
+    class FakeLog:
+        """A ``RunLog``'s arrays, items and summary."""
+
+        def __init__(self, arrays, summary):
+            self.arrays, self._summary = arrays, summary
+
+        def __getitem__(self, name):
+            return self.arrays[name]
+
+        def summary(self):
+            return dict(self._summary)
+
+    def fake_simulate(scenario):
         a = _arrays(len(made), bool(scenario.wrenches))
         made.append(a)
-        summary = {"stood_up": True, "time_to_stand_s": 6.0 + len(made),
-                   "leg_torque_rms_nm": 4.0, "advancement_s": 0.0}
-        return SimpleNamespace(summary=summary, arrays=lambda: a,
-                               log=SimpleNamespace(arrays=lambda: a))
+        return FakeLog(a, {"stood_up": True, "time_to_stand_s": 6.0 + len(made),
+                           "leg_torque_rms_nm": 4.0, "advancement_s": 0.0})
 
-    monkeypatch.setattr(standup_study, "run_standup", fake_run)
+    monkeypatch.setattr(standup_study, "simulate", fake_simulate)
     standup_study.standup_study(tmp_path, conditions=("help", "normal"))
     names = sorted(p.name for p in tmp_path.iterdir())
     assert names == ["standup.csv", "standup.md", "standup_help.png",

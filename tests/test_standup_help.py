@@ -1,64 +1,87 @@
 """Help at the stand-up's hands: the classifier on the CoM task decides.
 
-Short rises (``tests/test_standup.py``'s compressed phases, 5 s runs): a
-pull along the CoM reference's motion (forward and up, 28 N in all, on both
-hands) advances psi (``psi_dot`` up to the authors' 2.5), so the robot
-stands sooner, with less leg torque; a pull against or across the motion,
-and sensor noise alone, leave psi = t and it still stands; the ``time``
-baseline never advances. Bad input: a 1e4 N pull is refused naming its key;
-a helper who lets go mid-rise and a dropout of the hand sensors run and
-report.
+Short rises (``standup: {start: 0.3, rise_time: 3.7}``, 5 s runs, as
+``tests/test_standup.py``'s): a pull along the CoM reference's motion
+(forward and up, 28 N in all, on both hands) advances psi (``psi_dot`` up to
+the authors' 2.5), so the robot stands sooner, with less leg torque; a pull
+against or across the motion, and sensor noise alone, leave psi = t and it
+still stands; the ``time`` baseline never advances. Bad input: a 1e4 N pull
+is refused naming its key; a helper who lets go mid-rise and a dropout of
+the hand sensors run and report.
+
+The hands' wrenches are log.npz's ``wrench_applied`` and ``wrench_measured``:
+``[force; torque]`` per hand, left then right (the paper's order).
 """
 
 from __future__ import annotations
 
 import json
+import re
 
 import numpy as np
 import pytest
 
-from trajadv_drake.method.core.config import Config
+from trajadv_drake.method.whole_body.momentum_choice import MomentumSettings
 from trajadv_drake.robots import icub_standup
-from trajadv_drake.runs import standup, standup_log
-from trajadv_drake.runs.scenario import SensorDropout
-from trajadv_drake.runs.standup_help import Help
-from trajadv_drake.world.human import Push
-from trajadv_drake.world.spring_human import Spring
+from trajadv_drake.robots.icub_standup import DEFAULT_SCENARIO
+from trajadv_drake.runs.closed_loop import simulate
+from trajadv_drake.runs.scenario import load_scenario
 
-PHASES = icub_standup.Phases(balance=0.3, forward=1.8, seat_off=2.3, rise=4.0)
+SHORT_RISE = ("duration: 5.0\npsi_dot_upper: 2.5\nmodel: {robot: icub}\n"
+              "standup: {start: 0.3, rise_time: 3.7}\n")
 ALONG = [20.0, 0.0, 20.0]  # N, world, the total on both hands: forward and up
+IDEAL = "{kind: ideal}"  # the hands read the applied wrench itself
 
 
-def _run(help=None, advances=True, duration=5.0, config=None):
-    built = standup.build_standup(phases=PHASES, config=config or Config(psi_dot_upper=2.5),
-                                  help=help, advances=advances)
-    log = standup_log.simulate(built, duration)
-    a = log.arrays()
-    summary = standup_log.summarize(built, log)
-    summary["advancement_s"] = float(a["psi"][-1] - a["time"][-1])
-    return summary, a
+def _run(keys: str = "", mode: str = "advancement"):
+    """The short rise with the scenario ``keys`` (YAML) under ``mode``: its
+    summary and log arrays."""
+    log = simulate(load_scenario(data=f"controller: {{mode: {mode}}}\n" + SHORT_RISE + keys))
+    return log.summary(), log.arrays
 
 
-def _pull(force, start=0.3, duration=3.7, **sensor):
-    return Help(pushes=[Push(start, duration, np.r_[0.0, 0.0, 0.0, force])], **sensor)
+def _pull(force, start=0.3, duration=3.7, sensor=IDEAL) -> str:
+    """A scenario's pull of ``force`` (N, world, both hands) and the hands' ``sensor``."""
+    wrench = ", ".join(f"{f:g}" for f in [*force, 0.0, 0.0, 0.0])
+    return (f"wrenches: [{{start: {start}, duration: {duration}, wrench: [{wrench}]}}]\n"
+            f"sensor: {sensor}\n")
 
 
-def test_help_along_the_motion_stands_sooner_with_less_leg_torque():
-    none, _ = _run()
-    help, a = _run(_pull(ALONG))
+def _spring(stiffness: float) -> str:
+    """A spring person at the hands who wants the plan 1.5 times as fast."""
+    return (f"human: {{model: spring, stiffness: {stiffness:g}, damping: 20, speed: 1.5, "
+            "start: 0.3, duration: 3.0, offset: [0, 0, 0], offset_time: 1.0}\n"
+            f"sensor: {IDEAL}\n")
+
+
+@pytest.fixture(scope="module")
+def unhelped():
+    return _run()
+
+
+@pytest.fixture(scope="module")
+def helped():
+    """The short rise with the pull along the motion for the whole rise."""
+    return _run(_pull(ALONG))
+
+
+def test_help_along_the_motion_stands_sooner_with_less_leg_torque(unhelped, helped):
+    none, _ = unhelped
+    help, a = helped
     assert none["stood_up"] and help["stood_up"], (none, help)
     assert abs(none["advancement_s"]) < 1e-9
-    # Measured: 2.55 s against 3.69 s, 4.20 N m against 4.98 N m.
+    # Measured: 2.63 s against 3.69 s, 4.21 N m against 5.02 N m.
     assert help["time_to_stand_s"] < none["time_to_stand_s"] - 0.5
     assert help["leg_torque_rms_nm"] < 0.9 * none["leg_torque_rms_nm"]
     assert help["advancement_s"] > 0.5
     assert a["psi_dot"].max() <= 2.5 + 1e-9 and a["psi_dot"].min() >= 1.0 - 1e-9
     assert help["human_work_j"] > 0.0  # the hands moved with the pull
     # The log holds the applied wrench (half on each hand) and its reading (ideal).
-    k = int(np.argmax(np.abs(a["hands_applied"][:, 5])))
-    assert np.allclose(a["hands_applied"][k, 3:6], a["hands_applied"][k, 9:12])
-    assert a["hands_applied"][k, 3:6] @ [1, 0, 1] > 15.0
-    assert np.allclose(a["hands_measured"], a["hands_applied"])
+    applied = a["wrench_applied"]
+    k = int(np.argmax(np.abs(applied[:, 2])))
+    assert np.allclose(applied[k, 0:3], applied[k, 6:9])
+    assert applied[k, 0:3] @ [1, 0, 1] > 15.0
+    assert np.allclose(a["wrench_measured"], applied)
 
 
 @pytest.mark.parametrize("force", [[-20.0, 0.0, -20.0], [0.0, 30.0, 0.0]],
@@ -70,49 +93,46 @@ def test_a_pull_against_or_across_the_motion_leaves_psi_t(force):
 
 
 def test_sensor_noise_alone_leaves_psi_t():
-    noise = np.r_[0.2, 0.2, 0.2, 1.0, 1.0, 1.0]  # N m, N per hand (Drake order)
-    config = Config(psi_dot_upper=2.5, wrench_noise_force=[1.0] * 3,
-                    wrench_noise_torque=[0.2] * 3)
-    summary, a = _run(_pull([0.0, 0.0, 0.0], ideal=False, noise_std=noise), config=config)
-    assert np.std(a["hands_measured"][:, 3]) > 0.5  # the reading is noisy
+    # N per hand, then N m (paper order); the classifier's dead band follows it.
+    noise = "{kind: ft, noise_std: [1, 1, 1, 0.2, 0.2, 0.2]}"
+    summary, a = _run(_pull([0.0, 0.0, 0.0], sensor=noise))
+    assert np.std(a["wrench_measured"][:, 0]) > 0.5  # the reading is noisy
     assert abs(summary["advancement_s"]) < 1e-9, summary["advancement_s"]
     assert summary["stood_up"], summary
 
 
 def test_the_time_baseline_never_advances():
-    summary, a = _run(_pull(ALONG), advances=False)
+    summary, a = _run(_pull(ALONG), mode="time")
     assert abs(summary["advancement_s"]) < 1e-9 and np.all(a["psi_dot"] == 1.0)
     assert summary["stood_up"], summary
 
 
 def test_a_helper_who_lets_go_mid_rise_and_a_sensor_dropout_run_and_report():
-    summary, a = _run(_pull(ALONG, duration=2.5,
-                            dropouts=[SensorDropout(start=1.0, duration=0.5)]))
+    summary, a = _run(_pull(ALONG, duration=2.5, sensor=(
+        "{kind: ideal, dropouts: [{start: 1.0, duration: 0.5}]}")))
     assert summary["error"] is None and summary["stood_up"], summary
-    lost = (a["time"] >= 1.0 - 1e-9) & (a["time"] < 1.5 - 1e-9)
-    assert np.isnan(a["hands_measured"][lost]).all()
-    assert np.isfinite(a["hands_measured"][~lost]).all()
-    assert not a["hands_applied"][a["time"] > 2.85].any()  # let go at 2.8 s
-    # Ahead by what the help gave (0.085 s measured), then psi runs at 1.
+    t = a["t"]
+    lost = (t >= 1.0 - 1e-9) & (t < 1.5 - 1e-9)
+    assert np.isnan(a["wrench_measured"][lost]).all()
+    assert np.isfinite(a["wrench_measured"][~lost]).all()
+    assert not a["wrench_applied"][t > 2.85].any()  # let go at 2.8 s
+    # Ahead by what the help gave (0.070 s measured), then psi runs at 1.
     assert summary["advancement_s"] > 0.02
-    assert np.all(a["psi_dot"][a["time"] > 2.9] == 1.0)
+    assert np.all(a["psi_dot"][t > 2.9] == 1.0)
     assert np.all(a["psi_dot"][lost] == 1.0)  # no reading: no advancement
 
 
 def test_a_spring_person_who_wants_it_faster_advances_psi():
-    spring = Spring(stiffness=500.0, damping=20.0, speed=1.5, start=0.3, duration=3.0,
-                    offset=(0.0, 0.0, 0.0), offset_time=1.0)
-    summary, _ = _run(Help(spring=spring))
+    summary, _ = _run(_spring(500.0))
     assert summary["stood_up"] and summary["advancement_s"] > 0.1, summary
 
 
 def test_a_spring_person_of_any_grip_pulls_at_most_max_help():
     """A grip of 1e5 N/m (a robot 1 cm behind: 1e3 N) pulls at most ``MAX_HELP``,
     a person's strength; the run ends with a verdict either way."""
-    spring = Spring(stiffness=1e5, damping=20.0, speed=1.5, start=0.3, duration=3.0,
-                    offset=(0.0, 0.0, 0.0), offset_time=1.0)
-    summary, a = _run(Help(spring=spring), duration=3.0)
-    pull = np.linalg.norm(a["hands_applied"][:, 3:6] + a["hands_applied"][:, 9:12], axis=1)
+    summary, a = _run(_spring(1e5))
+    applied = a["wrench_applied"]
+    pull = np.linalg.norm(applied[:, 0:3] + applied[:, 6:9], axis=1)
     assert pull.max() <= icub_standup.MAX_HELP * (1 + 1e-12)
     assert pull.max() > 0.9 * icub_standup.MAX_HELP  # the cap binds at this grip
     assert isinstance(summary["stood_up"], bool)
@@ -152,12 +172,17 @@ def test_trajadv_run_of_a_helped_standup_logs_the_hands_and_the_work(tmp_path):
                         "wrenches: [{start: 0.3, duration: 2.0, wrench: [20, 0, 20, 0, 0, 0]}]\n")
     assert main(["run", str(scenario), "--out", str(tmp_path / "out"), "--quiet"]) == 0
     log = np.load(tmp_path / "out" / "log.npz")
-    assert log["hands_applied"].shape == log["hands_measured"].shape == (301, 12)
+    assert log["wrench_applied"].shape == log["wrench_measured"].shape == (301, 12)
+    # [force; torque] per hand, left then right: the pull is a force, half on each hand.
+    applied = log["wrench_applied"]
+    assert not applied[:, 3:6].any() and not applied[:, 9:12].any()
+    np.testing.assert_array_equal(applied[:, 0:3], applied[:, 6:9])
+    assert applied[:, 0].max() > 9.0  # forward, 10 N per hand at the pull's peak
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert summary["human_work_j"] > 0.0 and summary["advancement_s"] > 0.0
 
 
-def test_the_help_term_of_the_lyapunov_derivative_is_dominated_by_its_damping():
+def test_the_help_term_of_the_lyapunov_derivative_is_dominated_by_its_damping(helped):
     """The Proposition over the CoM task's controlled (linear) rows, ``V = 1/2
     ||xdot~||^2 + K_P/2 ||int xdot~||^2``: with the paper's desired dynamics,
     ``dV/dt = -xdot~^T K_D xdot~ + alpha xdot~^T u``, and the help term is <=
@@ -167,36 +192,22 @@ def test_the_help_term_of_the_lyapunov_derivative_is_dominated_by_its_damping():
     step; what carries over is that, over the help, it stays a fraction of
     the damping's ``xdot~^T K_D xdot~`` (the sums over the samples; measured
     below)."""
-    from pydrake.systems.analysis import Simulator
-
-    built = standup.build_standup(phases=PHASES, config=Config(psi_dot_upper=2.5),
-                                  help=_pull(ALONG))
-    sim = Simulator(built.diagram)
-    root = sim.get_mutable_context()
-    built.plant.SetPositions(built.plant.GetMyMutableContextFromRoot(root),
-                             built.plan.q_start)
-    sim.Initialize()
-    method = built.method
-    twist = method.task_space.GetOutputPort("twist")
-    rows = []
-    for k in range(1, 401):
-        sim.AdvanceTo(0.01 * k)
-        mctx = method.diagram.GetMyContextFromRoot(root)
-        rows.append(np.r_[method.psi_dot_output.Eval(mctx)[0],
-                          twist.Eval(method.task_space.GetMyContextFromRoot(root))[3:]
-                          - method.xdot_d_output.Eval(mctx)[3:],
-                          method.correction_output.Eval(mctx)[3:]])
-    rows = np.array(rows)
-    psi_dot, error, correction = rows[:, 0], rows[:, 1:4], rows[:, 4:7]
-    kd = standup.standup_gains(built.plant, built.plan.q_start, 0.01).kd_com
+    _, a = helped
+    # The samples 0.01 s to 4 s (the pull's), as the method computed them: psi_dot,
+    # the CoM's velocity error and the correction, linear rows (paper order).
+    rows = slice(1, 401)
+    psi_dot = a["psi_dot"][rows]
+    error = a["xdot"][rows, :3] - a["xdot_d"][rows, :3]
+    correction = a["correction"][rows, :3]
+    kd = MomentumSettings().kd_com  # the controller's K_D of the CoM
     damping = np.einsum("ij,ij->i", error * kd, error)
     help_term = np.einsum("ij,ij->i", correction, error)
     advancing = psi_dot > 1.0 + 1e-9
     assert advancing.sum() > 20 and np.abs(correction).max() > 0.3  # the help acted
     free = advancing & (psi_dot < 2.5 - 1e-9)
     # Where the law is not clamped, the help term's sum stays below the
-    # damping's, so dV/dt < 0 over those samples (0.74 of it measured; 0.8
-    # keeps that claim with a margin); where psi_dot = 1 it is non-positive
+    # damping's, so dV/dt < 0 over those samples (0.79 of it measured: below 1
+    # is the claim, 0.8 the bound kept); where psi_dot = 1 it is non-positive
     # (the condition holds). Clamped at 2.5 the CoM runs ahead of the fastest
     # reference: the Proposition does not cover those samples.
     assert help_term[free].sum() <= 0.8 * damping[free].sum()
@@ -270,29 +281,33 @@ def test_the_study_claims_fail_when_the_runs_do_not_bear_them_out():
     assert check_claims([row("noise", "time", stood=False)])[0]["holds"] == "fail"
 
 
-def test_the_legs_spring_person_pulls_the_baseline_over_and_advancement_goes_along():
+def _legs_spring_person(mode: str) -> dict:
     """docs/standup.md's stiffer, more impatient person: ``human``'s defaults
-    (the leg's spring, wanting 1.5 times the pace) on the default plan. Under
-    ``time`` the rejected pull makes the feet slip and the robot falls; under
-    advancement it stands (a foot slips by 7.8 mm, measured)."""
-    import re
-
-    from trajadv_drake.runs.scenario import load_scenario
-    from trajadv_drake.runs.standup_run import DEFAULT_SCENARIO, run_standup
-
+    (the leg's spring, wanting 1.5 times the pace) on the default plan, under
+    ``mode``: the run's summary."""
     base = re.sub(r"(?m)^psi_dot_upper:.*\n", "", DEFAULT_SCENARIO)
     person = "human: {model: spring, speed: 1.5, start: 1.0, duration: 6.0}\n"
-    runs = {mode: run_standup(load_scenario(
-        data=base + f"psi_dot_upper: 2.5\ncontroller: {{mode: {mode}}}\n" + person)).summary
-        for mode in ("advancement", "time")}
-    assert runs["time"]["fell"] and runs["time"]["why_not"].startswith("fell:")
-    assert runs["time"]["max_foot_slip_m"] > 0.1  # the feet slipped from under it
-    assert runs["advancement"]["stood_up"] and runs["advancement"]["advancement_s"] > 0.5
-    assert 0.001 < runs["advancement"]["max_foot_slip_m"] < 0.02  # several mm
+    return simulate(load_scenario(
+        data=base + f"psi_dot_upper: 2.5\ncontroller: {{mode: {mode}}}\n" + person)).summary()
+
+
+def test_the_legs_spring_person_pulls_the_time_baseline_over():
+    """Under ``time`` the rejected pull makes the feet slip and the robot falls."""
+    summary = _legs_spring_person("time")
+    assert summary["fell"] and summary["why_not"].startswith("fell:")
+    assert summary["max_foot_slip_m"] > 0.1  # the feet slipped from under it
+
+
+def test_under_advancement_the_legs_spring_person_helps_it_stand():
+    """Under advancement psi goes along and it stands (a foot slips by 7.8 mm,
+    measured)."""
+    summary = _legs_spring_person("advancement")
+    assert summary["stood_up"] and summary["advancement_s"] > 0.5
+    assert 0.001 < summary["max_foot_slip_m"] < 0.02  # several mm
 
 
 def test_a_stopped_run_reports_the_errors_first_sentence():
-    from trajadv_drake.runs.standup_log import first_sentence
+    from trajadv_drake.common.errors import first_sentence
 
     assert first_sentence(RuntimeError("")) == "RuntimeError"
     assert first_sentence(RuntimeError(

@@ -48,7 +48,7 @@ def test_a_standup_sweep_runs_and_a_fall_is_a_row_that_says_why(tmp_path, capsys
     summary = json.loads((out / "cases" / "0001" / "summary.json").read_text())
     assert summary["stood_up"] is False and summary["why_not"] == falls["why_not"]
     log = np.load(out / "cases" / "0000" / "log.npz")
-    assert log["seat_force"].shape == (len(log["time"]), 3)
+    assert log["seat_force"].shape == (len(log["t"]), 3)
     assert (out / "heatmaps").is_dir() is False  # one axis: no pair to map
     assert "Traceback" not in capsys.readouterr().err
     # Run again: both cases are finished, nothing runs.

@@ -65,10 +65,10 @@ from trajadv_drake.method.controllers.task_controller import CONTROLLER_INPUTS, 
 from trajadv_drake.method.core.path import PathPoint, ReferencePath
 from trajadv_drake.method.tasks.frame_task import FrameTask
 from trajadv_drake.method.trajectory_advancement import AddTrajectoryAdvancement
+from trajadv_drake.robots.registry import robot_entry
 from trajadv_drake.runs.closed_loop import build_closed_loop
 from trajadv_drake.runs.logger import AddRunLogger, recorded_ports
 from trajadv_drake.runs.scenario import Scenario, method_config
-from trajadv_drake.runs.station import scenario_robot
 from trajadv_drake.world.ft_sensor import SENSED, low_pass_gain
 from trajadv_drake.world.robot import add_robot_plant, task_frame
 
@@ -221,7 +221,7 @@ def add_floor_station(outer: DiagramBuilder, scenario: Scenario):
     """The station's Diagram with the stubs: ``(diagram, plant, frame)``."""
     builder = DiagramBuilder()
     period = scenario.control_period
-    robot = scenario_robot(scenario.model).robot
+    robot = robot_entry(scenario.model.robot).robot  # a fixed-base robot's description
     plant = add_robot_plant(builder, robot, time_step=scenario.plant_time_step,
                             home=tuple(scenario.model.home) or None)
     plant.set_name("plant")

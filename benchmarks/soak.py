@@ -33,8 +33,8 @@ from trajadv_drake.runs.closed_loop import build_closed_loop
 from trajadv_drake.runs.diagnostics import run_warnings
 from trajadv_drake.runs.run_log import RunLog
 from trajadv_drake.runs.scenario import Scenario, WrenchPulse
-from trajadv_drake.runs.station import pushes
 from trajadv_drake.studies.paper import REALISTIC_SENSOR, TABLE_I
+from trajadv_drake.world.human import pushes
 
 PUSH_EVERY_S = 20.0
 PUSH_OFFSET_S = 8.0
@@ -78,7 +78,7 @@ def main(argv=None) -> int:
     simulator = Simulator(loop.diagram)
     context = simulator.get_mutable_context()
     loop.set_initial_state(context, scenario.seed)
-    human = loop.station.human
+    human = loop.station.world.parts["human"]
     human_context = human.GetMyMutableContextFromRoot(context)
     logger = loop.run_logger.logger
     rows = sum(s.stop - s.start for s in loop.run_logger.rows.values())

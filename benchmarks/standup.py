@@ -3,28 +3,33 @@
     python benchmarks/standup.py --out standup.json [--duration 10]
                                  [--bare-duration 5]
 
-Runs ``runs.standup`` (the CoM task's reference from the method, the
-momentum QP, the seat-off rule) from the seated start for ``--duration``
+Runs the default stand-up (``icub_standup.DEFAULT_SCENARIO``: the CoM
+task's reference from the method, the momentum QP, the seat-off rule)
+through ``runs.closed_loop`` from the seated start for ``--duration``
 simulated s and the bare seated robot of ``benchmarks/standup_bare.py`` in
 the same process, one after the other, so both see the same machine load.
 Written:
 
 ``closed_loop_rtf``, ``bare_rtf``, ``rtf_ratio``
-    simulated over wall seconds of the simulation (the diagram built
-    before the clock starts; the stand-up's includes its 10 ms sampling of
-    the verdict's signals); their ratio.
+    simulated over wall seconds of the simulation (the diagram built and
+    the simulator initialized before the clock starts; the stand-up's
+    includes its logger's 10 ms samples, not the log's columns computed
+    after the run); their ratio.
 ``control_ms_median``, ``qp_ms_median``
-    the controller's update (the dynamics terms, the QP, the torques) and
-    its QP solve alone, median over the run, per update and per 10 ms of
-    simulated time (``CONTROL_PERIOD``, 10 ms: one update);
+    the controller's update (``MomentumController.compute``: the dynamics
+    terms beyond the method's ``TaskTerms``, which it reads, the QP, the
+    torques) and its QP solve alone, median over the run, per update and
+    per 10 ms of simulated time (the scenario's ``control_period``, 10 ms:
+    one update);
 ``summary``
-    ``runs.standup_log.summarize``: stood up, the time to stand, the seat-off,
-    the least CoP margin of a loaded foot, the largest foot slip.
+    the run's verdict (``icub_standup_verdict``): stood up, the time to
+    stand, the seat-off, the least CoP margin of a loaded foot, the largest
+    foot slip.
 ``joint_limits_control_ratio``, ``joint_limits_qp_ratio``, ``joint_limits_wall_ratio``
     the same stand-up with the controller keeping no joint off its limits
-    (``runs.standup.build_standup(joint_limits=())``), run next: the
-    controller update's, QP's and wall time's medians with the kept joints
-    over that run's;
+    (its ``WholeBody``'s ``joint_limits`` empty), run next: the controller
+    update's, QP's and wall time's medians with the kept joints over that
+    run's;
 ``goals``
     closed loop >= 0.3x bare, controller < 2 ms per 10 ms, the stand-up
     faster than real time: each met or NOT MET (printed too).
@@ -33,14 +38,20 @@ Written:
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import importlib.util
 import json
 import time
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
+from pydrake.systems.analysis import Simulator
 
-from trajadv_drake.runs import standup, standup_log
+from trajadv_drake.robots import registry
+from trajadv_drake.robots.icub_standup import DEFAULT_SCENARIO
+from trajadv_drake.runs.closed_loop import build_closed_loop, finish, run_to_end
+from trajadv_drake.runs.scenario import load_scenario
 
 _spec = importlib.util.spec_from_file_location(
     "standup_bare", Path(__file__).with_name("standup_bare.py"))
@@ -48,25 +59,55 @@ standup_bare = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(standup_bare)
 
 
-def measure(duration: float, reflected_inertia: float = 0.0, **build) -> dict:
-    built = standup.build_standup(reflected_inertia=reflected_inertia, **build)
-    ctrl = built.controller
+@contextmanager
+def no_joint_limits():
+    """The icub entry's worlds, while in the block, keep no joint off its limits."""
+    entry = registry.ROBOTS["icub"]
+
+    def add_world(builder, scenario, path_for):
+        world = entry.add_world(builder, scenario, path_for)
+        world.controller_data = dataclasses.replace(world.controller_data, joint_limits=())
+        return world
+
+    registry.register_robot(dataclasses.replace(entry, add_world=add_world))
+    try:
+        yield
+    finally:
+        registry.register_robot(entry)
+
+
+def measure(duration: float, reflected_inertia: float = 0.0,
+            joint_limits: bool = True) -> dict:
+    scenario = load_scenario(data=DEFAULT_SCENARIO)
+    scenario = dataclasses.replace(scenario, duration=duration, standup=dataclasses.replace(
+        scenario.standup, reflected_inertia=reflected_inertia))
+    if joint_limits:
+        loop = build_closed_loop(scenario)
+    else:
+        with no_joint_limits():
+            loop = build_closed_loop(scenario)
+    ctrl = loop.method.controller
     times = []
     compute = ctrl.compute
 
-    def timed(*args):  # the controller's whole update, timed
+    def timed(*args, **kwargs):  # the controller's whole update, timed
         start = time.perf_counter()
-        out = compute(*args)
+        out = compute(*args, **kwargs)
         times.append(1e3 * (time.perf_counter() - start))
         return out
 
     ctrl.compute = timed
+    simulator = Simulator(loop.diagram)
+    context = simulator.get_mutable_context()
+    loop.start(context, scenario)
+    simulator.Initialize()
     wall = time.perf_counter()
-    log = standup_log.simulate(built, duration)
+    error = run_to_end(loop, simulator, scenario)
     wall = time.perf_counter() - wall
-    period = standup.CONTROL_PERIOD
+    log = finish(loop, scenario, context, error=error)
+    period = scenario.control_period
     per_10ms = 0.01 / period
-    qp = np.asarray(log.qp_ms)
+    qp = log["qp_info"][:, 1]
     return {
         "duration_s": duration,
         "control_period_s": period,
@@ -76,7 +117,7 @@ def measure(duration: float, reflected_inertia: float = 0.0, **build) -> dict:
         "qp_ms_median_per_update": float(np.median(qp)),
         "control_ms_median": float(np.median(times) * per_10ms),
         "qp_ms_median": float(np.median(qp) * per_10ms),
-        "summary": standup_log.summarize(built, log),
+        "summary": log.fields,
     }
 
 
@@ -89,7 +130,7 @@ def main(argv=None) -> int:
                         help="each joint's motor inertia, kg m^2 (default: none)")
     args = parser.parse_args(argv)
     result = measure(args.duration, args.reflected_inertia)
-    free = measure(args.duration, args.reflected_inertia, joint_limits=())
+    free = measure(args.duration, args.reflected_inertia, joint_limits=False)
     result["joint_limits_control_ratio"] = (result["control_ms_median"]
                                             / free["control_ms_median"])
     result["joint_limits_qp_ratio"] = result["qp_ms_median"] / free["qp_ms_median"]

@@ -9,15 +9,19 @@ import pytest
 from test_docs import assert_stated, block, flat, numbers, shown_as, table_rows, text_of
 
 from trajadv_drake.method.whole_body.contacts import Contact
+from trajadv_drake.method.whole_body.momentum_choice import MomentumSettings, posture_damping
 from trajadv_drake.robots import icub_seated, icub_standup
 from trajadv_drake.robots import icub_whole_body as wb
-from trajadv_drake.runs import standup
+from trajadv_drake.robots.icub_standup import DEFAULT_SCENARIO
+from trajadv_drake.runs.closed_loop import build_closed_loop
 from trajadv_drake.runs.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 PAGE = "docs/standup.md"
 BLOCKS = ("model", "controller", "plan", "damping", "numbers", "sweep", "help-design",
           "study", "study-text")
+# The default stand-up's controller settings (its scenario has no controller.momentum).
+SETTINGS = MomentumSettings()
 
 
 def stored() -> dict:
@@ -26,7 +30,12 @@ def stored() -> dict:
 
 @pytest.fixture(scope="module")
 def built():
-    return standup.build_standup()
+    """The default stand-up's closed loop."""
+    return build_closed_loop(load_scenario(data=DEFAULT_SCENARIO))
+
+
+def control_period() -> float:
+    return load_scenario(data=DEFAULT_SCENARIO).control_period
 
 
 def test_the_page_has_no_number_outside_its_checked_blocks():
@@ -57,22 +66,21 @@ def test_the_model_block_is_the_plant(built):
 
 
 def test_the_controller_block_is_the_controllers_settings(built):
-    gains = standup.standup_gains(built.plant, built.plan.q_start, standup.CONTROL_PERIOD)
     stiffness = icub_standup.POSTURE_STIFFNESS.values()
     contact = icub_standup.contacts()[0]
     assert contact.mu == icub_standup.MU == 1.0 / 3.0
     assert all(c.f_min == Contact.f_min for c in icub_standup.contacts())
     rows = len(icub_standup.contacts()) * 6
     assert rows == 24 and built.plant.num_actuators() == 23
-    assert np.max(standup.torque_limits(built.plant)) == standup.TORQUE_LIMIT
+    assert np.max(built.method.controller.torque_limits) == SETTINGS.torque_limit
     assert_stated(block(text_of(PAGE), "controller"), [
-        f"every {standup.CONTROL_PERIOD * 1e3:g} ms",
-        f"limited to {standup.TORQUE_LIMIT:g} N m",
-        f"= {float(gains.kp_com):g} 1/s^2",
+        f"every {control_period() * 1e3:g} ms",
+        f"limited to {SETTINGS.torque_limit:g} N m",
+        f"= {SETTINGS.kp_com:g} 1/s^2",
         f"({min(stiffness)} to {max(stiffness)} N m/rad",
         "friction 1/3", f"`f_min` {Contact.f_min:g} N",
         f"has {rows} contact rows for {built.plant.num_actuators()} joints",
-        f"damped by {standup.PINV_DAMPING:g}", "`Reg.pinvDamp` is 1"])
+        f"damped by {SETTINGS.pinv_damping:g}", "`Reg.pinvDamp` is 1"])
 
 
 def test_the_plan_block_is_the_plan_and_the_stored_run():
@@ -99,30 +107,33 @@ def test_the_plan_block_is_the_plan_and_the_stored_run():
 
 
 def test_the_damping_block_is_the_gains(built):
-    plant, q = built.plant, built.plan.q_start
-    T = standup.CONTROL_PERIOD
-    gains = standup.standup_gains(plant, q, T)
+    plant, body = built.plant, built.station.world.controller_data
+    T = control_period()
+    ratio = SETTINGS.damping_ratio
     names = [plant.get_joint_actuator(a).joint().name()
              for a in plant.GetJointActuatorIndices()]
-    kp, kd = np.asarray(gains.kp_posture), np.asarray(gains.kd_posture)
-    capped = int(np.sum(kd < standup.DAMPING_RATIO * kp))
+    # The postural gains the momentum-based choice gives its controller.
+    kp = np.asarray(body.posture_stiffness)
+    kd = posture_damping(plant, body.posture_start, kp, ratio, T)
+    assert list(kp) == [icub_standup.POSTURE_STIFFNESS[n] for n in names]
+    capped = int(np.sum(kd < ratio * kp))
     i = names.index("l_shoulder_yaw")
     inertia = kd[i] * T  # the cap binds there: kd = I / T
-    assert kd[i] < standup.DAMPING_RATIO * kp[i]
-    old = standup.DAMPING_RATIO * kp[i]
+    assert kd[i] < ratio * kp[i]
+    old = ratio * kp[i]
     assert old * T / inertia > 2.0  # the held damping reversed the joint
     assert_stated(block(text_of(PAGE), "damping"), [
         f"At the authors' {T * 1e3:g} ms period",
-        f"{standup.DAMPING_RATIO:g} of the stiffness",
+        f"{ratio:g} of the stiffness",
         f"{old:g} N m s/rad on the shoulder yaw", f"is {inertia:.4f} kg m^2",
         "`kd T / I > 2`", f"I` was {old * T / inertia:.1f}",
-        f"`min({standup.DAMPING_RATIO:g} kp, I / T)`", "keeps a factor 2",
+        f"`min({ratio:g} kp, I / T)`", "keeps a factor 2",
         f"binds on {capped} of the {len(names)} joints",
         f"becomes {kd[i]:.2f} N m s/rad", "a 2 ms loop"])
 
 
 def test_the_numbers_block_is_the_stored_benchmark():
-    from trajadv_drake.runs.standup_log import STAND_TOL
+    from trajadv_drake.robots.icub_standup_verdict import STAND_TOL
 
     data = stored()
     s = data["summary"]
@@ -140,7 +151,7 @@ def test_the_numbers_block_is_the_stored_benchmark():
         f"(a ratio of {data['rtf_ratio']:.2f})",
         f"takes {data['control_ms_median']:.2f} ms an update",
         f"its QP {data['qp_ms_median']:.2f} ms of it"])
-    assert data["control_period_s"] == standup.CONTROL_PERIOD
+    assert data["control_period_s"] == control_period()
 
 
 def test_the_performance_section_is_the_stored_benchmark():

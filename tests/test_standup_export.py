@@ -36,18 +36,36 @@ def test_the_csv_has_the_documented_columns_and_the_logs_values(run_dir, capsys)
     with open(run_dir / "log.csv", newline="") as f:
         header, *rows = list(csv.reader(f))
     log = npz(run_dir)
-    n = len(log["time"])
+    n = len(log["t"])
     assert len(rows) == n == 151
     xyz = ["x", "y", "z"]
-    expected = (["time", "psi"] + [f"com_{a}" for a in xyz] + [f"com_d_{a}" for a in xyz]
+    joints = len(wb.ACTUATED)
+    wrench = ["fx", "fy", "fz", "tx", "ty", "tz"]
+    twist = ["vx", "vy", "vz", "wx", "wy", "wz"]
+    hands = [f"{i}_{c}" for i in range(2) for c in wrench]  # left then right
+    # Every run's columns (docs/design.md's table), then the stand-up's own, in
+    # the log's order; the 6-vectors are the paper's [linear; angular].
+    expected = (["t", "psi", "psi_dot", "psi_ddot"] + [f"tau_{i}" for i in range(joints)]
+                + [f"wrench_measured_{c}" for c in hands]
+                + [f"wrench_applied_{c}" for c in hands]
                 + [f"foot_force_{s}_{c}" for s in "lr" for c in ("fx", "fy", "fz")]
+                + [f"foot_cop_world_{i}" for i in range(6)]
                 + [f"seat_force_{c}" for c in ("fx", "fy", "fz")]
-                + [f"foot_cop_{s}_{a}" for s in "lr" for a in ("x", "y")]
                 + [f"contact_wrenches_{c}_{p}"
                    for c in ("l_sole", "r_sole", "l_thigh", "r_thigh")
                    for p in ("tx", "ty", "tz", "fx", "fy", "fz")]
-                + [f"tau_{i}" for i in range(len(wb.ACTUATED))]
-                + [f"q_{i}" for i in range(7 + len(wb.ACTUATED))] + ["psi_dot"])
+                + [f"qp_info_{i}" for i in range(3)] + ["seat_off_time"]
+                + [f"{name}_{a}" for name in ("x", "x_d", "x_path") for a in xyz]
+                + [f"xdot_{c}" for c in twist] + [f"xdot_d_{c}" for c in twist]
+                + ["alpha"]
+                + [f"correction_{c}" for c in ("ax", "ay", "az", "alphax", "alphay", "alphaz")]
+                + ["lyapunov"] + [f"tau_saturated_{i}" for i in range(joints)]
+                + ["sensor_valid"]
+                + [f"q_{i}" for i in range(7 + joints)] + [f"v_{i}" for i in range(6 + joints)]
+                + [f"com_{a}" for a in xyz] + [f"com_d_{a}" for a in xyz]
+                + [f"foot_cop_{s}_{a}" for s in "lr" for a in ("x", "y")]
+                + [f"sole_xy_{i}_{j}" for i in range(2) for j in range(2)]
+                + ["human_power"])
     assert header == expected
     values = np.array([[float(cell) for cell in row] for row in rows])
     column = {name: values[:, k] for k, name in enumerate(header)}
@@ -83,8 +101,8 @@ def test_the_mat_file_keeps_every_field_and_its_shape(run_dir):
     log = npz(run_dir)
     assert {k for k in mat if not k.startswith("__")} == set(log) | {"scenario", "summary"}
     for name, array in log.items():
-        expected = array.reshape(len(log["time"]), -1) if array.ndim == 1 else array
+        expected = array.reshape(len(log["t"]), -1) if array.ndim == 1 else array
         assert mat[name].shape == expected.shape, name
         np.testing.assert_array_equal(mat[name], expected, err_msg=name)
-    assert mat["foot_cop"].shape == (len(log["time"]), 2, 2)
+    assert mat["foot_cop"].shape == (len(log["t"]), 2, 2)
     assert "model:" in str(mat["scenario"][0]) and "stood_up" in str(mat["summary"][0])

@@ -10,8 +10,8 @@ from matplotlib.patches import Rectangle
 
 from trajadv_drake.apps.cli import main
 from trajadv_drake.robots import icub_whole_body as wb
+from trajadv_drake.robots.icub_standup import DEFAULT_SCENARIO
 from trajadv_drake.runs.scenario import load_scenario
-from trajadv_drake.runs.standup_run import DEFAULT_SCENARIO
 from trajadv_drake.studies.standup_figure import load_run, plt, standup_figure
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -84,10 +84,10 @@ def test_the_panels_show_the_com_forces_cops_and_torques(short_run):
     # The seat's load falls to zero after the seat-off; the forces add to m g seated.
     forces = {line.get_label(): line.get_ydata()
               for line in by_title["Normal contact forces (measured)"].get_lines()}
-    after = arrays["time"] > summary["seat_off_s"] + 0.1
+    after = arrays["t"] > summary["seat_off_s"] + 0.1
     assert np.all(forces["seat (both thighs)"][after] == 0.0)
-    seated = arrays["time"] > 0.2
-    seated &= arrays["time"] < 0.3
+    seated = arrays["t"] > 0.2
+    seated &= arrays["t"] < 0.3
     assert np.allclose(forces["sum"][seated], 33.0617 * 9.81, rtol=0.02)
     # Each sole is drawn at its extent, and its loaded CoPs lie inside it.
     for k, side in enumerate("lr"):
@@ -105,7 +105,7 @@ def test_the_panels_show_the_com_forces_cops_and_torques(short_run):
         assert np.all((points[:, 1] > y0) & (points[:, 1] < y1))
     # Twelve leg torques, the log's columns.
     torques = [line for line in by_title["Leg torques (left wide and pale, right thin)"].get_lines()
-               if len(line.get_xdata()) == len(arrays["time"])]
+               if len(line.get_xdata()) == len(arrays["t"])]
     assert len(torques) == 12
     knee = wb.ACTUATED.index("l_knee")
     assert any(np.array_equal(line.get_ydata(), arrays["tau"][:, knee]) for line in torques)
@@ -114,7 +114,7 @@ def test_the_panels_show_the_com_forces_cops_and_torques(short_run):
 
 def test_html_records_an_icub_run_without_changing_it(tmp_path):
     """``--html`` writes the stand-up's Meshcat recording beside the same run:
-    the visualizers only publish, so the log is bit for bit the one without."""
+    the recording replays the run's log, which is bit for bit the one without."""
     scenario = tmp_path / "standup.yaml"
     # A short rise: seated, leaning, seat-off, standing within 1.5 s.
     scenario.write_text("duration: 1.5\nmodel: {robot: icub}\n"

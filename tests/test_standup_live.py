@@ -8,7 +8,8 @@ from pathlib import Path
 import numpy as np
 
 from trajadv_drake.apps.cli import _live_session
-from trajadv_drake.apps.standup_live import StandupLiveSession
+from trajadv_drake.apps.live import LiveSession
+from trajadv_drake.apps.live_controls import PullControls
 from trajadv_drake.runs.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -19,7 +20,8 @@ def test_live_draws_the_standup_and_reports_the_seat_off():
     scenario = load_scenario(data="duration: 3.0\npsi_dot_upper: 1.0\nmodel: {robot: icub}\n"
                                   "standup: {start: 0.3, rise_time: 2.2}\n")
     session = _live_session(scenario, 0)
-    assert isinstance(session, StandupLiveSession)
+    # The one live session, with a stand-up's controls: the pulls at the hands.
+    assert isinstance(session, LiveSession) and isinstance(session.controls, PullControls)
     meshcat = session.meshcat
     for path in ("standup/com", "standup/com_reference", "standup/com_ground",
                  "illustration/icub", "illustration/seat"):
@@ -37,14 +39,15 @@ def test_live_draws_the_standup_and_reports_the_seat_off():
     assert line.startswith("trajadv live: seat-off at t = ")
     assert session.events[0][1] == "seat-off" and 0.3 < session.events[0][0] <= 1.6
     # The drawn CoM is the plant's, the drawn reference the method's x_d.
-    com_vis = session.built.diagram.GetSubsystemByName("com_visualizer")
+    loop = session.loop
+    com_vis = loop.diagram.GetSubsystemByName("com_visualizer")
     drawn = com_vis.positions(com_vis.GetMyContextFromRoot(session.context))
-    plant = session.built.plant
+    plant = loop.plant
     com = plant.CalcCenterOfMassPositionInWorld(
         plant.GetMyContextFromRoot(session.context))
     np.testing.assert_allclose(drawn["com"], com, atol=1e-12)
-    x_d = session.built.method.x_d_output.Eval(
-        session.built.method.diagram.GetMyContextFromRoot(session.context))[4:7]
+    x_d = loop.method.x_d_output.Eval(
+        loop.method.diagram.GetMyContextFromRoot(session.context))[4:7]
     np.testing.assert_allclose(drawn["com_reference"], x_d, atol=1e-12)
     assert drawn["com_ground"][2] < 0.01 and np.allclose(drawn["com_ground"][:2], com[:2])
     assert np.linalg.norm(drawn["com"] - drawn["com_reference"]) < 0.02

@@ -9,7 +9,7 @@ import pytest
 from test_docs import assert_stated, block, flat, numbers, shown_as, table_rows, text_of
 
 from trajadv_drake.method.whole_body.contacts import Contact
-from trajadv_drake.method.whole_body.momentum_choice import MomentumSettings, posture_damping
+from trajadv_drake.method.whole_body.momentum_choice import momentum_settings, posture_damping
 from trajadv_drake.robots import icub_seated, icub_standup
 from trajadv_drake.robots import icub_whole_body as wb
 from trajadv_drake.robots.icub_standup import DEFAULT_SCENARIO
@@ -20,8 +20,6 @@ ROOT = Path(__file__).resolve().parents[1]
 PAGE = "docs/standup.md"
 BLOCKS = ("model", "controller", "plan", "damping", "numbers", "sweep", "help-design",
           "study", "study-text")
-# The default stand-up's controller settings (its scenario has no controller.momentum).
-SETTINGS = MomentumSettings()
 
 
 def stored() -> dict:
@@ -66,21 +64,22 @@ def test_the_model_block_is_the_plant(built):
 
 
 def test_the_controller_block_is_the_controllers_settings(built):
+    settings = momentum_settings(built.method.config)  # what its controller was built with
     stiffness = icub_standup.POSTURE_STIFFNESS.values()
     contact = icub_standup.contacts()[0]
     assert contact.mu == icub_standup.MU == 1.0 / 3.0
     assert all(c.f_min == Contact.f_min for c in icub_standup.contacts())
     rows = len(icub_standup.contacts()) * 6
     assert rows == 24 and built.plant.num_actuators() == 23
-    assert np.max(built.method.controller.torque_limits) == SETTINGS.torque_limit
+    assert np.max(built.method.controller.torque_limits) == settings.torque_limit
     assert_stated(block(text_of(PAGE), "controller"), [
         f"every {control_period() * 1e3:g} ms",
-        f"limited to {SETTINGS.torque_limit:g} N m",
-        f"= {SETTINGS.kp_com:g} 1/s^2",
+        f"limited to {settings.torque_limit:g} N m",
+        f"= {settings.kp_com:g} 1/s^2",
         f"({min(stiffness)} to {max(stiffness)} N m/rad",
         "friction 1/3", f"`f_min` {Contact.f_min:g} N",
         f"has {rows} contact rows for {built.plant.num_actuators()} joints",
-        f"damped by {SETTINGS.pinv_damping:g}", "`Reg.pinvDamp` is 1"])
+        f"damped by {settings.pinv_damping:g}", "`Reg.pinvDamp` is 1"])
 
 
 def test_the_plan_block_is_the_plan_and_the_stored_run():
@@ -109,7 +108,7 @@ def test_the_plan_block_is_the_plan_and_the_stored_run():
 def test_the_damping_block_is_the_gains(built):
     plant, body = built.plant, built.station.world.controller_data
     T = control_period()
-    ratio = SETTINGS.damping_ratio
+    ratio = momentum_settings(built.method.config).damping_ratio
     names = [plant.get_joint_actuator(a).joint().name()
              for a in plant.GetJointActuatorIndices()]
     # The postural gains the momentum-based choice gives its controller.

@@ -21,11 +21,11 @@ import re
 import numpy as np
 import pytest
 
-from trajadv_drake.method.whole_body.momentum_choice import MomentumSettings
+from trajadv_drake.method.whole_body.momentum_choice import momentum_settings
 from trajadv_drake.robots import icub_standup
 from trajadv_drake.robots.icub_standup import DEFAULT_SCENARIO
 from trajadv_drake.runs.closed_loop import simulate
-from trajadv_drake.runs.scenario import load_scenario
+from trajadv_drake.runs.scenario import load_scenario, method_config
 
 SHORT_RISE = ("duration: 5.0\npsi_dot_upper: 2.5\nmodel: {robot: icub}\n"
               "standup: {start: 0.3, rise_time: 3.7}\n")
@@ -199,7 +199,7 @@ def test_the_help_term_of_the_lyapunov_derivative_is_dominated_by_its_damping(he
     psi_dot = a["psi_dot"][rows]
     error = a["xdot"][rows, :3] - a["xdot_d"][rows, :3]
     correction = a["correction"][rows, :3]
-    kd = MomentumSettings().kd_com  # the controller's K_D of the CoM
+    kd = momentum_settings(method_config(load_scenario(data=SHORT_RISE))).kd_com  # its K_D
     damping = np.einsum("ij,ij->i", error * kd, error)
     help_term = np.einsum("ij,ij->i", correction, error)
     advancing = psi_dot > 1.0 + 1e-9

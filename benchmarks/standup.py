@@ -97,6 +97,15 @@ def measure(duration: float, reflected_inertia: float = 0.0,
         return out
 
     ctrl.compute = timed
+    qp_times = []
+    solve = ctrl.qp.solve
+
+    def timed_solve():  # the QP's own solve time, as the solver reports it
+        solution = solve()
+        qp_times.append(1e3 * solution.solve_time_s)
+        return solution
+
+    ctrl.qp.solve = timed_solve
     simulator = Simulator(loop.diagram)
     context = simulator.get_mutable_context()
     loop.start(context, scenario)
@@ -107,7 +116,7 @@ def measure(duration: float, reflected_inertia: float = 0.0,
     log = finish(loop, scenario, context, error=error)
     period = scenario.control_period
     per_10ms = 0.01 / period
-    qp = log["qp_info"][:, 1]
+    qp = np.asarray(qp_times)
     return {
         "duration_s": duration,
         "control_period_s": period,

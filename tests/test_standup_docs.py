@@ -9,7 +9,7 @@ import pytest
 from test_docs import assert_stated, block, flat, numbers, shown_as, table_rows, text_of
 
 from trajadv_drake.method.whole_body.contacts import Contact
-from trajadv_drake.method.whole_body.momentum_choice import momentum_settings, posture_damping
+from trajadv_drake.method.whole_body.momentum_choice import posture_damping
 from trajadv_drake.robots import icub_seated, icub_standup
 from trajadv_drake.robots import icub_whole_body as wb
 from trajadv_drake.robots.icub_standup import DEFAULT_SCENARIO
@@ -64,7 +64,7 @@ def test_the_model_block_is_the_plant(built):
 
 
 def test_the_controller_block_is_the_controllers_settings(built):
-    settings = momentum_settings(built.method.config)  # what its controller was built with
+    settings = built.method.config.gains.momentum  # what its controller was built with
     stiffness = icub_standup.POSTURE_STIFFNESS.values()
     contact = icub_standup.contacts()[0]
     assert contact.mu == icub_standup.MU == 1.0 / 3.0
@@ -108,7 +108,7 @@ def test_the_plan_block_is_the_plan_and_the_stored_run():
 def test_the_damping_block_is_the_gains(built):
     plant, body = built.plant, built.station.world.controller_data
     T = control_period()
-    ratio = momentum_settings(built.method.config).damping_ratio
+    ratio = built.method.config.gains.momentum.damping_ratio
     names = [plant.get_joint_actuator(a).joint().name()
              for a in plant.GetJointActuatorIndices()]
     # The postural gains the momentum-based choice gives its controller.

@@ -21,7 +21,6 @@ import re
 import numpy as np
 import pytest
 
-from trajadv_drake.method.whole_body.momentum_choice import momentum_settings
 from trajadv_drake.robots import icub_standup
 from trajadv_drake.robots.icub_standup import DEFAULT_SCENARIO
 from trajadv_drake.runs.closed_loop import simulate
@@ -199,7 +198,7 @@ def test_the_help_term_of_the_lyapunov_derivative_is_dominated_by_its_damping(he
     psi_dot = a["psi_dot"][rows]
     error = a["xdot"][rows, :3] - a["xdot_d"][rows, :3]
     correction = a["correction"][rows, :3]
-    kd = momentum_settings(method_config(load_scenario(data=SHORT_RISE))).kd_com  # its K_D
+    kd = method_config(load_scenario(data=SHORT_RISE)).gains.momentum.kd_com  # its K_D
     damping = np.einsum("ij,ij->i", error * kd, error)
     help_term = np.einsum("ij,ij->i", correction, error)
     advancing = psi_dot > 1.0 + 1e-9

@@ -102,7 +102,7 @@ class Verdict:
             "max_foot_slip_m": float(slip.max()),
             "final_com_error_m": float(err[-1]),
             "leg_torque_rms_nm": float(np.sqrt(np.mean(arrays["tau"][:, self._legs] ** 2))),
-            "qp_failures": int(np.sum(arrays["qp_info"][:, 0] < 0.5)),
+            "qp_failures": int(np.sum(arrays["qp_status"][:, 0] < 0.5)),
             # The human's work at the hands (trapezoids over the samples).
             "human_work_j": float(np.sum(0.5 * (power[1:] + power[:-1]) * np.diff(t))),
             "error": error,

@@ -19,6 +19,7 @@ import numpy as np
 from pydrake.common.yaml import yaml_dump_typed
 from pydrake.math import RollPitchYaw, RotationMatrix
 
+from ..common.errors import InputError
 from ..common.settings import redefine, setting, violation
 from ..method.controllers.choices import CONTROLLERS
 from ..method.core.config import Config, Gains, MethodSettings, control_period_violation
@@ -425,7 +426,10 @@ def validate(s: Scenario) -> None:
                  f"must be before the end of the run (duration {s.duration:g} s)",
                  d.start)
     entry = registry.robot_entry(s.model.robot)
-    entry.controller(s.controller.mode)
+    try:
+        entry.controller(s.controller.mode)
+    except InputError as e:
+        raise ScenarioError(str(e)) from None
     message = entry.check(s) if entry.check else None
     if message:
         raise ScenarioError(message)

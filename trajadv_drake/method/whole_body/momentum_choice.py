@@ -227,7 +227,7 @@ class MomentumBased(ControllerChoice):
         builder.Connect(switch.GetOutputPort("contacts_active"),
                         controller.GetInputPort("contacts_active"))
         logged = {name: controller.GetOutputPort(name)
-                  for name in ("contact_wrenches", "qp_info")}
+                  for name in ("contact_wrenches", "qp_status")}
         logged["seat_off_time"] = switch.GetOutputPort("seat_off_time")
         return AddedController(controller, wiring.reference,
                                others={"posture": posture, "contact_switch": switch},

@@ -107,7 +107,8 @@ class MomentumController(LeafSystem):
     the world at the contact frame's origin); ``momentum_rate`` (``A f + W_g``,
     what the wrenches make) and ``momentum_rate_desired`` (``Hdot*``), both
     ``[angular; linear]`` about the CoM; ``qp_info`` ``[success,
-    solve_time_ms, torque_limits_relaxed]``. With ``external_frames``,
+    solve_time_ms, torque_limits_relaxed]`` and ``qp_status`` the same
+    without the time (the same in every run of a scenario). With ``external_frames``,
     ``external_wrench`` (6 per frame, ``[tau; f]``, world; NaN: no reading)
     is the measured wrench known to act there.
 
@@ -153,6 +154,7 @@ class MomentumController(LeafSystem):
         - momentum_rate
         - momentum_rate_desired
         - qp_info
+        - qp_status
     """
 
     def __init__(self, plant: MultibodyPlant, contacts: Sequence[Contact], *,
@@ -244,6 +246,12 @@ class MomentumController(LeafSystem):
             self._groups[name] = self.DeclareDiscreteState(num_state_variables=size)
             self.DeclareStateOutputPort(name=name, state_index=self._groups[name])
         self._integral = self.DeclareDiscreteState(num_state_variables=3)  # int H_ang dt
+        # The QP's status without its wall-clock time: what a log may hold and
+        # stay the same from run to run.
+        self.DeclareVectorOutputPort(
+            "qp_status", 2, lambda context, output: output.SetFromVector(
+                context.get_discrete_state(self._groups["qp_info"]).get_value()[[0, 2]]),
+            prerequisites_of_calc={self.xd_ticket()})
 
     @property
     def torque_limits(self) -> np.ndarray:

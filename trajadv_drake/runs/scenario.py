@@ -276,8 +276,7 @@ def _add_robot_section(entry: registry.RobotEntry) -> None:
 
 
 def _optional_section(hint):
-    args = [a for a in typing.get_args(hint) if a is not type(None)]
-    return args[0] if len(args) == 1 else None
+    return next(iter(set(typing.get_args(hint)) - {type(None)}), None)
 
 
 registry.on_register(_add_robot_section)

@@ -46,12 +46,14 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import LeafSystem, ValueProducer
 
 from ...common.errors import InputError
+from ..core.config import MethodSettings
 from ..tasks.task import TaskTerms
 from .contacts import Contact
 from .momentum_dynamics import MomentumDynamics, MomentumTerms
 from .momentum_qp import MomentumQP
 
-PERIOD = 0.01  # the method's control period (the authors' Config.Ts)
+# Its period is the method's control period (the authors' Config.Ts).
+PERIOD = MethodSettings().control_period
 
 
 def _vector(value, size: int, name: str) -> np.ndarray:

@@ -110,7 +110,7 @@ class ZeroController(TaskController):
     def __init__(self, *, num_actuators: int, num_positions: int, period: float):
         super().__init__(actuation=np.eye(num_positions, num_actuators),
                          num_positions=num_positions, period=period,
-                         gains=np.zeros(1))
+                         gains=np.zeros(1), rows=np.arange(6))
         self.inputs = [self.GetInputPort(name) for name in CONTROLLER_INPUTS[1:]]
         self.zero = np.zeros(num_actuators)
 

@@ -10,6 +10,7 @@ import yaml
 
 from trajadv_drake.apps.cli import main
 from trajadv_drake.common.settings import Range
+from trajadv_drake.robots.registry import ROBOTS
 from trajadv_drake.robots.registry import sections as robot_sections
 from trajadv_drake.runs.scenario import Scenario, ScenarioError, load_scenario
 from trajadv_drake.runs.scenario_reference import PATH, markdown
@@ -82,6 +83,13 @@ def scenario_with(key: str, value) -> str:
     owner = robot_sections().get(key.split(".")[0])
     if owner is not None:  # a robot's own section: in that robot's scenario
         tree["model"] = {"robot": owner}
+    if len(sections) > 1 and sections[0] == "controller":
+        # A controller's own section: in a scenario of a robot and mode that read it.
+        robot, mode = next((robot, mode) for robot, entry in ROBOTS.items()
+                           for mode in entry.controller_names()
+                           if entry.controller(mode).applies(sections[1]))
+        tree["controller"]["mode"] = mode
+        tree["model"] = {"robot": robot}
     return yaml.safe_dump(tree)
 
 

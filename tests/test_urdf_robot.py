@@ -72,7 +72,8 @@ BAD_MODELS = {
     "home of the wrong size": ("model: {robot: arm, home: [0, 0, 0]}",
                                r"model\.home has 3 angles.*7"),
     "unknown robot": ("model: {robot: hand}", r"model\.robot"),
-    "urdf key for the leg": ("model: {urdf: x.urdf}", r"model\.urdf is only"),
+    "urdf key for the leg": ("model: {urdf: x.urdf}",
+                             r"model\.urdf does not apply to model\.robot: leg"),
     "missing urdf": ("model: {robot: urdf, urdf: nope.urdf, base: a, frame: b}",
                      r"model\.urdf must be an existing"),
 }

@@ -148,7 +148,9 @@ def add_standup_world(builder: DiagramBuilder, scenario, path_for=None) -> World
         plant=plant, task=CoMTask(plant, hands), path=plan.path,
         wrench_applied=added.applied, wrench_measured=added.measured,
         set_person=set_person, seed=seed, initial_positions=plan.q_start,
-        outputs={"contact_forces": feet.GetOutputPort("force")},
+        # The feet's forces for the seat-off; the contacts for a viewer.
+        outputs={"contact_forces": feet.GetOutputPort("force"),
+                 "contact_results": plant.get_contact_results_output_port()},
         columns=Columns(recorded={"foot_force": feet.GetOutputPort("force"),
                                   "foot_cop_world": feet.GetOutputPort("cop"),
                                   "seat_force": seat.GetOutputPort("force")},

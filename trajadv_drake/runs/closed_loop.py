@@ -146,9 +146,8 @@ def build_closed_loop(scenario: Scenario, *, path: ReferencePath | None = None,
             builder.Connect(station.port(port.get_name()), port)
     recorded = recorded_ports(station.port("plant_state"), method,
                               station.wrench_measured_output,
-                              station.wrench_applied_output)
-    run_logger = AddRunLogger(builder, recorded | station.columns,
-                              period=scenario.control_period)
+                              station.wrench_applied_output, station.columns)
+    run_logger = AddRunLogger(builder, recorded, period=scenario.control_period)
     if meshcat is not None:
         _add_scene(builder, meshcat, scenario, station, method)
     diagram = builder.Build()

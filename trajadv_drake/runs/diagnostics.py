@@ -44,12 +44,16 @@ def run_warnings(log) -> list[str]:
     """The one-line warnings of a ``RunLog``, in the order of the rules above."""
     t = log["t"]
     found = []
-    saturated = np.asarray(log["tau_saturated"]).reshape(len(t), -1).any(axis=1)
+    flags = np.asarray(log["tau_saturated"]).reshape(len(t), -1)
+    saturated = flags.any(axis=1)
     if saturated.any():
+        # The limits the torques met, as the log has them (one per joint).
+        met = np.abs(np.asarray(log["tau"]).reshape(len(t), -1)[flags])
+        limit = (f"{met.min():g} N m" if np.ptp(met) < 1e-9
+                 else f"{met.min():g} to {met.max():g} N m")
         found.append(
-            f"torque at its limit ({log.scenario.controller.torque_limit:g} N m) "
-            f"on {saturated.sum()} of {len(t)} control steps, first at "
-            f"t = {t[saturated.argmax()]:.2f} s")
+            f"torque at its limit ({limit}) on {saturated.sum()} of {len(t)} "
+            f"control steps, first at t = {t[saturated.argmax()]:.2f} s")
     error = log.tracking_error()
     limit = log.scenario.tracking_error_warning
     if np.nanmax(error) > limit:

@@ -64,8 +64,8 @@ def AddRunLogger(builder: DiagramBuilder, recorded: dict[str, OutputPort], *,
 
 
 def recorded_ports(plant_state: OutputPort, method: TrajectoryAdvancement,
-                   wrench_measured: OutputPort, wrench_applied: OutputPort
-                   ) -> dict[str, OutputPort]:
+                   wrench_measured: OutputPort, wrench_applied: OutputPort,
+                   columns: dict[str, OutputPort] | None = None) -> dict[str, OutputPort]:
     """The state outputs the logger records, by log name.
 
     ``plant_state`` is the plant's ``[q; v]``. ``wrench_applied`` is the
@@ -80,9 +80,10 @@ def recorded_ports(plant_state: OutputPort, method: TrajectoryAdvancement,
         "wrench_measured": wrench_measured,
         "wrench_applied": wrench_applied,
     }
-    # What the controller's choice logs (``AddedController.logged``: the
-    # deformation's offset, a whole-body controller's contact wrenches).
-    return recorded | method.logged_outputs
+    # The world's columns (``World.columns``), then what the controller's
+    # choice logs (``AddedController.logged``: the deformation's offset, a
+    # whole-body controller's contact wrenches).
+    return recorded | (columns or {}) | method.logged_outputs
 
 
 @dataclass

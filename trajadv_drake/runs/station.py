@@ -17,7 +17,6 @@ run connects to, and the world's own outputs by their names.
     - wrench_measured
     - wrench_applied
     - body_poses
-    - contact_results
     - query_object
 """
 
@@ -95,7 +94,6 @@ def AddStation(outer: DiagramBuilder, scenario: Scenario,
     builder.ExportOutput(world.wrench_measured, "wrench_measured")
     builder.ExportOutput(world.wrench_applied, "wrench_applied")
     builder.ExportOutput(plant.get_body_poses_output_port(), "body_poses")
-    builder.ExportOutput(plant.get_contact_results_output_port(), "contact_results")
     builder.ExportOutput(builder.GetSubsystemByName("scene_graph")
                          .get_query_output_port(), "query_object")
     for name, port in world.outputs.items():

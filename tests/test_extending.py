@@ -323,7 +323,7 @@ ROBOT = ("plugins: [my_robot]\nmodel: {robot: bench_arm}\nbench: {height: 1.2}\n
 @pytest.fixture
 def robot_path(tmp_path, monkeypatch):
     """The docs' robot module and its URDF on the Python path; afterwards,
-    the registry as it was (its section stays a key of the scenario, unused)."""
+    the registry and the scenario's keys as they were."""
     (tmp_path / "my_robot.py").write_text(example("robot"))
     shutil.copy(ROOT / "tests" / "six_joint_arm.urdf", tmp_path)
     monkeypatch.syspath_prepend(str(tmp_path))

@@ -131,14 +131,18 @@ def urdf_robot(model) -> Robot:
 
 
 ROBOTS: dict[str, RobotEntry] = {}
-# Called with each entry registered: the scenario adds its section
-# (``runs.scenario``, a layer above, installs it).
+# Called with each entry registered and removed: the scenario adds and
+# removes its section (``runs.scenario``, a layer above, installs them).
 _LISTENERS: list[Callable] = []
+_REMOVERS: list[Callable] = []
 
 
-def on_register(listener: Callable) -> None:
-    """Calls ``listener(entry)`` for each entry registered, those before included."""
+def on_register(listener: Callable, removed: Callable | None = None) -> None:
+    """Calls ``listener(entry)`` for each entry registered, those before
+    included, and ``removed(entry)`` for each entry unregistered."""
     _LISTENERS.append(listener)
+    if removed is not None:
+        _REMOVERS.append(removed)
     for entry in ROBOTS.values():
         listener(entry)
 
@@ -168,10 +172,12 @@ def register_robot(entry: RobotEntry) -> RobotEntry:
 
 
 def unregister_robot(name: str) -> None:
-    """Removes the robot ``name`` (its scenario section stays a key, unused)."""
+    """Removes the robot ``name`` and its section from the scenario."""
     if name not in ROBOTS:
         raise InputError(f"robot {name!r} is not registered")
-    del ROBOTS[name]
+    entry = ROBOTS.pop(name)
+    for removed in _REMOVERS:
+        removed(entry)
 
 
 def robot_entry(name: str, key: str = "model.robot") -> RobotEntry:

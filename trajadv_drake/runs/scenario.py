@@ -270,16 +270,22 @@ def _add_robot_section(entry: registry.RobotEntry) -> None:
         raise ScenarioError(f"robot {entry.name!r}: the section {key!r} is "
                             "already a key of the scenario")
     if key not in hints or _optional_section(hints[key]) is not schema:
-        # New, or an unregistered robot's (its module imported again).
+        # New, or the same robot's module imported again (a new schema class).
         redefine(Scenario, remove=(key,) if key in hints else (),
                  add={key: (schema | None, field(default=None))})
+
+
+def _remove_robot_section(entry: registry.RobotEntry) -> None:
+    """An unregistered robot's section leaves ``Scenario``."""
+    if entry.section is not None and entry.section[0] in typing.get_type_hints(Scenario):
+        redefine(Scenario, remove=(entry.section[0],))
 
 
 def _optional_section(hint):
     return next(iter(set(typing.get_args(hint)) - {type(None)}), None)
 
 
-registry.on_register(_add_robot_section)
+registry.on_register(_add_robot_section, _remove_robot_section)
 
 
 def method_config(scenario: Scenario) -> Config:

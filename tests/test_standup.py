@@ -144,29 +144,59 @@ def test_minimum_jerk_rests_at_waypoints_and_matches_its_derivatives():
         MinimumJerkProfile([0.0, 1.0], np.zeros((3, 2)), name="posture")
 
 
-def _seat_off(load_per_foot, psi, steps=3):
-    # The stand-up's switch: the soles kept, the thighs released, the two feet measured.
-    switch = ContactSwitch(kept=2, released=2, load=200.0, psi_off=4.5, measured=2)
+SWITCH = ContactSwitch(kept=2, released=2, load=200.0, psi_off=4.5, measured=2,
+                       dwell=0.05, psi_on=1.0, release_time=0.1)
+
+
+def _seat_off(load_per_foot, psi, t, seat=(60.0, 40.0)):
+    """The stand-up's switch (the soles kept, the thighs released) at ``t``
+    under constant inputs: ``(contacts_active, force_limits, release)``."""
     builder = DiagramBuilder()
-    system = builder.AddSystem(SeatOff(switch, period=0.01))
-    source = builder.AddSystem(ConstantVectorSource([0, 0, load_per_foot] * 2))
-    clock = builder.AddSystem(ConstantVectorSource([psi]))
-    builder.Connect(source.get_output_port(), system.GetInputPort("contact_forces"))
-    builder.Connect(clock.get_output_port(), system.GetInputPort("psi"))
+    system = builder.AddSystem(SeatOff(SWITCH, period=0.01))
+    inputs = {"contact_forces": [0, 0, load_per_foot] * 2, "psi": [psi],
+              "released_forces": [0, 0, seat[0], 0, 0, seat[1]]}
+    for name, value in inputs.items():
+        source = builder.AddSystem(ConstantVectorSource(value))
+        builder.Connect(source.get_output_port(), system.GetInputPort(name))
     sim = Simulator(builder.Build())
-    sim.AdvanceTo(0.01 * steps)
+    sim.AdvanceTo(t)
     context = system.GetMyContextFromRoot(sim.get_context())
-    return (system.GetOutputPort("contacts_active").Eval(context),
-            system.GetOutputPort("seat_off_time").Eval(context)[0])
+    return tuple(system.GetOutputPort(name).Eval(context)
+                 for name in ("contacts_active", "force_limits", "release"))
 
 
-def test_seat_off_on_the_feet_load_or_psi():
-    active, when = _seat_off(90.0, 1.0)  # 180 N on the feet, psi before the seat-off
-    assert when == -1.0 and active[2] == active[3] == 1.0
-    active, when = _seat_off(110.0, 1.0)  # 220 N > 200 N: released at the first update
-    assert when == 0.0 and active[2] == active[3] == 0.0 and active[0] == 1.0
-    active, when = _seat_off(0.0, 4.5)  # psi at the seat-off: released whatever the load
-    assert when == 0.0 and active[2] == 0.0
+def test_the_seat_is_released_on_the_feet_load_after_the_dwell_or_by_psi():
+    from trajadv_drake.method.whole_body.contact_switch import RULES, WEIGHT_END
+
+    # 180 N on the feet, below the 200 N rule: seated, every contact active.
+    active, limits, release = _seat_off(90.0, 1.0, 0.5)
+    assert release[0] == -1.0 and RULES[int(release[1])] == "none"
+    np.testing.assert_array_equal(active, [1.0] * 4)
+    assert np.isinf(limits).all()
+    # 220 N > 200 N: psi reached psi_on at the first update (t = 0); the
+    # release waits for the dwell, the first update with t >= 0.05 s.
+    active, limits, release = _seat_off(110.0, 1.0, 0.035)
+    assert release[0] == -1.0
+    active, limits, release = _seat_off(110.0, 1.0, 0.075)
+    assert release[0] == pytest.approx(0.05) and RULES[int(release[1])] == "load"
+    # 25 ms into the 0.1 s ramp (s = 0.25): each thigh's bound is its measured
+    # force at the release times 1 - s, their weight falls geometrically.
+    s = 0.25
+    np.testing.assert_allclose(limits[2:], [60.0 * (1 - s), 40.0 * (1 - s)])
+    assert np.isinf(limits[:2]).all()
+    np.testing.assert_allclose(active, [1.0] * 2 + [WEIGHT_END ** s] * 2)
+    # After the ramp the thighs are out and the feet alone are rigid.
+    active, limits, _ = _seat_off(110.0, 1.0, 0.2)
+    np.testing.assert_array_equal(active, [1.0, 1.0, 0.0, 0.0])
+    np.testing.assert_array_equal(limits[2:], [0.0, 0.0])
+    # Before psi_on the load does not count; the plan releases it whatever
+    # the load at psi_off less the ramp's time (4.4 s), so the unload ends by psi_off.
+    assert _seat_off(110.0, 0.5, 0.2)[2][0] == -1.0
+    assert _seat_off(0.0, 4.39, 0.035)[2][0] == -1.0
+    _, _, release = _seat_off(0.0, 4.4, 0.035)
+    assert release[0] == 0.0 and RULES[int(release[1])] == "plan"
+    with pytest.raises(InputError, match="^ContactSwitch.psi_off must be >= psi_on"):
+        ContactSwitch(kept=2, released=2, load=1.0, psi_off=1.0, measured=2, psi_on=2.0)
 
 
 def test_the_method_adds_a_com_task_on_a_floating_base():
@@ -212,11 +242,14 @@ def test_the_icub_stands_up_on_a_short_rise(short_rise):
     assert summary["error"] is None and summary["qp_failures"] == 0
     assert summary["stood_up"] and not summary["fell"], summary
     assert summary["time_to_stand_s"] < 4.5
-    # The seat goes by psi at the latest (one control period after seat_off), with
-    # most of the weight already on the feet: the load moved there in the transfer.
-    assert summary["seat_off_s"] is not None
-    assert summary["seat_off_s"] <= phases.seat_off + 0.0101
+    # The feet's measured load released the seat, before the plan's seat-off,
+    # with more than half the weight on them; the seat then carried nothing
+    # from some time on (measured), within the unload's 1 s of the release.
+    assert summary["seat_release_rule"] == "load"
+    assert summary["seat_release_s"] < phases.seat_off
     assert summary["feet_load_at_seat_off"] > 0.5
+    assert summary["seat_off_s"] is not None
+    assert summary["seat_release_s"] < summary["seat_off_s"]
     assert summary["min_cop_margin_m"] > 0.005
     assert summary["max_foot_slip_m"] < 0.005
     # The joints the controller keeps off their stops (the hips' pitch, the
@@ -282,7 +315,9 @@ def test_trajadv_run_writes_the_standup_log_and_summary(tmp_path):
     assert not log["wrench_applied"].any() and np.isnan(log["lyapunov"]).all()
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     for key in ("stood_up", "fell", "why_not", "time_to_stand_s", "seat_off_s",
-                "feet_load_at_seat_off", "min_cop_margin_m", "max_foot_slip_m",
+                "seat_release_s", "seat_release_rule", "max_torque_step_nm",
+                "peak_vertical_force_ratio", "feet_load_at_seat_off", "min_cop_margin_m",
+                "max_foot_slip_m",
                 "final_com_error_m", "leg_torque_rms_nm", "qp_failures", "human_work_j",
                 "error"):
         assert key in summary

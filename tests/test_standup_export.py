@@ -54,7 +54,8 @@ def test_the_csv_has_the_documented_columns_and_the_logs_values(run_dir, capsys)
                 + [f"contact_wrenches_{c}_{p}"
                    for c in ("l_sole", "r_sole", "l_thigh", "r_thigh")
                    for p in ("tx", "ty", "tz", "fx", "fy", "fz")]
-                + [f"qp_status_{i}" for i in range(2)] + ["seat_off_time"]
+                + [f"qp_status_{i}" for i in range(2)]
+                + [f"seat_release_{i}" for i in range(2)]
                 + [f"{name}_{a}" for name in ("x", "x_d", "x_path") for a in xyz]
                 + [f"xdot_{c}" for c in twist] + [f"xdot_d_{c}" for c in twist]
                 + ["alpha"]

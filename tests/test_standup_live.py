@@ -36,8 +36,8 @@ def test_live_draws_the_standup_and_reports_the_seat_off():
     # The feet and the thighs carry the robot: their contact forces are drawn.
     assert meshcat.HasPath("contact_forces")
     (line,) = report.getvalue().splitlines()
-    assert line.startswith("trajadv live: seat-off at t = ")
-    assert session.events[0][1] == "seat-off" and 0.3 < session.events[0][0] <= 1.6
+    assert line.startswith("trajadv live: seat release at t = ")
+    assert session.events[0][1] == "seat release" and 0.3 < session.events[0][0] <= 1.6
     # The drawn CoM is the plant's, the drawn reference the method's x_d.
     loop = session.loop
     com_vis = loop.diagram.GetSubsystemByName("com_visualizer")

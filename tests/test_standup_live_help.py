@@ -80,13 +80,13 @@ def _stood(session) -> float:
 def test_a_help_click_puts_psi_ahead_and_stands_sooner(helped, alone):
     assert load_scenario(SCENARIO).psi_dot_upper == 2.5  # the authors' bound: psi can run ahead
     session, report = helped
-    assert session.controls.pulls == [(START, list(HELP_FORCE))]
+    assert session.controls.added == [(START, list(HELP_FORCE))]
     assert (f"trajadv live: help pull [20, 0, 20] N on the hands from t = {START} s for "
             f"{PULL_DURATION:g} s") in report.getvalue()
     t, psi = session.latest
     assert t == END and psi - t > 0.2  # the pull advanced psi
     unhelped, _ = alone
-    assert unhelped.controls.pulls == [] and abs(unhelped.latest[1] - END) < 1e-9  # psi = t
+    assert unhelped.controls.added == [] and abs(unhelped.latest[1] - END) < 1e-9  # psi = t
     assert _stood(session) < _stood(unhelped) - 0.1
 
 
@@ -107,7 +107,7 @@ def test_an_oppose_click_pulls_back_and_down_and_psi_stays_t():
     session.advance(PULL_AT, report=report)
     _click(session.meshcat, OPPOSE_BUTTON)
     session.advance(1.2, report=report)
-    assert session.controls.pulls == [(START, [-f for f in HELP_FORCE])]
+    assert session.controls.added == [(START, [-f for f in HELP_FORCE])]
     # The wrench on the plant: [torque; force] per hand (Drake's order).
     port = session.loop.station.world.parts["help"].applied
     applied = port.Eval(port.get_system().GetMyContextFromRoot(session.context))
@@ -131,7 +131,7 @@ def test_clicks_in_a_row_never_pull_more_than_max_help():
     _click(session.meshcat, HELP_BUTTON, fit + 1)
     session.advance(0.03, report=report)
     page = session.controls
-    assert page.pulls == [(0.03, list(HELP_FORCE))] * fit
+    assert page.added == [(0.03, list(HELP_FORCE))] * fit
     lines = report.getvalue().splitlines()
     assert sum("on the hands from t = 0.03 s" in line for line in lines) == fit
     refused = [line for line in lines if "not added" in line]
@@ -140,7 +140,7 @@ def test_clicks_in_a_row_never_pull_more_than_max_help():
                        f"{MAX_HELP:g} N a helper may pull"]
     assert page.pull(PULLS[OPPOSE_BUTTON], 1.0) > MAX_HELP  # Oppose counts too
     assert page.pull(HELP_FORCE, 0.03 + PULL_DURATION) <= MAX_HELP  # after they end
-    assert len(page.pulls) == fit + 1
+    assert len(page.added) == fit + 1
     assert _force_peak(session) <= MAX_HELP
 
 
@@ -150,8 +150,8 @@ def test_the_scenarios_own_wrenches_count_towards_max_help():
     report = io.StringIO()
     _click(session.meshcat, HELP_BUTTON)
     session.advance(0.03, report=report)
-    assert session.controls.pulls == [] and "318 N, more than the 300 N" in report.getvalue()
-    assert session.controls.pull(HELP_FORCE, 2.0) <= MAX_HELP  # once it has ended
+    assert session.controls.added == [] and "318 N, more than the 300 N" in report.getvalue()
+    assert session.controls.add(HELP_FORCE, 2.0) <= MAX_HELP  # once it has ended
     assert _force_peak(session) <= MAX_HELP
 
 

@@ -119,14 +119,13 @@ class LiveSession:
         """``(start, force)`` of each push or pull the page added."""
         if self.controls is None:
             return []
-        return getattr(self.controls, "pushes", None) or self.controls.pulls
+        return self.controls.added
 
     def push(self, force) -> None:
         """Adds the page's push (or pull) of ``force`` (N, world) from now, as a click does."""
         if self.controls is None:
             raise InputError("the page has no pushes: the person is a spring")
-        add = getattr(self.controls, "push", None) or self.controls.pull
-        add(force, self.context.get_time())
+        self.controls.add(force, self.context.get_time())
 
     @property
     def events(self) -> list[tuple[float, str]]:

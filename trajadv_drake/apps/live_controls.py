@@ -53,7 +53,7 @@ def _add(human: Human, context, start: float, duration: float, force) -> None:
 
 
 class PushControls:
-    """The force sliders and the Push button; ``pushes``: ``(start, force)`` so far."""
+    """The force sliders and the Push button; ``added``: ``(start, force)`` so far."""
 
     def __init__(self, meshcat, human: Human, human_context):
         self.meshcat, self._human, self._context = meshcat, human, human_context
@@ -61,19 +61,19 @@ class PushControls:
             meshcat.AddSlider(name, -FORCE_LIMIT, FORCE_LIMIT, FORCE_STEP, 0.0)
         meshcat.AddButton(PUSH_BUTTON)
         self._clicks = 0
-        self.pushes: list[tuple[float, list[float]]] = []
+        self.added: list[tuple[float, list[float]]] = []
 
-    def push(self, force, start: float) -> None:
+    def add(self, force, start: float) -> None:
         """Adds a ``PUSH_DURATION`` s push of ``force`` (N, world) from ``start``."""
         _add(self._human, self._context, start, PUSH_DURATION, force)
-        self.pushes.append((start, [float(f) for f in force]))
+        self.added.append((start, [float(f) for f in force]))
 
     def read_page(self, t: float, *, report=sys.stdout) -> int:
         """Takes the page's new Push clicks as pushes from ``t``; how many."""
         clicks = self.meshcat.GetButtonClicks(PUSH_BUTTON)
         for _ in range(clicks - self._clicks):
-            self.push([self.meshcat.GetSliderValue(n) for n in FORCE_SLIDERS], t)
-            start, force = self.pushes[-1]
+            self.add([self.meshcat.GetSliderValue(n) for n in FORCE_SLIDERS], t)
+            start, force = self.added[-1]
             print(f"trajadv live: push [{force[0]:g}, {force[1]:g}, {force[2]:g}]"
                   f" N from t = {start:.2f} s", file=report, flush=True)
         new, self._clicks = clicks - self._clicks, clicks
@@ -81,17 +81,17 @@ class PushControls:
 
 
 class PullControls:
-    """The Help and Oppose buttons; ``pulls``: ``(start, force)`` so far
-    (force: both hands together, world, N)."""
+    """The Help and Oppose buttons; ``added``: ``(start, force)`` of the
+    pulls so far (force: both hands together, world, N)."""
 
     def __init__(self, meshcat, human: Human, human_context):
         self.meshcat, self._human, self._context = meshcat, human, human_context
         for name in PULLS:
             meshcat.AddButton(name)
         self._clicks = dict.fromkeys(PULLS, 0)
-        self.pulls: list[tuple[float, list[float]]] = []
+        self.added: list[tuple[float, list[float]]] = []
 
-    def pull(self, force, start: float) -> float:
+    def add(self, force, start: float) -> float:
         """Adds a ``PULL_DURATION`` s pull of ``force`` (N, world) from
         ``start`` unless, with the peaks of the pushes it overlaps, it would
         pull more than ``MAX_HELP``; that total (N)."""
@@ -101,7 +101,7 @@ class PullControls:
                             + [(start, PULL_DURATION, force)], start, PULL_DURATION)
         if total <= MAX_HELP:
             _add(self._human, self._context, start, PULL_DURATION, force)
-            self.pulls.append((start, force))
+            self.added.append((start, force))
         return total
 
     def read_page(self, t: float, *, report=sys.stdout) -> int:
@@ -113,7 +113,7 @@ class PullControls:
             what = (f"{name.split(' ')[0].lower()} pull [{force[0]:g}, {force[1]:g}, "
                     f"{force[2]:g}] N")
             for _ in range(clicks - self._clicks[name]):
-                total = self.pull(force, t)
+                total = self.add(force, t)
                 if total <= MAX_HELP:
                     line = f"{what} on the hands from t = {t:.2f} s for {PULL_DURATION:g} s"
                 else:
@@ -133,7 +133,7 @@ class StandupEvents:
         self._loop, self._root = loop, root_context
         self._plan = loop.station.world.parts["plan"]
         self._plant_context = loop.plant.GetMyContextFromRoot(root_context)
-        self._seat_off = loop.method.logged_outputs["seat_off_time"]
+        self._seat_off = loop.method.logged_outputs["seat_release"]
         self.events: list[tuple[float, str]] = []
         self._stood = False
 
@@ -141,8 +141,8 @@ class StandupEvents:
         t = self._root.get_time()
         off = float(self._seat_off.Eval(self._loop.method.diagram.GetMyContextFromRoot(
             self._root))[0])
-        if off >= 0.0 and not any(what == "seat-off" for _, what in self.events):
-            self._event(off, "seat-off", report)
+        if off >= 0.0 and not any(what == "seat release" for _, what in self.events):
+            self._event(off, "seat release", report)
         com = self._loop.plant.CalcCenterOfMassPositionInWorld(self._plant_context)
         if np.linalg.norm(com - self._plan.com_stand) <= STAND_TOL and not self._stood:
             self._event(t, f"standing (the CoM within {STAND_TOL * 1e3:g} mm of "

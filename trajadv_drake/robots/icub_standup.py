@@ -18,8 +18,10 @@ The plan (psi in seconds at ``psi_dot = 1``), the authors' four states
    the authors' ``joints_standUpPositions(2,:)``: torso 0.44, shoulder pitch
    -1.36): the thighs and feet are all contacts, so the legs hold still;
 3. weight transfer: the CoM on to ``TRANSFER_X`` in front of the heels; the
-   seat is released (``SeatOff``) once the feet carry ``SEAT_OFF_LOAD`` of
-   the weight or psi passes ``seat_off`` (the end of this phase);
+   seat is released (``SeatOff``) once the feet's measured load exceeds
+   ``standup.seat_off_load`` at least ``standup.seat_off_dwell`` into the
+   lean, or psi passes ``seat_off`` (the end of this phase), and unloaded
+   gradually;
 4. rise: CoM and posture to the standing ones (``standing_posture``) on the
    feet alone;
 5. stand: held.
@@ -50,7 +52,6 @@ MAX_HELP = 300.0  # N, the most a helper's pull may be: about the robot's weight
 SOLES = ("l_sole_contact", "r_sole_contact")
 THIGHS = ("l_upper_leg_contact", "r_upper_leg_contact")
 FOOT_BODIES = ("l_ankle_2", "r_ankle_2")  # the bodies the soles are on
-SEAT_OFF_LOAD = 0.8  # of the weight on the feet: the seat is released
 # The controller's CoP rectangles: the sole's sphere polygon less 15 mm at the
 # heel and toe and 10 mm at the sides (the authors' feet_size is narrower
 # still); the thighs' the rows of spheres that touch the seat.

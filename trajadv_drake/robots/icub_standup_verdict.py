@@ -11,8 +11,11 @@ contact), ``sole_xy`` (N x 2 x 2: the soles' positions) and
 
 ``Verdict.summarize`` gives the verdict: stood up (the CoM within
 ``STAND_TOL`` of the standing CoM from some time on to the end), and if not
-why not (``why_not``, one line), the seat-off time, the least CoP margin of
-a loaded foot, the largest foot slip, the leg torques' RMS.
+why not (``why_not``, one line), the seat-off (measured: from when the
+seat carries nothing on) and the release that led to it (when, which rule),
+its smoothness (the largest torque step, the peak vertical force over the
+weight), the least CoP margin of a loaded foot, the largest foot slip, the
+leg torques' RMS.
 """
 
 from __future__ import annotations
@@ -20,6 +23,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..common.spatial import paper_to_drake
+from ..method.whole_body.contact_switch import RULES
 from ..world.hands_help import hands_power
 from . import icub_standup
 from . import icub_whole_body as wb
@@ -34,6 +38,14 @@ def cop_margin(cop_local: np.ndarray, side: str) -> float:
     (x0, x1), (y0, y1) = wb.SOLE_X, wb.sole_y(side)
     x, y = cop_local
     return float(min(x - x0, x1 - x, y - y0, y1 - y))
+
+
+def _off_from(t: np.ndarray, load: np.ndarray) -> float | None:
+    """The first time from which ``load`` (N) is zero to the end (None: never)."""
+    loaded = np.nonzero(load > 0.0)[0]
+    if not len(loaded):
+        return float(t[0])
+    return None if loaded[-1] == len(t) - 1 else float(t[loaded[-1] + 1])
 
 
 class Verdict:
@@ -84,20 +96,30 @@ class Verdict:
         slip = np.linalg.norm(arrays["sole_xy"] - arrays["sole_xy"][0], axis=2)
         slip = np.where(loaded, slip, 0.0)
         fell = bool(com[:, 2].min() < self._com_start[2] - FELL_DROP)
-        seat_off = float(arrays["seat_off_time"][-1])
-        off = np.nonzero(t >= seat_off)[0] if seat_off >= 0 else []
-        feet_share = (float(force[off[0] - 1, :, 2].sum() / self._weight)
-                      if len(off) and off[0] > 0 else None)
+        release, rule = (float(v) for v in arrays["seat_release"][-1])
+        at = np.nonzero(t >= release)[0] if release >= 0 else []
+        feet_share = (float(force[at[0], :, 2].sum() / self._weight) if len(at) else None)
+        seat_off = _off_from(t, arrays["seat_force"][:, 2])
+        vertical = force[:, :, 2].sum(axis=1) + arrays["seat_force"][:, 2]
         power = arrays["human_power"]
         return {
             "stood_up": stood_from is not None,
             "fell": fell,
             "why_not": (None if stood_from is not None
-                        else self._why_not(com, err, fell, seat_off, error)),
+                        else self._why_not(com, err, fell, release, error)),
             "time_to_stand_s": None if stood_from is None else float(stood_from),
-            "seat_off_s": None if seat_off < 0 else seat_off,
-            # The weight's share on the feet at the last sample before the seat-off.
+            # Measured: from when the seat carries nothing to the end.
+            "seat_off_s": seat_off,
+            # When the controller began to release the seat, and by which rule.
+            "seat_release_s": None if release < 0 else release,
+            "seat_release_rule": RULES[int(rule)],
+            # The weight's share on the feet at the release's start.
             "feet_load_at_seat_off": feet_share,
+            # The seat-off's smoothness: the largest change of a joint torque
+            # from one logged sample (control period) to the next, and the
+            # feet's and seat's vertical force over the weight at its peak.
+            "max_torque_step_nm": float(np.abs(np.diff(arrays["tau"], axis=0)).max()),
+            "peak_vertical_force_ratio": float(vertical.max() / self._weight),
             "min_cop_margin_m": float(min(margins)) if margins else None,
             "max_foot_slip_m": float(slip.max()),
             "final_com_error_m": float(err[-1]),
@@ -108,14 +130,14 @@ class Verdict:
             "error": error,
         }
 
-    def _why_not(self, com, err, fell: bool, seat_off: float, error) -> str:
+    def _why_not(self, com, err, fell: bool, release: float, error) -> str:
         """Why a run did not stand up, as one line."""
         if error:
             return f"the simulation stopped ({error})"
         drop = self._com_start[2] - com[:, 2].min()
         if fell:
             return f"fell: the CoM went {drop * 1e3:.0f} mm below the seated CoM"
-        if seat_off < 0:
+        if release < 0:
             return "the seat was never released"
         return (f"the CoM ended {err[-1] * 1e3:.0f} mm from the standing CoM "
                 f"(at most {STAND_TOL * 1e3:g} mm counts as standing)")

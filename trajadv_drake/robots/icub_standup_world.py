@@ -11,7 +11,8 @@ helper pulls nothing), and the force plates under the feet and the thighs
 (``ContactLoad``). What the momentum-based controller reads of the robot
 is its ``WholeBody``: the contacts (soles, thighs), the plan's postures,
 the authors' postural stiffness, the seat-off rule on the feet's measured
-load, the joints kept off their limits.
+load and the seat's gradual unload (``contact_switch``), the joints kept
+off their limits.
 
 The log adds the stand-up's columns (``icub_standup_verdict``) and its
 verdict to the summary. A run the physics cannot finish is recorded, not
@@ -92,8 +93,9 @@ def help_of(scenario) -> Help:
                 dropouts=list(sensor.dropouts))
 
 
-def whole_body(plant, plan: Plan, seat_off_load: float) -> WholeBody:
-    """What the momentum-based controller reads of the seated iCub."""
+def whole_body(plant, plan: Plan, standup) -> WholeBody:
+    """What the momentum-based controller reads of the seated iCub
+    (``standup``: the scenario's section, the seat-off's rule)."""
     names = [plant.get_joint_actuator(a).joint().name()
              for a in plant.GetJointActuatorIndices()]
     return WholeBody(
@@ -101,8 +103,10 @@ def whole_body(plant, plan: Plan, seat_off_load: float) -> WholeBody:
         posture_stiffness=np.array([icub_standup.POSTURE_STIFFNESS[n] for n in names],
                                    dtype=float),
         switch=ContactSwitch(kept=len(icub_standup.SOLES), released=len(icub_standup.THIGHS),
-                             load=seat_off_load, psi_off=plan.phases.seat_off,
-                             measured=len(icub_standup.FOOT_BODIES)),
+                             load=standup.seat_off_load, psi_off=plan.phases.seat_off,
+                             measured=len(icub_standup.FOOT_BODIES),
+                             dwell=standup.seat_off_dwell, psi_on=plan.phases.balance,
+                             release_time=standup.unload_time),
         posture_start=plan.q_start, joint_limits=icub_standup.LIMITED_JOINTS)
 
 
@@ -129,7 +133,6 @@ def add_standup_world(builder: DiagramBuilder, scenario, path_for=None) -> World
     for load in (feet, seat):
         builder.Connect(plant.get_contact_results_output_port(),
                         load.GetInputPort("contact_results"))
-    weight = 9.81 * plant.CalcTotalMass(plant.CreateDefaultContext())
     human, noise = added.human, added.noise
 
     def set_person(root_context, scenario) -> None:
@@ -148,14 +151,15 @@ def add_standup_world(builder: DiagramBuilder, scenario, path_for=None) -> World
         plant=plant, task=CoMTask(plant, hands), path=plan.path,
         wrench_applied=added.applied, wrench_measured=added.measured,
         set_person=set_person, seed=seed, initial_positions=plan.q_start,
-        # The feet's forces for the seat-off; the contacts for a viewer.
+        # The feet's and thighs' forces for the seat-off; the contacts for a viewer.
         outputs={"contact_forces": feet.GetOutputPort("force"),
+                 "released_forces": seat.GetOutputPort("force"),
                  "contact_results": plant.get_contact_results_output_port()},
         columns=Columns(recorded={"foot_force": feet.GetOutputPort("force"),
                                   "foot_cop_world": feet.GetOutputPort("cop"),
                                   "seat_force": seat.GetOutputPort("force")},
                         derive=verdict.columns, summarize=verdict.summarize),
-        controller_data=whole_body(plant, plan, icub_standup.SEAT_OFF_LOAD * weight),
+        controller_data=whole_body(plant, plan, s),
         failure="record",
         parts={"plan": plan, "hands": hands, "human": human, "help": added, "foot_load": feet,
                "seat_load": seat})

@@ -16,8 +16,11 @@ class StandupConfig:
     """The whole-body iCub's stand-up, a scenario's ``standup`` section (``model.robot: icub``).
 
     The robot sits on a seat ``seat_height`` high, balances until ``start``,
-    then leans, lets the seat go and rises along the plan's phases, standing
-    at ``start + rise_time`` (``icub_standup.Phases.of``). ``reflected_inertia`` is each
+    then leans, lets the seat go and rises along the plan's phases, planned
+    to stand at ``start + rise_time`` (``icub_standup.Phases.of``). The seat
+    is released on the feet's measured load (``seat_off_load``, at least
+    ``seat_off_dwell`` into the lean), or at the plan's seat-off at the
+    latest, and unloaded over ``unload_time`` (``contact_switch``). ``reflected_inertia`` is each
     joint's motor inertia seen at the joint, none in the model.
     """
 
@@ -28,6 +31,16 @@ class StandupConfig:
                            "lean forward", low=0.0, low_open=True)
     rise_time: float = setting(6.5, unit="s", doc="from start to standing",
                                low=1.0)
+    seat_off_load: float = setting(
+        190.0, unit="N", doc="the feet's measured vertical load that starts "
+        "the seat's release (0.6 of the weight; the authors' real robot: "
+        "75 + 75 N)", low=0.0)
+    seat_off_dwell: float = setting(
+        1.5, unit="s", doc="the least time from the lean's start to the "
+        "seat's release (the authors' 1.5 s in their state 2)", low=0.0)
+    unload_time: float = setting(
+        0.5, unit="s", doc="the seat's load passes to the feet over this "
+        "time after its release starts", low=0.0)
     reflected_inertia: float = setting(
         0.0, unit="kg m^2", doc="each joint's motor inertia seen at the "
         "joint (none in the model)", low=0.0)

@@ -11,7 +11,6 @@ User-facing 6-vectors are in the paper's order, ``[linear(3); angular(3)]``.
 
 
 import math
-import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -20,7 +19,7 @@ from pydrake.common.yaml import yaml_dump_typed
 from pydrake.math import RollPitchYaw, RotationMatrix
 
 from ..common.errors import InputError
-from ..common.settings import redefine, setting, violation
+from ..common.settings import setting, violation
 from ..method.controllers.choices import CONTROLLERS
 from ..method.core.config import Config, Gains, MethodSettings, control_period_violation
 from ..method.core.path import ReferencePath, Sinusoid, ViaPoints
@@ -29,7 +28,7 @@ from ..robots.standup_config import StandupConfig
 from ..world.ft_sensor import reading_noise_std
 from ..world.wrench_estimation import COMPENSATIONS
 from .plugins import use_plugins
-from .scenario_robot import check_sections, inapplicable
+from .scenario_robot import check_sections, inapplicable, section_hooks
 from .scenario_yaml import (
     ScenarioError,
     check_types,
@@ -259,33 +258,7 @@ class Scenario(MethodSettings):
         self.__dict__.update(state)
 
 
-def _add_robot_section(entry: registry.RobotEntry) -> None:
-    """A registered robot's own section, a key of ``Scenario`` (None but in
-    its robot's scenarios); nothing if it is one already."""
-    if entry.section is None:
-        return
-    key, schema = entry.section
-    hints = typing.get_type_hints(Scenario)
-    if key in hints and _optional_section(hints[key]) is None:
-        raise ScenarioError(f"robot {entry.name!r}: the section {key!r} is "
-                            "already a key of the scenario")
-    if key not in hints or _optional_section(hints[key]) is not schema:
-        # New, or the same robot's module imported again (a new schema class).
-        redefine(Scenario, remove=(key,) if key in hints else (),
-                 add={key: (schema | None, field(default=None))})
-
-
-def _remove_robot_section(entry: registry.RobotEntry) -> None:
-    """An unregistered robot's section leaves ``Scenario``."""
-    if entry.section is not None and entry.section[0] in typing.get_type_hints(Scenario):
-        redefine(Scenario, remove=(entry.section[0],))
-
-
-def _optional_section(hint):
-    return next(iter(set(typing.get_args(hint)) - {type(None)}), None)
-
-
-registry.on_register(_add_robot_section, _remove_robot_section)
+registry.on_register(*section_hooks(Scenario))
 
 
 def method_config(scenario: Scenario) -> Config:

@@ -3,13 +3,17 @@
 ``check_sections`` refuses, in one line naming both, a robot's own section
 in another robot's scenario and a key the robot or its controller does not
 use; ``inapplicable`` lists those keys of a loaded scenario, which
-``scenario.dump_scenario`` leaves out.
+``scenario.dump_scenario`` leaves out; ``section_hooks`` keeps each
+registered robot's own section a key of the scenario.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import typing
+from dataclasses import field
 
+from ..common.settings import redefine
 from ..robots import registry
 from .scenario_yaml import ScenarioError, given
 
@@ -48,3 +52,33 @@ def inapplicable(scenario) -> set[str]:
     return set(entry.unused) | {
         f"controller.{f.name}" for f in dataclasses.fields(scenario.controller)
         if not choice.applies(f.name)}
+
+
+def section_hooks(scenario_type):
+    """``(added, removed)`` for ``registry.on_register``: a registered robot's
+    own section becomes a key of ``scenario_type`` (None but in its robot's
+    scenarios), and leaves it when the robot is unregistered."""
+
+    def added(entry: registry.RobotEntry) -> None:
+        if entry.section is None:
+            return
+        key, schema = entry.section
+        hints = typing.get_type_hints(scenario_type)
+        if key in hints and _optional_section(hints[key]) is None:
+            raise ScenarioError(f"robot {entry.name!r}: the section {key!r} is "
+                                "already a key of the scenario")
+        if key not in hints or _optional_section(hints[key]) is not schema:
+            # New, or the same robot's module imported again (a new schema class).
+            redefine(scenario_type, remove=(key,) if key in hints else (),
+                     add={key: (schema | None, field(default=None))})
+
+    def removed(entry: registry.RobotEntry) -> None:
+        if entry.section is not None and entry.section[0] in typing.get_type_hints(
+                scenario_type):
+            redefine(scenario_type, remove=(entry.section[0],))
+
+    return added, removed
+
+
+def _optional_section(hint):
+    return next(iter(set(typing.get_args(hint)) - {type(None)}), None)

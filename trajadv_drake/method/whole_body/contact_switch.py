@@ -1,40 +1,86 @@
-"""Which contacts a whole-body controller uses: the switch from seated to standing.
+"""Which contacts a whole-body controller uses: the gradual switch from seated to standing.
 
-``ContactSwitch`` is the rule: some contacts are always active (the
-soles), the others (the thighs on a seat) until the switch, which latches
-at the first control update where the measured vertical load on the
-always-active ones exceeds ``load`` N or psi passes ``psi_off``.
+``ContactSwitch`` is the rule, the authors' state machine's move from the
+seat to the feet (``stateMachineStandup.m``: state 2 ends once the feet's
+measured vertical forces exceed 75 + 75 N and the state has lasted 1.5 s).
+Some contacts are always active (the soles); the others (the thighs on a
+seat) are released. The release starts at the first control update where
+
+* ``load``: the measured vertical load on the kept contacts' bodies exceeds
+  ``load`` N, at least ``dwell`` s after psi passed ``psi_on`` (the lean's
+  start); or
+* ``plan``: psi passes ``psi_off - release_time``, whichever the load: the
+  unload then ends by the plan's seat-off ``psi_off``, where its rise starts.
+
+psi schedules the plan; the release's start is measured forces and time.
+The unload is gradual: each released contact's normal force is bounded by
+its measured force at the release's start times ``1 - s``, after which
+(``s = 1``) the contact is inactive. ``s`` is the lesser of the time since
+the release over ``release_time`` and psi's way from the release to
+``psi_off``: the seat's load passes to the feet in at least
+``release_time`` s, and no sooner than the plan brings the CoM over them.
+
+The released contacts leave the controller's rigid-contact projection
+gradually too: their rows' weight there falls geometrically from 1 to
+``WEIGHT_END`` across the ramp, so the torques stay continuous
+(``momentum_dynamics``) where dropping the rows at once steps them.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
+
+from ...common.errors import InputError
+
+RULES = ("none", "load", "plan")  # the release's rule, its index in ``release``
+WEIGHT_END = 1e-3  # a released contact's weight at its ramp's end
 
 
 @dataclass(frozen=True)
 class ContactSwitch:
     """``kept``/``released``: how many contacts (in the controller's order,
-    kept first) stay or go at the switch; ``load`` (N) and ``psi_off`` (s)
-    its rule; ``measured``: how many bodies' forces (3 each, world) the
-    ``contact_forces`` input carries."""
+    kept first) stay or go; ``load`` (N), ``dwell`` (s), ``psi_on`` and
+    ``psi_off`` (s) the release's rules, ``release_time`` (s) its ramp;
+    ``measured``: how many bodies' forces (3 each, world) the
+    ``contact_forces`` input carries (the kept contacts' bodies)."""
 
     kept: int
     released: int
     load: float
     psi_off: float
     measured: int
+    dwell: float = 0.0
+    psi_on: float = 0.0
+    release_time: float = 0.0
+
+    def __post_init__(self):
+        for name in ("load", "dwell", "psi_on", "release_time"):
+            value = getattr(self, name)
+            if not (np.isfinite(value) and value >= 0.0):
+                raise InputError(f"ContactSwitch.{name} must be a finite number >= 0, "
+                                 f"got {value!r}")
+        if not self.psi_on <= self.psi_off:
+            raise InputError(f"ContactSwitch.psi_off must be >= psi_on ({self.psi_on!r}), "
+                             f"got {self.psi_off!r}")
 
 
 class SeatOff(LeafSystem):
-    """The contacts the controller uses: ``kept`` always, ``released`` until the switch.
+    """The contacts the controller uses and the released ones' force bounds.
 
-    ``contacts_active`` = ``[1] * kept + [t] * released``, ``t = 1`` until
-    the switch, latched (discrete state) at the first update where the
-    measured vertical load ``sum f_z`` (``contact_forces``, 3 per measured
-    body) exceeds ``load`` N or ``psi`` passes ``psi_off``;
-    ``seat_off_time`` is that update's time (-1 before).
+    Inputs: ``psi``; ``contact_forces`` (3 per measured kept body, world);
+    ``released_forces`` (3 per released contact's body, world: their
+    measured force, the bound's start). Outputs, with ``s`` the unload's
+    fraction (module docstring): ``contacts_active``, each contact's weight
+    in the controller's projection (> 0: in the QP), ``[1] * kept + [a] *
+    released`` with ``a = 1`` until the release, ``WEIGHT_END^s`` during
+    the unload and 0 after it; ``force_limits`` (N), the most normal force
+    each contact may carry, ``inf`` but for a released contact during the
+    unload, ``f_z0 (1 - s)``; ``release`` ``[t_r, rule]``, ``t_r`` the
+    release's start (-1 before) and ``rule`` its index in ``RULES``. The
+    rules are latched in the discrete state at periodic updates.
 
     .. pydrake_system::
 
@@ -42,31 +88,73 @@ class SeatOff(LeafSystem):
         input_ports:
         - psi
         - contact_forces
+        - released_forces
         output_ports:
         - contacts_active
-        - seat_off_time
+        - force_limits
+        - release
     """
 
     def __init__(self, switch: ContactSwitch, period: float):
         super().__init__()
-        self._switch = switch
+        self._switch = s = switch
         self._psi = self.DeclareVectorInputPort("psi", 1)
-        self._force = self.DeclareVectorInputPort("contact_forces", 3 * switch.measured)
-        self._off = self.DeclareDiscreteState(BasicVector([-1.0]))
+        self._force = self.DeclareVectorInputPort("contact_forces", 3 * s.measured)
+        self._released = self.DeclareVectorInputPort("released_forces", 3 * s.released)
+        # [t_on (psi passed psi_on), t_r, rule, psi_r, f_z0 of each released contact]
+        self._state = self.DeclareDiscreteState(
+            BasicVector([-1.0, -1.0, 0.0, 0.0] + [0.0] * s.released))
         self.DeclarePeriodicDiscreteUpdateEvent(period, 0.0, self._update)
+        n = s.kept + s.released
+        depends = {self.xd_ticket(), self.time_ticket(), self._psi.ticket()}
+        self.DeclareVectorOutputPort("contacts_active", n, self._calc_active,
+                                     prerequisites_of_calc=depends)
+        self.DeclareVectorOutputPort("force_limits", n, self._calc_limits,
+                                     prerequisites_of_calc=depends)
         self.DeclareVectorOutputPort(
-            "contacts_active", switch.kept + switch.released, self._calc_active,
+            "release", 2, lambda c, o: o.SetFromVector(
+                c.get_discrete_state(self._state).get_value()[1:3]),
             prerequisites_of_calc={self.xd_ticket()})
-        self.DeclareStateOutputPort("seat_off_time", self._off)
 
     def _update(self, context, discrete_state):
-        if context.get_discrete_state(self._off).GetAtIndex(0) >= 0.0:
+        x = context.get_discrete_state(self._state).get_value().copy()
+        if x[1] >= 0.0:
             return
-        fz = self._force.Eval(context)[2::3].sum()
-        if fz > self._switch.load or self._psi.Eval(context)[0] >= self._switch.psi_off:
-            discrete_state.get_mutable_vector(self._off).SetAtIndex(0, context.get_time())
+        t, psi, s = context.get_time(), self._psi.Eval(context)[0], self._switch
+        if x[0] < 0.0 and psi >= s.psi_on:
+            x[0] = t
+        load = self._force.Eval(context)[2::3].sum()
+        rule = 0
+        if x[0] >= 0.0 and t - x[0] >= s.dwell and load > s.load:
+            rule = RULES.index("load")
+        elif psi >= s.psi_off - s.release_time:
+            rule = RULES.index("plan")
+        if rule:
+            x[1], x[2], x[3] = t, rule, psi
+            x[4:] = np.maximum(self._released.Eval(context)[2::3], 0.0)
+        discrete_state.get_mutable_vector(self._state).SetFromVector(x)
+
+    def _ramp(self, context) -> float | None:
+        """``1 - s``, the released contacts' share of their bound, 1 to 0
+        (None before the release)."""
+        x = context.get_discrete_state(self._state).get_value()
+        if x[1] < 0.0:
+            return None
+        s, psi = self._switch, self._psi.Eval(context)[0]
+        by_time = (context.get_time() - x[1]) / s.release_time if s.release_time > 0 else 1.0
+        by_psi = (psi - x[3]) / (s.psi_off - x[3]) if s.psi_off > x[3] else 1.0
+        return 1.0 - float(np.clip(min(by_time, by_psi), 0.0, 1.0))
 
     def _calc_active(self, context, output):
-        seated = context.get_discrete_state(self._off).GetAtIndex(0) < 0.0
-        s = self._switch
-        output.SetFromVector([1.0] * s.kept + [float(seated)] * s.released)
+        ramp, s = self._ramp(context), self._switch
+        # The released contacts' weight falls geometrically, 1 to WEIGHT_END,
+        # over the ramp: their rows leave the controller's damped projection
+        # across the ramp rather than in its last few periods.
+        released = 1.0 if ramp is None else (WEIGHT_END ** (1.0 - ramp) if ramp > 0.0 else 0.0)
+        output.SetFromVector([1.0] * s.kept + [released] * s.released)
+
+    def _calc_limits(self, context, output):
+        ramp, s = self._ramp(context), self._switch
+        released = (np.full(s.released, np.inf) if ramp is None else
+                    ramp * context.get_discrete_state(self._state).get_value()[4:])
+        output.SetFromVector(np.concatenate([np.full(s.kept, np.inf), released]))

@@ -8,8 +8,8 @@ lets it add its systems to the method's diagram and wires them:
     task_terms, com_reference, wrench_measured, plant_state
         -> controller (``momentum_controller``, the QP every period) -> tau
     psi -> posture (the plan's postures at psi) -> momentum_controller
-    psi, contact_forces (the method's input) -> contact_switch
-        -> contacts_active -> momentum_controller
+    psi, contact_forces, released_forces (the method's inputs)
+        -> contact_switch -> contacts_active, force_limits -> momentum_controller
 
 The CoM rows of the reference are the task's linear ones; with
 ``corrects`` the classifier's correction enters as ``Hdot*_lin += m
@@ -208,7 +208,7 @@ class MomentumBased(ControllerChoice):
             plant, body.contacts, gains=gains, period=period, solver=s.solver,
             pinv_damping=s.pinv_damping, torque_limits=torque_limits(plant, s.torque_limit),
             external_frames=[f.name() for f in frames], joint_limits=body.joint_limits,
-            task_terms=True))
+            task_terms=True, force_limits=True))
         wiring.connect_state(controller.GetInputPort("plant_state"))
         builder.Connect(wiring.terms, controller.GetInputPort("task_terms"))
         com = builder.AddNamedSystem("com_reference", CoMReference(self.corrects))
@@ -223,12 +223,14 @@ class MomentumBased(ControllerChoice):
         builder.Connect(posture.get_output_port(), controller.GetInputPort("posture_reference"))
         switch = builder.AddNamedSystem("contact_switch", SeatOff(body.switch, period))
         builder.Connect(wiring.psi, switch.GetInputPort("psi"))
-        wiring.export_input(switch.GetInputPort("contact_forces"), "contact_forces")
-        builder.Connect(switch.GetOutputPort("contacts_active"),
-                        controller.GetInputPort("contacts_active"))
+        for name in ("contact_forces", "released_forces"):
+            wiring.export_input(switch.GetInputPort(name), name)
+        for out, into in (("contacts_active", "contacts_active"),
+                          ("force_limits", "contact_force_limits")):
+            builder.Connect(switch.GetOutputPort(out), controller.GetInputPort(into))
         logged = {name: controller.GetOutputPort(name)
                   for name in ("contact_wrenches", "qp_status")}
-        logged["seat_off_time"] = switch.GetOutputPort("seat_off_time")
+        logged["seat_release"] = switch.GetOutputPort("release")
         return AddedController(controller, wiring.reference,
                                others={"posture": posture, "contact_switch": switch},
                                logged=logged)

@@ -101,9 +101,12 @@ class MomentumController(LeafSystem):
     Inputs: ``plant_state`` ``[q; v]``; with ``task_terms=True``,
     ``task_terms`` (the method's ``TaskTerms`` of a CoM task: ``M``, ``h``
     and the CoM are read from them); ``com_reference`` ``[x_d; xdot_d;
-    xddot_d]`` (9, world); ``contacts_active`` (one 0/1 flag per contact, in
-    the order of ``contacts``; > 0.5 is active); ``posture_reference`` (the
-    actuated joints' positions, actuator order). Outputs (all held in the
+    xddot_d]`` (9, world); ``contacts_active`` (one weight per contact, in
+    the order of ``contacts``: 1 active, 0 inactive, between a contact being
+    released: active, its rigid-contact rows weighted so in ``Lambda``); ``posture_reference`` (the
+    actuated joints' positions, actuator order); with ``force_limits=True``,
+    ``contact_force_limits`` (N per contact, the most normal force it may
+    carry, ``inf``: no bound). Outputs (all held in the
     discrete state, so no direct feedthrough and no algebraic loop with the
     plant): ``tau`` (nu); ``contact_wrenches`` (6 per contact, ``[tau; f]`` in
     the world at the contact frame's origin); ``momentum_rate`` (``A f + W_g``,
@@ -149,6 +152,7 @@ class MomentumController(LeafSystem):
         - com_reference
         - contacts_active
         - posture_reference
+        - contact_force_limits
         - external_wrench
         output_ports:
         - tau
@@ -166,7 +170,7 @@ class MomentumController(LeafSystem):
                  wrench_regularization: float = 1e-6, pinv_damping: float = 1e-3,
                  external_frames: Sequence[str] = (), joint_limits: Sequence[str] = (),
                  limit_margin: float = 0.05, limit_horizon: float = 0.05,
-                 task_terms: bool = False):
+                 task_terms: bool = False, force_limits: bool = False):
         super().__init__()
         if not isinstance(gains, MomentumGains):
             raise InputError(f"gains must be a MomentumGains, got {type(gains).__name__}")
@@ -190,7 +194,7 @@ class MomentumController(LeafSystem):
                               wrench_regularization=wrench_regularization,
                               joint_limits=len(self._kept))
         self._period = float(period)
-        self._declare_ports(plant, external_frames, task_terms)
+        self._declare_ports(plant, external_frames, task_terms, force_limits)
         self.DeclarePeriodicDiscreteUpdateEvent(period_sec=self._period, offset_sec=0.0,
                                                 update=self._update)
         # The torques of the initial state, for the plant's first step (the
@@ -222,7 +226,8 @@ class MomentumController(LeafSystem):
         self._horizon = float(limit_horizon)
         self.limit_margin = float(limit_margin)  # rad, inside each kept joint's limits
 
-    def _declare_ports(self, plant, external_frames, task_terms: bool) -> None:
+    def _declare_ports(self, plant, external_frames, task_terms: bool,
+                       force_limits: bool) -> None:
         nu, n = plant.num_actuated_dofs(), len(self._dyn.contacts)
         self._state = self.DeclareVectorInputPort("plant_state", plant.num_multibody_states())
         # The method's task terms of a CoM task (M, h, the CoM), read instead of computed.
@@ -231,6 +236,8 @@ class MomentumController(LeafSystem):
         self._com_ref = self.DeclareVectorInputPort("com_reference", 9)
         self._active = self.DeclareVectorInputPort("contacts_active", n)
         self._posture = self.DeclareVectorInputPort("posture_reference", nu)
+        self._limits = (self.DeclareVectorInputPort("contact_force_limits", n)
+                        if force_limits else None)
         # A measured external wrench (6 per frame; NaN: no reading, taken as 0).
         self._external_frames = [plant.GetFrameByName(f) for f in external_frames]
         self._external = (self.DeclareVectorInputPort(
@@ -273,7 +280,7 @@ class MomentumController(LeafSystem):
                                                   self._state.Eval(context))
 
     def compute(self, plant_context, com_reference, active, posture, integral,
-                external=None, task_terms: TaskTerms | None = None):
+                external=None, task_terms: TaskTerms | None = None, force_limits=None):
         """One step: ``(tau, QPSolution, terms, Hdot*)`` at ``plant_context``."""
         dyn, gains = self._dyn, self._gains
         q, v = dyn.plant.GetPositions(plant_context), dyn.plant.GetVelocities(plant_context)
@@ -292,20 +299,21 @@ class MomentumController(LeafSystem):
             accelerations = (terms.vdot_map[k], terms.vdot_offset[k], low, high)
         self._qp.update(terms.A, target - terms.gravity_wrench, terms.Sigma, terms.tau_model,
                         terms.rotations, active, -self._tau_max, self._tau_max,
-                        accelerations)
+                        accelerations, force_limits)
         solution = self._qp.solve()
         tau = np.clip(terms.tau_model + terms.Sigma @ solution.wrenches,
                       -self._tau_max, self._tau_max)
         return tau, solution, terms, target
 
     def _update(self, context, discrete_state, integrate=True):
-        active = self._active.Eval(context) > 0.5
+        active = np.clip(self._active.Eval(context), 0.0, 1.0)
         integral = context.get_discrete_state(self._integral).get_value()
         tau, sol, terms, target = self.compute(
             self._plant_context.Eval(context), self._com_ref.Eval(context), active,
             self._posture.Eval(context), integral,
             None if self._external is None else self._external.Eval(context),
-            None if self._terms is None else self._terms.Eval(context))
+            None if self._terms is None else self._terms.Eval(context),
+            None if self._limits is None else self._limits.Eval(context))
         g = self._groups
         discrete_state.set_value(g["tau"], tau)
         discrete_state.set_value(g["contact_wrenches"], sol.wrenches)

@@ -88,10 +88,12 @@ class MomentumDynamics:
     def _damping(self, ctx) -> np.ndarray:
         return np.array([j.GetDampingVector(ctx)[0] for j in self.joints])
 
-    def calc(self, ctx, active: Sequence[bool], u0: np.ndarray,
+    def calc(self, ctx, active: Sequence[float], u0: np.ndarray,
              external=(), accelerations: bool = False,
              task_terms: TaskTerms | None = None) -> MomentumTerms:
-        """The terms at ``ctx``; ``external``: ``(frame, [tau; f])`` wrenches
+        """The terms at ``ctx``; ``active``: per contact, 0 (inactive) to 1
+        (active), between for one being released (its rigid-contact rows
+        weighted so); ``external``: ``(frame, [tau; f])`` wrenches
         known to act (world, at the frame's origin), in ``h`` and in the
         momentum rate the contacts need not make. ``accelerations``: also the
         actuated joints' accelerations as an affine map of the wrenches, from
@@ -118,7 +120,7 @@ class MomentumDynamics:
         L = plant.CalcSpatialMomentumInWorldAboutPoint(ctx, com)
         momentum = np.concatenate([L.rotational(), L.translational()])
         com_dot = momentum[3:] / mass  # the CoM velocity is the linear momentum over m
-        A, rotations, jac, bias, cols = self._contacts(ctx, com, active)
+        A, rotations, jac, bias, cols, weights = self._contacts(ctx, com, active)
         s, b = self.act_v, self.base_v
         Mb_inv_Mbs = np.linalg.solve(M[self._bb], np.column_stack([M[self._bs], h[b]]))
         M_sb_Mb_inv_hb = M[self._bs].T @ Mb_inv_Mbs[:, -1]
@@ -128,13 +130,18 @@ class MomentumDynamics:
             Jc, Jdv = np.vstack(jac), np.concatenate(bias)
             Minv_rhs = np.linalg.solve(M, np.column_stack([Jc.T, h]))  # M^-1 [Jc^T, h]
             Jc_Minv_JcT, Jc_Minv_h = Jc @ Minv_rhs[:, :-1], Jc @ Minv_rhs[:, -1]
-            Lam = Minv_rhs[s, :-1].T  # J_c M^-1 B (M symmetric)
+            # Each contact's rigid-contact rows weighted by its activity
+            # (1 but while it is released): the damped pseudo-inverse makes
+            # the torques continuous as a weight goes to 0.
+            w = np.repeat(weights, 6)[:, None]
+            Lam = w * Minv_rhs[s, :-1].T  # W J_c M^-1 B (M symmetric)
             Lam_pinv = Lam.T @ np.linalg.inv(Lam @ Lam.T + self.damping2 * np.eye(len(Lam)))
             N = np.eye(nu) - Lam_pinv @ Lam
             # J_s^T - M_sb M_b^-1 J_b^T, the wrench's map in the joint dynamics (Jbar).
             Jbar_T = Jc[:, s].T - Mb_inv_Mbs[:, :-1].T @ Jc[:, b].T
-            Sigma[:, cols] = -(Lam_pinv @ Jc_Minv_JcT + N @ Jbar_T)
-            tau_model = Lam_pinv @ (Jc_Minv_h - Jdv) + N @ (h[s] - M_sb_Mb_inv_hb + u0)
+            Sigma[:, cols] = -(Lam_pinv @ (w * Jc_Minv_JcT) + N @ Jbar_T)
+            tau_model = (Lam_pinv @ (w[:, 0] * (Jc_Minv_h - Jdv))
+                         + N @ (h[s] - M_sb_Mb_inv_hb + u0))
         else:
             Jc = None
             tau_model = h[s] - M_sb_Mb_inv_hb + u0
@@ -148,21 +155,22 @@ class MomentumDynamics:
 
     def _contacts(self, ctx, com, active):
         """``A``, the contacts' rotations, and the active ones' Jacobians,
-        bias accelerations and wrench columns."""
+        bias accelerations, wrench columns and weights."""
         plant, W, kV = self.plant, self.plant.world_frame(), JacobianWrtVariable.kV
         A = np.zeros((6, 6 * len(self.contacts)))
-        rotations, jac, bias, cols = [], [], [], []
+        rotations, jac, bias, cols, weights = [], [], [], [], []
         for i, frame in enumerate(self._frames):
             X_WC = frame.CalcPoseInWorld(ctx)
             rotations.append(X_WC.rotation().matrix())
             A[:3, 6 * i:6 * i + 3] = A[3:, 6 * i + 3:6 * i + 6] = np.eye(3)
             A[:3, 6 * i + 3:6 * i + 6] = _skew(X_WC.translation() - com)
-            if active[i]:
+            if active[i] > 0.0:
+                weights.append(min(float(active[i]), 1.0))
                 jac.append(plant.CalcJacobianSpatialVelocity(ctx, kV, frame, self._zero, W, W))
                 bias.append(plant.CalcBiasSpatialAcceleration(
                     ctx, kV, frame, self._zero, W, W).get_coeffs())
                 cols.extend(range(6 * i, 6 * i + 6))
-        return A, rotations, jac, bias, cols
+        return A, rotations, jac, bias, cols, np.array(weights)
 
     def _accelerations(self, terms: MomentumTerms, M, h, Jc, cols) -> None:
         """Fills ``terms``' actuated accelerations, affine in the wrenches."""

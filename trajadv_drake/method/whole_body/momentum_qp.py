@@ -26,7 +26,8 @@ is not (a CoM acceleration that would need a pull on the ground), with every
 constraint still holding. ``w_f`` is the authors' ``Reg.HessianQP``.
 
 Constraints: each active contact's wrench inside its friction cone and CoP
-rectangle with ``f_z >= f_min`` (:mod:`.contacts`); an inactive contact's
+rectangle with ``f_z >= f_min`` (:mod:`.contacts`) and, where a step
+bounds it (``update``'s ``force_limits``), ``f_z <= f_max``; an inactive contact's
 wrench bounded to zero (its inequality rows relaxed to +-inf); the torques
 within their limits, ``tau_min - tau_model <= Sigma f <= tau_max - tau_model``.
 If the torque limits make the problem infeasible, they are relaxed for that
@@ -134,7 +135,10 @@ class MomentumQP:
                         float(wrench_regularization))
         n, k = 6 * len(self.contacts), joint_limits
         self.joint_limits, self._limit_weight = k, float(limit_weight)
-        self._local = [c.local_constraints() for c in self.contacts]
+        # Each contact's rows, and one more bounding its normal force from
+        # above (``update``'s ``force_limits``; none by default).
+        self._local = [(np.vstack([G, np.eye(6)[5]]), np.append(g, np.inf))
+                       for G, g in (c.local_constraints() for c in self.contacts)]
         self._prog = prog = MathematicalProgram()
         self._f = f = prog.NewContinuousVariables(n, "f")
         # The variables: the wrenches, then a slack per kept joint (none
@@ -174,7 +178,7 @@ class MomentumQP:
     def update(self, A: np.ndarray, momentum_target: np.ndarray, Sigma: np.ndarray,
                tau_model: np.ndarray, rotations: Sequence[np.ndarray],
                active: Sequence[bool], tau_min: np.ndarray, tau_max: np.ndarray,
-               accelerations=None) -> None:
+               accelerations=None, force_limits=None) -> None:
         """Set this step's coefficients.
 
         ``A`` (6 x 6n) maps the wrenches to the rate of centroidal momentum,
@@ -184,6 +188,9 @@ class MomentumQP:
         ``accelerations`` (with ``joint_limits`` rows): ``(G, a_0, vdot_min,
         vdot_max)`` of the kept joints (``G`` k x 6n, the rest k), the
         acceleration bounds ``+-inf`` where a joint has none.
+        ``force_limits[i]`` (N, optional): the most normal force active
+        contact i may carry (``inf``: no bound); below the contact's
+        ``f_min`` it is also its least.
         """
         n, nu, k = self.num_wrenches, self.num_torques, self.joint_limits
         if (accelerations is None) != (k == 0):
@@ -214,8 +221,13 @@ class MomentumQP:
         for i, (G, _) in enumerate(self._local):
             rows = self._rows[i]
             A_rows[row:row + rows, 6 * i:6 * i + 6] = world_constraints(G, rotations[i])
-            if active[i]:
+            if active[i] > 0.0:
                 ub[row:row + rows] = self._ub_contacts[row:row + rows]
+                if force_limits is not None and np.isfinite(force_limits[i]):
+                    f_max = max(float(force_limits[i]), 0.0)
+                    ub[row + rows - 1] = f_max
+                    f_min = self.contacts[i].f_min  # the row f_z >= f_min
+                    ub[row + self.contacts[i].facets] = -min(f_min, f_max)
             else:  # its rows relaxed, its wrench bounded to zero
                 lower[6 * i:6 * i + 6] = upper[6 * i:6 * i + 6] = 0.0
             row += rows

@@ -69,11 +69,13 @@ def no_joint_limits():
         world.controller_data = dataclasses.replace(world.controller_data, joint_limits=())
         return world
 
-    registry.register_robot(dataclasses.replace(entry, add_world=add_world))
+    # The same entry with another world, in place: registering anew would
+    # move its scenario section.
+    registry.ROBOTS["icub"] = dataclasses.replace(entry, add_world=add_world)
     try:
         yield
     finally:
-        registry.register_robot(entry)
+        registry.ROBOTS["icub"] = entry
 
 
 def measure(duration: float, reflected_inertia: float = 0.0,

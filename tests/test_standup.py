@@ -18,7 +18,8 @@ from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce, MultibodyPlant
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
-from pydrake.systems.primitives import ConstantVectorSource
+from pydrake.systems.primitives import ConstantVectorSource, TrajectorySource
+from pydrake.trajectories import PiecewisePolynomial
 
 from trajadv_drake.common.errors import InputError
 from trajadv_drake.method.core.classifier import classify
@@ -148,16 +149,20 @@ SWITCH = ContactSwitch(kept=2, released=2, load=200.0, psi_off=4.5, measured=2,
                        dwell=0.05, psi_on=1.0, release_time=0.1)
 
 
-def _seat_off(load_per_foot, psi, t, seat=(60.0, 40.0)):
+def _seat_off(load_per_foot, psi, t, seat=(60.0, 40.0), psi_rate=0.0):
     """The stand-up's switch (the soles kept, the thighs released) at ``t``
-    under constant inputs: ``(contacts_active, force_limits, release)``."""
+    under constant inputs but psi (``psi + psi_rate t``): ``(contacts_active,
+    force_limits, release)``."""
     builder = DiagramBuilder()
     system = builder.AddSystem(SeatOff(SWITCH, period=0.01))
-    inputs = {"contact_forces": [0, 0, load_per_foot] * 2, "psi": [psi],
+    inputs = {"contact_forces": [0, 0, load_per_foot] * 2,
               "released_forces": [0, 0, seat[0], 0, 0, seat[1]]}
     for name, value in inputs.items():
         source = builder.AddSystem(ConstantVectorSource(value))
         builder.Connect(source.get_output_port(), system.GetInputPort(name))
+    clock = builder.AddSystem(TrajectorySource(PiecewisePolynomial.FirstOrderHold(
+        [0.0, 10.0], [[psi, psi + 10.0 * psi_rate]])))
+    builder.Connect(clock.get_output_port(), system.GetInputPort("psi"))
     sim = Simulator(builder.Build())
     sim.AdvanceTo(t)
     context = system.GetMyContextFromRoot(sim.get_context())
@@ -175,18 +180,27 @@ def test_the_seat_is_released_on_the_feet_load_after_the_dwell_or_by_psi():
     assert np.isinf(limits).all()
     # 220 N > 200 N: psi reached psi_on at the first update (t = 0); the
     # release waits for the dwell, the first update with t >= 0.05 s.
-    active, limits, release = _seat_off(110.0, 1.0, 0.035)
-    assert release[0] == -1.0
+    assert _seat_off(110.0, 1.0, 0.035)[2][0] == -1.0
     active, limits, release = _seat_off(110.0, 1.0, 0.075)
     assert release[0] == pytest.approx(0.05) and RULES[int(release[1])] == "load"
-    # 25 ms into the 0.1 s ramp (s = 0.25): each thigh's bound is its measured
-    # force at the release times 1 - s, their weight falls geometrically.
+    # psi standing still (the plan's CoM not moving on): the bound stays each
+    # thigh's measured force at the release, its rows' weight 1.
+    np.testing.assert_array_equal(limits[2:], [60.0, 40.0])
+    np.testing.assert_array_equal(active, [1.0] * 4)
+    # psi at 40/s, released at psi 3 (t = 0.05): at t = 0.075 psi is two
+    # thirds of its way to psi_off, the 0.1 s ramp a quarter: s = 0.25, the
+    # bound each thigh's force times 1 - s, its weight WEIGHT_END^s.
+    active, limits, release = _seat_off(110.0, 1.0, 0.075, psi_rate=40.0)
     s = 0.25
     np.testing.assert_allclose(limits[2:], [60.0 * (1 - s), 40.0 * (1 - s)])
     assert np.isinf(limits[:2]).all()
     np.testing.assert_allclose(active, [1.0] * 2 + [WEIGHT_END ** s] * 2)
-    # After the ramp the thighs are out and the feet alone are rigid.
-    active, limits, _ = _seat_off(110.0, 1.0, 0.2)
+    # At psi 1 + 4 t, released at psi 1.2: at t = 0.075, psi's share 0.1/3.3
+    # is the lesser: the unload follows the plan.
+    _, limits, _ = _seat_off(110.0, 1.0, 0.075, psi_rate=4.0)
+    np.testing.assert_allclose(limits[2:], np.array([60.0, 40.0]) * (1 - 0.1 / 3.3))
+    # Both done: the thighs are out and the feet alone are rigid.
+    active, limits, _ = _seat_off(110.0, 1.0, 0.2, psi_rate=40.0)
     np.testing.assert_array_equal(active, [1.0, 1.0, 0.0, 0.0])
     np.testing.assert_array_equal(limits[2:], [0.0, 0.0])
     # Before psi_on the load does not count; the plan releases it whatever
@@ -233,8 +247,7 @@ def short_rise():
 def test_the_icub_stands_up_on_a_short_rise(short_rise):
     """The whole loop (method -> CoM reference -> momentum QP at 10 ms -> SAP plant at
     1 ms), phases compressed to 5 s: it stands (the CoM within 1 cm of the standing CoM
-    from some time to the end), the seat is released with most of the weight on the feet
-    (64% measured), every loaded foot's CoP stays inside its sole by more than 5 mm
+    from some time to the end), the seat is released with most of the weight on the feet, every loaded foot's CoP stays inside its sole by more than 5 mm
     and no foot slips by 5 mm (the issue's criteria; 30 mm and 0.1 mm measured)."""
     loop, log = short_rise
     phases = icub_standup.Phases.of(0.3, 3.7)
@@ -242,11 +255,12 @@ def test_the_icub_stands_up_on_a_short_rise(short_rise):
     assert summary["error"] is None and summary["qp_failures"] == 0
     assert summary["stood_up"] and not summary["fell"], summary
     assert summary["time_to_stand_s"] < 4.5
-    # The feet's measured load released the seat, before the plan's seat-off,
-    # with more than half the weight on them; the seat then carried nothing
-    # from some time on (measured), within the unload's 1 s of the release.
-    assert summary["seat_release_rule"] == "load"
-    assert summary["seat_release_s"] < phases.seat_off
+    # The 1.5 s dwell outlasts this compressed lean (from 0.3 s): the plan's
+    # rule released the seat, at its seat-off less the unload's 0.5 s (to the
+    # next update), with more than half the weight on the feet; the seat then
+    # carried nothing from some time on (measured).
+    assert summary["seat_release_rule"] == "plan"
+    assert phases.seat_off - 0.5 <= summary["seat_release_s"] <= phases.seat_off - 0.49
     assert summary["feet_load_at_seat_off"] > 0.5
     assert summary["seat_off_s"] is not None
     assert summary["seat_release_s"] < summary["seat_off_s"]

@@ -87,6 +87,7 @@ def test_the_plan_block_is_the_plan_and_the_stored_run():
     scenario = icub_standup.Phases.of(1.0, 6.5)
     assert scenario == phases  # scenarios/standup.yaml's start and rise_time
     summary = stored()["summary"]
+    section = load_scenario(data=DEFAULT_SCENARIO).standup
     forward = icub_standup.FORWARD_COM
     assert forward[1] == 0.0 and forward[2] < 0.0
     assert_stated(block(text_of(PAGE), "plan"), [
@@ -98,11 +99,17 @@ def test_the_plan_block_is_the_plan_and_the_stored_run():
         f"until psi = {phases.seat_off:g} s",
         f"standing at psi = {phases.rise:g} s",
         f"`standup.rise_time`, {phases.rise - phases.balance:g} s",
-        f"more than {icub_standup.SEAT_OFF_LOAD:.0%} of the weight",
-        f"with {summary['feet_load_at_seat_off']:.0%} of the weight on the feet"])
-    # "the psi rule fires": the seat went at the end of the transfer, one update on.
-    assert phases.seat_off <= summary["seat_off_s"] <= phases.seat_off + 0.0101
-    assert summary["feet_load_at_seat_off"] < icub_standup.SEAT_OFF_LOAD
+        f"at least {section.seat_off_dwell:g} s into the lean",
+        f"exceeds {section.seat_off_load:g} N (`standup.seat_off_load`)",
+        f"when psi is {section.unload_time:g} s (`standup.unload_time`)",
+        f"and in at least {section.unload_time:g} s",
+        f"with {summary['feet_load_at_seat_off']:.0%} of the weight on the feet",
+        f"the seat carries nothing from {summary['seat_off_s']:.2f} s on"])
+    # "the load rule fires": before the plan's rule could, within the dwell's
+    # window; the measured seat-off follows the release.
+    assert summary["seat_release_rule"] == "load"
+    assert (phases.balance + section.seat_off_dwell <= summary["seat_release_s"]
+            < phases.seat_off - section.unload_time < summary["seat_off_s"])
 
 
 def test_the_damping_block_is_the_gains(built):

@@ -138,8 +138,8 @@ def test_clicks_in_a_row_never_pull_more_than_max_help():
     assert refused == [f"trajadv live: help pull [20, 0, 20] N at t = 0.03 s not added: with "
                        f"the pulls acting with it, {(fit + 1) * per_pull:.0f} N, more than the "
                        f"{MAX_HELP:g} N a helper may pull"]
-    assert page.pull(PULLS[OPPOSE_BUTTON], 1.0) > MAX_HELP  # Oppose counts too
-    assert page.pull(HELP_FORCE, 0.03 + PULL_DURATION) <= MAX_HELP  # after they end
+    assert page.add(PULLS[OPPOSE_BUTTON], 1.0) > MAX_HELP  # Oppose counts too
+    assert page.add(HELP_FORCE, 0.03 + PULL_DURATION) <= MAX_HELP  # after they end
     assert len(page.added) == fit + 1
     assert _force_peak(session) <= MAX_HELP
 

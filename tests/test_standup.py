@@ -247,8 +247,9 @@ def short_rise():
 def test_the_icub_stands_up_on_a_short_rise(short_rise):
     """The whole loop (method -> CoM reference -> momentum QP at 10 ms -> SAP plant at
     1 ms), phases compressed to 5 s: it stands (the CoM within 1 cm of the standing CoM
-    from some time to the end), the seat is released with most of the weight on the feet, every loaded foot's CoP stays inside its sole by more than 5 mm
-    and no foot slips by 5 mm (the issue's criteria; 30 mm and 0.1 mm measured)."""
+    from some time to the end), the seat is released with most of the weight on the
+    feet, every loaded foot's CoP stays inside its sole by more than 5 mm and no foot
+    slips by 5 mm (the issue's criteria; 30 mm and 0.1 mm measured)."""
     loop, log = short_rise
     phases = icub_standup.Phases.of(0.3, 3.7)
     summary = log.summary()

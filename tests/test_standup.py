@@ -188,17 +188,20 @@ def test_the_seat_is_released_on_the_feet_load_after_the_dwell_or_by_psi():
     np.testing.assert_array_equal(limits[2:], [60.0, 40.0])
     np.testing.assert_array_equal(active, [1.0] * 4)
     # psi at 40/s, released at psi 3 (t = 0.05): at t = 0.075 psi is two
-    # thirds of its way to psi_off, the 0.1 s ramp a quarter: s = 0.25, the
-    # bound each thigh's force times 1 - s, its weight WEIGHT_END^s.
+    # thirds of its way to psi_off, s = 2/3, the bound each thigh's force
+    # times 1 - s, its weight WEIGHT_END^s.
     active, limits, release = _seat_off(110.0, 1.0, 0.075, psi_rate=40.0)
-    s = 0.25
+    s = 2.0 / 3.0
     np.testing.assert_allclose(limits[2:], [60.0 * (1 - s), 40.0 * (1 - s)])
     assert np.isinf(limits[:2]).all()
     np.testing.assert_allclose(active, [1.0] * 2 + [WEIGHT_END ** s] * 2)
-    # At psi 1 + 4 t, released at psi 1.2: at t = 0.075, psi's share 0.1/3.3
-    # is the lesser: the unload follows the plan.
+    # At psi 1 + 4 t, released at psi 1.2: at t = 0.075, s = 0.1 / 3.3.
     _, limits, _ = _seat_off(110.0, 1.0, 0.075, psi_rate=4.0)
     np.testing.assert_allclose(limits[2:], np.array([60.0, 40.0]) * (1 - 0.1 / 3.3))
+    # Released by the plan at psi 4.4, the unload spans release_time (0.1) of
+    # psi: at psi 4.4 + 40 * 0.035 it is over.
+    active, _, release = _seat_off(0.0, 4.4, 0.035, psi_rate=40.0)
+    assert RULES[int(release[1])] == "plan" and active[2] == 0.0
     # Both done: the thighs are out and the feet alone are rigid.
     active, limits, _ = _seat_off(110.0, 1.0, 0.2, psi_rate=40.0)
     np.testing.assert_array_equal(active, [1.0, 1.0, 0.0, 0.0])

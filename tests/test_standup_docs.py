@@ -102,7 +102,7 @@ def test_the_plan_block_is_the_plan_and_the_stored_run():
         f"at least {section.seat_off_dwell:g} s into the lean",
         f"exceeds {section.seat_off_load:g} N (`standup.seat_off_load`)",
         f"when psi is {section.unload_time:g} s (`standup.unload_time`)",
-        f"and in at least {section.unload_time:g} s",
+        f"over at least {section.unload_time:g} s of psi",
         f"with {summary['feet_load_at_seat_off']:.0%} of the weight on the feet",
         f"the seat carries nothing from {summary['seat_off_s']:.2f} s on"])
     # "the load rule fires": before the plan's rule could, within the dwell's

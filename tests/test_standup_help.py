@@ -290,11 +290,13 @@ def _legs_spring_person(mode: str) -> dict:
         data=base + f"psi_dot_upper: 2.5\ncontroller: {{mode: {mode}}}\n" + person)).summary()
 
 
-def test_the_legs_spring_person_pulls_the_time_baseline_over():
-    """Under ``time`` the rejected pull makes the feet slip and the robot falls."""
+def test_the_legs_spring_person_makes_the_time_baseline_slip():
+    """Under ``time`` the rejected pull makes the feet slip by centimetres (40 mm
+    measured, five times advancement's); the seat, unloaded gradually by the
+    plan's rule, keeps it from falling."""
     summary = _legs_spring_person("time")
-    assert summary["fell"] and summary["why_not"].startswith("fell:")
-    assert summary["max_foot_slip_m"] > 0.1  # the feet slipped from under it
+    assert summary["stood_up"] and summary["seat_release_rule"] == "plan"
+    assert summary["max_foot_slip_m"] > 0.02
 
 
 def test_under_advancement_the_legs_spring_person_helps_it_stand():

@@ -15,10 +15,11 @@ seat) are released. The release starts at the first control update where
 psi schedules the plan; the release's start is measured forces and time.
 The unload is gradual: each released contact's normal force is bounded by
 its measured force at the release's start times ``1 - s``, after which
-(``s = 1``) the contact is inactive. ``s`` is the lesser of the time since
-the release over ``release_time`` and psi's way from the release to
-``psi_off``: the seat's load passes to the feet in at least
-``release_time`` s, and no sooner than the plan brings the CoM over them.
+(``s = 1``) the contact is inactive. ``s`` is psi's way from the release
+``psi_r`` to the plan's seat-off, ``(psi - psi_r) / max(psi_off - psi_r,
+release_time)``: the seat's load passes to the feet as the plan brings the
+CoM over them, over at least ``release_time`` of psi (that time at
+``psi_dot = 1``), and is gone where the plan's rise starts.
 
 The released contacts leave the controller's rigid-contact projection
 gradually too: their rows' weight there falls geometrically from 1 to
@@ -43,7 +44,7 @@ WEIGHT_END = 1e-3  # a released contact's weight at its ramp's end
 class ContactSwitch:
     """``kept``/``released``: how many contacts (in the controller's order,
     kept first) stay or go; ``load`` (N), ``dwell`` (s), ``psi_on`` and
-    ``psi_off`` (s) the release's rules, ``release_time`` (s) its ramp;
+    ``psi_off`` (s) the release's rules, ``release_time`` (s of psi) its least unload;
     ``measured``: how many bodies' forces (3 each, world) the
     ``contact_forces`` input carries (the kept contacts' bodies)."""
 
@@ -106,7 +107,7 @@ class SeatOff(LeafSystem):
             BasicVector([-1.0, -1.0, 0.0, 0.0] + [0.0] * s.released))
         self.DeclarePeriodicDiscreteUpdateEvent(period, 0.0, self._update)
         n = s.kept + s.released
-        depends = {self.xd_ticket(), self.time_ticket(), self._psi.ticket()}
+        depends = {self.xd_ticket(), self._psi.ticket()}
         self.DeclareVectorOutputPort("contacts_active", n, self._calc_active,
                                      prerequisites_of_calc=depends)
         self.DeclareVectorOutputPort("force_limits", n, self._calc_limits,
@@ -141,9 +142,8 @@ class SeatOff(LeafSystem):
         if x[1] < 0.0:
             return None
         s, psi = self._switch, self._psi.Eval(context)[0]
-        by_time = (context.get_time() - x[1]) / s.release_time if s.release_time > 0 else 1.0
-        by_psi = (psi - x[3]) / (s.psi_off - x[3]) if s.psi_off > x[3] else 1.0
-        return 1.0 - float(np.clip(min(by_time, by_psi), 0.0, 1.0))
+        span = max(s.psi_off - x[3], s.release_time)
+        return 1.0 - float(np.clip((psi - x[3]) / span, 0.0, 1.0)) if span > 0 else 0.0
 
     def _calc_active(self, context, output):
         ramp, s = self._ramp(context), self._switch

@@ -121,30 +121,7 @@ class MomentumDynamics:
         momentum = np.concatenate([L.rotational(), L.translational()])
         com_dot = momentum[3:] / mass  # the CoM velocity is the linear momentum over m
         A, rotations, jac, bias, cols, weights = self._contacts(ctx, com, active)
-        s, b = self.act_v, self.base_v
-        Mb_inv_Mbs = np.linalg.solve(M[self._bb], np.column_stack([M[self._bs], h[b]]))
-        M_sb_Mb_inv_hb = M[self._bs].T @ Mb_inv_Mbs[:, -1]
-        nu = len(s)
-        Sigma = np.zeros((nu, 6 * len(self.contacts)))
-        if jac:
-            Jc, Jdv = np.vstack(jac), np.concatenate(bias)
-            Minv_rhs = np.linalg.solve(M, np.column_stack([Jc.T, h]))  # M^-1 [Jc^T, h]
-            Jc_Minv_JcT, Jc_Minv_h = Jc @ Minv_rhs[:, :-1], Jc @ Minv_rhs[:, -1]
-            # Each contact's rigid-contact rows weighted by its activity
-            # (1 but while it is released): the damped pseudo-inverse makes
-            # the torques continuous as a weight goes to 0.
-            w = np.repeat(weights, 6)[:, None]
-            Lam = w * Minv_rhs[s, :-1].T  # W J_c M^-1 B (M symmetric)
-            Lam_pinv = Lam.T @ np.linalg.inv(Lam @ Lam.T + self.damping2 * np.eye(len(Lam)))
-            N = np.eye(nu) - Lam_pinv @ Lam
-            # J_s^T - M_sb M_b^-1 J_b^T, the wrench's map in the joint dynamics (Jbar).
-            Jbar_T = Jc[:, s].T - Mb_inv_Mbs[:, :-1].T @ Jc[:, b].T
-            Sigma[:, cols] = -(Lam_pinv @ (w * Jc_Minv_JcT) + N @ Jbar_T)
-            tau_model = (Lam_pinv @ (w[:, 0] * (Jc_Minv_h - Jdv))
-                         + N @ (h[s] - M_sb_Mb_inv_hb + u0))
-        else:
-            Jc = None
-            tau_model = h[s] - M_sb_Mb_inv_hb + u0
+        Sigma, tau_model, Jc = self._torque_map(M, h, u0, jac, bias, cols, weights)
         gravity_wrench = np.concatenate([np.zeros(3), mass * self._g]) + known
         terms = MomentumTerms(mass=mass, com=com, com_velocity=com_dot, momentum=momentum,
                               gravity_wrench=gravity_wrench, A=A, Sigma=Sigma,
@@ -152,6 +129,34 @@ class MomentumDynamics:
         if accelerations:
             self._accelerations(terms, M, h, Jc, cols)
         return terms
+
+    def _torque_map(self, M, h, u0, jac, bias, cols, weights):
+        """``(Sigma, tau_model, J_c)``: the torques affine in the wrenches
+        (``momentum_controller``'s equations), ``J_c`` the active contacts'
+        stacked Jacobian (None without one)."""
+        s, b = self.act_v, self.base_v
+        Mb_inv_Mbs = np.linalg.solve(M[self._bb], np.column_stack([M[self._bs], h[b]]))
+        M_sb_Mb_inv_hb = M[self._bs].T @ Mb_inv_Mbs[:, -1]
+        nu = len(s)
+        Sigma = np.zeros((nu, 6 * len(self.contacts)))
+        if not jac:
+            return Sigma, h[s] - M_sb_Mb_inv_hb + u0, None
+        Jc, Jdv = np.vstack(jac), np.concatenate(bias)
+        Minv_rhs = np.linalg.solve(M, np.column_stack([Jc.T, h]))  # M^-1 [Jc^T, h]
+        Jc_Minv_JcT, Jc_Minv_h = Jc @ Minv_rhs[:, :-1], Jc @ Minv_rhs[:, -1]
+        # Each contact's rigid-contact rows weighted by its activity
+        # (1 but while it is released): the damped pseudo-inverse makes
+        # the torques continuous as a weight goes to 0.
+        w = np.repeat(weights, 6)[:, None]
+        Lam = w * Minv_rhs[s, :-1].T  # W J_c M^-1 B (M symmetric)
+        Lam_pinv = Lam.T @ np.linalg.inv(Lam @ Lam.T + self.damping2 * np.eye(len(Lam)))
+        N = np.eye(nu) - Lam_pinv @ Lam
+        # J_s^T - M_sb M_b^-1 J_b^T, the wrench's map in the joint dynamics (Jbar).
+        Jbar_T = Jc[:, s].T - Mb_inv_Mbs[:, :-1].T @ Jc[:, b].T
+        Sigma[:, cols] = -(Lam_pinv @ (w * Jc_Minv_JcT) + N @ Jbar_T)
+        tau_model = (Lam_pinv @ (w[:, 0] * (Jc_Minv_h - Jdv))
+                     + N @ (h[s] - M_sb_Mb_inv_hb + u0))
+        return Sigma, tau_model, Jc
 
     def _contacts(self, ctx, com, active):
         """``A``, the contacts' rotations, and the active ones' Jacobians,

@@ -217,20 +217,7 @@ class MomentumQP:
         lower[n:] = 0.0  # the slacks
         A_rows, m = self._A_rows, len(self._ub_contacts)
         lb, ub = np.full(len(A_rows), -np.inf), np.full(len(A_rows), np.inf)
-        row = 0
-        for i, (G, _) in enumerate(self._local):
-            rows = self._rows[i]
-            A_rows[row:row + rows, 6 * i:6 * i + 6] = world_constraints(G, rotations[i])
-            if active[i] > 0.0:
-                ub[row:row + rows] = self._ub_contacts[row:row + rows]
-                if force_limits is not None and np.isfinite(force_limits[i]):
-                    f_max = max(float(force_limits[i]), 0.0)
-                    ub[row + rows - 1] = f_max
-                    f_min = self.contacts[i].f_min  # the row f_z >= f_min
-                    ub[row + self.contacts[i].facets] = -min(f_min, f_max)
-            else:  # its rows relaxed, its wrench bounded to zero
-                lower[6 * i:6 * i + 6] = upper[6 * i:6 * i + 6] = 0.0
-            row += rows
+        self._contact_rows(rotations, active, force_limits, ub, lower, upper)
         A_rows[m:m + nu, :n] = Sigma
         lb[m:m + nu] = np.asarray(tau_min) - tau_model
         ub[m:m + nu] = np.asarray(tau_max) - tau_model
@@ -242,6 +229,25 @@ class MomentumQP:
         self._inequalities.evaluator().UpdateCoefficients(A_rows, lb, ub)
         self._bounds.evaluator().set_bounds(lower, upper)
         self._inactive = upper[:n] == 0.0
+
+    def _contact_rows(self, rotations, active, force_limits, ub, lower, upper) -> None:
+        """The contacts' rows of ``A_rows`` and their bounds (in place): an
+        active contact's cone, CoP and normal rows, an inactive one's relaxed
+        and its wrench bounded to zero."""
+        row = 0
+        for i, (G, _) in enumerate(self._local):
+            rows = self._rows[i]
+            self._A_rows[row:row + rows, 6 * i:6 * i + 6] = world_constraints(G, rotations[i])
+            if active[i] > 0.0:
+                ub[row:row + rows] = self._ub_contacts[row:row + rows]
+                if force_limits is not None and np.isfinite(force_limits[i]):
+                    f_max = max(float(force_limits[i]), 0.0)
+                    ub[row + rows - 1] = f_max
+                    f_min = self.contacts[i].f_min  # the row f_z >= f_min
+                    ub[row + self.contacts[i].facets] = -min(f_min, f_max)
+            else:
+                lower[6 * i:6 * i + 6] = upper[6 * i:6 * i + 6] = 0.0
+            row += rows
 
     def solve(self) -> QPSolution:
         """Solve with this step's coefficients (torque limits relaxed if infeasible)."""

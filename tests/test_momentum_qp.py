@@ -271,6 +271,91 @@ def test_the_qp_keeps_a_joint_acceleration_bound_it_can_and_survives_one_it_cann
         MomentumController(plant, contacts, joint_limits=("nope",))
 
 
+def _cost_of(qp, f):
+    """The program's cost at the wrenches ``f`` (no joint limits: f is every variable)."""
+    binding = qp.program.quadratic_costs()[0]
+    return float(binding.evaluator().Eval(f)[0])
+
+
+def test_the_posture_cost_is_the_joints_accelerations_against_the_postural_torques(icub):
+    """``w_post share |I (a_0 + G f) - u_0|^2`` added to the cost, recomputed from
+    the accelerations' map and compared as a difference of costs (the constant
+    term cancels)."""
+    plant, q0 = icub
+    active = np.array([True, True, False])
+    contacts = bench.contacts()
+    ctx = _state(plant, q0)
+    terms = MomentumController(plant, contacts).dynamics.calc(
+        ctx, active, np.zeros(23), accelerations=True)
+    rng = np.random.default_rng(7)
+    u0, inertia = rng.standard_normal(23), 0.01 + rng.random(23)
+    demand = np.array([0.0, 0.0, 0.0, 10.0, -5.0, 9.81 * terms.mass])
+    limits = np.full(23, bench.TORQUE_LIMIT)
+    costs = {}
+    for weight, share in ((0.0, 1.0), (2.0, 0.25)):
+        qp = MomentumQP(contacts, 23, posture_weight=weight)
+        qp.update(terms.A, demand, terms.Sigma, terms.tau_model, terms.rotations, active,
+                  -limits, limits,
+                  posture=(terms.vdot_map, terms.vdot_offset, u0, inertia, share))
+        costs[weight] = qp
+    f1, f2 = (50.0 * rng.standard_normal(18) for _ in range(2))
+
+    def posture(f):
+        return 0.5 * np.sum((inertia * (terms.vdot_offset + terms.vdot_map @ f) - u0) ** 2)
+
+    extra = [_cost_of(costs[2.0], f) - _cost_of(costs[0.0], f) for f in (f1, f2)]
+    # MathematicalProgram's 0.5 x^T Q x + b^T x: twice the term, less its constant.
+    assert extra[0] - extra[1] == pytest.approx(posture(f1) - posture(f2), rel=1e-9)
+
+
+def test_a_force_limit_bounds_an_active_contacts_normal_force(icub):
+    """``force_limits``: the contact's f_z at most the limit, and below f_min the
+    limit is its least too; inf leaves the contact as it was."""
+    plant, q0 = icub
+    active = np.array([True, True, True])
+    contacts = bench.contacts()
+    ctx = _state(plant, q0)
+    terms = MomentumController(plant, contacts).dynamics.calc(ctx, active, np.zeros(23))
+    demand = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 9.81 * terms.mass])
+    limits = np.full(23, bench.TORQUE_LIMIT)
+
+    def normal_forces(force_limits):
+        qp = MomentumQP(contacts, 23)
+        qp.update(terms.A, demand, terms.Sigma, terms.tau_model, terms.rotations, active,
+                  -limits, limits, force_limits=force_limits)
+        sol = qp.solve()
+        assert sol.success
+        return [wrench_in_frame(sol.wrenches[6 * i:6 * i + 6], R)[5]
+                for i, R in enumerate(terms.rotations)]
+
+    free = normal_forces(None)
+    assert normal_forces(np.full(3, np.inf)) == pytest.approx(free, abs=1e-6)
+    i = int(np.argmax(free))
+    for bound in (0.5 * free[i], 4.0):  # above and below f_min (10 N)
+        limited = np.full(3, np.inf)
+        limited[i] = bound
+        assert normal_forces(limited)[i] <= bound + 1e-4
+    assert normal_forces(limited)[i] >= 0.0 - 1e-4
+
+
+def test_a_contacts_weight_in_the_projection_goes_to_zero_continuously(icub):
+    """The torque map with a contact's rows weighted by a -> 0 tends to the map
+    without the contact (the damped pseudo-inverse): no step when it leaves."""
+    plant, q0 = icub
+    contacts = bench.contacts()
+    ctx = _state(plant, q0)
+    dyn = MomentumController(plant, contacts, pinv_damping=0.1).dynamics
+    u0 = np.random.default_rng(8).standard_normal(23)
+    gone = dyn.calc(ctx, [1.0, 1.0, 0.0], u0)
+    gaps = [np.abs(dyn.calc(ctx, [1.0, 1.0, a], u0).tau_model - gone.tau_model).max()
+            for a in (1.0, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5)]
+    assert all(x > y for x, y in zip(gaps, gaps[1:]))
+    # Below the damping's scale the gap is quadratic in the weight (a^2 over
+    # the damping's square), so the contact's last rows leave without a step.
+    assert gaps[4] < 1e-3 * gaps[0]
+    assert gaps[5] / gaps[4] == pytest.approx(1e-2, rel=0.05)
+
+
 def test_the_program_is_built_once(icub):
     plant, q0 = icub
     ctrl = MomentumController(plant, bench.contacts(), solver="osqp")

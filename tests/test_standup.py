@@ -335,7 +335,8 @@ def test_trajadv_run_writes_the_standup_log_and_summary(tmp_path):
     for key in ("stood_up", "fell", "why_not", "time_to_stand_s", "seat_off_s",
                 "seat_release_s", "seat_release_rule", "max_torque_step_nm",
                 "peak_vertical_force_ratio", "feet_load_at_seat_off", "min_cop_margin_m",
-                "max_foot_slip_m",
+                "max_foot_slip_m", "max_penetration_m", "posture_rms_rad", "longest_at_stop",
+                "fastest_over_limit",
                 "final_com_error_m", "leg_torque_rms_nm", "qp_failures", "human_work_j",
                 "error"):
         assert key in summary
@@ -391,3 +392,28 @@ def test_contact_load_carries_the_weight_of_the_seated_robot():
         assert cop_margin(local[:2], side) > 0.0 and abs(local[2]) < 1e-3
     with pytest.raises(InputError, match="no body named 'nowhere'"):
         ContactLoad(plant, ["nowhere"])
+
+
+def test_the_joint_limit_measures_find_the_joint_and_the_time():
+    """``longest_at_stop`` and ``fastest_over_limit`` on a made-up log of the
+    stand-up plant: the knee held on its stop for 0.3 s (and 0.1 s later), the
+    hip pitch at 1.5 times its velocity limit once; the arms' 5e4 rad/s is none."""
+    from trajadv_drake.world.joint_limits import fastest_over_limit, longest_at_stop
+
+    plant = icub_seated.make_standup_plant(0.20)
+    t = np.arange(0.0, 2.0, 0.01)
+    q = np.tile(plant.GetDefaultPositions(), (len(t), 1))
+    for index in plant.GetJointActuatorIndices():  # every joint mid-range
+        joint = plant.get_joint_actuator(index).joint()
+        q[:, joint.position_start()] = 0.5 * (joint.position_lower_limits()[0]
+                                              + joint.position_upper_limits()[0])
+    v = np.zeros((len(t), plant.num_velocities()))
+    knee, hip = plant.GetJointByName("l_knee"), plant.GetJointByName("r_hip_pitch")
+    q[50:80, knee.position_start()] = knee.position_lower_limits()[0] + 0.005
+    q[120:130, knee.position_start()] = knee.position_lower_limits()[0]
+    v[100, hip.velocity_start()] = -1.5 * hip.velocity_upper_limits()[0]
+    v[101, plant.GetJointByName("l_elbow").velocity_start()] = 100.0
+    stop = longest_at_stop(plant, t, q)
+    assert stop["joint"] == "l_knee" and stop["s"] == pytest.approx(0.3)
+    fast = fastest_over_limit(plant, v)
+    assert fast["joint"] == "r_hip_pitch" and fast["ratio"] == pytest.approx(1.5)

@@ -38,12 +38,13 @@ MODEL_FILE = committed_model(wb.MODEL_FILE)
 KEY = "standup.seat_height"
 DEFAULT_SEAT_HEIGHT = 0.20  # m; the authors' chair top is at 0.2075
 TIME_STEP = 0.001  # s
-# The authors' arms (their Gazebo world's initial configuration; the shoulder
-# yaw 1.3963 is beyond its limit 1.39626, taken as 1.396), the rest 0.
+# The authors' arms (their Gazebo world's initial configuration), but the
+# shoulder yaw: their 1.3963 is beyond its limit 1.39626, and the posture task
+# held at the stop rests the joint on it; 1.30 is 0.1 rad inside. The rest 0.
 SEATED_FIXED = {"torso_pitch": 0.0, "torso_roll": 0.0, "torso_yaw": 0.0} | {
     f"{s}_{j}": v for s in "lr" for j, v in zip(
         wb.ARM + ("hip_roll", "hip_yaw", "ankle_roll"),
-        (-0.6981, 0.2094, 1.396, 0.5585, 0.0, 0.0, 0.0))}
+        (-0.6981, 0.2094, 1.30, 0.5585, 0.0, 0.0, 0.0))}
 SEATED_NOMINAL = {f"{s}_{j}": v for s in "lr" for j, v in
                   (("hip_pitch", np.pi / 2), ("knee", -np.pi / 2),
                    ("ankle_pitch", 0.0))}

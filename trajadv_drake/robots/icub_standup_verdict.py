@@ -15,7 +15,9 @@ why not (``why_not``, one line), the seat-off (measured: from when the
 seat carries nothing on) and the release that led to it (when, which rule),
 its smoothness (the largest torque step, the peak vertical force over the
 weight), the least CoP margin of a loaded foot, the largest foot slip, the
-leg torques' RMS.
+leg torques' RMS, the deepest contact penetration, the posture's error
+RMS in each phase of the plan, the longest rest on a joint stop and the
+fastest joint against its velocity limit.
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ import numpy as np
 from ..common.spatial import paper_to_drake
 from ..method.whole_body.contact_switch import RULES
 from ..world.hands_help import hands_power
+from ..world.joint_limits import fastest_over_limit, longest_at_stop
 from . import icub_standup
 from . import icub_whole_body as wb
 
@@ -49,11 +52,12 @@ def _off_from(t: np.ndarray, load: np.ndarray) -> float | None:
 
 
 class Verdict:
-    """The stand-up's columns and verdict for a plant, its plan's CoMs and its hands."""
+    """The stand-up's columns and verdict for a plant, its plan
+    (``icub_standup_world.Plan``) and its hands."""
 
-    def __init__(self, plant, com_start: np.ndarray, com_stand: np.ndarray, hands):
-        self._plant = plant
-        self._com_start, self._com_stand = com_start, com_stand
+    def __init__(self, plant, plan, hands):
+        self._plant, self._plan = plant, plan
+        self._com_start, self._com_stand = plan.com_start, plan.com_stand
         self._hands = hands
         self._soles = [plant.GetFrameByName(f) for f in icub_standup.SOLES]
         self._legs = [i for i, a in enumerate(plant.GetJointActuatorIndices())
@@ -125,10 +129,33 @@ class Verdict:
             "final_com_error_m": float(err[-1]),
             "leg_torque_rms_nm": float(np.sqrt(np.mean(arrays["tau"][:, self._legs] ** 2))),
             "qp_failures": int(np.sum(arrays["qp_status"][:, 0] < 0.5)),
+            # The deepest contact penetration over the logged samples (m).
+            "max_penetration_m": float(arrays["contact_depth"].max()),
+            "posture_rms_rad": self._posture_rms(arrays),
+            "longest_at_stop": longest_at_stop(self._plant, t, arrays["q"]),
+            "fastest_over_limit": fastest_over_limit(self._plant, arrays["v"]),
             # The human's work at the hands (trapezoids over the samples).
             "human_work_j": float(np.sum(0.5 * (power[1:] + power[:-1]) * np.diff(t))),
             "error": error,
         }
+
+    def _posture_rms(self, arrays: dict) -> dict:
+        """Per phase of the plan (by psi), the RMS over the samples and the
+        actuated joints of ``q - q_ref(psi)`` (rad); None for a phase not reached."""
+        p = self._plan.phases
+        edges = {"balance": (0.0, p.balance), "lean": (p.balance, p.forward),
+                 "transfer": (p.forward, p.seat_off), "rise": (p.seat_off, p.rise),
+                 "stand": (p.rise, np.inf)}
+        psi = arrays["psi"]
+        joints = [self._plant.get_joint_actuator(a).joint().position_start()
+                  for a in self._plant.GetJointActuatorIndices()]
+        error = np.array([arrays["q"][k, joints] - self._plan.posture.evaluate(psi[k])[0]
+                          for k in range(len(psi))])
+        out = {}
+        for name, (low, high) in edges.items():
+            rows = (psi >= low) & (psi < high)
+            out[name] = float(np.sqrt(np.mean(error[rows] ** 2))) if rows.any() else None
+        return out
 
     def _why_not(self, com, err, fell: bool, release: float, error) -> str:
         """Why a run did not stand up, as one line."""

@@ -31,6 +31,7 @@ from ..method.core.minimum_jerk import MinimumJerk, MinimumJerkProfile
 from ..method.tasks.com_task import CoMTask
 from ..method.whole_body.contact_switch import ContactSwitch
 from ..method.whole_body.momentum_choice import WholeBody
+from ..world.contact_depth import ContactDepth
 from ..world.contact_load import ContactLoad
 from ..world.hands_help import Help, add_help
 from ..world.human import Human, pushes
@@ -146,7 +147,10 @@ def add_standup_world(builder: DiagramBuilder, scenario, path_for=None) -> World
         if noise is not None:
             noise.set_seed(noise.GetMyMutableContextFromRoot(root_context), value)
 
-    verdict = icub_standup_verdict.Verdict(plant, plan.com_start, plan.com_stand, hands)
+    depth = builder.AddNamedSystem("contact_depth", ContactDepth())
+    builder.Connect(plant.get_contact_results_output_port(),
+                    depth.GetInputPort("contact_results"))
+    verdict = icub_standup_verdict.Verdict(plant, plan, hands)
     return World(
         plant=plant, task=CoMTask(plant, hands), path=plan.path,
         wrench_applied=added.applied, wrench_measured=added.measured,
@@ -157,7 +161,8 @@ def add_standup_world(builder: DiagramBuilder, scenario, path_for=None) -> World
                  "contact_results": plant.get_contact_results_output_port()},
         columns=Columns(recorded={"foot_force": feet.GetOutputPort("force"),
                                   "foot_cop_world": feet.GetOutputPort("cop"),
-                                  "seat_force": seat.GetOutputPort("force")},
+                                  "seat_force": seat.GetOutputPort("force"),
+                                  "contact_depth": depth.GetOutputPort("depth")},
                         derive=verdict.columns, summarize=verdict.summarize),
         controller_data=whole_body(plant, plan, s),
         failure="record",

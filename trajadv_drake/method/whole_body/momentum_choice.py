@@ -56,9 +56,10 @@ class MomentumSettings:
     ki_angular: float = setting(1.0, unit="1/s^2", doc="gain on the angular "
                                 "momentum's integral (the authors' "
                                 "KP_AngularMomentum)", low=0.0)
-    torque_limit: float = setting(60.0, unit="N m", doc="joint torque limit, "
-                                  "where the URDF's is higher (the authors' "
-                                  "Gazebo Sat.torque)", low=0.0, low_open=True)
+    torque_limit: float = setting(34.0, unit="N m", doc="joint torque limit, "
+                                  "where the URDF's is higher or absent (the "
+                                  "authors' real-robot Sat.torque)", low=0.0,
+                                  low_open=True)
     pinv_damping: float = setting(
         0.1, unit="-", doc="damping of Lambda's pseudo-inverse (thighs and feet "
         "together make more contact rows than joints; the authors' pinvDamp is 1)",
@@ -66,6 +67,9 @@ class MomentumSettings:
     damping_ratio: float = setting(
         0.1, unit="s", doc="postural damping over stiffness, where the control "
         "period allows (at most the joint's inertia over the period)", low=0.0)
+    posture_weight: float = setting(
+        0.0, unit="1/(N m)^2", doc="the posture as a cost of the QP, on the "
+        "joints' accelerations as torques (0: the null space's alone)", low=0.0)
     solver: str = setting("clarabel", doc="the QP's solver", choices=SOLVERS)
 
 
@@ -164,12 +168,18 @@ def posture_damping(plant, q: np.ndarray, stiffness: np.ndarray, ratio: float,
     2``, so ``I / T`` keeps a factor 2. It binds on light joints (iCub's
     shoulder yaw, 0.002 kg m^2: 0.2 N m s/rad at 10 ms).
     """
+    return np.minimum(ratio * np.asarray(stiffness, dtype=float),
+                      joint_inertias(plant, q) / period)
+
+
+def joint_inertias(plant, q: np.ndarray) -> np.ndarray:
+    """``1 / (M^-1)_ii`` at ``q`` per actuated joint (actuator order, kg m^2):
+    each joint's inertia with the others free (Drake's mass matrix)."""
     context = plant.CreateDefaultContext()
     plant.SetPositions(context, q)
     inverse = np.diag(np.linalg.inv(plant.CalcMassMatrix(context)))
-    inertia = np.array([1.0 / inverse[plant.get_joint_actuator(a).joint().velocity_start()]
-                        for a in plant.GetJointActuatorIndices()])
-    return np.minimum(ratio * np.asarray(stiffness, dtype=float), inertia / period)
+    return np.array([1.0 / inverse[plant.get_joint_actuator(a).joint().velocity_start()]
+                     for a in plant.GetJointActuatorIndices()])
 
 
 @dataclass(frozen=True)
@@ -208,7 +218,8 @@ class MomentumBased(ControllerChoice):
             plant, body.contacts, gains=gains, period=period, solver=s.solver,
             pinv_damping=s.pinv_damping, torque_limits=torque_limits(plant, s.torque_limit),
             external_frames=[f.name() for f in frames], joint_limits=body.joint_limits,
-            task_terms=True, force_limits=True))
+            task_terms=True, force_limits=True, posture_weight=s.posture_weight,
+            posture_inertia=joint_inertias(plant, body.posture_start)))
         wiring.connect_state(controller.GetInputPort("plant_state"))
         builder.Connect(wiring.terms, controller.GetInputPort("task_terms"))
         com = builder.AddNamedSystem("com_reference", CoMReference(self.corrects))

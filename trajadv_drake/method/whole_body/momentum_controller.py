@@ -135,9 +135,17 @@ class MomentumController(LeafSystem):
     runs an ankle into its stop jolts the foot on to its toe.
 
     The postural task is the authors' ``tau_0`` in the null space of
-    ``Lambda`` rather than a low-weight QP task: it then cannot move the
-    contacts or trade against the momentum task, and the QP keeps 6
-    variables per contact (and a slack per kept joint). The cost minimizes
+    ``Lambda``: it then cannot move the contacts or trade against the
+    momentum task, and the QP keeps 6 variables per contact (and a slack
+    per kept joint). With ``posture_weight`` > 0 it is also a cost of the QP
+    (``MomentumQP``, on the joints' accelerations as torques on
+    ``posture_inertia``), which reaches the joints the null space leaves
+    none of: weighted by the least contact activity, in full while every
+    contact is rigid (a seated iCub's thighs and feet leave the null space
+    no torso direction) and fading with a released contact's weight, where
+    the null space reaches them again. In full on the feet alone it trades
+    the momentum task for the posture on a fast rise (a helped 3.7 s rise
+    falls). The cost minimizes
     the torques' norm after the momentum error, the authors' choice
     (``momentumBasedController.m``, the two-feet QP). The QP object is
     shared by the system's contexts; it holds no state between steps but its
@@ -170,7 +178,8 @@ class MomentumController(LeafSystem):
                  wrench_regularization: float = 1e-6, pinv_damping: float = 1e-3,
                  external_frames: Sequence[str] = (), joint_limits: Sequence[str] = (),
                  limit_margin: float = 0.05, limit_horizon: float = 0.05,
-                 task_terms: bool = False, force_limits: bool = False):
+                 task_terms: bool = False, force_limits: bool = False,
+                 posture_weight: float = 0.0, posture_inertia=None):
         super().__init__()
         if not isinstance(gains, MomentumGains):
             raise InputError(f"gains must be a MomentumGains, got {type(gains).__name__}")
@@ -192,7 +201,11 @@ class MomentumController(LeafSystem):
         self._qp = MomentumQP(contacts, nu, solver=solver, momentum_weight=momentum_weight,
                               torque_weight=torque_weight,
                               wrench_regularization=wrench_regularization,
-                              joint_limits=len(self._kept))
+                              joint_limits=len(self._kept), posture_weight=posture_weight)
+        self._inertia = (None if posture_inertia is None
+                         else _vector(posture_inertia, nu, "posture_inertia"))
+        if posture_weight > 0.0 and self._inertia is None:
+            raise InputError("posture_weight needs posture_inertia (kg m^2 per joint)")
         self._period = float(period)
         self._declare_ports(plant, external_frames, task_terms, force_limits)
         self.DeclarePeriodicDiscreteUpdateEvent(period_sec=self._period, offset_sec=0.0,
@@ -288,8 +301,9 @@ class MomentumController(LeafSystem):
         pairs = () if external is None else [
             (f, np.nan_to_num(external[6 * i:6 * i + 6], nan=0.0))
             for i, f in enumerate(self._external_frames)]
-        terms = dyn.calc(plant_context, active, u0, pairs, accelerations=bool(self._kept),
-                         task_terms=task_terms)
+        posture_cost = self._qp.posture_weight > 0.0
+        terms = dyn.calc(plant_context, active, u0, pairs,
+                         accelerations=bool(self._kept) or posture_cost, task_terms=task_terms)
         target = desired_momentum_rate(terms, gains, com_reference, integral)
         accelerations = None
         if self._kept:
@@ -299,7 +313,9 @@ class MomentumController(LeafSystem):
             accelerations = (terms.vdot_map[k], terms.vdot_offset[k], low, high)
         self._qp.update(terms.A, target - terms.gravity_wrench, terms.Sigma, terms.tau_model,
                         terms.rotations, active, -self._tau_max, self._tau_max,
-                        accelerations, force_limits)
+                        accelerations, force_limits,
+                        (terms.vdot_map, terms.vdot_offset, u0, self._inertia,
+                         float(np.min(active))) if posture_cost else None)
         solution = self._qp.solve()
         tau = np.clip(terms.tau_model + terms.Sigma @ solution.wrenches,
                       -self._tau_max, self._tau_max)

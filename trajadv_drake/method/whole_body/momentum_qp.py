@@ -25,6 +25,14 @@ the demand is feasible and the second's graceful least-squares answer when it
 is not (a CoM acceleration that would need a pull on the ground), with every
 constraint still holding. ``w_f`` is the authors' ``Reg.HessianQP``.
 
+With ``posture_weight`` > 0 the cost also holds ``w_post |I (a_0 + G f) -
+u_0|^2``: the actuated joints' accelerations (affine in the wrenches, as
+below), as torques on their inertias ``I``, against the postural torques
+``u_0``. The postural task in the null space of the contacts
+(``momentum_controller``) has no direction left where the contacts' rows
+span the joints (thighs and feet rigid at once); this term reaches it
+there, through the wrenches' distribution.
+
 Constraints: each active contact's wrench inside its friction cone and CoP
 rectangle with ``f_z >= f_min`` (:mod:`.contacts`) and, where a step
 bounds it (``update``'s ``force_limits``), ``f_z <= f_max``; an inactive contact's
@@ -124,12 +132,14 @@ class MomentumQP:
     def __init__(self, contacts: Sequence[Contact], num_torques: int, *,
                  solver: str = "clarabel", momentum_weight: float = 1.0,
                  torque_weight: float = 1e-3, wrench_regularization: float = 1e-6,
-                 joint_limits: int = 0, limit_weight: float = 1e2):
+                 joint_limits: int = 0, limit_weight: float = 1e2,
+                 posture_weight: float = 0.0):
         _check_arguments(contacts, num_torques, solver, joint_limits,
                          momentum_weight=momentum_weight, torque_weight=torque_weight,
                          wrench_regularization=wrench_regularization,
-                         limit_weight=limit_weight)
+                         limit_weight=limit_weight, posture_weight=posture_weight)
         self.contacts = tuple(contacts)
+        self.posture_weight = float(posture_weight)
         self.num_torques = num_torques
         self.weights = (float(momentum_weight), float(torque_weight),
                         float(wrench_regularization))
@@ -178,7 +188,7 @@ class MomentumQP:
     def update(self, A: np.ndarray, momentum_target: np.ndarray, Sigma: np.ndarray,
                tau_model: np.ndarray, rotations: Sequence[np.ndarray],
                active: Sequence[bool], tau_min: np.ndarray, tau_max: np.ndarray,
-               accelerations=None, force_limits=None) -> None:
+               accelerations=None, force_limits=None, posture=None) -> None:
         """Set this step's coefficients.
 
         ``A`` (6 x 6n) maps the wrenches to the rate of centroidal momentum,
@@ -190,7 +200,10 @@ class MomentumQP:
         acceleration bounds ``+-inf`` where a joint has none.
         ``force_limits[i]`` (N, optional): the most normal force active
         contact i may carry (``inf``: no bound); below the contact's
-        ``f_min`` it is also its least.
+        ``f_min`` it is also its least. ``posture`` (with ``posture_weight``):
+        ``(G, a_0, u_0, I)``, all the actuated joints' accelerations ``a_0 +
+        G f``, their postural torques and inertias, and the cost's share of
+        ``posture_weight`` this step (the posture cost).
         """
         n, nu, k = self.num_wrenches, self.num_torques, self.joint_limits
         if (accelerations is None) != (k == 0):
@@ -212,6 +225,8 @@ class MomentumQP:
             Q[n:, n:] = np.diag(2.0 * self._limit_weight / scale**2)
         b = np.zeros(n + k)
         b[:n] = 2.0 * (-w_H * A.T @ momentum_target + w_tau * Sigma.T @ tau_model)
+        if posture is not None and self.posture_weight > 0.0:
+            self._add_posture_cost(Q, b, *posture)
         self._cost.evaluator().UpdateCoefficients(0.5 * (Q + Q.T), b, 0.0, True)
         lower, upper = np.full(n + k, -np.inf), np.full(n + k, np.inf)
         lower[n:] = 0.0  # the slacks
@@ -229,6 +244,16 @@ class MomentumQP:
         self._inequalities.evaluator().UpdateCoefficients(A_rows, lb, ub)
         self._bounds.evaluator().set_bounds(lower, upper)
         self._inactive = upper[:n] == 0.0
+
+    def _add_posture_cost(self, Q, b, G, a0, u0, inertia, share) -> None:
+        """Adds ``share w_post |I (a_0 + G f) - u_0|^2`` to the cost (in place):
+        the joints' accelerations, as torques on their inertias, against the
+        postural torques."""
+        n = self.num_wrenches
+        Gs, r = inertia[:, None] * G, inertia * a0 - u0
+        w_post = share * self.posture_weight
+        Q[:n, :n] += 2.0 * w_post * Gs.T @ Gs
+        b[:n] += 2.0 * w_post * Gs.T @ r
 
     def _contact_rows(self, rotations, active, force_limits, ub, lower, upper) -> None:
         """The contacts' rows of ``A_rows`` and their bounds (in place): an

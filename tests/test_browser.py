@@ -26,10 +26,15 @@ pytestmark = pytest.mark.skipif(
 
 from trajadv_drake.apps.cli import main  # noqa: E402
 from trajadv_drake.apps.live import LEAD_DISPLAY, LiveSession  # noqa: E402
-from trajadv_drake.apps.live_controls import PUSH_BUTTON, PUSH_DURATION  # noqa: E402
+from trajadv_drake.apps.live_controls import (  # noqa: E402
+    HELP_BUTTON,
+    PUSH_BUTTON,
+    PUSH_DURATION,
+    RESEAT_BUTTON,
+)
 from trajadv_drake.robots.icub_leg import make_leg_plant  # noqa: E402
 from trajadv_drake.runs.run_log import RunLog  # noqa: E402
-from trajadv_drake.runs.scenario import ReferenceConfig, Scenario  # noqa: E402
+from trajadv_drake.runs.scenario import ReferenceConfig, Scenario, load_scenario  # noqa: E402
 from trajadv_drake.studies.reproduction import ADVANCES_S, PSI_EQUALS_T  # noqa: E402
 from trajadv_drake.world.scene import new_meshcat  # noqa: E402
 
@@ -224,6 +229,74 @@ def test_push_from_the_page_advances_psi_only_when_helpful(browser, tmp_path):
     assert report.getvalue().splitlines() == [
         "trajadv live: push [-10, 0, 0] N from t = 1.00 s",
         f"trajadv live: push [10, 0, 0] N from t = {start:.2f} s"]
+
+
+# A compressed stand-up (the lean at 0.3 s): unhelped it stands at about 2.3 s.
+STANDUP = ("psi_dot_upper: 2.5\nmodel: {robot: icub}\n"
+           "standup: {start: 0.3, rise_time: 2.2}\n")
+RISE_S = 2.6  # s of simulated time per rise
+HELP_AT = 0.3  # s into the rise: the lean
+
+
+def click_button(driver, session: LiveSession, label: str, report) -> None:
+    """Clicks the page's button ``label`` and takes it at the session's time,
+    which stands still until the click arrives."""
+    page_control(driver, label, "function").click()
+    wait_for(lambda: session.read_page(report=report), f"the {label!r} click in the loop")
+
+
+def drawn_com(driver) -> list[float]:
+    """Where the page draws the stand-up's CoM (world, Meshcat's z up; Drake's
+    relative paths are under ``/drake``)."""
+    return driver.execute_script(
+        "const o = viewer.scene_tree.find(['drake', 'standup', 'com']).object;"
+        "o.updateMatrixWorld(true);"
+        "const p = viewer.scene_tree.object.worldToLocal("
+        "  o.getWorldPosition(o.position.clone()));"
+        "return [p.x, p.y, p.z];")
+
+
+def stood_at(events) -> float:
+    (t,) = [t for t, what in events if what.startswith("standing")]
+    return t
+
+
+def test_standup_reseats_and_a_help_click_stands_sooner(browser, tmp_path):
+    from selenium.webdriver.common.by import By
+
+    # Rise 1 alone; "Sit down and stand up again"; rise 2 with a Help click at
+    # the lean. Each rise's time runs from its own start (t = 0 on the reseat).
+    session = LiveSession(load_scenario(data=STANDUP), new_meshcat(0), realtime_rate=0.0)
+    report = io.StringIO()
+    browser.get(session.meshcat.web_url())
+    wait_for(lambda: scene_children(browser, "drake", "illustration"), "the robot")
+    # Hidden as the leg is in the pushes test: the controls are what is tested.
+    browser.execute_script(
+        "viewer.scene_tree.find(['drake']).set_property('visible', false)")
+    browser.find_element(By.CSS_SELECTOR, ".dg.main .close-button").click()
+    com = session.loop.system("com_visualizer")
+    seated = com.positions(com.GetMyContextFromRoot(session.context))["com"]
+    session.advance(RISE_S, report=report)
+    alone = stood_at(session.events)
+    wait_for(lambda: np.linalg.norm(np.subtract(drawn_com(browser), seated)) > 0.05,
+             "the CoM drawn standing")
+    click_button(browser, session, RESEAT_BUTTON, report)
+    assert session.latest == (0.0, 0.0) and len(session.rises) == 2 and session.events == []
+    # The page draws the robot's CoM seated again.
+    wait_for(lambda: np.allclose(drawn_com(browser), seated, atol=1e-6),
+             "the CoM drawn seated again")
+    session.advance(HELP_AT, report=report)
+    click_button(browser, session, HELP_BUTTON, report)
+    session.advance(RISE_S - HELP_AT, report=report)
+    browser.save_screenshot(str(tmp_path / "live_reseat.png"))
+    helped = stood_at(session.events)
+    assert helped < alone - 0.1, (alone, helped)
+    lines = report.getvalue().splitlines()
+    assert lines[2] == "trajadv live: rise 2: seated again, the stand-up restarts at t = 0.00 s"
+    assert lines[3].startswith("trajadv live: help pull [20, 0, 20] N on the hands from t = ")
+    assert [line.split(" at t = ")[0] for line in lines[4:]] == [
+        "trajadv live: rise 2: seat release",
+        "trajadv live: rise 2: standing (the CoM within 10 mm of the standing CoM)"]
 
 
 def test_recording_opens_from_a_file_with_the_leg_and_the_push(browser, tmp_path):

@@ -13,6 +13,8 @@ happen), or, at rate 0, ``advance``s by a given simulated time when asked
 
 - ``psi - t (s)``: a slider used as a read-only display of the lead;
 - a stand-up's seat-off and standing are reported (``StandupEvents``);
+- a stand-up's "Sit down and stand up again" (``ReseatButton``) seats the
+  robot again and restarts the stand-up from t = 0 (``reseat``);
 - falling behind real time is reported on stderr; Meshcat's own
   real-time-rate panel (``rtr%``) shows the rate in the page.
 
@@ -35,7 +37,7 @@ from ..runs.closed_loop import build_closed_loop
 from ..runs.reachability import check_scenario_reference
 from ..runs.scenario import Scenario
 from ..world.human import Human
-from .live_controls import PullControls, PushControls, StandupEvents
+from .live_controls import PullControls, PushControls, ReseatButton, StandupEvents
 
 LEAD_DISPLAY = "psi - t (s)"
 DISPLAY_LIMIT, DISPLAY_STEP = 1e6, 1e-3  # s
@@ -51,6 +53,8 @@ def run_paced(step, now, *, until: float, stop, warn, realtime_rate: float) -> N
     while not stop.is_set() and now() < until:
         step()
         wall, sim = time.monotonic(), now()
+        if sim < since[1]:  # the clock restarted (a reseat): a new window
+            since = (wall, sim)
         if realtime_rate > 0 and wall - since[0] >= PACE_WINDOW:
             message = pace_warning(wall, sim, since=since)
             if message:
@@ -73,9 +77,11 @@ class LiveSession:
 
     ``latest`` is ``(t, psi)`` after the last step; ``controls`` the page's
     (``live_controls``; None for a spring person at a stand-up's hands) and
-    ``events`` what was reported, ``(t, what)``: plain values that another
-    thread may read. ``realtime_rate`` is the Simulator's target (0: as fast
-    as it can, for a caller that paces it with ``advance``).
+    ``events`` what was reported in this rise, ``(t, what)``, t from the
+    rise's start; ``rises`` every rise's events, the first rise first: plain
+    values that another thread may read. ``realtime_rate`` is the
+    Simulator's target (0: as fast as it can, for a caller that paces it
+    with ``advance``).
     """
 
     def __init__(self, scenario: Scenario, meshcat: Meshcat, *,
@@ -98,6 +104,8 @@ class LiveSession:
         self.simulator = Simulator(self.loop.diagram)
         self.context = self.simulator.get_mutable_context()
         self.loop.set_initial_state(self.context, scenario.seed)
+        # The seated start, before initialization: what a reseat goes back to.
+        self._start = self.context.Clone()
         self.realtime_rate = realtime_rate
         self.simulator.set_target_realtime_rate(realtime_rate)
         self.simulator.Initialize()
@@ -108,6 +116,8 @@ class LiveSession:
             self.controls = controls(meshcat, human,
                                      human.GetMyMutableContextFromRoot(self.context))
         self._events = StandupEvents(self.loop, self.context) if standup else None
+        self.rises = [self._events.events] if standup else []
+        self._reseat = ReseatButton(meshcat) if standup else None
         self._advancement_context = self.loop.method.advancement.GetMyContextFromRoot(
             self.context)
         self._shown_lead = None
@@ -131,13 +141,41 @@ class LiveSession:
     def events(self) -> list[tuple[float, str]]:
         return [] if self._events is None else self._events.events
 
+    def reseat(self, *, report=sys.stdout) -> None:
+        """Seats the robot again and restarts the stand-up at t = 0, as the
+        page's "Sit down and stand up again" does.
+
+        The Context's time, state and parameters become the seated start's
+        (taken before ``Initialize``): the plant's q and v, psi and psi_dot,
+        the controller's discrete state (its integral of the angular
+        momentum), the seat's latched release, the noise's index and the
+        person's pushes (the scenario's: the page's pulls are gone). The
+        logger's samples are cleared (it keeps them apart from the state),
+        and ``Initialize`` then runs as at the start: it latches the torque,
+        draws the robot seated again and restarts the real-time pacing. The
+        new rise's events are reported again.
+        """
+        if self._events is None:
+            raise InputError("only a stand-up can be reseated")
+        self.context.SetTimeStateAndParametersFrom(self._start)
+        self.loop.run_logger.logger.FindMutableLog(self.context).Clear()
+        self.simulator.Initialize()
+        if self.controls is not None:
+            self.controls.added.clear()
+        self._events = StandupEvents(self.loop, self.context, rise=len(self.rises) + 1)
+        self.rises.append(self._events.events)
+        print(f"trajadv live: rise {self._events.rise}: seated again, the stand-up "
+              "restarts at t = 0.00 s", file=report, flush=True)
+        self._show()
+
     def psi(self) -> float:
         return float(self.loop.method.advancement.GetOutputPort("psi").Eval(
             self._advancement_context)[0])
 
     def run(self, *, until: float = math.inf, stop: threading.Event | None = None,
             report=sys.stdout, warn=sys.stderr) -> None:
-        """Runs at the real-time rate until ``until`` (s) or until ``stop`` is set.
+        """Runs at the real-time rate until ``until`` (s, of the rise: a reseat
+        restarts the clock) or until ``stop`` is set.
 
         Each page push is reported on ``report``; falling behind real time
         on ``warn`` (only at a rate above 0).
@@ -148,25 +186,35 @@ class LiveSession:
                   until=until, stop=stop, warn=warn, realtime_rate=self.realtime_rate)
 
     def advance(self, duration: float, *, report=sys.stdout) -> None:
-        """Simulates ``duration`` s more, looking at the page as ``run`` does."""
+        """Simulates ``duration`` s more, looking at the page as ``run`` does
+        (a reseat on the way restarts the clock; what remains is simulated
+        from t = 0)."""
         end = self.context.get_time() + duration
         while self.context.get_time() < end:
-            self._look_after_steps(end, report)
+            end -= self._look_after_steps(end, report)
 
     def read_page(self, *, report=sys.stdout) -> int:
-        """Takes the page's new clicks as pushes from now; how many."""
-        if self.controls is None:
-            return 0
-        return self.controls.read_page(self.context.get_time(), report=report)
+        """Takes the page's new clicks: a reseat first (``reseat``), then
+        the pushes from now (in the new rise, after a reseat); how many."""
+        new = 0
+        if self._reseat is not None and self._reseat.clicked():
+            self.reseat(report=report)
+            new += 1
+        if self.controls is not None:
+            new += self.controls.read_page(self.context.get_time(), report=report)
+        return new
 
-    def _look_after_steps(self, end: float, report) -> None:
-        """Simulates to the next look (or ``end``), then reads and updates the page."""
+    def _look_after_steps(self, end: float, report) -> float:
+        """Simulates to the next look (or ``end``), then reads and updates
+        the page; the time at which a reseat restarted the clock, or 0."""
         k = math.floor(self.context.get_time() / self._period + 1e-9)
         self.simulator.AdvanceTo(min((k + self._steps_per_look) * self._period, end))
         if self._events is not None:
             self._events.report(report)
+        reached, rises = self.context.get_time(), len(self.rises)
         self.read_page(report=report)
         self._show()
+        return reached if len(self.rises) > rises else 0.0
 
     def _show(self) -> None:
         t, psi = self.context.get_time(), self.psi()

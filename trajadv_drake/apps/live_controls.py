@@ -16,8 +16,11 @@ pull, with the peaks of the helper's pushes acting at once with it
 (``human.peak_during``: the scenario's and the page's, Help and Oppose
 alike), would add to more than ``MAX_HELP`` is not added, and the line the
 click prints says so. With ``human.model: spring`` the person is the spring
-and the page has no buttons. ``StandupEvents`` reports the seat-off and the
-moment the robot stands.
+and the page has no pull buttons. ``ReseatButton`` (every stand-up, a spring
+person's too): ``RESEAT_BUTTON`` seats the robot again and restarts the
+stand-up from t = 0 (``LiveSession.reseat``). ``StandupEvents`` reports one
+rise's seat-off and the moment the robot stands, the rise's number from the
+second rise on.
 
 Each pull or push is added to the human's pushes in the Context, so one
 from the page at ``t`` is the scripted run with a ``wrenches`` entry
@@ -44,6 +47,7 @@ OPPOSE_BUTTON = "Oppose (pull the hands back and down)"
 HELP_FORCE = (20.0, 0.0, 20.0)  # N, world, both hands together
 PULL_DURATION = 3.0  # s
 PULLS = {HELP_BUTTON: HELP_FORCE, OPPOSE_BUTTON: tuple(-f for f in HELP_FORCE)}
+RESEAT_BUTTON = "Sit down and stand up again"
 
 
 def _add(human: Human, context, start: float, duration: float, force) -> None:
@@ -82,7 +86,8 @@ class PushControls:
 
 class PullControls:
     """The Help and Oppose buttons; ``added``: ``(start, force)`` of the
-    pulls so far (force: both hands together, world, N)."""
+    pulls so far in this rise (force: both hands together, world, N; a
+    reseat empties it, as it does the person's pulls)."""
 
     def __init__(self, meshcat, human: Human, human_context):
         self.meshcat, self._human, self._context = meshcat, human, human_context
@@ -126,11 +131,27 @@ class PullControls:
         return new
 
 
-class StandupEvents:
-    """Reports the seat-off and the standing of a stand-up's loop, each once."""
+class ReseatButton:
+    """The stand-up's ``RESEAT_BUTTON``; ``clicked()``: whether it was clicked
+    since the last look (clicks between two looks are one reseat)."""
 
-    def __init__(self, loop, root_context):
-        self._loop, self._root = loop, root_context
+    def __init__(self, meshcat):
+        self.meshcat = meshcat
+        meshcat.AddButton(RESEAT_BUTTON)
+        self._clicks = 0
+
+    def clicked(self) -> bool:
+        clicks = self.meshcat.GetButtonClicks(RESEAT_BUTTON)
+        new, self._clicks = clicks > self._clicks, clicks
+        return new
+
+
+class StandupEvents:
+    """Reports the seat-off and the standing of one rise (``rise``: its number,
+    from 1) of a stand-up's loop, each once; ``events``: ``(t, what)``."""
+
+    def __init__(self, loop, root_context, rise: int = 1):
+        self._loop, self._root, self.rise = loop, root_context, rise
         self._plan = loop.station.world.parts["plan"]
         self._plant_context = loop.plant.GetMyContextFromRoot(root_context)
         self._seat_off = loop.method.logged_outputs["seat_release"]
@@ -151,4 +172,6 @@ class StandupEvents:
 
     def _event(self, t: float, what: str, report) -> None:
         self.events.append((t, what))
-        print(f"trajadv live: {what} at t = {t:.2f} s", file=report, flush=True)
+        # The first rise's lines as before any reseat; later ones say which rise.
+        rise = f"rise {self.rise}: " if self.rise > 1 else ""
+        print(f"trajadv live: {rise}{what} at t = {t:.2f} s", file=report, flush=True)

@@ -305,3 +305,30 @@ def test_the_study_figure_is_the_stored_study(tmp_path):
             for r in _study_rows().values()]
     path = figures.save_figure(figures.summary_figure(rows), tmp_path / "summary.png")
     assert path.read_bytes() == (ROOT / "diagrams" / "standup_study.png").read_bytes()
+
+
+def test_the_authors_block_is_both_scenario_files_and_the_authors_stand_up():
+    """The table's two columns are the files' values (the default's from the
+    defaults where scenarios/standup.yaml leaves a key out), and the authors'
+    file stands up with the seat released by the load rule, at its dwell's end
+    (their real robot's state 3 starts then too, at 4.52 s)."""
+    from trajadv_drake.runs.closed_loop import simulate
+
+    default = load_scenario(ROOT / "scenarios" / "standup.yaml")
+    authors = load_scenario(ROOT / "scenarios" / "standup_authors.yaml")
+
+    def value(scenario, key):
+        for part in key.split("."):
+            scenario = getattr(scenario, part)
+        return scenario
+
+    rows = table_rows(block(text_of(PAGE), "authors"))
+    assert len(rows) == 12
+    for key, mine, theirs, _ in rows:
+        key = key.strip("`")
+        assert shown_as(value(default, key), mine) == mine, key
+        assert shown_as(value(authors, key), theirs) == theirs, key
+    summary = simulate(authors).summary()
+    assert summary["stood_up"] and summary["seat_release_rule"] == "load", summary
+    start = authors.standup.start + authors.standup.seat_off_dwell
+    assert start <= summary["seat_release_s"] <= start + 2 * authors.control_period

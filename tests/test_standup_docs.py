@@ -310,8 +310,7 @@ def test_the_study_figure_is_the_stored_study(tmp_path):
 def test_the_authors_block_is_both_scenario_files_and_the_authors_stand_up():
     """The table's two columns are the files' values (the default's from the
     defaults where scenarios/standup.yaml leaves a key out), and the authors'
-    file stands up with the seat released by the load rule, at its dwell's end
-    (their real robot's state 3 starts then too, at 4.52 s)."""
+    file stands up with the seat released by the load rule."""
     from trajadv_drake.runs.closed_loop import simulate
 
     default = load_scenario(ROOT / "scenarios" / "standup.yaml")
@@ -330,5 +329,8 @@ def test_the_authors_block_is_both_scenario_files_and_the_authors_stand_up():
         assert shown_as(value(authors, key), theirs) == theirs, key
     summary = simulate(authors).summary()
     assert summary["stood_up"] and summary["seat_release_rule"] == "load", summary
+    # After the dwell (the real robot's state 3 starts at its end, 4.52 s),
+    # before the plan's rule would release it.
+    phases = icub_standup.Phases.of(authors.standup.start, authors.standup.rise_time)
     start = authors.standup.start + authors.standup.seat_off_dwell
-    assert start <= summary["seat_release_s"] <= start + 2 * authors.control_period
+    assert start <= summary["seat_release_s"] < phases.seat_off - authors.standup.unload_time

@@ -19,7 +19,7 @@ from trajadv_drake.runs.scenario import load_scenario
 ROOT = Path(__file__).resolve().parents[1]
 PAGE = "docs/standup.md"
 BLOCKS = ("model", "controller", "plan", "damping", "numbers", "sweep", "help-design",
-          "study", "study-text")
+          "study", "study-text", "authors", "authors-text")
 
 
 def stored() -> dict:
@@ -327,6 +327,11 @@ def test_the_authors_block_is_both_scenario_files_and_the_authors_stand_up():
         key = key.strip("`")
         assert shown_as(value(default, key), mine) == mine, key
         assert shown_as(value(authors, key), theirs) == theirs, key
+    assert_stated(block(text_of(PAGE), "authors-text"), [
+        f"at the authors' {authors.standup.seat_off_load:g} N", "Their friction 0.2",
+        "their `KD_COM` is 0",
+        "friction is 1/3"])
+    assert icub_standup.MU == 1.0 / 3.0
     summary = simulate(authors).summary()
     assert summary["stood_up"] and summary["seat_release_rule"] == "load", summary
     # After the dwell (the real robot's state 3 starts at its end, 4.52 s),

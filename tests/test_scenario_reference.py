@@ -162,6 +162,8 @@ RULES = {
     "model.ft_joint": (f"model: {{robot: urdf, urdf: {ARM}, base: base, "
                        "frame: hand}\n", "sensor.kind"),
     "model.home": ("model: {home: [0.3, 0.1, 0, 0.5, -0.3, 0]}\n", "r_knee"),
+    "model.variant": ("model: {variant: iCubGenova02}\n",
+                      "model.variant does not apply to model.robot: leg"),
     "controller.deformation.window": (
         "controller: {mode: deformation, deformation: {window: 0.015}}\n",
         "controller.deformation.window"),

@@ -60,7 +60,7 @@ def test_the_model_block_is_the_plant(built):
         f"at a {icub_seated.TIME_STEP * 1e3:g} ms step",
         f"{spheres['sole']} per sole, radius {wb.SOLE_RADIUS * 1e3:g} mm",
         f"{spheres['thigh']} per thigh, radius {wb.THIGH_RADIUS * 1e3:g} mm",
-        f"friction {wb.MU:g} everywhere", "10^5 N/m"])
+        f"friction {wb.MU:g} everywhere", "10^5 N/m", "`iCubGenova02`, the authors'"])
 
 
 def test_the_controller_block_is_the_controllers_settings(built):

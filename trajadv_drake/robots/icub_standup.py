@@ -39,7 +39,7 @@ from pydrake.solvers import Solve
 from ..common.errors import InputError
 from ..method.whole_body.contacts import Contact
 from ..world.human import peak_during
-from . import icub_seated
+from . import icub_seated, icub_variants
 from . import icub_whole_body as wb
 
 FEET_X = 0.18  # m, world x of the soles' contact frames when seated
@@ -224,6 +224,9 @@ def scenario_violation(scenario) -> str | None:
         if total > MAX_HELP:
             return (f"wrenches[{i}] and the pulls acting with it must pull at most "
                     f"{MAX_HELP:g} N in all (their peaks' sum), got {round(total, 1)!r}")
+    variant = icub_variants.variant_violation(scenario.model.variant)
+    if variant:
+        return variant
     s = scenario.standup
     if not s.start + s.rise_time < scenario.duration:
         return (f"standup.rise_time must end before the run (duration "

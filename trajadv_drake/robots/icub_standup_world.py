@@ -37,7 +37,7 @@ from ..world.hands_help import Help, add_help
 from ..world.human import Human, pushes
 from ..world.spring_human import spring_plan
 from ..world.world import Columns, World
-from . import icub_seated, icub_standup, icub_standup_verdict
+from . import icub_seated, icub_standup, icub_standup_verdict, icub_variants
 from . import icub_whole_body as wb
 
 THIGH_BODIES = ("l_upper_leg", "r_upper_leg")  # the bodies the thigh contacts are on
@@ -118,8 +118,9 @@ def add_standup_world(builder: DiagramBuilder, scenario, path_for=None) -> World
     """
     s = scenario.standup
     period = scenario.control_period
-    plant = icub_seated.add_standup_plant(builder, s.seat_height,
-                                          time_step=scenario.plant_time_step)
+    plant = icub_seated.add_standup_plant(
+        builder, s.seat_height, time_step=scenario.plant_time_step,
+        model_file=icub_variants.variant_model(scenario.model.variant))
     if s.reflected_inertia:
         icub_standup.add_reflected_inertia(plant, s.reflected_inertia)
     plant.Finalize()

@@ -97,6 +97,7 @@ def _generate(limb: Limb):
 
 
 URDF_KEYS = ("model.urdf", "model.base", "model.frame", "model.ft_joint")
+VARIANT = "model.variant"  # the whole-body iCub's alone
 
 
 def urdf_violation(scenario) -> str | None:
@@ -194,13 +195,14 @@ def sections() -> dict[str, str]:
 
 register_robot(RobotEntry(
     "leg", "iCub's right leg on its pole (the paper's)", _limb(icub_leg.ROBOT),
-    generate=_generate(icub_leg.LIMB), robot=icub_leg.ROBOT, pole=True, unused=URDF_KEYS))
+    generate=_generate(icub_leg.LIMB), robot=icub_leg.ROBOT, pole=True,
+    unused=(*URDF_KEYS, VARIANT)))
 # Along x the arm's hand reaches 2 cm from home at most (the sinusoid's 5 cm
 # is out of reach at psi = 1 s); along y (left) it tracks 5 cm.
 register_robot(RobotEntry(
     "arm", "iCub's right arm, its chest welded", _limb(icub_arm.ROBOT),
     generate=_generate(icub_arm.LIMB), robot=icub_arm.ROBOT, reference={"axis": "y"},
-    unused=URDF_KEYS))
+    unused=(*URDF_KEYS, VARIANT)))
 register_robot(RobotEntry(
     "icub", "the whole-body iCub standing up from a seat (see standup)",
     icub_standup_world.add_standup_world,
@@ -218,4 +220,4 @@ register_robot(RobotEntry(
     "model.frame the task frame",
     lambda builder, scenario, path_for: add_limb_world(
         builder, scenario, urdf_robot(scenario.model), path_for),
-    check=urdf_violation, structure=urdf_structure))
+    check=urdf_violation, structure=urdf_structure, unused=(VARIANT,)))

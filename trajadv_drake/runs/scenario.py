@@ -196,7 +196,8 @@ class ModelConfig:
     the world's origin), ``frame`` (the task frame's body or frame), and
     ``ft_joint`` (a weld for ``sensor.kind: ft``; empty: no F/T sensor).
     ``home`` (rad, the plant's position order) is the initial posture and the
-    null-space posture; empty: the robot's own (zero for a URDF).
+    null-space posture; empty: the robot's own (zero for a URDF). ``variant``
+    is the whole-body iCub's ``icub-models`` robot (``icub_variants``).
     """
 
     robot: str = setting("leg", doc="iCub's right leg (the paper's), its "
@@ -210,6 +211,9 @@ class ModelConfig:
                          rule=f"required and {ONLY_URDF}")
     ft_joint: str = setting("", doc="the weld the F/T sensor reads; empty: "
                             "none", rule=f"{ONLY_URDF}; empty needs sensor.kind: ideal")
+    variant: str = setting("", doc="the whole-body iCub's icub-models robot; "
+                           "empty: iCubGenova04, the committed model",
+                           rule="only for model.robot: icub")
     home: list[float] = setting(
         unit="rad", doc="initial and null-space posture, the plant's position "
         "order; empty: the robot's own", default_factory=list,

@@ -53,6 +53,14 @@ def _run(args) -> None:
     print(f"{args.out}: {run_line(log)}")
 
 
+def _authors_extract(args) -> None:
+    """``trajadv authors-extract``: the authors' logs, downsampled, for the tests."""
+    from ..studies.authors_logs import EXTRACT, write_extract
+
+    out = write_extract(args.logs, args.out, every=args.every)
+    print(f"{out}: {len(args.logs)} logs in {', '.join(EXTRACT)}")
+
+
 def _standup_figure(args) -> None:
     """``trajadv standup-figure``: a stand-up run and its figure, ``standup.png``."""
     from ..common.errors import InputError
@@ -300,7 +308,13 @@ def _add_study_commands(sub) -> None:
 
 
 def _add_tool_commands(sub) -> None:
-    """``model``, ``scenario-reference``, ``export`` and ``info``."""
+    """``authors-extract``, ``model``, ``scenario-reference``, ``export`` and ``info``."""
+    ext = sub.add_parser("authors-extract", help="the authors' real-robot stand-up "
+                         "logs (.mat), downsampled with their configurations")
+    ext.add_argument("logs", nargs="+", help="the authors' .mat logs")
+    ext.add_argument("--out", required=True, type=Path, help="the extract's folder")
+    ext.add_argument("--every", type=int, default=5, help="keep every N-th sample")
+    ext.set_defaults(func=_authors_extract)
     mod = sub.add_parser("model", help="regenerate a robot's model in models/ "
                                        "from icub-models")
     mod.add_argument("--out", default="models", help="output folder")

@@ -139,3 +139,42 @@ def test_standup_figure_refuses_a_scenario_that_is_not_icub(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "model.robot" in err and err.count("\n") == 1
     assert not (tmp_path / "d").exists()
+
+
+def test_the_keyframes_are_the_runs_postures_drawn_from_the_meshes(short_run):
+    """Seated, leaning, seat-off and standing, at the samples the run says; each
+    a patch per visual mesh, the convex hull of its projected extreme vertices."""
+    from trajadv_drake.studies.standup_keyframes import (
+        convex_hull,
+        keyframes,
+        mesh_visuals,
+        support_points,
+    )
+    from trajadv_drake.robots import icub_seated
+
+    square = np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0.5, 0.5], [0.2, 0.7]])
+    hull = convex_hull(square)
+    assert sorted(map(tuple, hull)) == [(0, 0), (0, 1), (1, 0), (1, 1)]
+    cube = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], float)
+    inside = np.vstack([cube, 0.25 + 0.5 * np.random.default_rng(0).random((50, 3))])
+    assert sorted(map(tuple, support_points(inside))) == sorted(map(tuple, cube))
+    visuals = mesh_visuals(icub_seated.MODEL_FILE)
+    assert len(visuals) == text_of_model().count("<visual>")
+    arrays, summary = load_run(short_run)
+    frames = keyframes(arrays, summary)
+    assert [label for label, _ in frames] == ["seated", "leaning", "seat-off", "standing"]
+    t = arrays["t"]
+    assert frames[0][1] == 0 and frames[-1][1] == len(t) - 1
+    assert t[frames[2][1]] == pytest.approx(summary["seat_off_s"])
+    fig = standup_figure(arrays, summary)
+    drawn = [ax for ax in fig.axes if ax.get_title().split(" at ")[0] in
+             ("seated", "leaning", "seat-off", "standing")]
+    assert len(drawn) == 4
+    # One patch per visual mesh, and the seat's.
+    assert all(len(ax.patches) == len(visuals) + 1 for ax in drawn)
+
+
+def text_of_model() -> str:
+    from trajadv_drake.robots import icub_seated
+
+    return icub_seated.MODEL_FILE.read_text()

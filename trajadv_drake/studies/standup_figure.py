@@ -1,13 +1,15 @@
 """The stand-up at a glance: one figure of a stand-up run's log (``diagrams/standup.png``).
 
-Six panels, time on the x axis except the soles':
+Six panels, time on the x axis except the soles', and the keyframes:
 
 - the CoM forward (world x) and up (world z) against the method's reference;
 - the normal forces on the seat (both thighs) and on each foot, and their sum;
 - each foot's centre of pressure in its sole frame (x forward, y left), the
   sole's outline (the contact spheres' polygon) and the controller's CoP
   rectangle drawn, only where the foot is loaded (``icub_standup_verdict.LOADED``);
-- the leg joints' torques, left wide and pale under right thin, a colour per joint.
+- the leg joints' torques, left wide and pale under right thin, a colour per joint;
+- below, keyframes of the posture drawn from the visual meshes
+  (``standup_keyframes``: seated, leaning, seat-off, standing).
 
 The seat-off (``summary["seat_off_s"]``) is a vertical line on every time
 panel and the figure's title gives the verdict. ``standup_figure`` builds it
@@ -33,6 +35,7 @@ from matplotlib.patches import Rectangle
 from ..robots import icub_standup
 from ..robots import icub_whole_body as wb
 from ..robots.icub_standup_verdict import LOADED
+from .standup_keyframes import KeyframeDrawer, keyframes
 
 STEM = "standup"
 DPI = 110
@@ -131,8 +134,9 @@ def _torque_panel(ax, t, tau) -> None:
 def standup_figure(arrays: Mapping[str, np.ndarray], summary: Mapping) -> Figure:
     """The figure of one stand-up (module docstring) from its log and summary."""
     t = arrays["t"]
-    fig = plt.figure(figsize=(15, 8), layout="constrained")
-    grid = fig.add_gridspec(2, 3, width_ratios=[1.0, 1.0, 1.15])
+    fig = plt.figure(figsize=(15, 11.5), layout="constrained")
+    grid = fig.add_gridspec(3, 3, width_ratios=[1.0, 1.0, 1.15],
+                            height_ratios=[1.0, 1.0, 1.05])
     ax_x, ax_z = fig.add_subplot(grid[0, 0]), fig.add_subplot(grid[0, 1])
     ax_f, ax_tau = fig.add_subplot(grid[1, 0]), fig.add_subplot(grid[1, 1])
     _com_panel(ax_x, t, arrays["com"], arrays["com_d"], 0, "forward")
@@ -150,6 +154,12 @@ def standup_figure(arrays: Mapping[str, np.ndarray], summary: Mapping) -> Figure
               for ax, (k, (side, word)) in zip(soles, enumerate(SIDES), strict=True)]
     fig.colorbar(points[-1], ax=soles, location="right", shrink=0.6,
                  label="time of the CoP sample (s)")
+    frames = keyframes(arrays, summary)
+    row = grid[2, :].subgridspec(1, len(frames))
+    drawer = KeyframeDrawer(summary)
+    for i, (label, k) in enumerate(frames):
+        note = " (visual meshes, from the right)" if i == 0 else ""
+        drawer.draw(fig.add_subplot(row[0, i]), arrays["q"][k], f"{label} at {t[k]:.2f} s{note}")
     fig.suptitle(_title(summary), fontsize=12)
     return fig
 

@@ -417,3 +417,15 @@ def test_the_joint_limit_measures_find_the_joint_and_the_time():
     assert stop["joint"] == "l_knee" and stop["s"] == pytest.approx(0.3)
     fast = fastest_over_limit(plant, v)
     assert fast["joint"] == "r_hip_pitch" and fast["ratio"] == pytest.approx(1.5)
+
+
+def test_a_run_the_physics_could_not_finish_has_no_fall_verdict(short_rise):
+    """``fell``: None where the run stopped early (why is the error); else when
+    the CoM first went under the seated CoM by the fall's drop."""
+    loop, log = short_rise
+    summarize = loop.station.world.columns.summarize
+    stopped = summarize(log.arrays, {"error": "The solver failed at t = 2 s"})
+    assert stopped["fell"] is None and stopped["fell_s"] is None
+    assert stopped["why_not"] == "the simulation stopped (The solver failed at t = 2 s)"
+    summary = log.summary()
+    assert summary["fell"] is False and summary["fell_s"] is None

@@ -66,6 +66,7 @@ def test_a_run_that_falls_ends_with_stood_up_false_and_why(tmp_path, capsys):
     assert "did not stand up: fell: the CoM went " in out.out
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert summary["stood_up"] is False and summary["fell"] is True
+    assert 0.3 < summary["fell_s"] < 3.0  # measured, after the lean began
     assert summary["why_not"].startswith("fell:") and summary["time_to_stand_s"] is None
     assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [
         "log.npz", "scenario.yaml", "summary.json"]

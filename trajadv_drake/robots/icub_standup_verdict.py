@@ -99,7 +99,9 @@ class Verdict:
                    for k in range(len(t)) for i, side in enumerate("lr") if loaded[k, i]]
         slip = np.linalg.norm(arrays["sole_xy"] - arrays["sole_xy"][0], axis=2)
         slip = np.where(loaded, slip, 0.0)
-        fell = bool(com[:, 2].min() < self._com_start[2] - FELL_DROP)
+        low = np.nonzero(com[:, 2] < self._com_start[2] - FELL_DROP)[0]
+        # A run the physics could not finish has no verdict on a fall.
+        fell = None if error else bool(len(low))
         release, rule = (float(v) for v in arrays["seat_release"][-1])
         at = np.nonzero(t >= release)[0] if release >= 0 else []
         feet_share = (float(force[at[0], :, 2].sum() / self._weight) if len(at) else None)
@@ -109,6 +111,8 @@ class Verdict:
         return {
             "stood_up": stood_from is not None,
             "fell": fell,
+            # When the CoM first went FELL_DROP below the seated CoM.
+            "fell_s": float(t[low[0]]) if fell else None,
             "why_not": (None if stood_from is not None
                         else self._why_not(com, err, fell, release, error)),
             "time_to_stand_s": None if stood_from is None else float(stood_from),
@@ -157,7 +161,7 @@ class Verdict:
             out[name] = float(np.sqrt(np.mean(error[rows] ** 2))) if rows.any() else None
         return out
 
-    def _why_not(self, com, err, fell: bool, release: float, error) -> str:
+    def _why_not(self, com, err, fell: bool | None, release: float, error) -> str:
         """Why a run did not stand up, as one line."""
         if error:
             return f"the simulation stopped ({error})"

@@ -144,13 +144,13 @@ def test_standup_figure_refuses_a_scenario_that_is_not_icub(tmp_path, capsys):
 def test_the_keyframes_are_the_runs_postures_drawn_from_the_meshes(short_run):
     """Seated, leaning, seat-off and standing, at the samples the run says; each
     a patch per visual mesh, the convex hull of its projected extreme vertices."""
+    from trajadv_drake.robots import icub_seated
     from trajadv_drake.studies.standup_keyframes import (
         convex_hull,
         keyframes,
         mesh_visuals,
         support_points,
     )
-    from trajadv_drake.robots import icub_seated
 
     square = np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0.5, 0.5], [0.2, 0.7]])
     hull = convex_hull(square)

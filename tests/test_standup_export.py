@@ -50,7 +50,7 @@ def test_the_csv_has_the_documented_columns_and_the_logs_values(run_dir, capsys)
                 + [f"wrench_applied_{c}" for c in hands]
                 + [f"foot_force_{s}_{c}" for s in "lr" for c in ("fx", "fy", "fz")]
                 + [f"foot_cop_world_{i}" for i in range(6)]
-                + [f"seat_force_{c}" for c in ("fx", "fy", "fz")]
+                + [f"seat_force_{c}" for c in ("fx", "fy", "fz")] + ["contact_depth"]
                 + [f"contact_wrenches_{c}_{p}"
                    for c in ("l_sole", "r_sole", "l_thigh", "r_thigh")
                    for p in ("tx", "ty", "tz", "fx", "fy", "fz")]

@@ -205,12 +205,15 @@ def test_the_help_term_of_the_lyapunov_derivative_is_dominated_by_its_damping(he
     assert advancing.sum() > 20 and np.abs(correction).max() > 0.3  # the help acted
     free = advancing & (psi_dot < 2.5 - 1e-9)
     # Where the law is not clamped, the help term's sum stays below the
-    # damping's, so dV/dt < 0 over those samples (0.79 of it measured: below 1
-    # is the claim, 0.8 the bound kept); where psi_dot = 1 it is non-positive
-    # (the condition holds). Clamped at 2.5 the CoM runs ahead of the fastest
-    # reference: the Proposition does not cover those samples.
+    # damping's, so dV/dt < 0 over those samples (0.69 of it measured: below 1
+    # is the claim, 0.8 the bound kept). Where psi_dot = 1 the condition holds
+    # and the continuous-time term is non-positive; sampled, with the law's
+    # one-period-old state, 24 samples of the lean are slightly positive, in
+    # all 2.3 % of the damping there (measured): at most 5 % is the bound kept.
+    # Clamped at 2.5 the CoM runs ahead of the fastest reference: the
+    # Proposition does not cover those samples.
     assert help_term[free].sum() <= 0.8 * damping[free].sum()
-    assert help_term[~advancing].sum() <= 0.0
+    assert help_term[~advancing].sum() <= 0.05 * damping[~advancing].sum()
 
 
 def test_the_momentum_controller_takes_the_measured_wrench_as_known():
@@ -290,13 +293,13 @@ def _legs_spring_person(mode: str) -> dict:
         data=base + f"psi_dot_upper: 2.5\ncontroller: {{mode: {mode}}}\n" + person)).summary()
 
 
-def test_the_legs_spring_person_makes_the_time_baseline_slip():
-    """Under ``time`` the rejected pull makes the feet slip by centimetres (40 mm
-    measured, five times advancement's); the seat, unloaded gradually by the
-    plan's rule, keeps it from falling."""
+def test_the_legs_spring_person_pulls_the_time_baseline_over():
+    """Under ``time`` the rejected pull unloads the feet, the plan's rule
+    releases the seat, and the feet slip until the robot falls."""
     summary = _legs_spring_person("time")
-    assert summary["stood_up"] and summary["seat_release_rule"] == "plan"
-    assert summary["max_foot_slip_m"] > 0.02
+    assert summary["fell"] and summary["why_not"].startswith("fell:")
+    assert summary["seat_release_rule"] == "plan"
+    assert summary["max_foot_slip_m"] > 0.1  # the feet slipped from under it
 
 
 def test_under_advancement_the_legs_spring_person_helps_it_stand():

@@ -22,12 +22,18 @@ import pathlib
 import numpy as np
 import pytest
 from pydrake.multibody.tree import JacobianWrtVariable
+from pydrake.solvers import ClarabelSolver, MathematicalProgram, SolverOptions
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.primitives import ConstantVectorSource, TrajectorySource
 from pydrake.trajectories import PiecewisePolynomial
 
 from trajadv_drake.common.errors import InputError
-from trajadv_drake.method.whole_body.contacts import Contact, centre_of_pressure, wrench_in_frame
+from trajadv_drake.method.whole_body.contacts import (
+    Contact,
+    centre_of_pressure,
+    world_constraints,
+    wrench_in_frame,
+)
 from trajadv_drake.method.whole_body.momentum_controller import MomentumController, MomentumGains
 from trajadv_drake.method.whole_body.momentum_qp import MomentumQP
 
@@ -269,6 +275,64 @@ def test_the_qp_keeps_a_joint_acceleration_bound_it_can_and_survives_one_it_cann
         MomentumController(plant, contacts, joint_limits=("l_knee",), limit_margin=2.0)
     with pytest.raises(InputError, match="no actuated joint named 'nope'"):
         MomentumController(plant, contacts, joint_limits=("nope",))
+
+
+def _tight_optimum(qp, terms, demand, active, limits):
+    """The torques of the QP's problem (no kept joints), stated afresh from the
+    module docstring's cost and rows, solved to tight tolerances."""
+    n, (w_H, w_tau, w_f) = 6 * len(qp.contacts), qp.weights
+    A, Sigma, tau_model = terms.A, terms.Sigma, terms.tau_model
+    prog = MathematicalProgram()
+    f = prog.NewContinuousVariables(n)
+    prog.AddQuadraticCost(2.0 * (w_H * A.T @ A + w_tau * Sigma.T @ Sigma + w_f * np.eye(n)),
+                          2.0 * (-w_H * A.T @ demand + w_tau * Sigma.T @ tau_model), f,
+                          is_convex=True)
+    for i, c in enumerate(qp.contacts):
+        if active[i]:
+            G, g = c.local_constraints()
+            prog.AddLinearConstraint(world_constraints(G, terms.rotations[i]),
+                                     np.full(len(g), -np.inf), g, f[6 * i:6 * i + 6])
+        else:
+            prog.AddBoundingBoxConstraint(0.0, 0.0, f[6 * i:6 * i + 6])
+    prog.AddLinearConstraint(Sigma, -limits - tau_model, limits - tau_model, f)
+    options = SolverOptions()
+    for key in ("tol_gap_abs", "tol_gap_rel", "tol_feas", "tol_ktratio"):
+        options.SetOption(ClarabelSolver.id(), key, 1e-11)
+    result = ClarabelSolver().Solve(prog, None, options)
+    assert result.is_success()
+    return tau_model + Sigma @ result.GetSolution(f)
+
+
+def test_the_torque_rows_enter_the_solve_as_needed_and_the_optimum_is_the_full_problems(icub):
+    """The first solve leaves the torque rows out; with limits its optimum
+    misses they are bounded and it solves again. Either way the torques are
+    those of the whole problem solved tightly, to 1e-2 N m."""
+    plant, q0 = icub
+    active = np.array([True, True, False])
+    contacts = bench.contacts()
+    ctx = _state(plant, q0)
+    terms = MomentumController(plant, contacts).dynamics.calc(ctx, active, np.zeros(23))
+    demand = np.array([0.0, 0.0, 0.0, 10.0, -5.0, 9.81 * terms.mass + 30.0])
+    loose = np.full(23, bench.TORQUE_LIMIT)
+    qp = MomentumQP(contacts, 23)
+    qp.update(terms.A, demand, terms.Sigma, terms.tau_model, terms.rotations, active,
+              -loose, loose)
+    sol = qp.solve()
+    tau = terms.tau_model + terms.Sigma @ sol.wrenches
+    assert sol.success and np.abs(tau).max() < 0.9 * bench.TORQUE_LIMIT
+    assert np.abs(tau - _tight_optimum(qp, terms, demand, active, loose)).max() < 1e-2
+    # Limits that bind the largest torques: met, and the optimum moves.
+    tight = np.full(23, 0.8 * np.abs(tau).max())
+    qp.update(terms.A, demand, terms.Sigma, terms.tau_model, terms.rotations, active,
+              -tight, tight)
+    bound = qp.solve()
+    assert bound.success and not bound.torque_limits_relaxed
+    tau_bound = terms.tau_model + terms.Sigma @ bound.wrenches
+    assert np.abs(tau_bound).max() <= tight[0] + 1e-5
+    assert np.abs(tau_bound).max() > tight[0] - 1e-3  # a limit binds
+    assert np.abs(tau_bound - _tight_optimum(qp, terms, demand, active, tight)).max() < 1e-2
+    _check_wrenches(plant, ctx, contacts, bound.wrenches, active)
+    assert qp.solve().wrenches == pytest.approx(bound.wrenches, abs=1e-9)  # solved again
 
 
 def test_the_program_is_built_once(icub):

@@ -219,6 +219,9 @@ class MomentumController(LeafSystem):
                 raise InputError(f"limit_margin {limit_margin!r} rad leaves nothing of "
                                  f"{j!r}'s range ({span:.3g} rad)")
         self._kept = [names.index(j) for j in joint_limits]
+        # Their positions' and velocities' indices in q and v.
+        self._kept_q = self._dyn.act_q[self._kept]
+        self._kept_v = self._dyn.act_v[self._kept]
         joints = [self._dyn.joints[i] for i in self._kept]
         self._q_limits = (
             np.array([j.position_lower_limits()[0] for j in joints]) + limit_margin,
@@ -285,16 +288,18 @@ class MomentumController(LeafSystem):
         dyn, gains = self._dyn, self._gains
         q, v = dyn.plant.GetPositions(plant_context), dyn.plant.GetVelocities(plant_context)
         u0 = (-gains.kp_posture * (q[dyn.act_q] - posture) - gains.kd_posture * v[dyn.act_v])
-        pairs = () if external is None else [
-            (f, np.nan_to_num(external[6 * i:6 * i + 6], nan=0.0))
-            for i, f in enumerate(self._external_frames)]
+        pairs = ()
+        if external is not None:
+            if not np.isfinite(external).all():
+                external = np.nan_to_num(external, nan=0.0)
+            pairs = [(f, external[6 * i:6 * i + 6]) for i, f in enumerate(self._external_frames)]
         terms = dyn.calc(plant_context, active, u0, pairs, accelerations=bool(self._kept),
                          task_terms=task_terms)
         target = desired_momentum_rate(terms, gains, com_reference, integral)
         accelerations = None
         if self._kept:
             k, T = self._kept, self._horizon
-            qk, vk = q[dyn.act_q][k], v[dyn.act_v][k]
+            qk, vk = q[self._kept_q], v[self._kept_v]
             low, high = ((2.0 / T**2) * (limit - qk - vk * T) for limit in self._q_limits)
             accelerations = (terms.vdot_map[k], terms.vdot_offset[k], low, high)
         self._qp.update(terms.A, target - terms.gravity_wrench, terms.Sigma, terms.tau_model,

@@ -46,6 +46,15 @@ is kept.
 
 Every step only updates coefficients of the bindings made at construction
 (``UpdateCoefficients``, ``set_bounds``); the program is never rebuilt.
+
+The torque rows and the kept joints' rows enter a solve only where needed
+(``solve``): the first solve has the contacts' rows alone (the others'
+bounds +-inf, which the solvers drop); each group of rows its optimum
+misses (by more than ``ROW_TOLERANCE``) is bounded and the program solved
+again. An optimum that keeps every row is the full problem's (its feasible
+set holds the full one's, which holds the optimum), so the result is the
+full problem's up to the solver's tolerance; the solves are smaller (the
+torque rows are dense in the wrenches).
 """
 
 from __future__ import annotations
@@ -63,9 +72,12 @@ from pydrake.solvers import (
 )
 
 from ...common.errors import InputError
-from .contacts import Contact, world_constraints
+from .contacts import Contact
 
 SOLVERS = ("clarabel", "osqp")
+# How far (N m on a torque row, N on a kept joint's unit-scaled row) an
+# optimum may miss a row left out of its solve and still be taken.
+ROW_TOLERANCE = 1e-6
 
 
 @dataclass
@@ -135,10 +147,6 @@ class MomentumQP:
                         float(wrench_regularization))
         n, k = 6 * len(self.contacts), joint_limits
         self.joint_limits, self._limit_weight = k, float(limit_weight)
-        # Each contact's rows, and one more bounding its normal force from
-        # above (``update``'s ``force_limits``; none by default).
-        self._local = [(np.vstack([G, np.eye(6)[5]]), np.append(g, np.inf))
-                       for G, g in (c.local_constraints() for c in self.contacts)]
         self._prog = prog = MathematicalProgram()
         self._f = f = prog.NewContinuousVariables(n, "f")
         # The variables: the wrenches, then a slack per kept joint (none
@@ -146,15 +154,17 @@ class MomentumQP:
         # each step updates one cost, one coefficient matrix and one box.
         x = np.concatenate([f, prog.NewContinuousVariables(k, "s")]) if k else f
         self._cost = prog.AddQuadraticCost(np.eye(n + k), np.zeros(n + k), x, is_convex=True)
+        self._Q, self._b = np.zeros((n + k, n + k)), np.zeros(n + k)
         # The inequality rows: the contacts' (stacked), the torques', and the
         # kept joints' [G I; G -I].
-        self._rows = [len(g) for _, g in self._local]
-        m = sum(self._rows)
+        m = self._contact_layout()
         rows = m + num_torques + 2 * k
         self._A_rows = np.zeros((rows, n + k))
         self._A_rows[m + num_torques:m + num_torques + k, n:] = np.eye(k)
         self._A_rows[m + num_torques + k:, n:] = -np.eye(k)
-        self._ub_contacts = np.concatenate([g for _, g in self._local])
+        # The rows left out of a solve until its optimum misses them (solve).
+        self._groups = {"torques": slice(m, m + num_torques),
+                        "limits": slice(m + num_torques, rows)}
         self._inequalities = prog.AddLinearConstraint(
             self._A_rows, np.full(rows, -np.inf), np.full(rows, np.inf), x)
         self._bounds = prog.AddBoundingBoxConstraint(
@@ -165,6 +175,28 @@ class MomentumQP:
         self._inactive = np.zeros(n, dtype=bool)
         self._lb = np.full(rows, -np.inf)
         self._ub = np.full(rows, np.inf)
+        self._bounded = False
+
+    def _contact_layout(self) -> int:
+        """The contacts' rows (local ``G w_C <= g`` and one more bounding the
+        normal force from above, ``update``'s ``force_limits``; none by
+        default), stacked, with the indices ``update`` writes them through;
+        returns their number."""
+        local = [(np.vstack([G, np.eye(6)[5]]), np.append(g, np.inf))
+                 for G, g in (c.local_constraints() for c in self.contacts)]
+        sizes = [len(g) for _, g in local]
+        starts = np.cumsum([0] + sizes[:-1])
+        m = sum(sizes)
+        self._ub_contacts = np.concatenate([g for _, g in local])
+        # Each row's [G_tau; G_f] (2 x 3), turned into the world by R_CW.
+        self._G_local = np.vstack([G for G, _ in local]).reshape(m, 2, 3)
+        self._row_contact = np.repeat(np.arange(len(local)), sizes)
+        self._block = (np.repeat(np.arange(m), 6),
+                       (6 * self._row_contact[:, None] + np.arange(6)).ravel())
+        self._f_max_rows = starts + np.array(sizes) - 1
+        self._f_min_rows = starts + np.array([c.facets for c in self.contacts])
+        self._f_min = np.array([c.f_min for c in self.contacts])
+        return m
 
     @property
     def num_wrenches(self) -> int:
@@ -197,9 +229,21 @@ class MomentumQP:
             raise InputError(f"accelerations must be given exactly when the QP keeps joint "
                              f"limits (joint_limits = {k})")
         w_H, w_tau, w_f = self.weights
+        A_rows, m = self._A_rows, len(self._ub_contacts)
+        lb, ub = np.full(len(A_rows), -np.inf), np.full(len(A_rows), np.inf)
+        lower, upper = self._contact_rows(rotations, active, force_limits, ub)
         # 0.5 x^T Q x + b^T x is the cost above less its constant.
-        Q = np.zeros((n + k, n + k))
-        Q[:n, :n] = 2.0 * (w_H * A.T @ A + w_tau * Sigma.T @ Sigma + w_f * np.eye(n))
+        Q, b = self._Q, self._b
+        Q[:n, :n] = (2.0 * w_H) * (A.T @ A) + (2.0 * w_tau) * (Sigma.T @ Sigma)
+        b[:n] = (-2.0 * w_H) * (A.T @ momentum_target) + (2.0 * w_tau) * (Sigma.T @ tau_model)
+        off = upper[:n] == 0.0  # the inactive contacts' wrenches, fixed at zero:
+        if off.any():  # their cost terms change nothing, and leave the solver's KKT sparser
+            Qw = Q[:n, :n]
+            Qw[off] = Qw[:, off] = b[:n][off] = 0.0
+        Q.flat[:n * (n + k + 1):n + k + 1] += 2.0 * w_f
+        A_rows[m:m + nu, :n] = Sigma
+        lb[m:m + nu] = np.asarray(tau_min) - tau_model
+        ub[m:m + nu] = np.asarray(tau_max) - tau_model
         if k:
             # Each kept joint's rows scaled to a unit row of G (the solver's
             # iterations grow with badly scaled rows); its slack is then
@@ -210,63 +254,96 @@ class MomentumQP:
             scale = np.where(norms > 1e-9, 1.0 / np.maximum(norms, 1e-9), 1.0)
             self._scale = scale
             Q[n:, n:] = np.diag(2.0 * self._limit_weight / scale**2)
-        b = np.zeros(n + k)
-        b[:n] = 2.0 * (-w_H * A.T @ momentum_target + w_tau * Sigma.T @ tau_model)
-        self._cost.evaluator().UpdateCoefficients(0.5 * (Q + Q.T), b, 0.0, True)
-        lower, upper = np.full(n + k, -np.inf), np.full(n + k, np.inf)
-        lower[n:] = 0.0  # the slacks
-        A_rows, m = self._A_rows, len(self._ub_contacts)
-        lb, ub = np.full(len(A_rows), -np.inf), np.full(len(A_rows), np.inf)
-        self._contact_rows(rotations, active, force_limits, ub, lower, upper)
-        A_rows[m:m + nu, :n] = Sigma
-        lb[m:m + nu] = np.asarray(tau_min) - tau_model
-        ub[m:m + nu] = np.asarray(tau_max) - tau_model
-        if k:
             A_rows[m + nu:m + nu + k, :n] = A_rows[m + nu + k:, :n] = scale[:, None] * G_joints
             lb[m + nu:m + nu + k] = scale * (np.asarray(vdot_min) - a0)
             ub[m + nu + k:] = scale * (np.asarray(vdot_max) - a0)
+            lower[n:] = 0.0  # the slacks
+        self._cost.evaluator().UpdateCoefficients(Q, b, 0.0, True)
         self._lb, self._ub = lb, ub
-        self._inequalities.evaluator().UpdateCoefficients(A_rows, lb, ub)
+        self._inequalities.evaluator().UpdateCoefficients(A_rows, *self._stage_bounds(()))
+        self._bounded = False  # whether a group's rows are bounded in the program
         self._bounds.evaluator().set_bounds(lower, upper)
-        self._inactive = upper[:n] == 0.0
+        self._inactive = off
 
-    def _contact_rows(self, rotations, active, force_limits, ub, lower, upper) -> None:
-        """The contacts' rows of ``A_rows`` and their bounds (in place): an
-        active contact's cone, CoP and normal rows, an inactive one's relaxed
-        and its wrench bounded to zero."""
-        row = 0
-        for i, (G, _) in enumerate(self._local):
-            rows = self._rows[i]
-            self._A_rows[row:row + rows, 6 * i:6 * i + 6] = world_constraints(G, rotations[i])
-            if active[i] > 0.0:
-                ub[row:row + rows] = self._ub_contacts[row:row + rows]
-                if force_limits is not None and np.isfinite(force_limits[i]):
-                    f_max = max(float(force_limits[i]), 0.0)
-                    ub[row + rows - 1] = f_max
-                    f_min = self.contacts[i].f_min  # the row f_z >= f_min
-                    ub[row + self.contacts[i].facets] = -min(f_min, f_max)
+    def _contact_rows(self, rotations, active, force_limits, ub):
+        """The contacts' rows of ``A_rows`` and their upper bounds (in
+        place): an active contact's cone, CoP and normal rows, an inactive
+        one's relaxed; returns the variables' bounds, an inactive contact's
+        wrench bounded to zero."""
+        R = np.asarray(rotations)[self._row_contact]  # R_WC of each row's contact
+        # G blkdiag(R_CW, R_CW), row by row: [G_tau R_WC^T, G_f R_WC^T].
+        self._A_rows[self._block] = np.matmul(self._G_local, R.transpose(0, 2, 1)).ravel()
+        on = np.asarray(active, dtype=float) > 0.0
+        m = len(self._ub_contacts)
+        ub[:m] = np.where(on[self._row_contact], self._ub_contacts, np.inf)
+        if force_limits is not None:
+            f_max = np.asarray(force_limits, dtype=float)
+            bounded = on & np.isfinite(f_max)
+            f_max = np.maximum(f_max[bounded], 0.0)
+            ub[self._f_max_rows[bounded]] = f_max
+            # The row f_z >= f_min, lowered to f_max where that is less.
+            ub[self._f_min_rows[bounded]] = -np.minimum(self._f_min[bounded], f_max)
+        n, k = self.num_wrenches, self.joint_limits
+        lower, upper = np.full(n + k, -np.inf), np.full(n + k, np.inf)
+        off = np.repeat(~on, 6)
+        lower[:n][off] = upper[:n][off] = 0.0
+        return lower, upper
+
+    def _stage_bounds(self, groups):
+        """The rows' bounds with only ``groups`` (of ``self._groups``) besides
+        the contacts' bounded, the others +-inf."""
+        lb, ub = self._lb.copy(), self._ub.copy()
+        for name, rows in self._groups.items():
+            if name not in groups:
+                lb[rows], ub[rows] = -np.inf, np.inf
+        return lb, ub
+
+    def _missed(self, x, names) -> list:
+        """The groups of ``names`` whose rows ``x`` misses by more than the tolerance."""
+        first = self._groups["torques"].start
+        y = self._A_rows[first:] @ x
+        out = (y < self._lb[first:] - ROW_TOLERANCE) | (y > self._ub[first:] + ROW_TOLERANCE)
+        return [name for name in names if out[self._groups[name].start - first:
+                                               self._groups[name].stop - first].any()]
+
+    def _solve_staged(self):
+        """``(result, groups bounded, torque limits relaxed)``: solves from
+        the contacts' rows alone, adding each group of rows the optimum
+        misses; a solve that fails with the torque rows is redone without
+        them (the torque limits relaxed for the step)."""
+        groups, relaxed = [], False
+        allowed = [name for name in self._groups
+                   if self._groups[name].stop > self._groups[name].start]
+        if self._bounded:  # a solve again since the update: from the contacts' rows again
+            self._inequalities.evaluator().set_bounds(*self._stage_bounds(()))
+        while True:
+            result = self._solver.Solve(self._prog, self._guess, self._options)
+            if not result.is_success():
+                relaxed = True
+                if "torques" not in groups:
+                    return result, groups, relaxed
+                groups.remove("torques")
+                allowed.remove("torques")
             else:
-                lower[6 * i:6 * i + 6] = upper[6 * i:6 * i + 6] = 0.0
-            row += rows
+                missed = self._missed(result.GetSolution(),
+                                      [g for g in allowed if g not in groups])
+                if not missed:
+                    return result, groups, relaxed
+                groups += missed
+            self._inequalities.evaluator().set_bounds(*self._stage_bounds(groups))
+            self._bounded = bool(groups)
 
     def solve(self) -> QPSolution:
         """Solve with this step's coefficients (torque limits relaxed if infeasible)."""
         start = time.perf_counter()
-        result = self._solver.Solve(self._prog, self._guess, self._options)
-        relaxed = False
-        if not result.is_success():
-            relaxed = True
-            m, nu = len(self._ub_contacts), self.num_torques
-            lb, ub = self._lb.copy(), self._ub.copy()
-            lb[m:m + nu], ub[m:m + nu] = -np.inf, np.inf
-            self._inequalities.evaluator().UpdateLowerBound(lb)
-            self._inequalities.evaluator().UpdateUpperBound(ub)
-            result = self._solver.Solve(self._prog, self._guess, self._options)
+        result, groups, relaxed = self._solve_staged()
         elapsed = time.perf_counter() - start
         success = result.is_success()
         # A failed solve keeps the last optimum (reported as not a success).
         if success:
             self._guess = np.array(result.GetSolution(), dtype=float)
+            if "limits" not in groups:
+                self._guess[self.num_wrenches:] = 0.0  # no kept row missed: no slack
         wrenches = self._guess[:self.num_wrenches].copy()
         wrenches[self._inactive] = 0.0  # exactly, not to the solver's tolerance
         if success:

@@ -306,7 +306,8 @@ def _tight_optimum(qp, terms, demand, active, limits):
 def test_the_torque_rows_enter_the_solve_as_needed_and_the_optimum_is_the_full_problems(icub):
     """The first solve leaves the torque rows out; with limits its optimum
     misses they are bounded and it solves again. Either way the torques are
-    those of the whole problem solved tightly, to 1e-2 N m."""
+    those of the whole problem solved tightly, to 1e-4 N m (the solver's
+    settings, ``momentum_qp._solver``)."""
     plant, q0 = icub
     active = np.array([True, True, False])
     contacts = bench.contacts()
@@ -320,7 +321,7 @@ def test_the_torque_rows_enter_the_solve_as_needed_and_the_optimum_is_the_full_p
     sol = qp.solve()
     tau = terms.tau_model + terms.Sigma @ sol.wrenches
     assert sol.success and np.abs(tau).max() < 0.9 * bench.TORQUE_LIMIT
-    assert np.abs(tau - _tight_optimum(qp, terms, demand, active, loose)).max() < 1e-2
+    assert np.abs(tau - _tight_optimum(qp, terms, demand, active, loose)).max() < 1e-4
     # Limits that bind the largest torques: met, and the optimum moves.
     tight = np.full(23, 0.8 * np.abs(tau).max())
     qp.update(terms.A, demand, terms.Sigma, terms.tau_model, terms.rotations, active,
@@ -330,7 +331,7 @@ def test_the_torque_rows_enter_the_solve_as_needed_and_the_optimum_is_the_full_p
     tau_bound = terms.tau_model + terms.Sigma @ bound.wrenches
     assert np.abs(tau_bound).max() <= tight[0] + 1e-5
     assert np.abs(tau_bound).max() > tight[0] - 1e-3  # a limit binds
-    assert np.abs(tau_bound - _tight_optimum(qp, terms, demand, active, tight)).max() < 1e-2
+    assert np.abs(tau_bound - _tight_optimum(qp, terms, demand, active, tight)).max() < 1e-4
     _check_wrenches(plant, ctx, contacts, bound.wrenches, active)
     assert qp.solve().wrenches == pytest.approx(bound.wrenches, abs=1e-9)  # solved again
 

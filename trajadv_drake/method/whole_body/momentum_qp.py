@@ -120,7 +120,19 @@ def _solver(name: str):
     if name == "clarabel":
         # The rows are already of unit scale (cone, CoP, torque rows), and
         # Clarabel's equilibration costs more than it saves at this size.
-        options.SetOption(ClarabelSolver.id(), "equilibrate_enable", False)
+        # The wrenches' cost is badly conditioned (w_f = 1e-6 against the
+        # momentum's 1 on forces of hundreds of N): the torques are weakly
+        # determined by the cost, and the default duality-gap tolerance
+        # (1e-8 relative to a cost of order |Hdot*|^2) leaves them up to a
+        # few hundredths of a N m from the optimum. At 1e-10, and without the
+        # KKT solves' iterative refinement (which costs time here without
+        # making the optimum more accurate), they are nearer it and cheaper
+        # to reach (tests/test_momentum_qp.py checks them against a solve at
+        # 1e-11, to 1e-4 N m).
+        for key, value in (("equilibrate_enable", False),
+                           ("iterative_refinement_enable", False),
+                           ("tol_gap_abs", 1e-10), ("tol_gap_rel", 1e-10)):
+            options.SetOption(ClarabelSolver.id(), key, value)
         return ClarabelSolver(), options
     # Tight tolerances and solution polishing: the wrenches feed the
     # torques directly, so the default 1e-3-level accuracy is too coarse.

@@ -27,9 +27,13 @@ constraint still holding. ``w_f`` is the authors' ``Reg.HessianQP``.
 
 Constraints: each active contact's wrench inside its friction cone and CoP
 rectangle with ``f_z >= f_min`` (:mod:`.contacts`) and, where a step
-bounds it (``update``'s ``force_limits``), ``f_z <= f_max``; an inactive contact's
-wrench bounded to zero (its inequality rows relaxed to +-inf); the torques
+bounds it (``update``'s ``force_limits``), ``f_z <= f_max``; the torques
 within their limits, ``tau_min - tau_model <= Sigma f <= tau_max - tau_model``.
+An inactive contact's wrench is zero: its inequality rows are relaxed to
++-inf, its columns of every row and its cross terms of the cost are zeroed
+and its own cost is ``|w_i|^2``, so the solver's optimum of it is zero (and
+the result sets it exactly so); the others' optimum is that with it bounded
+to zero.
 If the torque limits make the problem infeasible, they are relaxed for that
 step (the caller clips the torques) and the result says so.
 
@@ -179,8 +183,10 @@ class MomentumQP:
                         "limits": slice(m + num_torques, rows)}
         self._inequalities = prog.AddLinearConstraint(
             self._A_rows, np.full(rows, -np.inf), np.full(rows, np.inf), x)
+        # The slacks' s >= 0 (the wrenches are free).
         self._bounds = prog.AddBoundingBoxConstraint(
-            np.full(n + k, -np.inf), np.full(n + k, np.inf), x)
+            np.concatenate([np.full(n, -np.inf), np.zeros(k)]), np.full(n + k, np.inf), x)
+        self._diagonal = np.arange(n) * (n + k + 1)  # the wrenches' diagonal in Q.flat
         self._solver, self._options = _solver(solver)
         self._guess = np.zeros(prog.num_vars())  # the last optimum, all variables
         self._scale = np.ones(k)  # the kept joints' row scales (update)
@@ -243,16 +249,12 @@ class MomentumQP:
         w_H, w_tau, w_f = self.weights
         A_rows, m = self._A_rows, len(self._ub_contacts)
         lb, ub = np.full(len(A_rows), -np.inf), np.full(len(A_rows), np.inf)
-        lower, upper = self._contact_rows(rotations, active, force_limits, ub)
+        off = self._contact_rows(rotations, active, force_limits, ub)
         # 0.5 x^T Q x + b^T x is the cost above less its constant.
         Q, b = self._Q, self._b
         Q[:n, :n] = (2.0 * w_H) * (A.T @ A) + (2.0 * w_tau) * (Sigma.T @ Sigma)
         b[:n] = (-2.0 * w_H) * (A.T @ momentum_target) + (2.0 * w_tau) * (Sigma.T @ tau_model)
-        off = upper[:n] == 0.0  # the inactive contacts' wrenches, fixed at zero:
-        if off.any():  # their cost terms change nothing, and leave the solver's KKT sparser
-            Qw = Q[:n, :n]
-            Qw[off] = Qw[:, off] = b[:n][off] = 0.0
-        Q.flat[:n * (n + k + 1):n + k + 1] += 2.0 * w_f
+        Q.flat[self._diagonal] += 2.0 * w_f
         A_rows[m:m + nu, :n] = Sigma
         lb[m:m + nu] = np.asarray(tau_min) - tau_model
         ub[m:m + nu] = np.asarray(tau_max) - tau_model
@@ -269,19 +271,20 @@ class MomentumQP:
             A_rows[m + nu:m + nu + k, :n] = A_rows[m + nu + k:, :n] = scale[:, None] * G_joints
             lb[m + nu:m + nu + k] = scale * (np.asarray(vdot_min) - a0)
             ub[m + nu + k:] = scale * (np.asarray(vdot_max) - a0)
-            lower[n:] = 0.0  # the slacks
+        if off.any():  # the inactive wrenches, out of the rows and the cross terms
+            Qw = Q[:n, :n]
+            Qw[off] = Qw[:, off] = b[:n][off] = A_rows[:, :n][:, off] = 0.0
+            Q.flat[self._diagonal[off]] = 2.0  # |w_i|^2
         self._cost.evaluator().UpdateCoefficients(Q, b, 0.0, True)
         self._lb, self._ub = lb, ub
         self._inequalities.evaluator().UpdateCoefficients(A_rows, *self._stage_bounds(()))
         self._bounded = False  # whether a group's rows are bounded in the program
-        self._bounds.evaluator().set_bounds(lower, upper)
         self._inactive = off
 
     def _contact_rows(self, rotations, active, force_limits, ub):
         """The contacts' rows of ``A_rows`` and their upper bounds (in
         place): an active contact's cone, CoP and normal rows, an inactive
-        one's relaxed; returns the variables' bounds, an inactive contact's
-        wrench bounded to zero."""
+        one's relaxed; returns which wrench variables are inactive."""
         R = np.asarray(rotations)[self._row_contact]  # R_WC of each row's contact
         # G blkdiag(R_CW, R_CW), row by row: [G_tau R_WC^T, G_f R_WC^T].
         self._A_rows[self._block] = np.matmul(self._G_local, R.transpose(0, 2, 1)).ravel()
@@ -295,11 +298,7 @@ class MomentumQP:
             ub[self._f_max_rows[bounded]] = f_max
             # The row f_z >= f_min, lowered to f_max where that is less.
             ub[self._f_min_rows[bounded]] = -np.minimum(self._f_min[bounded], f_max)
-        n, k = self.num_wrenches, self.joint_limits
-        lower, upper = np.full(n + k, -np.inf), np.full(n + k, np.inf)
-        off = np.repeat(~on, 6)
-        lower[:n][off] = upper[:n][off] = 0.0
-        return lower, upper
+        return np.repeat(~on, 6)
 
     def _stage_bounds(self, groups):
         """The rows' bounds with only ``groups`` (of ``self._groups``) besides

@@ -31,7 +31,7 @@ Written:
     update's, QP's and wall time's medians with the kept joints over that
     run's;
 ``goals``
-    closed loop >= 0.3x bare, controller < 2 ms per 10 ms, the stand-up
+    closed loop >= 0.5x bare, controller <= 1 ms per 10 ms, the stand-up
     faster than real time: each met or NOT MET (printed too).
 """
 
@@ -150,8 +150,8 @@ def main(argv=None) -> int:
     result["bare_rtf"] = bare["bare_rtf"]
     result["rtf_ratio"] = result["closed_loop_rtf"] / bare["bare_rtf"]
     result["goals"] = {
-        "closed loop >= 0.3x bare": result["rtf_ratio"] >= 0.3,
-        "controller < 2 ms per 10 ms": result["control_ms_median"] < 2.0,
+        "closed loop >= 0.5x bare": result["rtf_ratio"] >= 0.5,
+        "controller <= 1 ms per 10 ms": result["control_ms_median"] <= 1.0,
         "10 s stand-up faster than real time": result["closed_loop_rtf"] > 1.0,
         "stood up": bool(result["summary"]["stood_up"]),
     }

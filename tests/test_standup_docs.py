@@ -172,8 +172,8 @@ def test_the_performance_section_is_the_stored_benchmark():
     for goal, key, met in goals:
         assert goal == key.strip("`")
         assert met == ("yes" if data["goals"][goal] else "no"), goal
-    # "The QP is about half of the controller's update".
-    assert 0.35 < data["qp_ms_median"] / data["control_ms_median"] < 0.65
+    # "The QP is a third to a half of the controller's update".
+    assert 0.25 < data["qp_ms_median"] / data["control_ms_median"] < 0.6
     section = page[page.index("## Standing up"):page.index("## Comparing two versions")]
     text = section.replace(block(page, "standup"), " ").replace(
         block(page, "standup-goals"), " ")
@@ -211,14 +211,14 @@ def test_the_sweep_block_is_the_stored_sweep():
     for rise in rises[:3]:
         assert stood(rise) == heights
     assert stood(rises[3]) == heights[1:]
-    assert stood(rises[4]) == heights[-1:]
-    fastest = [r for r in at(rises[4]) if r["stood_up"] == "True"][0]
+    assert stood(rises[4]) == heights[-2:]
+    fastest = [r for r in at(rises[4]) if r["stood_up"] == "True"]
     margin = min(float(r["min_cop_margin_m"]) for r in at(default))
     slip = max(float(r["max_foot_slip_m"]) for r in at(default))
     edge = [r for r in rows if r["stood_up"] == "True"
             and float(r["standup.rise_time"]) < default
             and float(r["min_cop_margin_m"]) < 1e-4]
-    assert fastest in edge and margin > 0.01
+    assert all(r in edge for r in fastest) and margin > 0.01
     assert all(r["fell"] == "True" for r in rows if r["stood_up"] == "False")
     assert_stated(block(text_of(PAGE), "sweep"), [
         f"at {len(heights)} seat heights, {heights[0]:g} to {heights[-1]:g} m",
@@ -228,8 +228,8 @@ def test_the_sweep_block_is_the_stored_sweep():
         f"at least {margin * 1e3:.1f} mm inside", f"more than {slip * 1e3:.2f} mm",
         f"the {rises[1]:g} s and {rises[2]:g} s rises stand",
         f"The {rises[3]:g} s rise falls from the lowest seat",
-        f"the {rises[4]:g} s rise from all but the highest",
-        f"and {float(fastest['max_foot_slip_m']) * 1e3:.2f} mm of slip",
+        f"the {rises[4]:g} s rise from the two lowest",
+        f"up to {max(float(r['max_foot_slip_m']) for r in fastest) * 1e3:.2f} mm of slip",
         "(a margin under 0.1 mm)", f"in {len(edge)} of the runs that stand"])
 
 

@@ -251,8 +251,9 @@ def _common(wiring: Wiring, name: str) -> dict:
 
 
 @dataclass(frozen=True)
-class FeedbackLinearization(TaskSpaceChoice):
-    """Eq. normal-control-torques-compact; ``corrects``: with the correction, psi advancing."""
+class CorrectingChoice(ControllerChoice):
+    """A choice that takes the classifier's correction, psi advancing
+    (``advancement``), or does not, psi = t (``time``)."""
 
     corrects: bool = True
 
@@ -263,6 +264,11 @@ class FeedbackLinearization(TaskSpaceChoice):
     @property
     def name(self) -> str:  # type: ignore[override]
         return "advancement" if self.corrects else "time"
+
+
+@dataclass(frozen=True)
+class FeedbackLinearization(CorrectingChoice, TaskSpaceChoice):
+    """Eq. normal-control-torques-compact; ``corrects``: with the correction, psi advancing."""
 
     def add(self, wiring: Wiring) -> AddedController:
         return _add_task_controller(wiring, Controller(

@@ -34,7 +34,7 @@ from pydrake.systems.framework import LeafSystem
 
 from ...common.errors import InputError
 from ...common.settings import setting
-from ..controllers.choices import AddedController, ControllerChoice, Wiring
+from ..controllers.choices import AddedController, CorrectingChoice, Wiring
 from ..core.minimum_jerk import MinimumJerkProfile
 from .contact_switch import ContactSwitch, SeatOff
 from .contacts import Contact
@@ -183,21 +183,12 @@ def joint_inertias(plant, q: np.ndarray) -> np.ndarray:
 
 
 @dataclass(frozen=True)
-class MomentumBased(ControllerChoice):
+class MomentumBased(CorrectingChoice):
     """The momentum-based QP (``momentum_controller``); ``corrects``: with the
     classifier's correction, psi advancing."""
 
-    corrects: bool = True
     settings_key: ClassVar[str] = "momentum"
     settings_type: ClassVar[type] = MomentumSettings
-
-    @property
-    def advances(self) -> bool:  # type: ignore[override]
-        return self.corrects
-
-    @property
-    def name(self) -> str:  # type: ignore[override]
-        return "advancement" if self.corrects else "time"
 
     def add(self, wiring: Wiring) -> AddedController:
         body = wiring.controller_data

@@ -26,6 +26,7 @@ wrenches:
   ramp: 0.0
 human:
   model: scripted
+  recording: ''
   stiffness: 500.0
   damping: 20.0
   speed: 1.5

@@ -22,6 +22,7 @@ reference:
 wrenches: []
 human:
   model: scripted
+  recording: ''
   stiffness: 500.0
   damping: 20.0
   speed: 1.5

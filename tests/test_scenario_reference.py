@@ -167,6 +167,10 @@ RULES = {
     "controller.deformation.window": (
         "controller: {mode: deformation, deformation: {window: 0.015}}\n",
         "controller.deformation.window"),
+    "human.recording": ("model: {robot: icub}\nduration: 10\nhuman: {model: recorded}\n",
+                        "human.recording is required"),
+    "standup.phases": ("model: {robot: icub}\nduration: 10\n"
+                       "standup: {rise_time: 5, phases: [1, 1, 1]}\n", "standup.phases"),
     "plugins": ("plugins: [no_such_plugin_module]\n",
                 "plugins[0]: cannot import 'no_such_plugin_module'"),
 }

@@ -19,7 +19,9 @@ from trajadv_drake.runs.scenario import load_scenario
 ROOT = Path(__file__).resolve().parents[1]
 PAGE = "docs/standup.md"
 BLOCKS = ("model", "controller", "plan", "damping", "numbers", "sweep", "help-design",
-          "study", "study-text", "authors", "authors-text")
+          "study", "study-text", "authors", "authors-text", "validation-intro", "validation",
+          "validation-text", "validation-pulls-intro", "validation-pulls",
+          "validation-pulls-text", "validation-prri")
 
 
 def stored() -> dict:

@@ -61,6 +61,18 @@ def _authors_extract(args) -> None:
     print(f"{out}: {len(args.logs)} logs in {', '.join(EXTRACT)}")
 
 
+def _validate(args) -> None:
+    """``trajadv validate``: the authors' logs run again in simulation, compared."""
+    from ..studies.validation import validate_logs
+
+    result = validate_logs(args.logs, args.out)
+    for name, row in result["conditions"].items():
+        rise = row["rise_time_s"]
+        print(f"{name}: {row['trials']} trials, rise time real {rise['real']:.2f} s, "
+              f"simulated {rise['sim']:.2f} s; CoM RMS {1000 * row['com_rms_m']:.1f} mm")
+    print(f"{args.out}: validation.json, validation.md, validation.png")
+
+
 def _standup_figure(args) -> None:
     """``trajadv standup-figure``: a stand-up run and its figure, ``standup.png``."""
     from ..common.errors import InputError
@@ -308,13 +320,20 @@ def _add_study_commands(sub) -> None:
 
 
 def _add_tool_commands(sub) -> None:
-    """``authors-extract``, ``model``, ``scenario-reference``, ``export`` and ``info``."""
+    """``authors-extract``, ``validate``, ``model``, ``scenario-reference``,
+    ``export`` and ``info``."""
     ext = sub.add_parser("authors-extract", help="the authors' real-robot stand-up "
                          "logs (.mat), downsampled with their configurations")
     ext.add_argument("logs", nargs="+", help="the authors' .mat logs")
     ext.add_argument("--out", required=True, type=Path, help="the extract's folder")
     ext.add_argument("--every", type=int, default=5, help="keep every N-th sample")
     ext.set_defaults(func=_authors_extract)
+    val = sub.add_parser("validate", help="the authors' real-robot stand-up logs run "
+                         "again in simulation and compared (validation.json, .png)")
+    val.add_argument("logs", nargs="+", help="the authors' .mat logs, or extract folders "
+                     "(trajadv authors-extract)")
+    val.add_argument("--out", required=True, type=Path, help="output folder")
+    val.set_defaults(func=_validate)
     mod = sub.add_parser("model", help="regenerate a robot's model in models/ "
                                        "from icub-models")
     mod.add_argument("--out", default="models", help="output folder")

@@ -29,6 +29,7 @@ The plan (psi in seconds at ``psi_dot = 1``), the authors' four states
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -39,6 +40,7 @@ from pydrake.solvers import Solve
 from ..common.errors import InputError
 from ..method.whole_body.contacts import Contact
 from ..world.human import peak_during
+from ..world.recorded_pull import read_recording
 from . import icub_seated, icub_variants
 from . import icub_whole_body as wb
 
@@ -83,15 +85,24 @@ class Phases:
     rise: float = 7.5
 
     @classmethod
-    def of(cls, start: float, rise_time: float) -> Phases:
+    def of(cls, start: float, rise_time: float, durations=()) -> Phases:
         """The phases that lean at ``start`` and stand at ``start + rise_time``.
 
-        The forward and transfer phases take ``FORWARD_SHARE`` and
-        ``TRANSFER_SHARE`` of ``rise_time``, the default plan's (2.5 and 1 of 6.5 s).
+        The forward and transfer phases take ``durations[:2]`` (the lean's,
+        the transfer's and the rise's, summing to ``rise_time``) if given,
+        else ``FORWARD_SHARE`` and ``TRANSFER_SHARE`` of ``rise_time``, the
+        default plan's (2.5 and 1 of 6.5 s).
         """
-        return cls(start, start + FORWARD_SHARE * rise_time,
-                   start + (FORWARD_SHARE + TRANSFER_SHARE) * rise_time,
-                   start + rise_time)
+        if durations:
+            forward, transfer = durations[0], durations[1]
+        else:
+            forward, transfer = FORWARD_SHARE * rise_time, TRANSFER_SHARE * rise_time
+        return cls(start, start + forward, start + forward + transfer, start + rise_time)
+
+    @classmethod
+    def of_section(cls, standup) -> Phases:
+        """The phases of a scenario's ``standup`` section."""
+        return cls.of(standup.start, standup.rise_time, standup.phases)
 
     def __post_init__(self):
         times = (self.balance, self.forward, self.seat_off, self.rise)
@@ -224,10 +235,19 @@ def scenario_violation(scenario) -> str | None:
         if total > MAX_HELP:
             return (f"wrenches[{i}] and the pulls acting with it must pull at most "
                     f"{MAX_HELP:g} N in all (their peaks' sum), got {round(total, 1)!r}")
+    if scenario.human.model == "recorded":
+        try:
+            read_recording(scenario.human.recording, 6 * len(HANDS))
+        except InputError as e:
+            return str(e)
     variant = icub_variants.variant_violation(scenario.model.variant)
     if variant:
         return variant
     s = scenario.standup
+    if s.phases and not (len(s.phases) == 3
+                         and math.isclose(sum(s.phases), s.rise_time, abs_tol=1e-9)):
+        return (f"standup.phases must be empty, or three durations summing to "
+                f"standup.rise_time ({s.rise_time:g} s), got {s.phases!r}")
     if not s.start + s.rise_time < scenario.duration:
         return (f"standup.rise_time must end before the run (duration "
                 f"{scenario.duration:g} s, standup.start {s.start:g} s), got {s.rise_time!r}")

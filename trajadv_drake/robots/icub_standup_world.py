@@ -6,8 +6,9 @@ discrete plant with the seat and the ground), the plan (``make_plan``: the
 CoM's minimum-jerk path through the authors' phases and the posture
 profile), the task (``CoMTask`` with the hands as its interaction frames),
 the helper at the hands and their reading (``world.hands_help``: the
-scenario's ``wrenches``, half on each hand, or ``human.model: spring``; no
-helper pulls nothing), and the force plates under the feet and the thighs
+scenario's ``wrenches``, half on each hand, ``human.model: spring``, or a
+recorded pull replayed at the hands, ``human.model: recorded``; no helper
+pulls nothing), and the force plates under the feet and the thighs
 (``ContactLoad``). What the momentum-based controller reads of the robot
 is its ``WholeBody``: the contacts (soles, thighs), the plan's postures,
 the authors' postural stiffness, the seat-off rule on the feet's measured
@@ -35,6 +36,7 @@ from ..world.contact_depth import ContactDepth
 from ..world.contact_load import ContactLoad
 from ..world.hands_help import Help, add_help
 from ..world.human import Human, pushes
+from ..world.recorded_pull import RecordedPull, read_recording
 from ..world.spring_human import spring_plan
 from ..world.world import Columns, World
 from . import icub_seated, icub_standup, icub_standup_verdict, icub_variants
@@ -82,13 +84,22 @@ def make_plan(plant, seat_height: float, phases: icub_standup.Phases) -> Plan:
     return Plan(phases, q0, q1, c0, c1, path, posture)
 
 
+def recording_of(scenario):
+    """The recorded pull of ``human.model: recorded`` (both hands'), or None."""
+    if scenario.human.model != "recorded":
+        return None
+    return read_recording(scenario.human.recording, 6 * len(icub_standup.HANDS))
+
+
 def help_of(scenario) -> Help:
     """The scenario's helper at the hands and the hands' reading (``sensor``):
-    ``human.model: spring``, or the scripted ``wrenches`` (none: no pull)."""
+    ``human.model: spring`` or ``recorded``, or the scripted ``wrenches``
+    (none: no pull)."""
     sensor = scenario.sensor
     spring = scenario.human.model == "spring"
-    return Help(pushes=[] if spring else pushes(scenario.wrenches),
+    return Help(pushes=pushes(scenario.wrenches),
                 spring=spring_plan(scenario.human) if spring else None,
+                recording=recording_of(scenario),
                 ideal=sensor.kind == "ideal", noise_std=paper_to_drake(sensor.noise_std),
                 bias=paper_to_drake(sensor.bias), cutoff=sensor.cutoff,
                 dropouts=list(sensor.dropouts))
@@ -124,7 +135,7 @@ def add_standup_world(builder: DiagramBuilder, scenario, path_for=None) -> World
     if s.reflected_inertia:
         icub_standup.add_reflected_inertia(plant, s.reflected_inertia)
     plant.Finalize()
-    plan = make_plan(plant, s.seat_height, icub_standup.Phases.of(s.start, s.rise_time))
+    plan = make_plan(plant, s.seat_height, icub_standup.Phases.of_section(s))
     plant.SetDefaultPositions(plan.q_start)
     hands = [plant.GetFrameByName(n) for n in icub_standup.HANDS]
     added = add_help(builder, plant, hands, plan.path, help_of(scenario), period,
@@ -141,6 +152,8 @@ def add_standup_world(builder: DiagramBuilder, scenario, path_for=None) -> World
         context = human.GetMyMutableContextFromRoot(root_context)
         if isinstance(human, Human):
             human.set_pushes(context, pushes(scenario.wrenches))
+        elif isinstance(human, RecordedPull):
+            human.set_recording(context, recording_of(scenario))
         else:
             human.set_spring(context, spring_plan(scenario.human))
 

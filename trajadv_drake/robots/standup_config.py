@@ -17,7 +17,8 @@ class StandupConfig:
 
     The robot sits on a seat ``seat_height`` high, balances until ``start``,
     then leans, lets the seat go and rises along the plan's phases, planned
-    to stand at ``start + rise_time`` (``icub_standup.Phases.of``). The seat
+    to stand at ``start + rise_time`` (``icub_standup.Phases.of``; ``phases``
+    gives the three phases' durations, else they share ``rise_time``). The seat
     is released on the feet's measured load (``seat_off_load``, at least
     ``seat_off_dwell`` into the lean), or at the plan's seat-off at the
     latest, and unloaded over ``unload_time`` (``contact_switch``). ``reflected_inertia`` is each
@@ -41,6 +42,12 @@ class StandupConfig:
     unload_time: float = setting(
         0.5, unit="s", doc="the seat's load passes to the feet over this "
         "time after its release starts", low=0.0)
+    phases: list[float] = setting(
+        unit="s", doc="the lean's, the weight transfer's and the rise's "
+        "durations (empty: 2.5, 1 and 3 of every 6.5 s of rise_time)",
+        default_factory=list, low=0.0, low_open=True,
+        items="durations [lean, transfer, rise]",
+        rule="empty, or three summing to rise_time")
     reflected_inertia: float = setting(
         0.0, unit="kg m^2", doc="each joint's motor inertia seen at the "
         "joint (none in the model)", low=0.0)

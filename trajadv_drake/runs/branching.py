@@ -68,10 +68,13 @@ def prefix_key(scenario: Scenario) -> str:
 
 def branch_time(scenario: Scenario) -> float:
     """Until when ``scenario`` runs as the trunk: its first push's start, or
-    the spring person's taking hold (or its duration), down to a control step."""
+    the spring person's taking hold (or its duration), down to a control step;
+    a recorded pull may act from the start."""
     starts = [p.start for p in scenario.wrenches]
     if scenario.human.model == "spring":
         starts.append(scenario.human.start)
+    if scenario.human.model == "recorded":
+        starts.append(0.0)
     end = min(starts + [scenario.duration])
     period = scenario.control_period
     return float(np.floor(end / period + 1e-9) * period)

@@ -18,7 +18,8 @@ comes to rest (``ReferencePath.end``) up to its end.
 ``psi_end`` for a scenario (``scenario_psi_end``) is the run's duration
 plus the bound on psi_dot in effect (``psi_dot_upper``; 1 for the baselines,
 whose controller does not advance: ``ControllerChoice.advances``) times the
-time the human acts within the run (the pushes, or the spring human's hold):
+time the human acts within the run (the pushes, the spring human's hold, or
+the whole run for a recorded pull):
 psi_dot is 1 without a push (the law's gate). With the literal law
 (``advance_only_when_assistive: false``) psi_dot may exceed 1 at any time:
 the bound times the duration.
@@ -67,6 +68,8 @@ def scenario_psi_end(scenario) -> float:
     acting = [(w.start, w.duration) for w in scenario.wrenches]
     if scenario.human.model == "spring":
         acting = [(scenario.human.start, scenario.human.duration)]
+    if scenario.human.model == "recorded":  # it may pull all along
+        acting = [(0.0, scenario.duration)]
     pushing = sum(max(0.0, min(start + duration, scenario.duration) - start)
                   for start, duration in acting)
     return scenario.duration + bound * pushing

@@ -40,7 +40,7 @@ from .scenario_yaml import (
 
 REFERENCE_KINDS = ("sinusoid", "via_points")
 SENSOR_KINDS = ("ft", "ideal")
-HUMAN_MODELS = ("scripted", "spring")
+HUMAN_MODELS = ("scripted", "spring", "recorded")
 
 
 def _zeros6() -> list[float]:
@@ -119,14 +119,20 @@ class HumanConfig:
     ``start`` for ``duration`` s, pulling it towards where the person wants
     it: the reference path run ``speed`` times as fast from ``start`` (below
     1: slower), displaced by ``offset``, reached over ``offset_time`` along a
-    minimum-jerk ramp (``spring_human``).
+    minimum-jerk ramp (``spring_human``). ``model: recorded`` replays the
+    measured wrenches at the interaction frames in ``recording``
+    (``recorded_pull``; ``model.robot: icub``, its hands).
     """
 
-    model: str = setting("scripted", doc="the scenario's wrenches, or a "
+    model: str = setting("scripted", doc="the scenario's wrenches, a "
                          "spring-damper towards the path run faster, "
-                         "slower or displaced",
+                         "slower or displaced, or a recorded pull",
                          choices=HUMAN_MODELS,
-                         rule="spring: no wrenches")
+                         rule="spring, recorded: no wrenches")
+    recording: str = setting("", doc="the recorded pull: an .npz with t (N, s) "
+                             "and wrench (N x 12: [torque; force] at each hand, "
+                             "world axes)", rule="required for, and only for, "
+                             "model: recorded; model.robot: icub")
     stiffness: float = setting(500.0, unit="N/m", doc="the spring's "
                                "stiffness", low=0.0)
     damping: float = setting(20.0, unit="N s/m", doc="the spring's damping",
@@ -310,7 +316,7 @@ def load_scenario(path: "str | Path | None" = None, *, data: "str | None" = None
 
     Raises ScenarioError with a one-line message naming the offending field
     (or the file: unreadable, not UTF-8, not YAML, a key given twice, no
-    keys at all). A relative ``model.urdf`` in a file is relative to it;
+    keys at all). A relative ``model.urdf`` or ``human.recording`` in a file is relative to it;
     in ``data``, to ``folder`` (default: the current folder).
     """
     if path is not None:
@@ -353,11 +359,13 @@ def robot_defaults(tree: dict) -> Scenario:
 
 
 def resolve_paths(scenario: Scenario, folder: Path) -> None:
-    """Makes a relative ``model.urdf`` relative to ``folder`` (the scenario
-    file's), and absolute, so the scenario reads the same from anywhere."""
-    urdf = scenario.model.urdf
-    if urdf and not Path(urdf).is_absolute():
-        scenario.model.urdf = str((folder / urdf).resolve())
+    """Makes a relative ``model.urdf`` and ``human.recording`` relative to
+    ``folder`` (the scenario file's), and absolute, so the scenario reads the
+    same from anywhere."""
+    for section, key in ((scenario.model, "urdf"), (scenario.human, "recording")):
+        value = getattr(section, key)
+        if value and not Path(value).is_absolute():
+            setattr(section, key, str((folder / value).resolve()))
 
 
 def dump_scenario(scenario: Scenario) -> str:
@@ -394,8 +402,12 @@ def validate(s: Scenario) -> None:
         _require(math.isfinite(w.duration) or w.ramp > 0, f"wrenches[{i}].ramp",
                  "must be > 0 s for a continuous push (duration: .inf)", w.ramp)
     _require(s.human.model == "scripted" or not s.wrenches, "wrenches",
-             "must be empty for human.model: spring (the spring is the push)",
+             f"must be empty for human.model: {s.human.model} (it is the push)",
              len(s.wrenches))
+    _require((s.human.model == "recorded") == bool(s.human.recording), "human.recording",
+             "is required for, and only for, human.model: recorded", s.human.recording)
+    _require(s.human.model != "recorded" or s.model.robot == "icub", "human.model",
+             "recorded replays at the hands: only for model.robot: icub", s.human.model)
     if s.sensor.kind == "ideal":
         for name in ("noise_std", "bias"):
             _require(not any(getattr(s.sensor, name)), f"sensor.{name}",

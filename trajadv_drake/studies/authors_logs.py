@@ -41,6 +41,9 @@ JOINTS = (("torso_pitch", "torso_roll", "torso_yaw")
                                                     "knee", "ankle_pitch", "ankle_roll")))
 SIGNALS = ("comData", "jointData", "tauMeasuredData", "LLegExtWrench", "RLegExtWrench")
 CONFIG = ("Sm", "Gain", "Sat", "Reg", "forceFrictionCoefficient", "fZmin")
+# Their Config's flags: who helps (nobody, a robot, a person) and whether psi was on.
+FLAGS = ("USING_SOLO_ROBOT", "USING_ROBOT_ASSISTANT", "USING_HUMAN_ASSISTANT",
+         "TRAJECTORY_PARAMETRIZATION")
 
 
 @dataclass
@@ -83,11 +86,21 @@ def _wrench(force_first: np.ndarray) -> np.ndarray:
     return np.concatenate([force_first[..., 3:], force_first[..., :3]], axis=-1)
 
 
+def _robot(data: dict) -> str:
+    """The robot the run's parameters are for (``app/robots/<robot>/...``)."""
+    parts = Path(str(data.get("demoSpecificParameters", ""))).parts
+    return parts[parts.index("robots") + 1] if "robots" in parts[:-1] else ""
+
+
 def _config(data: dict) -> dict:
-    """The run's stand-up configuration, by the authors' names."""
+    """The run's stand-up configuration, by the authors' names (``robot``:
+    the folder of its ``demoSpecificParameters``)."""
     sm, gain = data["Sm"], data["Gain"]
+    flags = data.get("Config")
     return {
         "model_name": str(data.get("model_name", "")),
+        "robot": _robot(data),
+        **{k: bool(getattr(flags, k, False)) for k in FLAGS},
         "tBalancing": float(sm.tBalancing),
         "CoM_delta": np.asarray(sm.CoM_delta, dtype=float).tolist(),
         "smoothingTimeCoM_Joints": np.atleast_1d(sm.smoothingTimeCoM_Joints).astype(float).tolist(),

@@ -89,7 +89,7 @@ def keyframes(arrays: Mapping[str, np.ndarray], summary: Mapping) -> list[tuple[
     """``(label, sample)`` of the module docstring's keyframes."""
     t, psi = arrays["t"], arrays["psi"]
     s = load_scenario(data=summary["scenario"]).standup
-    lean_end = icub_standup.Phases.of(s.start, s.rise_time).forward
+    lean_end = icub_standup.Phases.of_section(s).forward
     frames = [("seated", 0), ("leaning", int(min(np.searchsorted(psi, lean_end), len(t) - 1)))]
     if summary.get("seat_off_s") is not None:
         frames.append(("seat-off", int(np.searchsorted(t, summary["seat_off_s"] - 1e-9))))

@@ -3,7 +3,8 @@
 ``Help`` is the human of a stand-up: scripted pushes (``human.Push``, Drake
 order, the total on both hands, half on each) or a spring person
 (``spring_human.Spring``, pulling the CoM towards the plan run faster, at
-most ``max_force`` however stiff the grip), and
+most ``max_force`` however stiff the grip) or a recorded pull
+(``recorded_pull.Recording``: the wrenches at each hand, replayed), and
 the hands' reading: ``ideal`` (the applied wrench itself) or ``ft``. The
 whole-body model has no F/T weld at the wrists (its arm sensors sit in the
 upper arms and are lumped with the fixed links), so ``ft`` is the applied
@@ -23,6 +24,7 @@ from pydrake.systems.framework import DiagramBuilder
 
 from .hands_human import AddHumanAtFrames, AddWrenchReading, SpringPull, split_wrench
 from .human import Human, Push
+from .recorded_pull import RecordedPull, Recording
 from .sensor_dropouts import AddSensorDropouts
 from .spring_human import Spring
 
@@ -33,6 +35,7 @@ class Help:
 
     pushes: list[Push] = field(default_factory=list)
     spring: Spring | None = None
+    recording: Recording | None = None
     ideal: bool = True
     noise_std: np.ndarray = field(default_factory=lambda: np.zeros(6))
     bias: np.ndarray = field(default_factory=lambda: np.zeros(6))
@@ -58,6 +61,9 @@ def add_help(builder: DiagramBuilder, plant, hands, path, help: Help,
         human = builder.AddNamedSystem("human", SpringPull(
             plant, path, help.spring, len(hands), max_force=max_force))
         builder.Connect(plant.get_state_output_port(), human.GetInputPort("plant_state"))
+        wrench = human.GetOutputPort("wrench")
+    elif help.recording is not None:
+        human = builder.AddNamedSystem("human", RecordedPull(help.recording))
         wrench = human.GetOutputPort("wrench")
     else:
         human = builder.AddNamedSystem("human", Human(help.pushes))

@@ -160,15 +160,17 @@ def test_the_figures_are_as_defined():
 
 
 def test_the_seat_off_dwell_matches_the_real_state_machine(logs):
-    """A short window of the normal trial: the simulation's seat-off rule (feet
-    over 150 N, at least 1.5 s into the lean) starts its release when the
-    real robot enters state 3."""
+    """The normal trial to the plan's end: the simulation's seat-off rule
+    (feet over 150 N, at least 1.5 s into the lean) starts its release when
+    the real robot enters state 3, and it stands."""
     log = _first(logs, "normal")
     text = v.scenario_yaml(log, None, 1.0).replace(
         f"duration: {round(float(log.t[-1]), 6)}", "duration: 7.8")  # the plan's end
     run = simulate(load_scenario(data=text))
     s = run.summary()
     assert s["seat_release_rule"] == "load"
+    # It stands on the authors' pace: the rise at 90 % in their 2 s smoothing.
+    assert s["stood_up"] and not s["fell"], s["why_not"]
     # The real state 3 at 10 Hz: within a sample (0.1 s) of the dwell's end.
     real = log.state_start(3) - log.state_start(2)
     assert s["seat_release_s"] - log.state_start(2) == pytest.approx(real, abs=0.11)
@@ -225,6 +227,9 @@ def test_the_docs_text_is_the_committed_comparison(committed, prri, logs):
     # The real CoM's end: under its reference (z), behind the left sole (x).
     gap = np.mean([r.com_d[-1, 2] - r.com[-1, 2] for r in real])
     behind = -np.mean([r.com[-1, 0] for r in real])
+    # At the last sample before state 3: how far the CoM lags its reference.
+    lag = np.mean([r.com_d[i - 1, 0] - r.com[i - 1, 0] for r in real
+                   for i in [int(np.searchsorted(r.t, r.state_start(3) - 1e-9))]])
     seated = [t["seated"] for t in normal]
     pelvis = np.mean([s["real"]["pelvis_yaw_deg"] for s in seated])
     r_yaw = np.mean([s["real"]["r_sole_yaw_deg"] for s in seated])
@@ -264,6 +269,7 @@ def test_the_docs_text_is_the_committed_comparison(committed, prri, logs):
         f"at the end {1000 * row['forward_m']['real']:.0f} mm and "
         f"{mm(row['forward_m']['sim'])}",
         f"the feet's {load:g} N", f"{mm(behind)} behind the left sole's frame",
+        f"then {mm(lag)} behind its own reference (which its state 3",
         f"the plan leans {mm(icub_standup.FORWARD_COM[0])}",
         f"faces {-pelvis:.1f} deg to the right", f"turned out {-r_yaw:.1f} deg, "
         f"{mm(-r_y)} to the side", f"sit {mm(higher)} higher", f"on the {v.SEAT_HEIGHT} m"])

@@ -210,10 +210,9 @@ def test_the_sweep_block_is_the_stored_sweep():
     def stood(rise):
         return [float(r["standup.seat_height"]) for r in at(rise) if r["stood_up"] == "True"]
 
-    for rise in rises[:3]:
+    for rise in rises[:4]:
         assert stood(rise) == heights
-    assert stood(rises[3]) == heights[1:]
-    assert stood(rises[4]) == heights[-2:]
+    assert stood(rises[4]) == heights[1:-1]
     fastest = [r for r in at(rises[4]) if r["stood_up"] == "True"]
     margin = min(float(r["min_cop_margin_m"]) for r in at(default))
     slip = max(float(r["max_foot_slip_m"]) for r in at(default))
@@ -228,9 +227,9 @@ def test_the_sweep_block_is_the_stored_sweep():
         "faster rises of " + ", ".join(f"{r:g}" for r in rises[1:-1]) + f" and {rises[-1]:g} s",
         f"{len(rows)} runs of {base['duration']:g} s",
         f"at least {margin * 1e3:.1f} mm inside", f"more than {slip * 1e3:.2f} mm",
-        f"the {rises[1]:g} s and {rises[2]:g} s rises stand",
-        f"The {rises[3]:g} s rise falls from the lowest seat",
-        f"the {rises[4]:g} s rise from the two lowest",
+        f"the {rises[1]:g} s, {rises[2]:g} s and {rises[3]:g} s rises stand",
+        f"The {rises[4]:g} s rise falls from the lowest and the highest seat",
+        f"from the {len(heights) - 2} between",
         f"up to {max(float(r['max_foot_slip_m']) for r in fastest) * 1e3:.2f} mm of slip",
         "(a margin under 0.1 mm)", f"in {len(edge)} of the runs that stand"])
 

@@ -118,7 +118,10 @@ def test_a_helper_who_lets_go_mid_rise_and_a_sensor_dropout_run_and_report():
     # Ahead by what the help gave (0.070 s measured), then psi runs at 1.
     assert summary["advancement_s"] > 0.02
     assert np.all(a["psi_dot"][t > 2.9] == 1.0)
-    assert np.all(a["psi_dot"][lost] == 1.0)  # no reading: no advancement
+    # No reading, no advancement: psi_dot is 1 from the first update that
+    # reads the loss on (the sample at the loss still logs the step before it,
+    # through the discrete psi_ddot delay).
+    assert np.all(a["psi_dot"][lost][1:] == 1.0)
 
 
 def test_a_spring_person_who_wants_it_faster_advances_psi():
@@ -302,12 +305,17 @@ def test_the_legs_spring_person_pulls_the_time_baseline_over():
     assert summary["max_foot_slip_m"] > 0.1  # the feet slipped from under it
 
 
-def test_under_advancement_the_legs_spring_person_helps_it_stand():
-    """Under advancement psi goes along and it stands (a foot slips by 7.8 mm,
-    measured)."""
+def test_under_advancement_the_legs_spring_person_pulls_it_over_too():
+    """Under advancement psi goes along, but the feet never take the load
+    before psi, running ahead, has the plan's rule release the seat (the
+    QP's posture cost holds the lean while seated), and the transfer and
+    the rise come on fast: the feet slip and it falls (measured: released
+    at 3.64 s, psi 1.37 s ahead, fallen at 6.29 s). With no posture cost it
+    stands, a foot slipping by 45 mm."""
     summary = _legs_spring_person("advancement")
-    assert summary["stood_up"] and summary["advancement_s"] > 0.5
-    assert 0.001 < summary["max_foot_slip_m"] < 0.02  # several mm
+    assert summary["fell"] and summary["advancement_s"] > 0.5
+    assert summary["seat_release_rule"] == "plan"
+    assert summary["max_foot_slip_m"] > 0.1  # the feet slipped from under it
 
 
 def test_a_stopped_run_reports_the_errors_first_sentence():

@@ -34,7 +34,7 @@ def test_the_committed_sweep_file_loads_its_grid():
 
 
 def test_a_standup_sweep_runs_and_a_fall_is_a_row_that_says_why(tmp_path, capsys):
-    spec = write_sweep(tmp_path / "s.yaml", {"standup.rise_time": [2.2, 1.2]})
+    spec = write_sweep(tmp_path / "s.yaml", {"standup.rise_time": [2.2, 1.0]})
     out = tmp_path / "out"
     assert main(["sweep", str(spec), "--out", str(out), "--jobs", "2", "--keep-logs"]) == 0
     with open(out / "sweep.csv", newline="") as f:
@@ -59,7 +59,7 @@ def test_a_standup_sweep_runs_and_a_fall_is_a_row_that_says_why(tmp_path, capsys
 def test_a_run_that_falls_ends_with_stood_up_false_and_why(tmp_path, capsys):
     scenario = tmp_path / "fast.yaml"
     scenario.write_text(yaml.safe_dump({**BASE, "standup": {**BASE["standup"],
-                                                             "rise_time": 1.2}}))
+                                                             "rise_time": 1.0}}))
     assert main(["run", str(scenario), "--out", str(tmp_path / "out")]) == 0
     out = capsys.readouterr()
     assert "Traceback" not in out.err

@@ -280,19 +280,24 @@ def test_the_docs_text_is_the_committed_comparison(committed, prri, logs):
 
     first, second = prri["trials"]
     assert first["robot"] == second["robot"] == "iCubGenova02"
-    assert [first[k]["fell"] for k in ("replay", "nobody")] == [True, True]
-    assert second["replay"]["stood_up"] and second["nobody"]["fell"]
-    assert first["advanced"]["stood_up"] and second["advanced"]["stood_up"]
+    runs = ("replay", "advanced", "nobody")
+    assert all(t[k]["stood_up"] for t in (first, second) for k in runs)
     rise = [t["replay"]["compare"]["rise_time_s"] for t in (first, second)]
+    alone = {t["nobody"]["compare"]["rise_time_s"]["sim"] for t in (first, second)}
+    assert len(alone) == 1 and all(r["sim"] <= alone.copy().pop() for r in rise)
     assert_stated(block(page, "validation-prri"), [
         "19 April 2019", f"rose to 90 % in {rise[0]['real']:.2f} s and {rise[1]['real']:.2f} s",
         f"force {first['real_peak_hand_force_n']:.1f} N and "
         f"{second['real_peak_hand_force_n']:.1f} N",
         f"(its peak {first['replay']['peak_hand_force_n']:.1f} N and "
         f"{second['replay']['peak_hand_force_n']:.1f} N",
-        f"rises in {rise[1]['sim']:.2f} s (a ratio of {rise[1]['ratio']:.2f})",
-        f"at {first['advanced']['time_to_stand_s']:.2f} s and "
-        f"{second['advanced']['time_to_stand_s']:.2f} s"])
+        f"rises in {rise[0]['sim']:.2f} s and {rise[1]['sim']:.2f} s (ratios of "
+        f"{rise[0]['ratio']:.2f} and {rise[1]['ratio']:.2f})",
+        f"with nobody ({alone.pop():.2f} s)",
+        f"stand at {first['advanced']['time_to_stand_s']:.2f} s and "
+        f"{second['advanced']['time_to_stand_s']:.2f} s, against "
+        f"{first['replay']['time_to_stand_s']:.2f} s and "
+        f"{second['replay']['time_to_stand_s']:.2f} s with psi = t"])
 
 
 def test_the_pull_text_is_the_committed_pulls(committed):
@@ -308,7 +313,11 @@ def test_the_pull_text_is_the_committed_pulls(committed):
     # The Conclusion: with psi on, sooner and with less leg torque than without.
     assert stand["advanced"] < stand["replay"] <= stand["nobody"]
     assert legs["advanced"] < legs["replay"] and legs["advanced"] < legs["nobody"]
+    fell = [t for t in committed["trials"] if t["replay"]["fell"]]
+    assert [t["condition"] for t in fell] == ["pHRI1-oppose"] and fell[0]["advanced"]["fell"]
+    assert committed["conditions"]["pHRI1-oppose"]["fell"] == 1
     assert_stated(block(text_of("docs/standup.md"), "validation-pulls-text"), [
+        f"one opposing pull (at most {fell[0]['real_peak_hand_force_n']:.1f} N at a hand)",
         f"{len(helped)} helped trials", f"at {stand['advanced']:.2f} s on average",
         f"{stand['replay']:.2f} s with psi = t and {stand['nobody']:.2f} s with nobody",
         f"psi {lead:.2f} s ahead", f"{legs['advanced']:.2f} N m",

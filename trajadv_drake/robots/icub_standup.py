@@ -63,8 +63,11 @@ MU = 1.0 / 3.0  # the controller's friction (the authors'); the scene has 1
 # The joints the controller keeps off their limits, which the stand-up would
 # otherwise run into their stops: the hips' pitch in the lean, the ankles'
 # mid-rise (the stop's jolt puts a foot's load on its toe), the knees at the
-# end of a fast rise (the legs straighten into the stops and it hops).
-LIMITED_JOINTS = tuple(f"{s}_{j}" for s in "lr" for j in ("hip_pitch", "knee", "ankle_pitch"))
+# end of a fast rise (the legs straighten into the stops and it hops), the
+# torso's pitch as the rise ends (iCubGenova02's runs into its forward stop
+# and falls).
+LIMITED_JOINTS = ("torso_pitch",) + tuple(
+    f"{s}_{j}" for s in "lr" for j in ("hip_pitch", "knee", "ankle_pitch"))
 # The postural stiffness (N m/rad), the authors' impedances
 # (initStateMachineStandup.m, icubGazeboSim).
 POSTURE_STIFFNESS = {"torso_pitch": 10, "torso_roll": 30, "torso_yaw": 20} | {

@@ -68,8 +68,9 @@ class MomentumSettings:
         0.1, unit="s", doc="postural damping over stiffness, where the control "
         "period allows (at most the joint's inertia over the period)", low=0.0)
     posture_weight: float = setting(
-        0.0, unit="1/(N m)^2", doc="the posture as a cost of the QP, on the "
-        "joints' accelerations as torques (0: the null space's alone)", low=0.0)
+        3.0, unit="1/(N m)^2", doc="the posture as a cost of the QP, on the "
+        "joints' accelerations as torques, while seated (0: the null space's "
+        "alone, which the thighs and feet together blank out)", low=0.0)
     solver: str = setting("clarabel", doc="the QP's solver", choices=SOLVERS)
 
 

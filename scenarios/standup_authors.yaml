@@ -16,6 +16,7 @@ standup:
   seat_off_load: 150.0 # state 2 to 3: the feet's F_z > 75 + 75 N ...
   seat_off_dwell: 1.5  # ... at least 1.5 s into state 2
   unload_time: 0.5     # Sm.smoothingTimeCoM, their state 3's smoothing
+  friction: 0.2        # forceFrictionCoefficient
 controller:
   momentum:
     kp_com: 50.0       # Gain.KP_COM, every state

@@ -323,15 +323,16 @@ def test_the_authors_block_is_both_scenario_files_and_the_authors_stand_up():
         return scenario
 
     rows = table_rows(block(text_of(PAGE), "authors"))
-    assert len(rows) == 12
+    assert len(rows) == 13
     for key, mine, theirs, _ in rows:
         key = key.strip("`")
         assert shown_as(value(default, key), mine) == mine, key
         assert shown_as(value(authors, key), theirs) == theirs, key
     assert_stated(block(text_of(PAGE), "authors-text"), [
-        f"at the authors' {authors.standup.seat_off_load:g} N", "Their friction 0.2",
+        f"at the authors' {authors.standup.seat_off_load:g} N",
+        f"Their friction {authors.standup.friction:g}",
         "their `KD_COM` is 0",
-        "friction is 1/3"])
+        "default's is 1/3"])
     assert icub_standup.MU == 1.0 / 3.0
     summary = simulate(authors).summary()
     assert summary["stood_up"] and summary["seat_release_rule"] == "load", summary

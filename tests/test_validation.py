@@ -61,6 +61,7 @@ def test_the_simulated_run_takes_the_logs_configuration(logs):
     assert (m.kp_com, m.ki_angular, m.kd_angular) == (
         c["KP_COM"][1][0], c["KP_AngularMomentum"], c["KD_AngularMomentum"])
     assert (m.torque_limit, m.pinv_damping) == (c["Sat.torque"], c["Reg.pinvDamp"])
+    assert s.standup.friction == c["forceFrictionCoefficient"] == 0.2
     assert m.kd_com == pytest.approx(2 * math.sqrt(m.kp_com), abs=1e-3)  # DEPARTURES
     assert s.psi_dot_upper == 1.0 and s.controller.mode == "advancement"
     assert s.duration == pytest.approx(log.t[-1]) and s.model.variant == ""

@@ -59,7 +59,7 @@ FOOT_BODIES = ("l_ankle_2", "r_ankle_2")  # the bodies the soles are on
 # still); the thighs' the rows of spheres that touch the seat.
 SOLE_RECT = ((wb.SOLE_X[0] + 0.015, wb.SOLE_X[1] - 0.015), (-0.035, 0.035))
 THIGH_RECT = (wb.THIGH_X, wb.THIGH_Y)
-MU = 1.0 / 3.0  # the controller's friction (the authors'); the scene has 1
+MU = 1.0 / 3.0  # the controller's default friction (the authors' Gazebo); the scene has 1
 # The joints the controller keeps off their limits, which the stand-up would
 # otherwise run into their stops: the hips' pitch in the lean, the ankles'
 # mid-rise (the stop's jolt puts a foot's load on its toe), the knees at the
@@ -144,10 +144,11 @@ def add_reflected_inertia(plant: MultibodyPlant, inertia: float) -> None:
         actuator.set_default_rotor_inertia(inertia / GEAR_RATIO**2)
 
 
-def contacts() -> list[Contact]:
-    """The controller's contacts: soles then thighs (``contacts_active`` order)."""
-    sole = [Contact(f, *SOLE_RECT, mu=MU) for f in SOLES]
-    thigh = [Contact(f, *THIGH_RECT, mu=MU) for f in THIGHS]
+def contacts(mu: float = MU) -> list[Contact]:
+    """The controller's contacts, friction ``mu``: soles then thighs
+    (``contacts_active`` order)."""
+    sole = [Contact(f, *SOLE_RECT, mu=mu) for f in SOLES]
+    thigh = [Contact(f, *THIGH_RECT, mu=mu) for f in THIGHS]
     return sole + thigh
 
 

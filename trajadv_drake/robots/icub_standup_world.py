@@ -111,7 +111,7 @@ def whole_body(plant, plan: Plan, standup) -> WholeBody:
     names = [plant.get_joint_actuator(a).joint().name()
              for a in plant.GetJointActuatorIndices()]
     return WholeBody(
-        contacts=tuple(icub_standup.contacts()), posture=plan.posture,
+        contacts=tuple(icub_standup.contacts(standup.friction)), posture=plan.posture,
         posture_stiffness=np.array([icub_standup.POSTURE_STIFFNESS[n] for n in names],
                                    dtype=float),
         switch=ContactSwitch(kept=len(icub_standup.SOLES), released=len(icub_standup.THIGHS),

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 
 from ..common.settings import setting
 from .icub_seated import DEFAULT_SEAT_HEIGHT
-from .icub_standup import SEAT_RANGE
+from .icub_standup import MU, SEAT_RANGE
 
 
 @dataclass
@@ -48,6 +48,10 @@ class StandupConfig:
         default_factory=list, low=0.0, low_open=True,
         items="durations [lean, transfer, rise]",
         rule="empty, or three summing to rise_time")
+    friction: float = setting(
+        MU, unit="-", doc="the controller's friction coefficient at the soles "
+        "and thighs (the scene's is 1; the authors' real robot's 0.2)",
+        low=0.0, low_open=True)
     reflected_inertia: float = setting(
         0.0, unit="kg m^2", doc="each joint's motor inertia seen at the "
         "joint (none in the model)", low=0.0)

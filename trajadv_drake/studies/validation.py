@@ -52,8 +52,8 @@ DEPARTURES = {
               "CoM; the model has none, and with 0 the CoM rings and ends off the "
               "standing CoM with its CoP on the sole's edge: 2 sqrt(KP_COM) here",
     "seat_height": "not in the log: their chair's top, 0.2075 m",
-    "friction": "their QP's forceFrictionCoefficient and fZmin are the project's "
-                "contact model's (mu 1/3, no least normal force)",
+    "friction": "their torsional friction, 1/150 m, is the project's contact model's "
+                "1/75 m; their forceFrictionCoefficient and fZmin (10 N) are taken",
     "posture": "the project's plan (seated, lean and standing postures, CoM path); "
                "the log's timing, thresholds and gains",
 }
@@ -105,7 +105,8 @@ def scenario_yaml(log: AuthorsLog, recording: Path | None, psi_dot_upper: float)
             f"model: {{robot: icub, variant: {_variant(log)!r}}}\n"
             f"standup: {{seat_height: {SEAT_HEIGHT}, start: {round(start, 6)}, "
             f"rise_time: {round(sum(phases), 4)}, phases: {phases}, seat_off_load: {load}, "
-            f"seat_off_dwell: {DWELL}, unload_time: {unload}}}\n"
+            f"seat_off_dwell: {DWELL}, unload_time: {unload}, "
+            f"friction: {c['forceFrictionCoefficient']}}}\n"
             "controller:\n  mode: advancement\n  momentum:\n"
             f"    kp_com: {kp}\n    kd_com: {round(2 * math.sqrt(kp), 3)}\n"
             f"    kd_angular: {c['KD_AngularMomentum']}\n"

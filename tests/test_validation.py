@@ -323,3 +323,35 @@ def test_the_pull_text_is_the_committed_pulls(committed):
         f"{stand['replay']:.2f} s with psi = t and {stand['nobody']:.2f} s with nobody",
         f"psi {lead:.2f} s ahead", f"{legs['advanced']:.2f} N m",
         f"{legs['replay']:.2f} N m and {legs['nobody']:.2f} N m"])
+
+
+def test_the_command_writes_its_files_or_nothing(logs, tmp_path, capsys):
+    """``trajadv validate`` on an extract of one normal trial, cut to the
+    plan's end: its JSON, tables, figure and runs; a bad input writes no
+    folder and says why in one line."""
+    from trajadv_drake.apps.cli import main
+    from trajadv_drake.studies.authors_logs import EXTRACT, FIELDS
+
+    log = _first(logs, "normal")
+    keep = log.t <= 8.0  # past the plan's end (state 2 at 3.1 s, 4.65 s of rise)
+    folder = tmp_path / "extract"
+    folder.mkdir()
+    np.savez_compressed(folder / EXTRACT[0], **{
+        f"{log.name}:{k}": getattr(log, k)[keep] for k in FIELDS})
+    (folder / EXTRACT[1]).write_text(json.dumps({"logs": {log.name: log.config}}))
+    out = tmp_path / "out"
+    assert main(["validate", str(folder), "--out", str(out)]) == 0
+    result = json.loads((out / "validation.json").read_text())
+    assert [t["name"] for t in result["trials"]] == [log.name]
+    assert result["trials"][0]["replay"]["stood_up"]
+    assert set(result["departures"]) == set(v.DEPARTURES)
+    for name in ("validation.md", "validation.png", "runs/normal_exp_10-51_replay.yaml"):
+        assert (out / name).is_file(), name
+    assert not (out / "pull.png").exists()  # nobody helped
+    # The run's scenario file runs as written.
+    assert load_scenario(out / "runs" / "normal_exp_10-51_replay.yaml").standup.friction == 0.2
+    capsys.readouterr()
+    bad = tmp_path / "bad"
+    assert main(["validate", str(tmp_path / "none.mat"), "--out", str(bad)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "none.mat" in err and len(err.splitlines()) == 1 and not bad.exists()

@@ -355,3 +355,16 @@ def test_the_command_writes_its_files_or_nothing(logs, tmp_path, capsys):
     assert main(["validate", str(tmp_path / "none.mat"), "--out", str(bad)]) == 2
     err = capsys.readouterr().err.strip()
     assert "none.mat" in err and len(err.splitlines()) == 1 and not bad.exists()
+
+
+def test_a_recording_is_linear_between_its_samples_and_zero_outside():
+    from trajadv_drake.world.recorded_pull import Recording
+
+    rng = np.random.default_rng(0)
+    t = np.cumsum(rng.uniform(0.005, 0.02, 50))
+    wrench = rng.normal(size=(50, 12))
+    recording = Recording(t, wrench)
+    for time in np.concatenate([t, rng.uniform(t[0], t[-1], 200)]):
+        expected = [np.interp(time, t, column) for column in wrench.T]
+        assert np.allclose(recording.at(time), expected, atol=1e-12)
+    assert not recording.at(t[0] - 1e-6).any() and not recording.at(t[-1] + 1e-6).any()

@@ -12,7 +12,8 @@ drawn until it fell, marked there with a cross.
 ``pull_figure(entries)``: for the helped logs, the paper's Conclusion on a
 recorded pull (a person's or a robot's): the CoM's rise, psi - t and the
 joint-torque norm, the same pull with psi on, with psi = t (as the real
-robot ran) and nobody; a run that fell is drawn until it fell.
+robot ran) and nobody, a line style per condition; a run that fell is
+drawn until it fell.
 ``write_figures`` writes ``validation.png`` and, with a helped log,
 ``pull.png`` (fixed metadata: the same runs, the same bytes).
 """
@@ -27,6 +28,7 @@ from .authors_logs import JOINTS
 from .standup_study_figures import plt, save_figure
 
 PALETTE = ("#1f4e9c", "#2a9d8f", "#d62828", "#e9a03b", "#6a4c93", "#555555")
+CONDITION_STYLES = ("-", ":", "--")  # a line style per condition in pull_figure
 RUN_STYLES = {"advanced": ("#1f4e9c", "psi on (psi_dot <= 2.5)"),
               "replay": ("#d62828", "psi = t, as the real robot"),
               "nobody": ("#555555", "nobody")}
@@ -89,24 +91,28 @@ def validation_figure(entries):
 def pull_figure(entries):
     """The helped logs' pulls with psi on, without, and nobody."""
     helped = [e for e in entries if e["helped"]]
+    conditions = list(dict.fromkeys(e["condition"] for e in helped))
     fig, axes = plt.subplots(1, 3, figsize=(13, 4))
     for e in helped:
         first = e is helped[0]
+        ls = CONDITION_STYLES[conditions.index(e["condition"]) % len(CONDITION_STYLES)]
         for run, (color, label) in RUN_STYLES.items():
             s = e["signals"][run]
             kept = s.t <= (e[run]["fell_s"] if e[run]["fell"] else np.inf)
             t = (s.t - s.state_start(2))[kept]
             i2 = int(np.searchsorted(s.t, s.state_start(2) - 1e-9))
             rise = (s.com[:, 2] - s.com[i2, 2])[kept]
-            axes[0].plot(t, rise, color=color, lw=1.0, alpha=0.8,
+            axes[0].plot(t, rise, color=color, ls=ls, lw=1.0, alpha=0.8,
                          label=label if first else None)
             if e[run]["fell"]:  # drawn until it fell, and marked there
                 axes[0].plot(t[-1], rise[-1], "x", color=color, ms=8)
-            axes[2].plot(t, np.linalg.norm(s.tau[kept], axis=1), color=color, lw=0.8,
+            axes[2].plot(t, np.linalg.norm(s.tau[kept], axis=1), color=color, ls=ls, lw=0.8,
                          alpha=0.7)
         a = e["psi_lead"]
         axes[1].plot(a[0] - e["signals"]["advanced"].state_start(2), a[1],
-                     color=RUN_STYLES["advanced"][0], lw=1.0, alpha=0.8)
+                     color=RUN_STYLES["advanced"][0], ls=ls, lw=1.0, alpha=0.8,
+                     label=e["condition"] if e is next(
+                         x for x in helped if x["condition"] == e["condition"]) else None)
     axes[0].set_ylabel("CoM z from state 2 (m)")
     axes[1].set_ylabel("psi - t, psi on (s)")
     axes[2].set_ylabel("joint-torque norm (N m)")
@@ -114,6 +120,7 @@ def pull_figure(entries):
         ax.set_xlabel("t from the start of state 2 (s)")
         ax.grid(True, alpha=0.3)
     axes[0].legend(fontsize=7)
+    axes[1].legend(fontsize=7, loc="upper left")
     fig.suptitle("The recorded pulls at the hands, replayed with psi on, with psi = t, and nobody")
     fig.tight_layout()
     return fig

@@ -31,7 +31,9 @@ class Recording:
         """The wrench at ``time``: linear between samples, zero outside them."""
         if not self.t[0] <= time <= self.t[-1]:
             return np.zeros(self.wrench.shape[1])
-        return np.array([np.interp(time, self.t, column) for column in self.wrench.T])
+        i = int(np.clip(np.searchsorted(self.t, time, side="right"), 1, len(self.t) - 1))
+        s = (time - self.t[i - 1]) / (self.t[i] - self.t[i - 1])
+        return self.wrench[i - 1] + s * (self.wrench[i] - self.wrench[i - 1])
 
     @property
     def span(self) -> tuple[float, float]:
